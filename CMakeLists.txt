@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.20)
+project(quatview VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUATVIEW_WERROR "Treat compiler warnings as errors" OFF)
+option(QUATVIEW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QUATVIEW_TESTS "Build the test suite" ON)
+
+# Warnings for our own targets only (third-party headers come in as SYSTEM includes).
+add_library(quatview_warnings INTERFACE)
+target_compile_options(quatview_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${QUATVIEW_WERROR}>:-Werror>)
+
+if(QUATVIEW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+
+add_subdirectory(src/core)
+add_subdirectory(src/image)
+add_subdirectory(src/scene)
+add_subdirectory(src/render)
+add_subdirectory(src/host)
+add_subdirectory(src/app)
+
+if(QUATVIEW_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

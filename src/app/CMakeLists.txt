@@ -1,0 +1,12 @@
+# quatview_app: command-line parsing and commands; the quatview executable is main.cpp on top.
+add_library(quatview_app STATIC options.cpp commands.cpp)
+target_include_directories(quatview_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(quatview_app PUBLIC quatview_hosts quatview_scene quatview_image quatview_core
+                                   PRIVATE nlohmann_json::nlohmann_json quatview_warnings)
+target_compile_definitions(quatview_app PRIVATE
+  QUATVIEW_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf")
+
+add_executable(quatview main.cpp)
+target_link_libraries(quatview PRIVATE quatview_app quatview_warnings)
+target_compile_definitions(quatview PRIVATE QUATVIEW_VERSION="${PROJECT_VERSION}")
+set_target_properties(quatview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,139 @@
+#include "app/commands.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/rotation.h"
+#include "host/offscreen_host.h"
+#include "image/image.h"
+#include "render/renderer.h"
+#include "scene/gltf_loader.h"
+
+namespace quatview {
+namespace {
+
+LoadedScene loadModel(const std::string& model) {
+  const std::string path = model.empty() ? defaultModelPath() : model;
+  LoadedScene loaded = loadGltf(path);
+  for (const std::string& w : loaded.warnings) printWarning(path, w);
+  return loaded;
+}
+
+void writeImage(const std::string& path, const Image& image) {
+  try {
+    writePng(path, image);
+  } catch (const ImageError& e) {
+    throw SystemError(path + ": cannot write: " + e.what());
+  }
+}
+
+Image readImage(const std::string& path) {
+  try {
+    return readPng(path);
+  } catch (const ImageError& e) {
+    throw InputError(path, "", e.what());
+  }
+}
+
+std::string vec3Text(const glm::vec3& v) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.6g, %.6g, %.6g", v.x, v.y, v.z);
+  return text;
+}
+
+}  // namespace
+
+std::string defaultModelPath() { return QUATVIEW_DEFAULT_MODEL; }
+
+void printWarning(const std::string& path, const std::string& text) {
+  std::cerr << "quatview: warning: " << (path.empty() ? "" : path + ": ") << text << "\n";
+}
+
+int runRender(const RenderOptions& options) {
+  const LoadedScene loaded = loadModel(options.model);
+  const auto host = createOsmesaHost();
+  Renderer renderer(host->loader());
+  renderer.setScene(loaded.scene);
+  ViewSettings view;
+  view.orientation = options.orientation;
+  view.projection = options.projection;
+  view.background = options.background;
+  renderer.render(view, options.width, options.height);
+  writeImage(options.output, renderer.readPixels());
+  return kExitOk;
+}
+
+int runCompare(const CompareCommandOptions& options) {
+  const Image actual = readImage(options.actual);
+  const Image reference = readImage(options.reference);
+  if (actual.width != reference.width || actual.height != reference.height)
+    throw InputError(options.actual, "", "size " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
+                                             " differs from the reference's " + std::to_string(reference.width) + "x" +
+                                             std::to_string(reference.height) + " (" + options.reference + ")");
+  const CompareResult result = compareImages(actual, reference, options.compare);
+  std::cout << formatCompareResult(result, options.compare);
+  if (!options.diff.empty()) {
+    writeImage(options.diff, makeDiffImage(actual, reference, options.compare));
+    std::cout << "diff image: " << options.diff << "\n";
+  }
+  return result.matches ? kExitOk : kExitDiffer;
+}
+
+int runInfo(const InfoOptions& options) {
+  const std::string path = options.model.empty() ? defaultModelPath() : options.model;
+  const LoadedScene loaded = loadModel(options.model);
+  const Scene& s = loaded.scene;
+  std::size_t primitives = 0;
+  for (const Mesh& m : s.meshes) primitives += m.primitives.size();
+  const BoundingSphere& sphere = s.boundingSphere;
+
+  if (options.json) {
+    nlohmann::ordered_json j;
+    j["file"] = path;
+    j["scenes"] = s.stats.sceneCount;
+    j["scene"] = {{"index", s.sceneIndex}, {"name", s.name}};
+    j["nodes"] = s.nodes.size();
+    j["meshes"] = s.meshes.size();
+    j["primitives"] = primitives;
+    j["skippedPrimitives"] = s.stats.skippedPrimitives;
+    j["vertices"] = s.drawnVertexCount();
+    j["triangles"] = s.drawnTriangleCount();
+    j["materials"] = s.materials.size();
+    j["textures"] = s.textures.size();
+    j["animations"] = s.stats.animationCount;
+    if (!s.bounds.empty()) {
+      j["bounds"] = {{"min", {s.bounds.min.x, s.bounds.min.y, s.bounds.min.z}},
+                     {"max", {s.bounds.max.x, s.bounds.max.y, s.bounds.max.z}}};
+    } else {
+      j["bounds"] = nullptr;
+    }
+    j["boundingSphere"] = {{"center", {sphere.center.x, sphere.center.y, sphere.center.z}}, {"radius", sphere.radius}};
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::cout << "file: " << path << "\n"
+            << "scenes: " << s.stats.sceneCount << " (drawn: "
+            << (s.sceneIndex < 0 ? "none, all root nodes" : std::to_string(s.sceneIndex)) 
+            << (s.name.empty() ? "" : " \"" + s.name + "\"") << ")\n"
+            << "nodes: " << s.nodes.size() << " (" << s.drawnNodes.size() << " drawn with a mesh)\n"
+            << "meshes: " << s.meshes.size() << "\n"
+            << "primitives: " << primitives;
+  if (s.stats.skippedPrimitives) std::cout << " (" << s.stats.skippedPrimitives << " skipped: not triangles)";
+  std::cout << "\n"
+            << "vertices: " << s.drawnVertexCount() << " (drawn)\n"
+            << "triangles: " << s.drawnTriangleCount() << " (drawn)\n"
+            << "materials: " << s.materials.size() << "\n"
+            << "textures: " << s.textures.size() << "\n"
+            << "animations: " << s.stats.animationCount << "\n";
+  if (!s.bounds.empty())
+    std::cout << "bounds: min (" << vec3Text(s.bounds.min) << ") max (" << vec3Text(s.bounds.max) << ")\n";
+  else
+    std::cout << "bounds: empty\n";
+  std::cout << "bounding sphere: centre (" << vec3Text(sphere.center) << ") radius " << sphere.radius << "\n";
+  return kExitOk;
+}
+
+}  // namespace quatview

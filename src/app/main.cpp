@@ -1,0 +1,32 @@
+// quatview's entry point: parse, run, and turn every failure into one line on stderr and an exit code.
+#include <iostream>
+#include <stdexcept>
+
+#include "app/commands.h"
+#include "app/options.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  using namespace quatview;
+  try {
+    const Command command = parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+    for (const std::string& w : command.warnings) printWarning("", w);
+    switch (command.kind) {
+      case CommandKind::Help: std::cout << helpText(command.helpTopic); return kExitOk;
+      case CommandKind::Version: std::cout << "quatview " << QUATVIEW_VERSION << "\n"; return kExitOk;
+      case CommandKind::Render: return runRender(command.render);
+      case CommandKind::Compare: return runCompare(command.compare);
+      case CommandKind::Info: return runInfo(command.info);
+    }
+  } catch (const InputError& e) {
+    std::cerr << "quatview: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const SystemError& e) {
+    std::cerr << "quatview: error: " << e.what() << "\n";
+    return kExitSystem;
+  } catch (const std::exception& e) {
+    std::cerr << "quatview: error: " << e.what() << "\n";
+    return kExitSystem;
+  }
+  return kExitSystem;
+}

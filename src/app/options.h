@@ -1,0 +1,58 @@
+#pragma once
+// Command-line parsing, apart from the work: argv -> a Command with every value checked. Defaults
+// live in one place (the structs below); the help text is generated from the same option table.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "core/framing.h"
+#include "image/compare.h"
+
+namespace quatview {
+
+enum class CommandKind { Help, Version, Render, Compare, Info };
+
+struct RenderOptions {
+  std::string model;   // "" for the bundled default model
+  std::string output;  // PNG path, required
+  int width = 512, height = 512;  // pixels, 1-16384
+  glm::quat orientation{1, 0, 0, 0};  // product of every rotation flag, each applied after the previous
+  Projection projection = Projection::Perspective;
+  glm::vec3 background{0.16f, 0.17f, 0.19f};  // sRGB 0-1
+};
+
+struct CompareCommandOptions {
+  std::string actual, reference;
+  std::string diff;  // "" for no diff image
+  CompareOptions compare;
+};
+
+struct InfoOptions {
+  std::string model;  // "" for the bundled default model
+  bool json = false;
+};
+
+struct Command {
+  CommandKind kind = CommandKind::Help;
+  std::string helpTopic;  // for Help: "" or a command name
+  RenderOptions render;
+  CompareCommandOptions compare;
+  InfoOptions info;
+  std::vector<std::string> warnings;  // e.g. a non-unit quaternion that was normalised
+};
+
+// Parses argv (without the program name). Throws InputError (where = the flag) on bad usage.
+Command parseCommandLine(const std::vector<std::string>& args);
+
+// The help text: the overview for "", or one command's options.
+std::string helpText(const std::string& topic);
+
+// "W,X,Y,Z" -> quaternion, normalised; a warning is added when it was not unit. Throws InputError.
+glm::quat parseOrientation(const std::string& flag, const std::string& text, std::vector<std::string>& warnings);
+// "X,Y,Z,DEG" -> rotation quaternion (half-angle form). Throws InputError.
+glm::quat parseAxisAngle(const std::string& flag, const std::string& text);
+
+}  // namespace quatview

@@ -1,0 +1,37 @@
+#pragma once
+// Camera framing shared by every host (DESIGN.md section 3): the model turns about the centre of its
+// bounding sphere, the camera sits on +Z looking at -Z with +Y up, far enough that the sphere fits at
+// any orientation, so a rotation never changes the framing.
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace quatview {
+
+enum class Projection { Perspective, Orthographic };
+
+// A sphere in scene units.
+struct BoundingSphere {
+  glm::vec3 center{0.0f};
+  float radius = 1.0f;  // > 0
+};
+
+// View and projection matrices plus the numbers that derive them.
+struct Camera {
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  float distance = 0;  // camera to sphere centre, scene units
+  float nearPlane = 0, farPlane = 0;  // scene units
+};
+
+// Vertical field of view of the perspective camera (radians).
+inline constexpr float kPerspectiveFovY = 0.785398163f;  // 45 degrees
+// Empty space kept around the sphere: 1.05 means the sphere covers 1/1.05 of the smaller image side.
+inline constexpr float kFramingMargin = 1.05f;
+
+// The camera that fits `sphere` in a width x height (pixels, > 0) image at any orientation.
+Camera frameSphere(const BoundingSphere& sphere, int width, int height, Projection projection);
+
+// Model matrix: move the sphere centre to the origin, then turn by `orientation` (a unit quaternion).
+glm::mat4 orientedModelMatrix(const glm::quat& orientation, const BoundingSphere& sphere);
+
+}  // namespace quatview

@@ -1,0 +1,40 @@
+#include "host/offscreen_host.h"
+
+#include <vector>
+
+#include <GL/osmesa.h>
+
+#include "core/error.h"
+
+namespace quatview {
+namespace {
+
+GlFunction osmesaProc(const char* name) { return reinterpret_cast<GlFunction>(OSMesaGetProcAddress(name)); }
+
+class OsmesaHost final : public OffscreenHost {
+ public:
+  OsmesaHost() {
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
+                              OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (!context_) throw SystemError("OSMesa cannot create an OpenGL 3.3 core context");
+    // The renderer draws into its own framebuffer objects, so the context's own buffer can be tiny.
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+      OSMesaDestroyContext(context_);
+      throw SystemError("OSMesa cannot make its context current");
+    }
+  }
+  ~OsmesaHost() override { OSMesaDestroyContext(context_); }
+  GlLoader loader() const override { return &osmesaProc; }
+
+ private:
+  OSMesaContext context_ = nullptr;
+  std::vector<unsigned char> buffer_ = std::vector<unsigned char>(4);
+};
+
+}  // namespace
+
+std::unique_ptr<OffscreenHost> createOsmesaHost() { return std::make_unique<OsmesaHost>(); }
+
+}  // namespace quatview

@@ -1,0 +1,20 @@
+#pragma once
+// An OpenGL context with no window, no X server and no GPU: OSMesa (Mesa's llvmpipe). An interface
+// so that another headless host (EGL surfaceless, Mesa's successor to OSMesa) can stand beside it.
+#include <memory>
+
+#include "render/renderer.h"
+
+namespace quatview {
+
+class OffscreenHost {
+ public:
+  virtual ~OffscreenHost() = default;
+  virtual GlLoader loader() const = 0;  // the context is current on the creating thread
+};
+
+// Makes an OSMesa 3.3+ core context with a 24-bit depth buffer, current on this thread. Never needs
+// DISPLAY. Throws SystemError when Mesa cannot make one.
+std::unique_ptr<OffscreenHost> createOsmesaHost();
+
+}  // namespace quatview

@@ -1,0 +1,51 @@
+// RGBA8 images and PNG file I/O.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace quatview {
+
+// Largest width or height readPng accepts (pixels); bounds the allocation for a hostile file to 1 GiB.
+inline constexpr int kMaxImageDimension = 16384;
+
+// An 8-bit RGBA image: 4 bytes per pixel (R, G, B, A; 0-255, straight alpha), top row first, no row padding.
+struct Image {
+  int width = 0;                   // pixels, >= 0
+  int height = 0;                  // pixels, >= 0
+  std::vector<std::uint8_t> rgba;  // width*height*4 bytes
+
+  Image() = default;
+  // A w x h image with every byte zero (transparent black); throws std::invalid_argument if w or h < 0.
+  Image(int w, int h);
+
+  // Pointer to the 4 bytes of pixel (x, y); 0 <= x < width, 0 <= y < height (0 = top row), unchecked.
+  std::uint8_t* pixel(int x, int y);
+  // Read-only pointer to the 4 bytes of pixel (x, y); same ranges as above.
+  const std::uint8_t* pixel(int x, int y) const;
+};
+
+// An image I/O or comparison failure; what() is the reason only (callers add the path).
+struct ImageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Reads any PNG (gray, palette, RGB, with or without alpha/tRNS, 1-16 bits) as RGBA8. 16-bit samples are
+// scaled to 8 bits; files without gAMA/sRGB are taken as sRGB, a non-sRGB gAMA is converted to sRGB.
+// Throws ImageError "cannot open: <strerror>", "not a PNG file", "corrupt PNG: <detail>" or
+// "image too large: WxH (limit 16384x16384)".
+Image readPng(const std::string& path);
+
+// Writes image as an RGBA8 PNG (IHDR/IDAT/IEND only, so identical pixels give identical bytes), tuned for
+// speed over size (zlib level 1, Up filter). Throws ImageError "cannot open: <strerror>",
+// "invalid image: <detail>" or "write failed: <detail>"; a partly written file is removed.
+void writePng(const std::string& path, const Image& image);
+
+// Reverses the row order in place (turns OpenGL's bottom-row-first readback into top-row-first);
+// throws ImageError "invalid image: ..." if rgba.size() != width*height*4.
+void flipRows(Image& image);
+
+}  // namespace quatview

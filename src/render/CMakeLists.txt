@@ -1,0 +1,28 @@
+# quatview_gl: the OpenGL 3.3 core loader, generated at build time by Debian's glad 2 (offline,
+# --reproducible). Every GL call goes through pointers the host's getProcAddress fills in.
+set(GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND ${GLAD_EXECUTABLE} --reproducible --quiet --api gl:core=3.3 --extensions= --out-path ${GLAD_DIR} c
+  COMMENT "Generating the OpenGL 3.3 core loader with glad"
+  VERBATIM)
+add_library(quatview_gl STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(quatview_gl SYSTEM PUBLIC ${GLAD_DIR}/include)
+set_target_properties(quatview_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Shaders are embedded into the binary.
+set(SHADER_SOURCES ${PROJECT_SOURCE_DIR}/shaders/mesh.vert ${PROJECT_SOURCE_DIR}/shaders/mesh.frag)
+set(SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/render/shaders.h)
+add_custom_command(
+  OUTPUT ${SHADER_HEADER}
+  COMMAND ${CMAKE_COMMAND} "-DSOURCES=${SHADER_SOURCES}" -DOUTPUT=${SHADER_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${SHADER_SOURCES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders"
+  VERBATIM)
+
+# quatview_render: draws a Scene at an orientation into its own FBO. Never creates a context.
+add_library(quatview_render STATIC renderer.cpp gpu_scene.cpp shader_program.cpp ${SHADER_HEADER})
+target_include_directories(quatview_render PUBLIC ${PROJECT_SOURCE_DIR}/src
+                                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(quatview_render PUBLIC quatview_scene quatview_image PRIVATE quatview_gl quatview_warnings)

@@ -1,0 +1,194 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+
+#include <glad/gl.h>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.h"
+#include "render/gpu_scene.h"
+#include "render/shader_program.h"
+#include "render/shaders.h"
+
+namespace quatview {
+namespace {
+
+constexpr GLint kWantedSamples = 4;
+
+// A multisampled colour+depth target and the single-sample colour target it resolves into.
+class Framebuffers {
+ public:
+  ~Framebuffers() { release(); }
+  void ensure(int width, int height, GLint samples) {
+    if (width == width_ && height == height_) return;
+    release();
+    width_ = width;
+    height_ = height;
+    samples_ = samples;
+    glGenRenderbuffers(3, renderbuffers_);
+    glGenFramebuffers(2, framebuffers_);
+    // Draw target: multisampled when samples > 1.
+    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
+    check("draw");
+    // Resolve target.
+    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[2]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_[1]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[2]);
+    check("resolve");
+  }
+  GLuint draw() const { return framebuffers_[0]; }
+  GLuint resolved() const { return framebuffers_[1]; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  static void check(const char* which) {
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+      throw SystemError(std::string("the ") + which + " framebuffer is incomplete (status " + std::to_string(status) + ")");
+  }
+  void release() {
+    if (!width_) return;
+    glDeleteFramebuffers(2, framebuffers_);
+    glDeleteRenderbuffers(3, renderbuffers_);
+    width_ = height_ = 0;
+  }
+  GLuint framebuffers_[2] = {};
+  GLuint renderbuffers_[3] = {};
+  int width_ = 0, height_ = 0;
+  GLint samples_ = 0;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  std::unique_ptr<ShaderProgram> program;
+  GLint uModelView = -1, uProjection = -1, uNormalMatrix = -1, uBaseColorFactor = -1, uBaseColorTexture = -1,
+        uAlphaMode = -1, uAlphaCutoff = -1;
+  const Scene* scene = nullptr;
+  std::unique_ptr<GpuScene> gpu;
+  Framebuffers framebuffers;
+  GLint samples = 1;
+
+  void drawNodes(const ViewSettings& view, const Camera& camera, bool blendPass);
+};
+
+Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
+  const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(load));
+  if (version == 0) throw SystemError("cannot load OpenGL functions from the context");
+  if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33)
+    throw SystemError("OpenGL 3.3 core is needed; the context has " + std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
+                      std::to_string(GLAD_VERSION_MINOR(version)));
+  GLint maxSamples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  impl_->samples = std::clamp<GLint>(maxSamples, 1, kWantedSamples);
+
+  impl_->program = std::make_unique<ShaderProgram>(shaders::kMeshVert, shaders::kMeshFrag, "mesh");
+  const ShaderProgram& p = *impl_->program;
+  impl_->uModelView = p.uniform("uModelView");
+  impl_->uProjection = p.uniform("uProjection");
+  impl_->uNormalMatrix = p.uniform("uNormalMatrix");
+  impl_->uBaseColorFactor = p.uniform("uBaseColorFactor");
+  impl_->uBaseColorTexture = p.uniform("uBaseColorTexture");
+  impl_->uAlphaMode = p.uniform("uAlphaMode");
+  impl_->uAlphaCutoff = p.uniform("uAlphaCutoff");
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::setScene(const Scene& scene) {
+  impl_->gpu.reset();
+  impl_->gpu = std::make_unique<GpuScene>(scene);
+  impl_->scene = &scene;
+}
+
+void Renderer::Impl::drawNodes(const ViewSettings& view, const Camera& camera, bool blendPass) {
+  const glm::mat4 model = orientedModelMatrix(view.orientation, scene->boundingSphere);
+  static const Material kDefaultMaterial;  // glTF's default: white, opaque, single-sided
+  for (int n : scene->drawnNodes) {
+    const Node& node = scene->nodes[n];
+    const glm::mat4 modelView = camera.view * model * node.world;
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
+    // A mirroring transform flips the winding, so front faces are clockwise (glTF 2.0, 3.7.4).
+    glFrontFace(glm::determinant(glm::mat3(node.world)) < 0 ? GL_CW : GL_CCW);
+    glUniformMatrix4fv(uModelView, 1, GL_FALSE, glm::value_ptr(modelView));
+    glUniformMatrix3fv(uNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
+    for (const GpuPrimitive& p : gpu->mesh(node.mesh)) {
+      const Material& m = p.material >= 0 ? scene->materials[p.material] : kDefaultMaterial;
+      if ((m.alphaMode == AlphaMode::Blend) != blendPass) continue;
+      if (m.doubleSided) glDisable(GL_CULL_FACE);
+      else glEnable(GL_CULL_FACE);
+      glUniform4fv(uBaseColorFactor, 1, glm::value_ptr(m.baseColorFactor));
+      glUniform1i(uAlphaMode, static_cast<GLint>(m.alphaMode));
+      glUniform1f(uAlphaCutoff, m.alphaCutoff);
+      glBindTexture(GL_TEXTURE_2D, gpu->texture(m.baseColorTexture));
+      glBindVertexArray(p.vertexArray);
+      if (p.indexed) glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+      else glDrawArrays(GL_TRIANGLES, 0, p.count);
+    }
+  }
+  glBindVertexArray(0);
+}
+
+void Renderer::render(const ViewSettings& view, int width, int height) {
+  Impl& d = *impl_;
+  d.framebuffers.ensure(width, height, d.samples);
+  glBindFramebuffer(GL_FRAMEBUFFER, d.framebuffers.draw());
+  glViewport(0, 0, width, height);
+  glClearColor(view.background.r, view.background.g, view.background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  if (d.scene) {
+    const Camera camera = frameSphere(d.scene->boundingSphere, width, height, view.projection);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glCullFace(GL_BACK);
+    glUseProgram(d.program->id());
+    glUniformMatrix4fv(d.uProjection, 1, GL_FALSE, glm::value_ptr(camera.projection));
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(d.uBaseColorTexture, 0);
+    // Opaque and masked first, then blended ones over them without writing depth.
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    d.drawNodes(view, camera, false);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // keep the target opaque
+    glDepthMask(GL_FALSE);
+    d.drawNodes(view, camera, true);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, d.framebuffers.draw());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.framebuffers.resolved());
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Image Renderer::readPixels() const {
+  const Framebuffers& f = impl_->framebuffers;
+  Image image(f.width(), f.height());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, f.width(), f.height(), GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  flipRows(image);  // GL's rows come bottom-up
+  return image;
+}
+
+std::string Renderer::description() const {
+  const auto text = [](GLenum name) {
+    const auto* s = reinterpret_cast<const char*>(glGetString(name));
+    return std::string(s ? s : "?");
+  };
+  return "OpenGL " + text(GL_VERSION) + ", " + text(GL_RENDERER) + ", " + std::to_string(impl_->samples) + "x MSAA";
+}
+
+}  // namespace quatview

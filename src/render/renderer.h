@@ -1,0 +1,51 @@
+#pragma once
+// Draws a Scene at an orientation into the renderer's own framebuffer (4x MSAA where available, then
+// resolved). The renderer never creates a context and never includes a windowing header: a host makes
+// its context current and hands over its getProcAddress.
+#include <memory>
+#include <string>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "core/framing.h"
+#include "image/image.h"
+#include "scene/scene.h"
+
+namespace quatview {
+
+// A GL entry point and the host function that finds one by name (the shape of GLADloadfunc,
+// glfwGetProcAddress and OSMesaGetProcAddress).
+using GlFunction = void (*)();
+using GlLoader = GlFunction (*)(const char* name);
+
+// Everything that decides the picture besides the scene.
+struct ViewSettings {
+  glm::quat orientation{1, 0, 0, 0};   // unit; turns the model about its bounding sphere centre
+  Projection projection = Projection::Perspective;
+  glm::vec3 background{0.16f, 0.17f, 0.19f};  // sRGB, 0-1
+};
+
+class Renderer {
+ public:
+  // Loads GL through `load` (the context must be current); throws SystemError below GL 3.3 core.
+  explicit Renderer(GlLoader load);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Uploads `scene`, replacing any previous one. The scene must outlive the renderer's use of it.
+  void setScene(const Scene& scene);
+  // Draws the scene into the offscreen framebuffer of width x height pixels (> 0) and resolves it.
+  void render(const ViewSettings& view, int width, int height);
+  // The last resolved frame as RGBA8, top row first.
+  Image readPixels() const;
+  // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits), 4x MSAA"
+  std::string description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace quatview

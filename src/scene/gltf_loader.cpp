@@ -1,0 +1,685 @@
+#include "scene/gltf_loader.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/error.h"
+#include "core/rotation.h"
+
+namespace quatview {
+namespace {
+
+// Zero-filled accessors (no bufferView) are bounded by this instead of by the file size.
+constexpr std::size_t kMaxZeroFilledElements = std::size_t{1} << 24;
+
+std::string indexed(const char* array, int index) {
+  return std::string(array) + "[" + std::to_string(index) + "]";
+}
+
+std::string componentTypeName(int type) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
+    default: return std::to_string(type);
+  }
+}
+
+std::string typeName(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+    case TINYGLTF_TYPE_VEC2: return "VEC2";
+    case TINYGLTF_TYPE_VEC3: return "VEC3";
+    case TINYGLTF_TYPE_VEC4: return "VEC4";
+    case TINYGLTF_TYPE_MAT2: return "MAT2";
+    case TINYGLTF_TYPE_MAT3: return "MAT3";
+    case TINYGLTF_TYPE_MAT4: return "MAT4";
+    default: return std::to_string(type);
+  }
+}
+
+// tinygltf's messages can span several lines; the CLI promises one.
+std::string oneLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
+
+// Converts one stored component to float, applying the glTF rules for normalized integers.
+float componentToFloat(const unsigned char* p, int componentType, bool normalized) {
+  switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0f : *p;
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      const auto v = static_cast<signed char>(*p);
+      return normalized ? std::max(v / 127.0f, -1.0f) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v; std::memcpy(&v, p, 2);
+      return normalized ? v / 65535.0f : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t v; std::memcpy(&v, p, 2);
+      return normalized ? std::max(v / 32767.0f, -1.0f) : v;
+    }
+    default: {  // UNSIGNED_INT: not allowed for float attributes, callers reject it first
+      std::uint32_t v; std::memcpy(&v, p, 4);
+      return static_cast<float>(v);
+    }
+  }
+}
+
+std::uint32_t componentToIndex(const unsigned char* p, int componentType) {
+  switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
+    default: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+  }
+}
+
+// Turns a validated tinygltf::Model into a Scene; every error names the file and the place.
+class SceneBuilder {
+ public:
+  SceneBuilder(const std::string& path, const tinygltf::Model& model, std::vector<std::string>& warnings)
+      : path_(path), model_(model), warnings_(warnings) {}
+
+  Scene build();
+
+ private:
+  [[noreturn]] void fail(const std::string& where, const std::string& reason) const {
+    throw InputError(path_, where, reason);
+  }
+  void warn(const std::string& where, const std::string& reason) { warnings_.push_back(where + ": " + reason); }
+
+  // The bytes of one accessor element `i` are at data + i * stride, for i < count.
+  struct ElementSpan {
+    const unsigned char* data = nullptr;
+    std::size_t stride = 0;
+  };
+  ElementSpan checkedSpan(int bufferViewIndex, std::size_t byteOffset, std::size_t count,
+                          std::size_t elementSize, bool useViewStride, const std::string& owner,
+                          const std::string& where) const;
+  const tinygltf::Accessor& accessorAt(int index, const std::string& where) const;
+  std::vector<float> readFloats(int accessorIndex, int type, const std::vector<int>& componentTypes,
+                                bool requireNormalizedInts, const std::string& where) const;
+  std::vector<std::uint32_t> readIndices(int accessorIndex, const std::string& where) const;
+  void applySparse(const tinygltf::Accessor& accessor, int accessorIndex, std::size_t components,
+                   std::vector<float>& out, const std::string& where) const;
+
+  glm::mat4 localMatrix(const tinygltf::Node& node, int index);
+  void buildNodes(Scene& scene);
+  void traverse(Scene& scene);
+  Mesh buildMesh(int meshIndex, SceneStats& stats);
+  bool buildPrimitive(const tinygltf::Primitive& source, const std::string& where, Primitive& out);
+  Material buildMaterial(int index) const;
+  Texture buildTexture(int index) const;
+  void computeBounds(Scene& scene);
+
+  const std::string& path_;
+  const tinygltf::Model& model_;
+  std::vector<std::string>& warnings_;
+};
+
+const tinygltf::Accessor& SceneBuilder::accessorAt(int index, const std::string& where) const {
+  if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
+    fail(where, "accessor index " + std::to_string(index) + " is out of range (the file has " +
+                    std::to_string(model_.accessors.size()) + " accessors)");
+  return model_.accessors[index];
+}
+
+SceneBuilder::ElementSpan SceneBuilder::checkedSpan(int bufferViewIndex, std::size_t byteOffset,
+                                                    std::size_t count, std::size_t elementSize,
+                                                    bool useViewStride, const std::string& owner,
+                                                    const std::string& where) const {
+  if (bufferViewIndex < 0 || static_cast<std::size_t>(bufferViewIndex) >= model_.bufferViews.size())
+    fail(where, owner + ": bufferView " + std::to_string(bufferViewIndex) + " is out of range (the file has " +
+                    std::to_string(model_.bufferViews.size()) + ")");
+  const tinygltf::BufferView& view = model_.bufferViews[bufferViewIndex];
+  const std::string viewName = indexed("bufferViews", bufferViewIndex);
+  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size())
+    fail(where, viewName + ": buffer " + std::to_string(view.buffer) + " is out of range");
+  const tinygltf::Buffer& buffer = model_.buffers[view.buffer];
+  const std::size_t bufferSize = buffer.data.size();
+  if (view.byteOffset > bufferSize || view.byteLength > bufferSize - view.byteOffset)
+    fail(where, viewName + " (bytes " + std::to_string(view.byteOffset) + " + " +
+                    std::to_string(view.byteLength) + ") runs past the end of " + indexed("buffers", view.buffer) +
+                    " (" + std::to_string(bufferSize) + " bytes)");
+  // Sparse storage is always tightly packed; vertex attributes may be interleaved.
+  const std::size_t stride = useViewStride && view.byteStride > 0 ? view.byteStride : elementSize;
+  if (stride < elementSize)
+    fail(where, viewName + ": byteStride " + std::to_string(stride) + " is smaller than an element (" +
+                    std::to_string(elementSize) + " bytes)");
+  if (count > 0) {
+    // Overflow-safe form of byteOffset + stride * (count - 1) + elementSize <= byteLength.
+    const std::size_t length = view.byteLength;
+    const bool fits = byteOffset <= length && elementSize <= length - byteOffset &&
+                      (count - 1) <= (length - byteOffset - elementSize) / stride;
+    if (!fits)
+      fail(where, owner + " (offset " + std::to_string(byteOffset) + ", " + std::to_string(count) +
+                      " elements of " + std::to_string(elementSize) + " bytes, stride " + std::to_string(stride) +
+                      ") runs past the end of " + viewName + " (" + std::to_string(length) + " bytes)");
+  }
+  return {buffer.data.data() + view.byteOffset + byteOffset, stride};
+}
+
+std::vector<float> SceneBuilder::readFloats(int accessorIndex, int type, const std::vector<int>& componentTypes,
+                                            bool requireNormalizedInts, const std::string& where) const {
+  const tinygltf::Accessor& accessor = accessorAt(accessorIndex, where);
+  const std::string name = indexed("accessors", accessorIndex);
+  if (accessor.type != type)
+    fail(where, name + " has type " + typeName(accessor.type) + "; expected " + typeName(type));
+  if (std::find(componentTypes.begin(), componentTypes.end(), accessor.componentType) == componentTypes.end()) {
+    std::string allowed;
+    for (int t : componentTypes) allowed += (allowed.empty() ? "" : " or ") + componentTypeName(t);
+    fail(where, name + " has componentType " + componentTypeName(accessor.componentType) + " (" +
+                    std::to_string(accessor.componentType) + "); expected " + allowed);
+  }
+  if (requireNormalizedInts && accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !accessor.normalized)
+    fail(where, name + " has integer components but is not normalized");
+
+  const std::size_t components = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(accessor.type));
+  const std::size_t componentSize =
+      static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType)));
+  const std::size_t count = accessor.count;
+  std::vector<float> out;
+  if (accessor.bufferView < 0) {
+    // No bufferView: all zeros (then maybe sparse). Not backed by the file, so bound it.
+    if (count > kMaxZeroFilledElements)
+      fail(where, name + " has " + std::to_string(count) + " elements and no bufferView (implausibly large)");
+    out.assign(count * components, 0.0f);
+  } else {
+    const ElementSpan span =
+        checkedSpan(accessor.bufferView, accessor.byteOffset, count, components * componentSize, true, name, where);
+    out.resize(count * components);
+    for (std::size_t i = 0; i < count; ++i) {
+      const unsigned char* element = span.data + i * span.stride;
+      for (std::size_t c = 0; c < components; ++c)
+        out[i * components + c] = componentToFloat(element + c * componentSize, accessor.componentType, accessor.normalized);
+    }
+  }
+  if (accessor.sparse.isSparse) applySparse(accessor, accessorIndex, components, out, where);
+  return out;
+}
+
+void SceneBuilder::applySparse(const tinygltf::Accessor& accessor, int accessorIndex, std::size_t components,
+                               std::vector<float>& out, const std::string& where) const {
+  const std::string name = indexed("accessors", accessorIndex) + ".sparse";
+  const auto& sparse = accessor.sparse;
+  if (sparse.count < 0 || static_cast<std::size_t>(sparse.count) > accessor.count)
+    fail(where, name + ".count " + std::to_string(sparse.count) + " is out of range");
+  const auto count = static_cast<std::size_t>(sparse.count);
+  const int indexType = sparse.indices.componentType;
+  if (indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+    fail(where, name + ".indices has componentType " + componentTypeName(indexType));
+  const std::size_t indexSize =
+      static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(indexType)));
+  const std::size_t componentSize =
+      static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType)));
+  const ElementSpan indices = checkedSpan(sparse.indices.bufferView, static_cast<std::size_t>(sparse.indices.byteOffset),
+                                          count, indexSize, false, name + ".indices", where);
+  const ElementSpan values = checkedSpan(sparse.values.bufferView, static_cast<std::size_t>(sparse.values.byteOffset),
+                                         count, components * componentSize, false, name + ".values", where);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t target = componentToIndex(indices.data + i * indices.stride, indexType);
+    if (target >= accessor.count)
+      fail(where, name + ".indices: index " + std::to_string(target) + " is out of range (count " +
+                      std::to_string(accessor.count) + ")");
+    for (std::size_t c = 0; c < components; ++c)
+      out[target * components + c] = componentToFloat(values.data + i * values.stride + c * componentSize,
+                                                       accessor.componentType, accessor.normalized);
+  }
+}
+
+std::vector<std::uint32_t> SceneBuilder::readIndices(int accessorIndex, const std::string& where) const {
+  const tinygltf::Accessor& accessor = accessorAt(accessorIndex, where);
+  const std::string name = indexed("accessors", accessorIndex);
+  if (accessor.type != TINYGLTF_TYPE_SCALAR)
+    fail(where, name + " has type " + typeName(accessor.type) + "; indices must be SCALAR");
+  const int type = accessor.componentType;
+  if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+    fail(where, name + " has componentType " + componentTypeName(type) +
+                    "; indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+  if (accessor.bufferView < 0 || accessor.sparse.isSparse)
+    fail(where, name + ": index accessors must have a bufferView and no sparse storage");
+  const std::size_t size = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type)));
+  const ElementSpan span = checkedSpan(accessor.bufferView, accessor.byteOffset, accessor.count, size, false, name, where);
+  std::vector<std::uint32_t> out(accessor.count);
+  for (std::size_t i = 0; i < accessor.count; ++i) out[i] = componentToIndex(span.data + i * span.stride, type);
+  return out;
+}
+
+glm::mat4 SceneBuilder::localMatrix(const tinygltf::Node& node, int index) {
+  const std::string where = indexed("nodes", index);
+  auto finite = [](const std::vector<double>& values) {
+    return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+  };
+  if (!node.matrix.empty()) {
+    if (node.matrix.size() != 16 || !finite(node.matrix)) fail(where + ".matrix", "must be 16 finite numbers");
+    glm::dmat4 m = glm::make_mat4(node.matrix.data());  // glTF and GLM are both column-major
+    return glm::mat4(m);
+  }
+  glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+  if (!node.translation.empty()) {
+    if (node.translation.size() != 3 || !finite(node.translation)) fail(where + ".translation", "must be 3 finite numbers");
+    t = glm::translate(glm::mat4(1.0f), glm::vec3(glm::make_vec3(node.translation.data())));
+  }
+  if (!node.rotation.empty()) {
+    if (node.rotation.size() != 4 || !finite(node.rotation)) fail(where + ".rotation", "must be 4 finite numbers");
+    const glm::quat q = quatFromGltf(node.rotation.data());
+    const auto unit = normalizedRotation(q);
+    if (!unit) fail(where + ".rotation", "is a zero quaternion");
+    if (std::abs(glm::length(q) - 1.0f) > 1e-3f) warn(where + ".rotation", "is not a unit quaternion; normalised");
+    r = glm::mat4_cast(*unit);
+  }
+  if (!node.scale.empty()) {
+    if (node.scale.size() != 3 || !finite(node.scale)) fail(where + ".scale", "must be 3 finite numbers");
+    s = glm::scale(glm::mat4(1.0f), glm::vec3(glm::make_vec3(node.scale.data())));
+  }
+  return t * r * s;  // glTF: T * R * S
+}
+
+void SceneBuilder::buildNodes(Scene& scene) {
+  const int count = static_cast<int>(model_.nodes.size());
+  scene.nodes.resize(model_.nodes.size());
+  for (int i = 0; i < count; ++i) {
+    const tinygltf::Node& source = model_.nodes[i];
+    Node& node = scene.nodes[i];
+    node.name = source.name;
+    node.local = localMatrix(source, i);
+    if (source.mesh >= static_cast<int>(model_.meshes.size()) || source.mesh < -1)
+      fail(indexed("nodes", i) + ".mesh", "mesh index " + std::to_string(source.mesh) + " is out of range (the file has " +
+                                              std::to_string(model_.meshes.size()) + " meshes)");
+    node.mesh = source.mesh;
+    for (std::size_t c = 0; c < source.children.size(); ++c) {
+      const int child = source.children[c];
+      if (child < 0 || child >= count)
+        fail(indexed("nodes", i) + ".children[" + std::to_string(c) + "]",
+             "node index " + std::to_string(child) + " is out of range (the file has " + std::to_string(count) + " nodes)");
+      node.children.push_back(child);
+    }
+  }
+}
+
+// Depth-first from the roots without recursion (a hostile file can nest deeply), rejecting cycles and
+// nodes with two parents, which glTF forbids and tinygltf does not check.
+void SceneBuilder::traverse(Scene& scene) {
+  enum class State { Unvisited, OnPath, Done };
+  std::vector<State> state(scene.nodes.size(), State::Unvisited);
+  struct Frame { int node; std::size_t nextChild; };
+  for (int root : scene.roots) {
+    if (state[root] != State::Unvisited)
+      fail(indexed("scenes", scene.sceneIndex) + ".nodes", "node " + std::to_string(root) + " is listed twice");
+    scene.nodes[root].world = scene.nodes[root].local;
+    std::vector<Frame> stack{{root, 0}};
+    state[root] = State::OnPath;
+    if (scene.nodes[root].mesh >= 0) scene.drawnNodes.push_back(root);
+    while (!stack.empty()) {
+      Frame& frame = stack.back();
+      const Node& node = scene.nodes[frame.node];
+      if (frame.nextChild == node.children.size()) {
+        state[frame.node] = State::Done;
+        stack.pop_back();
+        continue;
+      }
+      const int child = node.children[frame.nextChild++];
+      const std::string where = indexed("nodes", frame.node) + ".children";
+      if (state[child] == State::OnPath)
+        fail(where, "node " + std::to_string(child) + " is its own ancestor (a cycle)");
+      if (state[child] == State::Done)
+        fail(where, "node " + std::to_string(child) + " has more than one parent");
+      scene.nodes[child].world = node.world * scene.nodes[child].local;
+      state[child] = State::OnPath;
+      if (scene.nodes[child].mesh >= 0) scene.drawnNodes.push_back(child);
+      stack.push_back({child, 0});
+    }
+  }
+}
+
+// Expands a strip or fan into a triangle list (glTF 2.0 section 3.7.2.1 vertex order).
+std::vector<std::uint32_t> triangulate(int mode, const std::vector<std::uint32_t>& v) {
+  std::vector<std::uint32_t> out;
+  if (v.size() < 3) return out;
+  out.reserve((v.size() - 2) * 3);
+  for (std::size_t i = 2; i < v.size(); ++i) {
+    if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+      out.insert(out.end(), {v[0], v[i - 1], v[i]});
+    } else if (i % 2 == 0) {
+      out.insert(out.end(), {v[i - 2], v[i - 1], v[i]});
+    } else {
+      out.insert(out.end(), {v[i - 1], v[i - 2], v[i]});
+    }
+  }
+  return out;
+}
+
+// Flat normals for a primitive without NORMAL (the spec asks for them): every triangle gets its own
+// three vertices so each can carry the face normal.
+void generateFlatNormals(Primitive& p) {
+  const std::size_t corners = p.indices.empty() ? p.positions.size() : p.indices.size();
+  std::vector<glm::vec3> positions(corners), normals(corners);
+  std::vector<glm::vec2> texcoords(p.texcoords.empty() ? 0 : corners);
+  for (std::size_t c = 0; c < corners; ++c) {
+    const std::uint32_t v = p.indices.empty() ? static_cast<std::uint32_t>(c) : p.indices[c];
+    positions[c] = p.positions[v];
+    if (!texcoords.empty()) texcoords[c] = p.texcoords[v];
+  }
+  for (std::size_t t = 0; t + 2 < corners; t += 3) {
+    const glm::vec3 n = glm::cross(positions[t + 1] - positions[t], positions[t + 2] - positions[t]);
+    const float length = glm::length(n);
+    const glm::vec3 unit = length > 0 ? n / length : glm::vec3(0, 0, 1);  // degenerate: any unit vector
+    normals[t] = normals[t + 1] = normals[t + 2] = unit;
+  }
+  p.positions = std::move(positions);
+  p.normals = std::move(normals);
+  p.texcoords = std::move(texcoords);
+  p.indices.clear();
+}
+
+std::vector<glm::vec3> toVec3(const std::vector<float>& f) {
+  std::vector<glm::vec3> out(f.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
+  return out;
+}
+
+bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::string& where, Primitive& out) {
+  const int mode = source.mode < 0 ? TINYGLTF_MODE_TRIANGLES : source.mode;
+  if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
+    fail(where + ".mode", "mode " + std::to_string(mode) + " is not a glTF primitive mode (0-6)");
+  if (mode < TINYGLTF_MODE_TRIANGLES) {
+    warn(where + ".mode", "points and lines are not drawn yet; primitive skipped");
+    return false;
+  }
+  const auto attribute = [&](const char* semantic) {
+    const auto it = source.attributes.find(semantic);
+    return it == source.attributes.end() ? -1 : it->second;
+  };
+  const int position = attribute("POSITION");
+  if (position < 0) fail(where + ".attributes", "has no POSITION");
+  const std::string positionWhere = where + ".attributes.POSITION";
+  out.positions = toVec3(readFloats(position, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false, positionWhere));
+  for (std::size_t i = 0; i < out.positions.size(); ++i)
+    if (!std::isfinite(out.positions[i].x) || !std::isfinite(out.positions[i].y) || !std::isfinite(out.positions[i].z))
+      fail(positionWhere, "vertex " + std::to_string(i) + " is not finite");
+  const std::size_t vertexCount = out.positions.size();
+  out.sourceVertexCount = vertexCount;
+
+  if (const int normal = attribute("NORMAL"); normal >= 0) {
+    const std::string normalWhere = where + ".attributes.NORMAL";
+    out.normals = toVec3(readFloats(normal, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false, normalWhere));
+    if (out.normals.size() != vertexCount)
+      fail(normalWhere, "has " + std::to_string(out.normals.size()) + " elements but POSITION has " +
+                            std::to_string(vertexCount));
+    for (glm::vec3& n : out.normals) {
+      const float length = glm::length(n);
+      n = std::isfinite(length) && length > 0 ? n / length : glm::vec3(0, 0, 1);
+    }
+  }
+  if (const int texcoord = attribute("TEXCOORD_0"); texcoord >= 0) {
+    const std::string uvWhere = where + ".attributes.TEXCOORD_0";
+    const std::vector<float> uv = readFloats(
+        texcoord, TINYGLTF_TYPE_VEC2,
+        {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+        true, uvWhere);
+    if (uv.size() / 2 != vertexCount)
+      fail(uvWhere, "has " + std::to_string(uv.size() / 2) + " elements but POSITION has " + std::to_string(vertexCount));
+    out.texcoords.resize(vertexCount);
+    for (std::size_t i = 0; i < vertexCount; ++i) out.texcoords[i] = {uv[2 * i], uv[2 * i + 1]};
+  }
+
+  if (source.indices >= 0) {
+    const std::string indicesWhere = where + ".indices";
+    out.indices = readIndices(source.indices, indicesWhere);
+    for (std::size_t i = 0; i < out.indices.size(); ++i)
+      if (out.indices[i] >= vertexCount)
+        fail(indicesWhere, "index " + std::to_string(out.indices[i]) + " at position " + std::to_string(i) +
+                               " is out of range (POSITION has " + std::to_string(vertexCount) + " vertices)");
+  }
+  if (mode != TINYGLTF_MODE_TRIANGLES) {
+    std::vector<std::uint32_t> sequence = out.indices;
+    if (sequence.empty())
+      for (std::uint32_t i = 0; i < vertexCount; ++i) sequence.push_back(i);
+    out.indices = triangulate(mode, sequence);
+  }
+  const std::size_t corners = out.indices.empty() ? vertexCount : out.indices.size();
+  if (corners % 3 != 0) {
+    warn(where, std::to_string(corners % 3) + " trailing vertices do not make a triangle; ignored");
+    if (out.indices.empty()) {
+      for (std::uint32_t i = 0; i < corners - corners % 3; ++i) out.indices.push_back(i);
+    } else {
+      out.indices.resize(corners - corners % 3);
+    }
+  }
+  if (out.normals.empty()) generateFlatNormals(out);
+
+  if (source.material >= static_cast<int>(model_.materials.size()) || source.material < -1)
+    fail(where + ".material", "material index " + std::to_string(source.material) + " is out of range (the file has " +
+                                  std::to_string(model_.materials.size()) + " materials)");
+  out.material = source.material;
+  return true;
+}
+
+Mesh SceneBuilder::buildMesh(int meshIndex, SceneStats& stats) {
+  const tinygltf::Mesh& source = model_.meshes[meshIndex];
+  Mesh mesh;
+  mesh.name = source.name;
+  for (std::size_t p = 0; p < source.primitives.size(); ++p) {
+    Primitive primitive;
+    if (buildPrimitive(source.primitives[p], indexed("meshes", meshIndex) + ".primitives[" + std::to_string(p) + "]", primitive))
+      mesh.primitives.push_back(std::move(primitive));
+    else
+      ++stats.skippedPrimitives;
+  }
+  return mesh;
+}
+
+Material SceneBuilder::buildMaterial(int index) const {
+  const tinygltf::Material& source = model_.materials[index];
+  const std::string where = indexed("materials", index);
+  Material material;
+  material.name = source.name;
+  const auto& factor = source.pbrMetallicRoughness.baseColorFactor;
+  if (factor.size() != 4) fail(where + ".pbrMetallicRoughness.baseColorFactor", "must have 4 numbers");
+  material.baseColorFactor = glm::vec4(glm::make_vec4(factor.data()));
+  const int texture = source.pbrMetallicRoughness.baseColorTexture.index;
+  if (texture >= static_cast<int>(model_.textures.size()))
+    fail(where + ".pbrMetallicRoughness.baseColorTexture.index",
+         "texture index " + std::to_string(texture) + " is out of range (the file has " +
+             std::to_string(model_.textures.size()) + " textures)");
+  material.baseColorTexture = texture;
+  if (source.alphaMode == "MASK") material.alphaMode = AlphaMode::Mask;
+  else if (source.alphaMode == "BLEND") material.alphaMode = AlphaMode::Blend;
+  else if (source.alphaMode != "OPAQUE" && !source.alphaMode.empty())
+    fail(where + ".alphaMode", "\"" + source.alphaMode + "\" is not OPAQUE, MASK or BLEND");
+  material.alphaCutoff = static_cast<float>(source.alphaCutoff);
+  material.doubleSided = source.doubleSided;
+  return material;
+}
+
+Texture SceneBuilder::buildTexture(int index) const {
+  const tinygltf::Texture& source = model_.textures[index];
+  const std::string where = indexed("textures", index);
+  Texture texture;
+  texture.name = source.name;
+  if (source.sampler >= static_cast<int>(model_.samplers.size()))
+    fail(where + ".sampler", "sampler index " + std::to_string(source.sampler) + " is out of range");
+  if (source.sampler >= 0) {
+    const tinygltf::Sampler& s = model_.samplers[source.sampler];
+    if (s.magFilter > 0) texture.sampler.magFilter = s.magFilter;
+    if (s.minFilter > 0) texture.sampler.minFilter = s.minFilter;
+    texture.sampler.wrapS = s.wrapS;
+    texture.sampler.wrapT = s.wrapT;
+  }
+  if (source.source < 0) return texture;  // no image (e.g. an extension's only): drawn untextured
+  if (source.source >= static_cast<int>(model_.images.size()))
+    fail(where + ".source", "image index " + std::to_string(source.source) + " is out of range");
+  const tinygltf::Image& image = model_.images[source.source];
+  const std::string imageWhere = indexed("images", source.source);
+  const int channels = image.component;
+  const int bytesPerChannel = image.bits == 16 ? 2 : 1;
+  if (image.width <= 0 || image.height <= 0 || channels < 1 || channels > 4 || (image.bits != 8 && image.bits != 16))
+    fail(imageWhere, "could not be decoded");
+  const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  if (image.image.size() < pixels * static_cast<std::size_t>(channels * bytesPerChannel))
+    fail(imageWhere, "decoded data is shorter than its size");
+  texture.width = image.width;
+  texture.height = image.height;
+  texture.rgba.resize(pixels * 4);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    std::uint8_t c[4] = {0, 0, 0, 255};
+    for (int k = 0; k < channels; ++k) {
+      const std::size_t at = (i * static_cast<std::size_t>(channels) + static_cast<std::size_t>(k)) * bytesPerChannel;
+      if (bytesPerChannel == 1) {
+        c[k] = image.image[at];
+      } else {  // 16-bit samples are native uint16: keep the high byte
+        std::uint16_t v;
+        std::memcpy(&v, &image.image[at], 2);
+        c[k] = static_cast<std::uint8_t>(v >> 8);
+      }
+    }
+    if (channels <= 2) {  // grey or grey+alpha
+      c[3] = channels == 2 ? c[1] : 255;
+      c[1] = c[2] = c[0];
+    }
+    std::memcpy(&texture.rgba[i * 4], c, 4);
+  }
+  return texture;
+}
+
+void SceneBuilder::computeBounds(Scene& scene) {
+  for (int n : scene.drawnNodes) {
+    const Node& node = scene.nodes[n];
+    for (const Primitive& p : scene.meshes[node.mesh].primitives)
+      for (const glm::vec3& v : p.positions) scene.bounds.extend(glm::vec3(node.world * glm::vec4(v, 1.0f)));
+  }
+  if (scene.bounds.empty()) {
+    warn("scene", "nothing to draw: no triangles in the scene");
+    scene.boundingSphere = {glm::vec3(0), 1.0f};
+    return;
+  }
+  const glm::vec3 center = (scene.bounds.min + scene.bounds.max) * 0.5f;
+  float radius = 0;
+  for (int n : scene.drawnNodes) {
+    const Node& node = scene.nodes[n];
+    for (const Primitive& p : scene.meshes[node.mesh].primitives)
+      for (const glm::vec3& v : p.positions)
+        radius = std::max(radius, glm::length(glm::vec3(node.world * glm::vec4(v, 1.0f)) - center));
+  }
+  // A single point or a flat, zero-size model still needs a camera distance.
+  scene.boundingSphere = {center, radius > 0 ? radius : 1.0f};
+}
+
+Scene SceneBuilder::build() {
+  Scene scene;
+  scene.stats.sceneCount = model_.scenes.size();
+  scene.stats.animationCount = model_.animations.size();
+  buildNodes(scene);
+
+  if (model_.defaultScene >= static_cast<int>(model_.scenes.size()))
+    fail("scene", "scene index " + std::to_string(model_.defaultScene) + " is out of range (the file has " +
+                      std::to_string(model_.scenes.size()) + " scenes)");
+  scene.sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : (model_.scenes.empty() ? -1 : 0);
+  if (scene.sceneIndex >= 0) {
+    const tinygltf::Scene& source = model_.scenes[scene.sceneIndex];
+    scene.name = source.name;
+    for (std::size_t i = 0; i < source.nodes.size(); ++i) {
+      const int root = source.nodes[i];
+      if (root < 0 || root >= static_cast<int>(scene.nodes.size()))
+        fail(indexed("scenes", scene.sceneIndex) + ".nodes[" + std::to_string(i) + "]",
+             "node index " + std::to_string(root) + " is out of range");
+      scene.roots.push_back(root);
+    }
+  } else {
+    // No scene at all: draw every node that is nobody's child.
+    std::vector<bool> isChild(scene.nodes.size(), false);
+    for (const Node& node : scene.nodes)
+      for (int child : node.children) isChild[child] = true;
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i)
+      if (!isChild[i]) scene.roots.push_back(static_cast<int>(i));
+  }
+  traverse(scene);
+
+  // Only meshes the drawn scene uses are read; the others keep their slot, empty.
+  scene.meshes.resize(model_.meshes.size());
+  std::vector<bool> built(model_.meshes.size(), false);
+  for (int n : scene.drawnNodes) {
+    const int m = scene.nodes[n].mesh;
+    if (!built[m]) scene.meshes[m] = buildMesh(m, scene.stats);
+    built[m] = true;
+  }
+  for (int i = 0; i < static_cast<int>(model_.materials.size()); ++i) scene.materials.push_back(buildMaterial(i));
+  for (int i = 0; i < static_cast<int>(model_.textures.size()); ++i) scene.textures.push_back(buildTexture(i));
+  computeBounds(scene);
+  return scene;
+}
+
+bool startsWithGlbMagic(std::ifstream& file) {
+  char magic[4] = {};
+  file.read(magic, 4);
+  return file.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
+}
+
+// First non-space byte: JSON glTF starts with '{'.
+bool looksLikeJson(std::ifstream& file) {
+  file.clear();
+  file.seekg(0);
+  char c = 0;
+  while (file.get(c))
+    if (!std::isspace(static_cast<unsigned char>(c))) return c == '{';
+  return false;
+}
+
+}  // namespace
+
+std::size_t Scene::drawnVertexCount() const {
+  std::size_t count = 0;
+  for (int n : drawnNodes)
+    for (const Primitive& p : meshes[nodes[n].mesh].primitives) count += p.sourceVertexCount;
+  return count;
+}
+
+std::size_t Scene::drawnTriangleCount() const {
+  std::size_t count = 0;
+  for (int n : drawnNodes)
+    for (const Primitive& p : meshes[nodes[n].mesh].primitives) count += p.triangleCount();
+  return count;
+}
+
+LoadedScene loadGltf(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  const bool binary = startsWithGlbMagic(file);
+  if (!binary && !looksLikeJson(file))
+    throw InputError(path, "", "not a glTF file (neither JSON nor a binary glTF header)");
+  file.close();
+
+  tinygltf::TinyGLTF gltf;
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &error, &warning, path)
+                         : gltf.LoadASCIIFromFile(&model, &error, &warning, path);
+  LoadedScene loaded;
+  std::istringstream warningLines(warning);
+  for (std::string line; std::getline(warningLines, line);)
+    if (!line.empty()) loaded.warnings.push_back(line);
+  if (!ok || !error.empty()) throw InputError(path, "", oneLine(error.empty() ? "tinygltf could not load the file" : error));
+
+  loaded.scene = SceneBuilder(path, model, loaded.warnings).build();
+  return loaded;
+}
+
+}  // namespace quatview

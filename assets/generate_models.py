@@ -28,6 +28,7 @@ NEAREST, REPEAT = 9728, 10497
 
 COMPONENT_FORMAT = {BYTE: "b", UNSIGNED_BYTE: "B", SHORT: "h", UNSIGNED_SHORT: "H",
                     UNSIGNED_INT: "I", FLOAT: "f"}
+INDEX_TYPES = (UNSIGNED_BYTE, UNSIGNED_SHORT, UNSIGNED_INT)
 TYPE_SIZE = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
 
 GLB_MAGIC, GLB_JSON, GLB_BIN = 0x46546C67, 0x4E4F534A, 0x004E4942
@@ -556,7 +557,7 @@ def load_any(path):
             raise ValueError("not JSON: %s" % e)
     if len(data) < 20:
         raise ValueError("GLB shorter than its header")
-    magic, version, length = struct.unpack_from("<III", data, 0)
+    _magic, version, length = struct.unpack_from("<III", data, 0)
     if version != 2 or length != len(data):
         raise ValueError("GLB header: version %d, length %d, file size %d" % (version, length, len(data)))
     chunks, pos = [], 12
@@ -700,7 +701,7 @@ def selfcheck(path, stats=False):
                 a, idx = read_accessor(prim["indices"], p + "/indices")
                 if a is None or idx is None:
                     continue
-                if a["type"] != "SCALAR" or a["componentType"] not in (UNSIGNED_BYTE, UNSIGNED_SHORT, UNSIGNED_INT):
+                if a["type"] != "SCALAR" or a["componentType"] not in INDEX_TYPES:
                     err(p + "/indices", "indices must be unsigned SCALAR")
                 idx = [t[0] for t in idx]
                 bad = [x for x in idx if x >= count]
@@ -768,7 +769,8 @@ def selfcheck(path, stats=False):
                 and not os.path.exists(os.path.join(base, img["uri"])):
             err("/images/%d/uri" % tex["source"], "missing file %r" % img["uri"])
     if stats:
-        print("%s: %d triangles, %d vertices, %d bytes" % (path, tri_count, vert_count, os.path.getsize(path)))
+        print("%s: %d triangles, %d vertices, %d bytes"
+              % (path, tri_count, vert_count, os.path.getsize(path)))
     return errors
 
 

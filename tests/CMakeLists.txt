@@ -4,16 +4,88 @@ include(GoogleTest)
 set(QUATVIEW_TEST_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
 file(MAKE_DIRECTORY ${QUATVIEW_TEST_OUTPUT_DIR})
 
-# quatview_unit_test(NAME SOURCES ... LIBS ...): one GoogleTest executable per module.
+# quatview_unit_test(NAME SOURCES ... LIBS ... [NEEDS_MODELS]): one GoogleTest executable per module.
 function(quatview_unit_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "NEEDS_MODELS" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main quatview_warnings)
   target_compile_definitions(${name} PRIVATE
     QUATVIEW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     QUATVIEW_TEST_OUTPUT_DIR="${QUATVIEW_TEST_OUTPUT_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  set(properties LABELS unit)
+  if(T_NEEDS_MODELS)
+    list(APPEND properties FIXTURES_REQUIRED models)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ${properties})
 endfunction()
 
 quatview_unit_test(rotation_test SOURCES rotation_test.cpp LIBS quatview_core)
 quatview_unit_test(image_test SOURCES image_test.cpp LIBS quatview_image)
+
+quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene NEEDS_MODELS)
+quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_app)
+
+# The models the tests generate (assets/generate_models.py), written once per run.
+set(QUATVIEW_MODELS ${CMAKE_CURRENT_BINARY_DIR}/models)
+add_test(NAME generate_models
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/assets/generate_models.py all ${QUATVIEW_MODELS})
+set_tests_properties(generate_models PROPERTIES FIXTURES_SETUP models)
+target_compile_definitions(scene_test PRIVATE QUATVIEW_MODELS_DIR="${QUATVIEW_MODELS}"
+                                              QUATVIEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The committed default model is exactly what its generator writes.
+add_test(NAME default_model_is_generated
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf
+                 ${QUATVIEW_MODELS}/quatview_axes.gltf)
+set_tests_properties(default_model_is_generated PROPERTIES FIXTURES_REQUIRED models)
+
+# Every render test checks one image against tests/references/NAME.png and has a twin, NAME.off,
+# rendered a little off (OFF, default 1 degree about an oblique axis), which must be reported as
+# different: the proof that the tolerance can fail.
+#   quatview_render_test(NAME MODEL file [ARGS ...] [TOLERANCE levels] [MAX_FRACTION f] [OFF x,y,z,deg])
+# Without TOLERANCE / MAX_FRACTION the test uses the compare command's defaults, whose reasons are
+# given in src/image/compare.h.
+function(quatview_render_test name)
+  cmake_parse_arguments(T "" "MODEL;TOLERANCE;MAX_FRACTION;OFF" "ARGS" ${ARGN})
+  if(NOT T_OFF)
+    set(T_OFF "0.3,1,0.2,1")
+  endif()
+  foreach(variant match differ)
+    set(args ${T_ARGS})
+    set(test render.${name})
+    if(variant STREQUAL "differ")
+      list(APPEND args --axis-angle ${T_OFF})
+      set(test render.${name}.off)
+    endif()
+    add_test(NAME ${test}
+             COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DMODEL=${T_MODEL} "-DARGS=${args}"
+                     -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/references/${name}.png
+                     -DOUTPUT_DIR=${QUATVIEW_TEST_OUTPUT_DIR} -DNAME=${test} -DEXPECT=${variant}
+                     -DTOLERANCE=${T_TOLERANCE} -DMAX_FRACTION=${T_MAX_FRACTION}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/render_test.cmake)
+    set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED models LABELS render)
+  endforeach()
+endfunction()
+
+set(AXES ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf)
+set(HIERARCHY ${QUATVIEW_MODELS}/hierarchy_textured.gltf)
+set(LETTER ${QUATVIEW_MODELS}/letter_f.glb)
+quatview_render_test(axes_identity MODEL ${AXES})
+quatview_render_test(axes_yaw_90 MODEL ${AXES} ARGS --axis-angle 0,1,0,90)
+quatview_render_test(axes_oblique MODEL ${AXES} ARGS --orientation 0.8535534,0.1464466,0.3535534,0.3535534)
+quatview_render_test(axes_flip_x_180 MODEL ${AXES} ARGS --axis-angle 1,0,0,180)
+quatview_render_test(axes_ortho_wide MODEL ${AXES}
+                     ARGS --axis-angle 1,1,1,120 --projection ortho --size 640x360 --background 1,1,1)
+quatview_render_test(hierarchy_identity MODEL ${HIERARCHY})
+quatview_render_test(hierarchy_turned MODEL ${HIERARCHY} ARGS --axis-angle 0,1,0,-35 --axis-angle 1,0,0,25)
+quatview_render_test(letter_glb_identity MODEL ${LETTER})
+quatview_render_test(letter_glb_back MODEL ${LETTER} ARGS --axis-angle 0,1,0,160 --projection ortho)
+
+# The default tolerance catches a 0.25 degree error (the compare command's defaults).
+add_test(NAME render.quarter_degree_is_caught
+         COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DMODEL=${AXES}
+                 "-DARGS=--axis-angle;0,1,0,30;--axis-angle;0.3,1,0.2,0.25"
+                 -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/references/axes_yaw_30.png
+                 -DOUTPUT_DIR=${QUATVIEW_TEST_OUTPUT_DIR} -DNAME=render.quarter_degree -DEXPECT=differ -P ${CMAKE_CURRENT_SOURCE_DIR}/render_test.cmake)
+quatview_render_test(axes_yaw_30 MODEL ${AXES} ARGS --axis-angle 0,1,0,30)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)

@@ -65,9 +65,20 @@ void writeRawPng(const std::string& path, int width, int height, int bitDepth, i
 // A deterministic pattern where every byte of every pixel differs, alpha included (0 and 255 occur).
 Image makePattern(int width, int height) {
   Image image(width, height);
-  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<std::uint8_t>((i * 37 + i / 7) & 0xff);
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) {
+    image.rgba[i] = static_cast<std::uint8_t>((i * 37 + i / 7) & 0xff);
+  }
   image.rgba[3] = 0;                                    // transparent, RGB kept (straight alpha)
   if (image.rgba.size() > 7) image.rgba[7] = 255;        // opaque
+  return image;
+}
+
+// Deterministic pseudo-random bytes (Knuth multiplicative hash), so the PNG is large and poorly compressible.
+Image makeNoise(int width, int height) {
+  Image image(width, height);
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) {
+    image.rgba[i] = static_cast<std::uint8_t>((i * 2654435761u) >> 13);
+  }
   return image;
 }
 
@@ -189,13 +200,14 @@ TEST(PngTest, ReadsRgbAndRgbTransparencyKeyAsRgba) {
   EXPECT_EQ(image.rgba, (Bytes{1, 2, 3, 255, 40, 50, 60, 255, 200, 150, 100, 255, 255, 0, 7, 255}));
 
   // A tRNS colour key becomes alpha 0 for exactly that colour.
-  writeRawPng(outputPath("rgbkey.png"), 2, 1, 8, PNG_COLOR_TYPE_RGB, {1, 2, 3, 4, 5, 6}, [](png_structp p, png_infop i) {
-    png_color_16 key{};
-    key.red = 1;
-    key.green = 2;
-    key.blue = 3;
-    png_set_tRNS(p, i, nullptr, 0, &key);
-  });
+  writeRawPng(outputPath("rgbkey.png"), 2, 1, 8, PNG_COLOR_TYPE_RGB, {1, 2, 3, 4, 5, 6},
+              [](png_structp p, png_infop i) {
+                png_color_16 key{};
+                key.red = 1;
+                key.green = 2;
+                key.blue = 3;
+                png_set_tRNS(p, i, nullptr, 0, &key);
+              });
   image = readPng(outputPath("rgbkey.png"));
   EXPECT_EQ(image.rgba, (Bytes{1, 2, 3, 0, 4, 5, 6, 255}));
 }
@@ -247,8 +259,7 @@ TEST(PngTest, NonPngFileThrowsNotAPng) {
 }
 
 TEST(PngTest, TruncatedPngThrowsCorrupt) {
-  Image image(64, 64);
-  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<std::uint8_t>((i * 2654435761u) >> 13);
+  const Image image = makeNoise(64, 64);
   writePng(outputPath("full.png"), image);
   const Bytes full = readFile(outputPath("full.png"));
   ASSERT_GT(full.size(), 1000u);
@@ -311,8 +322,7 @@ TEST(PngTest, WriteErrorMidFileThrowsAndRemovesThePartialFile) {
   small.rlim_cur = 1000;
   void (*savedHandler)(int) = std::signal(SIGXFSZ, SIG_IGN);
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
-  Image noisy(64, 64);  // incompressible enough to need ~16 KB
-  for (std::size_t i = 0; i < noisy.rgba.size(); ++i) noisy.rgba[i] = static_cast<std::uint8_t>((i * 2654435761u) >> 13);
+  const Image noisy = makeNoise(64, 64);  // compresses poorly: ~16 KB
   std::string message = "(no exception)";
   try {
     writePng(outputPath("big.png"), noisy);

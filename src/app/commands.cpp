@@ -121,7 +121,7 @@ int runInfo(const InfoOptions& options) {
             << "nodes: " << s.nodes.size() << " (" << s.drawnNodes.size() << " drawn with a mesh)\n"
             << "meshes: " << s.meshes.size() << "\n"
             << "primitives: " << primitives;
-  if (s.stats.skippedPrimitives) std::cout << " (" << s.stats.skippedPrimitives << " skipped: not triangles)";
+  if (s.stats.skippedPrimitives) std::cout << " (" << s.stats.skippedPrimitives << " skipped: points, lines or no POSITION)";
   std::cout << "\n"
             << "vertices: " << s.drawnVertexCount() << " (drawn)\n"
             << "triangles: " << s.drawnTriangleCount() << " (drawn)\n"

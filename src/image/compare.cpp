@@ -97,10 +97,10 @@ Image makeDiffImage(const Image& actual, const Image& reference, const CompareOp
     if (d > options.channelTolerance) {
       // Brightness grows with the excess over tolerance, but even the smallest excess is clearly bright.
       const int excess = std::min(d - std::max(options.channelTolerance, 0), overRange);
-      const auto level = static_cast<std::uint8_t>(kOverMinLevel + (kOverMaxLevel - kOverMinLevel) * excess / overRange);
-      out[0] = level;
+      const int level = kOverMinLevel + (kOverMaxLevel - kOverMinLevel) * excess / overRange;
+      out[0] = static_cast<std::uint8_t>(level);
       out[1] = 0;
-      out[2] = level;
+      out[2] = static_cast<std::uint8_t>(level);
     } else if (d > 0) {
       out[0] = kWithinRed;
       out[1] = kWithinGreen;

@@ -26,6 +26,10 @@ std::size_t byteCount(int w, int h) {
   return static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4;
 }
 
+std::size_t pixelOffset(int width, int x, int y) {
+  return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+}
+
 std::string sizeText(long long w, long long h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 struct FileCloser {
@@ -125,12 +129,12 @@ Image::Image(int w, int h) : width(w), height(h), rgba(byteCount(w, h)) {}
 
 std::uint8_t* Image::pixel(int x, int y) {
   assert(x >= 0 && x < width && y >= 0 && y < height);
-  return rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+  return rgba.data() + pixelOffset(width, x, y);
 }
 
 const std::uint8_t* Image::pixel(int x, int y) const {
   assert(x >= 0 && x < width && y >= 0 && y < height);
-  return rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+  return rgba.data() + pixelOffset(width, x, y);
 }
 
 Image readPng(const std::string& path) {

@@ -1,5 +1,6 @@
 #include "scene/gltf_loader.h"
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -409,7 +410,10 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
     return it == source.attributes.end() ? -1 : it->second;
   };
   const int position = attribute("POSITION");
-  if (position < 0) fail(where + ".attributes", "has no POSITION");
+  if (position < 0) {  // the spec: skip a primitive without positions
+    warn(where + ".attributes", "has no POSITION; primitive skipped");
+    return false;
+  }
   const std::string positionWhere = where + ".attributes.POSITION";
   out.positions = toVec3(readFloats(position, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false, positionWhere));
   for (std::size_t i = 0; i < out.positions.size(); ++i)
@@ -627,6 +631,67 @@ Scene SceneBuilder::build() {
   return scene;
 }
 
+std::uint32_t readU32(const unsigned char* p) {
+  return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+         static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+}
+
+// The GLB container (header and chunk headers) checked against the file size before tinygltf reads
+// it, so a truncated or inconsistent file gets a precise message.
+void checkGlbContainer(const std::string& path, std::ifstream& file) {
+  file.clear();
+  file.seekg(0, std::ios::end);
+  const auto fileSize = static_cast<std::uint64_t>(file.tellg());
+  file.seekg(0);
+  unsigned char header[20] = {};
+  file.read(reinterpret_cast<char*>(header), sizeof header);
+  if (fileSize < 20) throw InputError(path, "glb header", "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 20");
+  const std::uint32_t version = readU32(header + 4), length = readU32(header + 8);
+  if (version != 2) throw InputError(path, "glb header", "version " + std::to_string(version) + " is not 2");
+  if (length != fileSize)
+    throw InputError(path, "glb header", "declares " + std::to_string(length) + " bytes but the file has " +
+                                             std::to_string(fileSize) + (length > fileSize ? " (truncated)" : ""));
+  std::uint64_t offset = 12;
+  for (int chunk = 0; offset < fileSize; ++chunk) {
+    unsigned char chunkHeader[8] = {};
+    file.seekg(static_cast<std::streamoff>(offset));
+    file.read(reinterpret_cast<char*>(chunkHeader), 8);
+    const std::string where = "glb chunk " + std::to_string(chunk);
+    if (fileSize - offset < 8) throw InputError(path, where, "header runs past the end of the file");
+    const std::uint32_t chunkLength = readU32(chunkHeader), type = readU32(chunkHeader + 4);
+    if (chunk == 0 && type != 0x4E4F534Au) throw InputError(path, where, "the first chunk must be JSON");
+    if (chunkLength > fileSize - offset - 8)
+      throw InputError(path, where, std::to_string(chunkLength) + " bytes run past the end of the file (" +
+                                        std::to_string(fileSize - offset - 8) + " bytes left)");
+    offset += 8 + std::uint64_t{chunkLength};
+  }
+}
+
+// tinygltf reports some failures as free text; name the place in the file where we can.
+InputError describeTinygltfError(const std::string& path, const std::string& error) {
+  std::string reason = oneLine(error.empty() ? "tinygltf could not load the file" : error);
+  static const std::string kJsonPrefix = "[json.exception.parse_error.101] ";
+  if (const auto at = reason.find(kJsonPrefix); at != std::string::npos)
+    return InputError(path, "", "invalid JSON: " + reason.substr(at + kJsonPrefix.size()));
+  static const std::string kNotFound = "File not found : ";
+  if (const auto at = reason.find(kNotFound); at != std::string::npos) {
+    const std::string uri = reason.substr(at + kNotFound.size());
+    // Find which buffer or image refers to it (the JSON parsed, or tinygltf would not have got here).
+    std::string where;
+    try {
+      std::ifstream file(path);
+      const auto json = nlohmann::json::parse(file);
+      for (const char* array : {"buffers", "images"})
+        if (json.contains(array))
+          for (std::size_t i = 0; i < json[array].size() && where.empty(); ++i)
+            if (json[array][i].value("uri", "") == uri) where = std::string(array) + "[" + std::to_string(i) + "].uri";
+    } catch (const nlohmann::json::exception&) {
+    }
+    return InputError(path, where, "cannot open \"" + uri + "\" (no such file next to the model)");
+  }
+  return InputError(path, "", reason);
+}
+
 bool startsWithGlbMagic(std::ifstream& file) {
   char magic[4] = {};
   file.read(magic, 4);
@@ -663,8 +728,8 @@ LoadedScene loadGltf(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
   const bool binary = startsWithGlbMagic(file);
-  if (!binary && !looksLikeJson(file))
-    throw InputError(path, "", "not a glTF file (neither JSON nor a binary glTF header)");
+  if (binary) checkGlbContainer(path, file);
+  else if (!looksLikeJson(file)) throw InputError(path, "", "not a glTF file (neither JSON nor a binary glTF header)");
   file.close();
 
   tinygltf::TinyGLTF gltf;
@@ -676,7 +741,7 @@ LoadedScene loadGltf(const std::string& path) {
   std::istringstream warningLines(warning);
   for (std::string line; std::getline(warningLines, line);)
     if (!line.empty()) loaded.warnings.push_back(line);
-  if (!ok || !error.empty()) throw InputError(path, "", oneLine(error.empty() ? "tinygltf could not load the file" : error));
+  if (!ok || !error.empty()) throw describeTinygltfError(path, error);
 
   loaded.scene = SceneBuilder(path, model, loaded.warnings).build();
   return loaded;

@@ -79,7 +79,7 @@ struct Node {
 struct SceneStats {
   std::size_t sceneCount = 0;
   std::size_t animationCount = 0;
-  std::size_t skippedPrimitives = 0;  // not triangles, so not drawn
+  std::size_t skippedPrimitives = 0;  // not drawn: points, lines or no POSITION
 };
 
 struct Scene {

@@ -1,0 +1,29 @@
+# Sourced by scripts/run and scripts/test: install any missing Debian package, configure, build.
+# Usage: quatview_build BUILD_DIR [CMAKE_ARGS...]
+set -euo pipefail
+
+QUATVIEW_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+# What building and testing need (Debian 12 package names).
+QUATVIEW_PACKAGES=(cmake g++ make pkg-config python3 python3-glad libglfw3-dev libglm-dev libtinygltf-dev
+  libosmesa6-dev nlohmann-json3-dev libpng-dev libgtest-dev)
+
+quatview_install_packages() {
+  local missing=() p
+  for p in "${QUATVIEW_PACKAGES[@]}" "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "quatview: installing ${missing[*]}" >&2
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+quatview_build() {
+  local dir=$1
+  shift
+  cmake -S "$QUATVIEW_ROOT" -B "$dir" -DQUATVIEW_WERROR=ON "$@" >/dev/null
+  cmake --build "$dir" -j"$(nproc)" >&2
+}

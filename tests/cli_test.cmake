@@ -1,0 +1,22 @@
+# Runs one quatview command and checks its exit code and output. Variables:
+#   COMMAND (;-list), EXPECT_EXIT, EXPECT_STDERR (regex, optional), EXPECT_STDOUT (regex, optional),
+#   ONE_LINE (ON: stderr must be exactly one line, as every error is).
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REPLACE ";" " " shown "${COMMAND}")
+if(NOT code STREQUAL EXPECT_EXIT)
+  message(FATAL_ERROR "`${shown}` exited ${code}, expected ${EXPECT_EXIT}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  message(FATAL_ERROR "`${shown}` stderr does not match \"${EXPECT_STDERR}\":\n${err}")
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "`${shown}` stdout does not match \"${EXPECT_STDOUT}\":\n${out}")
+endif()
+if(ONE_LINE)
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH newlines lines)
+  if(NOT lines EQUAL 1)
+    message(FATAL_ERROR "`${shown}` wrote ${lines} lines to stderr, expected exactly one:\n${err}")
+  endif()
+endif()
+message(STATUS "stderr: ${err}")

@@ -1,0 +1,92 @@
+# Command-line tests: exit codes and the exact error text (DESIGN.md section 4). Included from
+# tests/CMakeLists.txt.
+#   quatview_cli_test(NAME EXIT code [STDERR regex] [STDOUT regex] [ONE_LINE] ARGS ...)
+function(quatview_cli_test name)
+  cmake_parse_arguments(T "ONE_LINE" "EXIT;STDERR;STDOUT" "ARGS" ${ARGN})
+  set(defs -DEXPECT_EXIT=${T_EXIT} -DONE_LINE=${T_ONE_LINE})
+  if(DEFINED T_STDERR)
+    list(APPEND defs "-DEXPECT_STDERR=${T_STDERR}")
+  endif()
+  if(DEFINED T_STDOUT)
+    list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
+  endif()
+  set(command "$<TARGET_FILE:quatview>;${T_ARGS}")
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} ${defs} "-DCOMMAND=${command}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED models LABELS cli)
+endfunction()
+
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(OUT ${QUATVIEW_TEST_OUTPUT_DIR})
+
+# Bad files: exit 2, one line `quatview: error: PATH: where: reason`.
+quatview_cli_test(missing_file EXIT 2 ONE_LINE ARGS info ${DATA}/does_not_exist.gltf
+  STDERR "^quatview: error: [^\n]*does_not_exist.gltf: cannot open: No such file or directory\n$")
+quatview_cli_test(not_gltf EXIT 2 ONE_LINE ARGS render ${DATA}/not_gltf.gltf -o ${OUT}/never.png
+  STDERR "^quatview: error: [^\n]*not_gltf.gltf: not a glTF file \\(neither JSON nor a binary glTF header\\)\n$")
+quatview_cli_test(invalid_json EXIT 2 ONE_LINE ARGS info ${DATA}/invalid_json.gltf
+  STDERR "invalid_json.gltf: invalid JSON: parse error at line 7, column 1: [^\n]*unexpected end of input")
+quatview_cli_test(truncated_glb EXIT 2 ONE_LINE ARGS render ${DATA}/truncated.glb -o ${OUT}/never.png
+  STDERR "truncated.glb: glb header: declares 604 bytes but the file has 580 \\(truncated\\)\n$")
+quatview_cli_test(accessor_out_of_bounds EXIT 2 ONE_LINE ARGS info ${DATA}/accessor_out_of_bounds.gltf
+  STDERR "accessor_out_of_bounds.gltf: meshes\\[0\\]\\.primitives\\[0\\]\\.attributes\\.POSITION: accessors\\[0\\] \\(offset 0, 4 elements of 12 bytes, stride 12\\) runs past the end of bufferViews\\[0\\] \\(36 bytes\\)\n$")
+quatview_cli_test(bufferview_out_of_bounds EXIT 2 ONE_LINE ARGS info ${DATA}/bufferview_out_of_bounds.gltf
+  STDERR "meshes\\[0\\]\\.primitives\\[0\\]\\.indices: bufferViews\\[1\\] \\(bytes 36 \\+ 12\\) runs past the end of buffers\\[0\\] \\(42 bytes\\)\n$")
+quatview_cli_test(index_out_of_range EXIT 2 ONE_LINE ARGS render ${DATA}/index_out_of_range.gltf -o ${OUT}/never.png
+  STDERR "index_out_of_range.gltf: meshes\\[0\\]\\.primitives\\[0\\]\\.indices: index 7 at position 2 is out of range \\(POSITION has 3 vertices\\)\n$")
+quatview_cli_test(missing_bin EXIT 2 ONE_LINE ARGS render ${DATA}/missing_bin.gltf -o ${OUT}/never.png
+  STDERR "missing_bin.gltf: buffers\\[0\\]\\.uri: cannot open \"missing_bin.bin\" \\(no such file next to the model\\)\n$")
+quatview_cli_test(bad_accessor_index EXIT 2 ONE_LINE ARGS info ${DATA}/bad_accessor_index.gltf
+  STDERR "meshes\\[0\\]\\.primitives\\[0\\]\\.attributes\\.POSITION: accessor index 9 is out of range \\(the file has 2 accessors\\)\n$")
+quatview_cli_test(wrong_component_type EXIT 2 ONE_LINE ARGS info ${DATA}/wrong_component_type.gltf
+  STDERR "attributes\\.POSITION: accessors\\[0\\] has componentType UNSIGNED_BYTE \\(5121\\); expected FLOAT\n$")
+quatview_cli_test(node_cycle EXIT 2 ONE_LINE ARGS info ${DATA}/node_cycle.gltf
+  STDERR "node_cycle.gltf: nodes\\[1\\]\\.children: node 0 is its own ancestor \\(a cycle\\)\n$")
+# Valid by the spec (a primitive without POSITION is skipped), so a warning, not an error.
+quatview_cli_test(no_position_is_skipped EXIT 0 ARGS info ${DATA}/no_position.gltf
+  STDERR "warning: [^\n]*no_position.gltf: meshes\\[0\\]\\.primitives\\[0\\]\\.attributes: has no POSITION; primitive skipped"
+  STDOUT "primitives: 0 \\(1 skipped")
+
+# Bad arguments: exit 2, naming the flag.
+quatview_cli_test(zero_quaternion EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --orientation 0,0,0,0
+  STDERR "^quatview: error: --orientation: \"0,0,0,0\" is a zero quaternion, which is no rotation\n$")
+quatview_cli_test(non_unit_quaternion_warns EXIT 0 ARGS render -o ${OUT}/non_unit.png --orientation 2,0,0,0
+  STDERR "^quatview: warning: --orientation 2,0,0,0 has norm 2.000000; normalised to 1,0,0,0\n$")
+quatview_cli_test(unknown_flag_suggests EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --orientaton 1,0,0,0
+  STDERR "^quatview: error: --orientaton: unknown option for render \\(did you mean --orientation\\?\\)\n$")
+quatview_cli_test(bad_size EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --size 0x10
+  STDERR "--size: \"0x10\" is not WxH")
+quatview_cli_test(bad_axis_angle EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --axis-angle 0,0,0,30
+  STDERR "--axis-angle: \"0,0,0,30\" has a zero axis")
+quatview_cli_test(nan_orientation EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --orientation 1,nan,0,0
+  STDERR "--orientation: \"1,nan,0,0\" is not W,X,Y,Z")
+quatview_cli_test(render_needs_output EXIT 2 ONE_LINE ARGS render STDERR "-o: render needs an output file")
+quatview_cli_test(unknown_command EXIT 2 ONE_LINE ARGS rendr STDERR "rendr: no such command \\(did you mean render\\?\\)")
+quatview_cli_test(unwritable_output EXIT 3 ONE_LINE ARGS render -o /nonexistent-dir/out.png
+  STDERR "^quatview: error: /nonexistent-dir/out.png: cannot write")
+
+# Help, version, info.
+quatview_cli_test(help EXIT 0 ARGS --help STDOUT "quatview render \\[MODEL\\] -o OUT.png.*Exit codes")
+quatview_cli_test(version EXIT 0 ARGS --version STDOUT "^quatview [0-9]+\\.[0-9]+\\.[0-9]+\n$")
+quatview_cli_test(info_default EXIT 0 ARGS info
+  STDOUT "scenes: 1.*meshes: 1\nprimitives: 9\nvertices: 144 \\(drawn\\)\ntriangles: 66 \\(drawn\\)\nmaterials: 9\ntextures: 0\nanimations: 0\nbounds: min \\(-0.5, -0.4, -0.3\\) max \\(1.4, 1.1, 0.8\\)")
+quatview_cli_test(info_json EXIT 0 ARGS info ${QUATVIEW_MODELS}/hierarchy_textured.gltf --json
+  STDOUT "\"scenes\": 2,\n  \"scene\": {\n    \"index\": 1,.*\"textures\": 1,")
+quatview_cli_test(info_glb EXIT 0 ARGS info ${QUATVIEW_MODELS}/letter_f.glb STDOUT "triangles: 36 \\(drawn\\)")
+
+# compare: 0 match, 1 differ, 2 unreadable or different sizes.
+set(REFS ${CMAKE_CURRENT_SOURCE_DIR}/references)
+quatview_cli_test(compare_same EXIT 0 ARGS compare ${REFS}/axes_identity.png ${REFS}/axes_identity.png
+  STDOUT "differing pixels: 0 of 262144.*max channel difference: 0\nRMSE: 0.*PSNR: inf.*result: match")
+quatview_cli_test(compare_differ EXIT 1 ARGS compare ${REFS}/axes_identity.png ${REFS}/axes_yaw_90.png
+  --diff ${OUT}/compare_differ.diff.png STDOUT "result: differ\ndiff image: ")
+quatview_cli_test(compare_sizes_differ EXIT 2 ONE_LINE ARGS compare ${REFS}/axes_ortho_wide.png ${REFS}/axes_identity.png
+  STDERR "axes_ortho_wide.png: size 640x360 differs from the reference's 512x512")
+quatview_cli_test(compare_unreadable EXIT 2 ONE_LINE ARGS compare ${DATA}/not_gltf.gltf ${REFS}/axes_identity.png
+  STDERR "not_gltf.gltf: not a PNG file")
+
+# Determinism: the same input and flags give the same PNG bytes.
+add_test(NAME render.deterministic
+         COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DMODEL=${QUATVIEW_MODELS}/hierarchy_textured.gltf
+                 -DOUTPUT_DIR=${OUT} -P ${CMAKE_CURRENT_SOURCE_DIR}/deterministic_test.cmake)
+set_tests_properties(render.deterministic PROPERTIES FIXTURES_REQUIRED models)

@@ -1,0 +1,222 @@
+// Loader tests: the generated models load into the Scene the spec describes, glTF's x,y,z,w
+// quaternions and T*R*S are applied right, and every invalid file names its defect.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/error.h"
+#include "core/rotation.h"
+#include "scene/gltf_loader.h"
+
+using namespace quatview;
+
+namespace {
+
+const std::string kModels = QUATVIEW_MODELS_DIR;
+const std::string kData = QUATVIEW_TEST_DATA_DIR;
+const std::string kOutput = QUATVIEW_TEST_OUTPUT_DIR;
+
+void expectNear(const glm::vec3& a, const glm::vec3& b, float tolerance = 1e-5f) {
+  EXPECT_NEAR(a.x, b.x, tolerance);
+  EXPECT_NEAR(a.y, b.y, tolerance);
+  EXPECT_NEAR(a.z, b.z, tolerance);
+}
+
+glm::vec3 transformPoint(const glm::mat4& m, const glm::vec3& p) { return glm::vec3(m * glm::vec4(p, 1.0f)); }
+
+std::string base64(const std::string& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t n = static_cast<std::uint8_t>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) n |= static_cast<std::uint8_t>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) n |= static_cast<std::uint8_t>(bytes[i + 2]);
+    const std::size_t present = std::min<std::size_t>(3, bytes.size() - i);  // bytes in this group
+    for (std::size_t k = 0; k < 4; ++k) out += k <= present ? digits[(n >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+// Writes a one-mesh .gltf with a data-URI buffer: float positions and u16 indices (none when empty).
+std::string writeTinyGltf(const std::string& name, const std::vector<float>& positions,
+                          const std::vector<std::uint16_t>& indices, int mode, const std::string& nodeJson) {
+  std::string bytes(reinterpret_cast<const char*>(positions.data()), positions.size() * 4);
+  const std::size_t positionBytes = bytes.size();
+  bytes.append(reinterpret_cast<const char*>(indices.data()), indices.size() * 2);
+  const std::size_t count = positions.size() / 3;
+  std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[)" + nodeJson +
+                     R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":)" + std::to_string(mode) +
+                     (indices.empty() ? "" : R"(,"indices":1)") + R"(}]}],"accessors":[{"bufferView":0,"componentType":5126,"count":)" +
+                     std::to_string(count) + R"(,"type":"VEC3"})" +
+                     (indices.empty() ? "" : R"(,{"bufferView":1,"componentType":5123,"count":)" + std::to_string(indices.size()) + R"(,"type":"SCALAR"})") +
+                     R"(],"bufferViews":[{"buffer":0,"byteLength":)" + std::to_string(positionBytes) + "}" +
+                     (indices.empty() ? "" : R"(,{"buffer":0,"byteOffset":)" + std::to_string(positionBytes) + R"(,"byteLength":)" + std::to_string(indices.size() * 2) + "}") +
+                     R"(],"buffers":[{"byteLength":)" + std::to_string(bytes.size()) +
+                     R"(,"uri":"data:application/octet-stream;base64,)" + base64(bytes) + R"("}]})";
+  const std::string path = kOutput + "/" + name + ".gltf";
+  std::ofstream(path) << json;
+  return path;
+}
+
+const std::vector<float> kTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+
+}  // namespace
+
+TEST(DefaultModel, CountsBoundsAndSphere) {
+  const Scene scene = loadGltf(std::string(QUATVIEW_ASSETS_DIR) + "/quatview_axes.gltf").scene;
+  EXPECT_EQ(scene.drawnTriangleCount(), 66u);
+  EXPECT_EQ(scene.drawnVertexCount(), 144u);
+  EXPECT_EQ(scene.materials.size(), 9u);
+  expectNear(scene.bounds.min, {-0.5f, -0.4f, -0.3f});
+  expectNear(scene.bounds.max, {1.4f, 1.1f, 0.8f});
+  expectNear(scene.boundingSphere.center, {0.45f, 0.35f, 0.25f});
+  // The sphere encloses every vertex and touches at least one.
+  float farthest = 0;
+  for (const Primitive& p : scene.meshes[0].primitives)
+    for (const glm::vec3& v : p.positions) farthest = std::max(farthest, glm::length(v - scene.boundingSphere.center));
+  EXPECT_FLOAT_EQ(scene.boundingSphere.radius, farthest);
+}
+
+TEST(Hierarchy, DefaultSceneIsTheOneTheFileNames) {
+  const Scene scene = loadGltf(kModels + "/hierarchy_textured.gltf").scene;
+  EXPECT_EQ(scene.stats.sceneCount, 2u);
+  EXPECT_EQ(scene.sceneIndex, 1);
+  EXPECT_EQ(scene.name, "main");
+  EXPECT_EQ(scene.roots, (std::vector<int>{3, 4}));
+  // Node 5 belongs to scene 0 only.
+  EXPECT_EQ(std::count(scene.drawnNodes.begin(), scene.drawnNodes.end(), 5), 0);
+}
+
+TEST(Hierarchy, WorldMatricesAreParentTimesTRS) {
+  const Scene scene = loadGltf(kModels + "/hierarchy_textured.gltf").scene;
+  const Node& root = scene.nodes[3];
+  // root: T(0,0.3,0) * R(30 deg about (1,2,2)/3, stored x,y,z,w) * S(1.2,0.9,1).
+  const glm::quat r = rotationFromAxisAngle({1, 2, 2}, glm::radians(30.0f));
+  const glm::mat4 expectedRoot = glm::translate(glm::mat4(1), {0, 0.3f, 0}) * glm::mat4_cast(r) *
+                                 glm::scale(glm::mat4(1), {1.2f, 0.9f, 1.0f});
+  for (const glm::vec3 p : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0.3f, -0.2f, 0.9f)})
+    expectNear(transformPoint(root.world, p), transformPoint(expectedRoot, p));
+  // child_matrix: its matrix is 90 deg about +Z then translation (1.6, 0.2, 0), column-major.
+  const Node& child = scene.nodes[1];
+  expectNear(transformPoint(child.local, {1, 0, 0}), {1.6f, 1.2f, 0});
+  expectNear(transformPoint(child.world, {0, 0, 0}), transformPoint(root.world, {1.6f, 0.2f, 0}));
+  // grandchild_trs below it: world = root * child * (T * R * S).
+  const Node& grandchild = scene.nodes[0];
+  const glm::mat4 local = glm::translate(glm::mat4(1), {1.2f, 0, 0}) *
+                          glm::mat4_cast(rotationFromAxisAngle({1, 0, 0}, glm::radians(45.0f))) *
+                          glm::scale(glm::mat4(1), glm::vec3(0.8f));
+  expectNear(transformPoint(grandchild.world, {0, 1, 0}), transformPoint(root.world * child.local * local, {0, 1, 0}));
+}
+
+TEST(Hierarchy, PrimitivesIndicesTexturesAndSkippedPoints) {
+  const Scene scene = loadGltf(kModels + "/hierarchy_textured.gltf").scene;
+  EXPECT_EQ(scene.stats.skippedPrimitives, 1u);  // the POINTS ring
+  EXPECT_EQ(scene.meshes[1].primitives.size(), 1u);
+  EXPECT_FALSE(scene.meshes[0].primitives[0].indices.empty());  // uint8 indices
+  EXPECT_FALSE(scene.meshes[0].primitives[0].texcoords.empty());
+  EXPECT_EQ(scene.meshes[2].primitives[0].indices.size(), 0u);  // not indexed
+  EXPECT_TRUE(scene.materials[3].doubleSided);
+  ASSERT_EQ(scene.textures.size(), 1u);
+  EXPECT_GT(scene.textures[0].width, 0);
+  EXPECT_EQ(scene.textures[0].rgba.size(), static_cast<std::size_t>(scene.textures[0].width * scene.textures[0].height * 4));
+  EXPECT_EQ(scene.textures[0].sampler.magFilter, 0x2600);  // NEAREST, from the file's sampler
+  // The wedge mesh is drawn by two nodes.
+  EXPECT_EQ(std::count_if(scene.drawnNodes.begin(), scene.drawnNodes.end(),
+                          [&](int n) { return scene.nodes[n].mesh == 2; }), 2);
+  EXPECT_EQ(scene.drawnTriangleCount(), 50u);  // 42 in the file, the 8-triangle wedge drawn twice
+}
+
+TEST(Glb, LoadsAndGeneratesFlatNormals) {
+  const Scene scene = loadGltf(kModels + "/letter_f.glb").scene;
+  EXPECT_EQ(scene.drawnTriangleCount(), 36u);
+  for (const Primitive& p : scene.meshes[0].primitives) {
+    ASSERT_EQ(p.normals.size(), p.positions.size());
+    ASSERT_TRUE(p.indices.empty());  // split per triangle so each corner carries its face normal
+    for (std::size_t t = 0; t + 2 < p.positions.size(); t += 3) {
+      const glm::vec3 face = glm::normalize(glm::cross(p.positions[t + 1] - p.positions[t], p.positions[t + 2] - p.positions[t]));
+      for (int k = 0; k < 3; ++k) expectNear(p.normals[t + k], face);
+    }
+  }
+}
+
+TEST(Glb, SameContentAsGltf) {
+  const Scene a = loadGltf(kData + "/minimal_triangle.gltf").scene;
+  const Scene b = loadGltf(kData + "/minimal_triangle.glb").scene;
+  ASSERT_EQ(a.meshes[0].primitives[0].positions.size(), b.meshes[0].primitives[0].positions.size());
+  for (std::size_t i = 0; i < a.meshes[0].primitives[0].positions.size(); ++i)
+    expectNear(a.meshes[0].primitives[0].positions[i], b.meshes[0].primitives[0].positions[i], 0);
+}
+
+TEST(NodeRotation, GltfQuaternionIsXyzw) {
+  // 90 degrees about +Z, stored x,y,z,w: +X must land on +Y.
+  const std::string path = writeTinyGltf("rotated_node", kTriangle, {}, 4,
+                                         R"({"mesh":0,"rotation":[0,0,0.7071068,0.7071068]})");
+  const Scene scene = loadGltf(path).scene;
+  expectNear(transformPoint(scene.nodes[0].world, {1, 0, 0}), {0, 1, 0});
+}
+
+TEST(NodeRotation, NonUnitIsNormalisedWithWarning) {
+  const std::string path = writeTinyGltf("non_unit_rotation", kTriangle, {}, 4, R"({"mesh":0,"rotation":[0,0,2,2]})");
+  const LoadedScene loaded = loadGltf(path);
+  expectNear(transformPoint(loaded.scene.nodes[0].world, {1, 0, 0}), {0, 1, 0});
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_EQ(loaded.warnings[0], "nodes[0].rotation: is not a unit quaternion; normalised");
+}
+
+TEST(Modes, StripAndFanBecomeTriangleLists) {
+  const std::vector<float> quad = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
+  const Scene strip = loadGltf(writeTinyGltf("strip", quad, {0, 1, 2, 3}, 5, R"({"mesh":0})")).scene;
+  // A strip 0 1 2 3 is the triangles (0 1 2) and (2 1 3), both counter-clockwise.
+  EXPECT_EQ(strip.drawnTriangleCount(), 2u);
+  for (const glm::vec3& n : strip.meshes[0].primitives[0].normals) expectNear(n, {0, 0, 1});
+  const Scene fan = loadGltf(writeTinyGltf("fan", {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, {}, 6, R"({"mesh":0})")).scene;
+  EXPECT_EQ(fan.drawnTriangleCount(), 2u);
+  for (const glm::vec3& n : fan.meshes[0].primitives[0].normals) expectNear(n, {0, 0, 1});
+}
+
+TEST(Modes, LinesAreSkippedNotFatal) {
+  const LoadedScene loaded = loadGltf(writeTinyGltf("lines", kTriangle, {0, 1}, 1, R"({"mesh":0})"));
+  EXPECT_EQ(loaded.scene.stats.skippedPrimitives, 1u);
+  EXPECT_EQ(loaded.scene.drawnTriangleCount(), 0u);
+  EXPECT_TRUE(loaded.scene.bounds.empty());
+  EXPECT_FLOAT_EQ(loaded.scene.boundingSphere.radius, 1.0f);  // still frameable
+}
+
+// Each invalid file names the place of its one defect (tests/data/README.md).
+struct InvalidCase {
+  const char* file;
+  const char* where;
+  const char* reasonStart;
+};
+
+class InvalidFile : public ::testing::TestWithParam<InvalidCase> {};
+
+TEST_P(InvalidFile, NamesThePlaceAndTheReason) {
+  const InvalidCase c = GetParam();
+  try {
+    loadGltf(kData + "/" + c.file);
+    FAIL() << c.file << " loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), kData + "/" + c.file);
+    EXPECT_EQ(e.where(), c.where);
+    EXPECT_EQ(e.reason().rfind(c.reasonStart, 0), 0u) << e.reason();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Data, InvalidFile,
+    ::testing::Values(
+        InvalidCase{"not_gltf.gltf", "", "not a glTF file"},
+        InvalidCase{"invalid_json.gltf", "", "invalid JSON: parse error at line 7"},
+        InvalidCase{"truncated.glb", "glb header", "declares 604 bytes but the file has 580"},
+        InvalidCase{"accessor_out_of_bounds.gltf", "meshes[0].primitives[0].attributes.POSITION", "accessors[0] (offset 0, 4 elements"},
+        InvalidCase{"bufferview_out_of_bounds.gltf", "meshes[0].primitives[0].indices", "bufferViews[1] (bytes 36 + 12)"},
+        InvalidCase{"index_out_of_range.gltf", "meshes[0].primitives[0].indices", "index 7 at position 2"},
+        InvalidCase{"missing_bin.gltf", "buffers[0].uri", "cannot open \"missing_bin.bin\""},
+        InvalidCase{"bad_accessor_index.gltf", "meshes[0].primitives[0].attributes.POSITION", "accessor index 9 is out of range"},
+        InvalidCase{"wrong_component_type.gltf", "meshes[0].primitives[0].attributes.POSITION", "accessors[0] has componentType UNSIGNED_BYTE"},
+        InvalidCase{"node_cycle.gltf", "nodes[1].children", "node 0 is its own ancestor"},
+        InvalidCase{"does_not_exist.gltf", "", "cannot open: No such file or directory"}));

@@ -26,8 +26,8 @@ TEST(RenderOptions, Defaults) {
   EXPECT_EQ(c.render.model, "");
   EXPECT_EQ(c.render.width, 512);
   EXPECT_EQ(c.render.height, 512);
-  EXPECT_EQ(c.render.projection, Projection::Perspective);
-  EXPECT_TRUE(sameRotation(c.render.orientation, glm::quat(1, 0, 0, 0), 0));
+  EXPECT_EQ(c.render.view.projection, Projection::Perspective);
+  EXPECT_TRUE(sameRotation(c.render.view.orientation, glm::quat(1, 0, 0, 0), 0));
 }
 
 TEST(RenderOptions, AxisAngleIsHalfAngleForm) {
@@ -36,7 +36,7 @@ TEST(RenderOptions, AxisAngleIsHalfAngleForm) {
   EXPECT_EQ(c.render.width, 640);
   EXPECT_EQ(c.render.height, 360);
   const float h = std::sqrt(0.5f);
-  EXPECT_TRUE(sameRotation(c.render.orientation, glm::quat(h, 0, 0, h), 1e-6f));
+  EXPECT_TRUE(sameRotation(c.render.view.orientation, glm::quat(h, 0, 0, h), 1e-6f));
 }
 
 TEST(RenderOptions, RotationFlagsComposeInOrderAfterEachOther) {
@@ -44,16 +44,16 @@ TEST(RenderOptions, RotationFlagsComposeInOrderAfterEachOther) {
   const Command c = parse({"render", "-o", "o.png", "--axis-angle", "0,1,0,90", "--axis-angle", "1,0,0,90"});
   const glm::quat expected = rotationFromAxisAngle({1, 0, 0}, glm::radians(90.0f)) *
                              rotationFromAxisAngle({0, 1, 0}, glm::radians(90.0f));
-  EXPECT_TRUE(sameRotation(c.render.orientation, expected, 1e-6f));
-  const glm::vec3 z = c.render.orientation * glm::vec3(0, 0, 1);
+  EXPECT_TRUE(sameRotation(c.render.view.orientation, expected, 1e-6f));
+  const glm::vec3 z = c.render.view.orientation * glm::vec3(0, 0, 1);
   EXPECT_NEAR(z.x, 1, 1e-6);
-  const glm::vec3 y = c.render.orientation * glm::vec3(0, 1, 0);
+  const glm::vec3 y = c.render.view.orientation * glm::vec3(0, 1, 0);
   EXPECT_NEAR(y.z, 1, 1e-6);  // +Y is untouched by the first turn, then tipped to +Z by the second
 }
 
 TEST(RenderOptions, OrientationIsScalarFirstAndNormalisedWithWarning) {
   const Command c = parse({"render", "-o", "o.png", "--orientation", "0,0,3,0"});
-  EXPECT_TRUE(sameRotation(c.render.orientation, glm::quat(0, 0, 1, 0), 1e-6f));
+  EXPECT_TRUE(sameRotation(c.render.view.orientation, glm::quat(0, 0, 1, 0), 1e-6f));
   ASSERT_EQ(c.warnings.size(), 1u);
   EXPECT_EQ(c.warnings[0], "--orientation 0,0,3,0 has norm 3.000000; normalised to 0,0,1,0");
   EXPECT_TRUE(parse({"render", "-o", "o.png", "--orientation", "1,0,0,0"}).warnings.empty());

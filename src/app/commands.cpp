@@ -57,11 +57,7 @@ int runRender(const RenderOptions& options) {
   const auto host = createOsmesaHost();
   Renderer renderer(host->loader());
   renderer.setScene(loaded.scene);
-  ViewSettings view;
-  view.orientation = options.orientation;
-  view.projection = options.projection;
-  view.background = options.background;
-  renderer.render(view, options.width, options.height);
+  renderer.render(options.view, options.width, options.height);
   writeImage(options.output, renderer.readPixels());
   return kExitOk;
 }

@@ -37,8 +37,8 @@ const std::vector<CommandSpec>& commandSpecs() {
       {"compare", "quatview compare ACTUAL.png REFERENCE.png [options]",
        "Compare two PNGs; exit 0 when they match, 1 when they differ, 2 when unreadable or of different sizes.",
        {{"--diff", "DIFF.png", "write an image that shows the differing pixels in magenta"},
-        {"--tolerance", "LEVELS", "per-channel difference (0-255) a pixel may have and still match"},
-        {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance"}}},
+        {"--tolerance", "LEVELS", "per-channel difference (0-255) a pixel may have and still match (default 8)"},
+        {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)"}}},
       {"info", "quatview info [MODEL] [--json]",
        "Print what MODEL holds: scenes, nodes, meshes, primitives, vertices, triangles, materials, textures, "
        "animations and bounds.",
@@ -170,21 +170,21 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
       o.width = parseDimension(flag, value, value.substr(0, x));
       o.height = parseDimension(flag, value, value.substr(x + 1));
     } else if (flag == "--orientation") {
-      o.orientation = parseOrientation(flag, value, warnings) * o.orientation;
+      o.view.orientation = parseOrientation(flag, value, warnings) * o.view.orientation;
     } else if (flag == "--axis-angle") {
-      o.orientation = parseAxisAngle(flag, value) * o.orientation;
+      o.view.orientation = parseAxisAngle(flag, value) * o.view.orientation;
     } else if (flag == "--projection") {
-      if (value == "perspective") o.projection = Projection::Perspective;
-      else if (value == "ortho" || value == "orthographic") o.projection = Projection::Orthographic;
+      if (value == "perspective") o.view.projection = Projection::Perspective;
+      else if (value == "ortho" || value == "orthographic") o.view.projection = Projection::Orthographic;
       else throw InputError("", flag, "\"" + value + "\" is not perspective or ortho");
     } else if (flag == "--background") {
       const auto c = parseNumbers(flag, value, 3, "R,G,B");
       for (double v : c)
         if (v < 0 || v > 1) throw InputError("", flag, "\"" + value + "\": each channel must be from 0 to 1");
-      o.background = glm::vec3(glm::dvec3(c[0], c[1], c[2]));
+      o.view.background = glm::vec3(glm::dvec3(c[0], c[1], c[2]));
     }
   }
-  o.orientation = glm::normalize(o.orientation);  // products of unit quaternions drift by rounding only
+  o.view.orientation = glm::normalize(o.view.orientation);  // products of unit quaternions drift by rounding only
   if (o.output.empty()) throw InputError("", "-o", "render needs an output file: -o OUT.png");
   return o;
 }
@@ -271,7 +271,7 @@ std::string helpText(const std::string& topic) {
     out << "  " << spec.usage << "\n      " << spec.summary << "\n";
     for (const OptionSpec& o : spec.options) {
       std::string left = std::string(o.name) + (o.value ? std::string(" ") + o.value : "");
-      out << "      " << left << std::string(left.size() < 26 ? 26 - left.size() : 1, ' ') << o.help << "\n";
+      out << "      " << left << std::string(left.size() < 34 ? 34 - left.size() : 1, ' ') << o.help << "\n";
     }
   };
   if (!topic.empty()) {

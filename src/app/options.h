@@ -10,6 +10,7 @@
 
 #include "core/framing.h"
 #include "image/compare.h"
+#include "render/renderer.h"
 
 namespace quatview {
 
@@ -19,9 +20,7 @@ struct RenderOptions {
   std::string model;   // "" for the bundled default model
   std::string output;  // PNG path, required
   int width = 512, height = 512;  // pixels, 1-16384
-  glm::quat orientation{1, 0, 0, 0};  // product of every rotation flag, each applied after the previous
-  Projection projection = Projection::Perspective;
-  glm::vec3 background{0.16f, 0.17f, 0.19f};  // sRGB 0-1
+  ViewSettings view;  // orientation: the product of every rotation flag, each applied after the previous
 };
 
 struct CompareCommandOptions {

@@ -8,10 +8,13 @@
 
 namespace quatview {
 
-// Default thresholds, kept here in one place. PROVISIONAL: picked by hand, to be tuned by measuring real
-// render-vs-reference differences (driver/rasteriser noise is typically a few levels at edges).
-inline constexpr int kDefaultChannelTolerance = 8;                  // levels, 0-255
-inline constexpr double kDefaultMaxDifferingFraction = 0.001;       // 0-1 (0.1% of the pixels)
+// Default thresholds, in one place. llvmpipe renders the same input to the same bytes, so these only
+// need room for another rasteriser build's rounding (1-3 levels, on edge pixels) while catching a small
+// rotation error. Measured on the default model at 512x512 (docs/TESTING.md): a 0.25 degree turn puts
+// 0.34% of the pixels over 8 levels (max difference 138), 0.1 degree 0.12%; so 0.1% catches 0.25 degree
+// with a 3x margin, and noise below 9 levels never counts.
+inline constexpr int kDefaultChannelTolerance = 8;             // levels, 0-255
+inline constexpr double kDefaultMaxDifferingFraction = 0.001;  // 0-1 (0.1% of the pixels)
 
 // How strict a comparison is.
 struct CompareOptions {

@@ -389,7 +389,7 @@ def breakdown(args, quatview, f3d, model, work, base_env, f3d_env, log_path):
             samples.append((wall, rss))
         rows.append(summarise(name, samples))
     print()
-    print("## breakdown (each step includes the ones above it; MODEL = the bench model)")
+    print("## breakdown (MODEL = the bench model; each quatview row adds one thing to the row above)")
     print_table(rows, first="step")
 
 

@@ -7,7 +7,8 @@
 
 namespace quatview {
 
-Camera frameSphere(const BoundingSphere& sphere, int width, int height, Projection projection) {
+Camera frameSphere(const BoundingSphere& sphere, int width, int height, Projection projection, float zoom,
+                   glm::vec2 pan) {
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const float radius = sphere.radius > 0 ? sphere.radius : 1.0f;
   const float framedRadius = radius * kFramingMargin;
@@ -18,16 +19,18 @@ Camera frameSphere(const BoundingSphere& sphere, int width, int height, Projecti
   const float halfFovX = std::atan(std::tan(halfFovY) * aspect);
   const float halfFov = std::min(halfFovX, halfFovY);
   // A sphere of radius r exactly fills a cone of half-angle a seen from distance r / sin(a).
-  camera.distance = framedRadius / std::sin(halfFov);
+  const float fittedDistance = framedRadius / std::sin(halfFov);
+  camera.distance = projection == Projection::Perspective ? fittedDistance / zoom : fittedDistance;
   camera.nearPlane = std::max(camera.distance - 2 * radius, 0.01f * radius);
   camera.farPlane = camera.distance + 2 * radius;
-  camera.view = glm::lookAt(glm::vec3(0, 0, camera.distance), glm::vec3(0), glm::vec3(0, 1, 0));
+  const glm::vec3 target(pan * radius, 0.0f);
+  camera.view = glm::lookAt(target + glm::vec3(0, 0, camera.distance), target, glm::vec3(0, 1, 0));
 
   if (projection == Projection::Perspective) {
     camera.projection = glm::perspective(kPerspectiveFovY, aspect, camera.nearPlane, camera.farPlane);
   } else {
     // Half-height = radius (with the same margin) on the smaller side of the image.
-    const float halfHeight = aspect >= 1 ? framedRadius : framedRadius / aspect;
+    const float halfHeight = (aspect >= 1 ? framedRadius : framedRadius / aspect) / zoom;
     const float halfWidth = halfHeight * aspect;
     camera.projection =
         glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, camera.nearPlane, camera.farPlane);

@@ -28,8 +28,11 @@ inline constexpr float kPerspectiveFovY = 0.785398163f;  // 45 degrees
 // Empty space kept around the sphere: 1.05 means the sphere covers 1/1.05 of the smaller image side.
 inline constexpr float kFramingMargin = 1.05f;
 
-// The camera that fits `sphere` in a width x height (pixels, > 0) image at any orientation.
-Camera frameSphere(const BoundingSphere& sphere, int width, int height, Projection projection);
+// The camera that fits `sphere` in a width x height (pixels, > 0) image at any orientation. `zoom`
+// (> 0, 1 = fitted) dollies the perspective camera to distance/zoom or narrows the orthographic view by
+// 1/zoom; `pan` moves the camera in its own x/y plane, in bounding-sphere radii.
+Camera frameSphere(const BoundingSphere& sphere, int width, int height, Projection projection, float zoom = 1.0f,
+                   glm::vec2 pan = glm::vec2(0.0f));
 
 // Model matrix: move the sphere centre to the origin, then turn by `orientation` (a unit quaternion).
 glm::mat4 orientedModelMatrix(const glm::quat& orientation, const BoundingSphere& sphere);

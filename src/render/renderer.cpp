@@ -146,7 +146,7 @@ void Renderer::render(const ViewSettings& view, int width, int height) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   if (d.scene) {
-    const Camera camera = frameSphere(d.scene->boundingSphere, width, height, view.projection);
+    const Camera camera = frameSphere(d.scene->boundingSphere, width, height, view.projection, view.zoom, view.pan);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glCullFace(GL_BACK);
@@ -181,6 +181,16 @@ Image Renderer::readPixels() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   flipRows(image);  // GL's rows come bottom-up
   return image;
+}
+
+void Renderer::present(int framebufferWidth, int framebufferHeight) const {
+  const Framebuffers& f = impl_->framebuffers;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  const bool sameSize = f.width() == framebufferWidth && f.height() == framebufferHeight;
+  glBlitFramebuffer(0, 0, f.width(), f.height(), 0, 0, framebufferWidth, framebufferHeight, GL_COLOR_BUFFER_BIT,
+                    sameSize ? GL_NEAREST : GL_LINEAR);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 std::string Renderer::description() const {

@@ -24,6 +24,8 @@ struct ViewSettings {
   glm::quat orientation{1, 0, 0, 0};   // unit; turns the model about its bounding sphere centre
   Projection projection = Projection::Perspective;
   glm::vec3 background{0.16f, 0.17f, 0.19f};  // sRGB, 0-1
+  float zoom = 1.0f;            // > 0; 1 fits the bounding sphere (see frameSphere)
+  glm::vec2 pan{0.0f};          // camera offset in its x/y plane, in bounding-sphere radii
 };
 
 class Renderer {
@@ -40,6 +42,9 @@ class Renderer {
   void render(const ViewSettings& view, int width, int height);
   // The last resolved frame as RGBA8, top row first.
   Image readPixels() const;
+  // Copies the last resolved frame onto the context's default framebuffer (a window), scaled to fit
+  // framebufferWidth x framebufferHeight pixels.
+  void present(int framebufferWidth, int framebufferHeight) const;
   // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits), 4x MSAA"
   std::string description() const;
 

@@ -1,6 +1,8 @@
 #include "app/commands.h"
 
 #include <cstdio>
+#include <future>
+#include <memory>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -16,18 +18,7 @@ namespace quatview {
 namespace {
 
 LoadedScene loadModel(const std::string& model) {
-  const std::string path = model.empty() ? defaultModelPath() : model;
-  LoadedScene loaded = loadGltf(path);
-  for (const std::string& w : loaded.warnings) printWarning(path, w);
-  return loaded;
-}
-
-void writeImage(const std::string& path, const Image& image) {
-  try {
-    writePng(path, image);
-  } catch (const ImageError& e) {
-    throw SystemError(path + ": cannot write: " + e.what());
-  }
+  return loadModelWithWarnings(model.empty() ? defaultModelPath() : model);
 }
 
 Image readImage(const std::string& path) {
@@ -48,17 +39,40 @@ std::string vec3Text(const glm::vec3& v) {
 
 std::string defaultModelPath() { return QUATVIEW_DEFAULT_MODEL; }
 
+LoadedScene loadModelWithWarnings(const std::string& path) {
+  LoadedScene loaded = loadGltf(path);
+  for (const std::string& w : loaded.warnings) printWarning(path, w);
+  return loaded;
+}
+
+void writeImageOrThrow(const std::string& path, const Image& image) {
+  try {
+    writePng(path, image);
+  } catch (const ImageError& e) {
+    throw SystemError(path + ": cannot write: " + e.what());
+  }
+}
+
 void printWarning(const std::string& path, const std::string& text) {
   std::cerr << "quatview: warning: " << (path.empty() ? "" : path + ": ") << text << "\n";
 }
 
 int runRender(const RenderOptions& options) {
-  const LoadedScene loaded = loadModel(options.model);
-  const auto host = createOsmesaHost();
-  Renderer renderer(host->loader());
-  renderer.setScene(loaded.scene);
-  renderer.render(options.view, options.width, options.height);
-  writeImage(options.output, renderer.readPixels());
+  // Load the model on the second core while this one makes the context and compiles the shaders.
+  auto loading = std::async(std::launch::async, loadModel, options.model);
+  std::unique_ptr<OffscreenHost> host;
+  std::unique_ptr<Renderer> renderer;
+  try {
+    host = createOsmesaHost();
+    renderer = std::make_unique<Renderer>(host->loader());
+  } catch (const SystemError&) {
+    loading.get();  // a bad file is reported before a missing GL
+    throw;
+  }
+  const LoadedScene loaded = loading.get();
+  renderer->setScene(loaded.scene);
+  renderer->render(options.view, options.width, options.height);
+  writeImageOrThrow(options.output, renderer->readPixels());
   return kExitOk;
 }
 
@@ -72,7 +86,7 @@ int runCompare(const CompareCommandOptions& options) {
   const CompareResult result = compareImages(actual, reference, options.compare);
   std::cout << formatCompareResult(result, options.compare);
   if (!options.diff.empty()) {
-    writeImage(options.diff, makeDiffImage(actual, reference, options.compare));
+    writeImageOrThrow(options.diff, makeDiffImage(actual, reference, options.compare));
     std::cout << "diff image: " << options.diff << "\n";
   }
   return result.matches ? kExitOk : kExitDiffer;

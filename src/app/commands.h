@@ -1,17 +1,26 @@
 #pragma once
 // The work behind each command; each returns the process exit code.
 #include "app/options.h"
+#include "image/image.h"
+#include "scene/gltf_loader.h"
 
 namespace quatview {
 
 enum ExitCode : int { kExitOk = 0, kExitDiffer = 1, kExitBadInput = 2, kExitSystem = 3 };
 
+int runView(const ViewOptions& options);
 int runRender(const RenderOptions& options);
 int runCompare(const CompareCommandOptions& options);
 int runInfo(const InfoOptions& options);
 
 // The bundled default model (assets/quatview_axes.gltf).
 std::string defaultModelPath();
+
+// Loads a model and prints its warnings; throws InputError.
+LoadedScene loadModelWithWarnings(const std::string& path);
+
+// Writes a PNG; throws SystemError (exit 3) when it cannot.
+void writeImageOrThrow(const std::string& path, const Image& image);
 
 // Prints "quatview: warning: PATH: text" on stderr.
 void printWarning(const std::string& path, const std::string& text);

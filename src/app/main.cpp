@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     switch (command.kind) {
       case CommandKind::Help: std::cout << helpText(command.helpTopic); return kExitOk;
       case CommandKind::Version: std::cout << "quatview " << QUATVIEW_VERSION << "\n"; return kExitOk;
+      case CommandKind::View: return runView(command.viewer);
       case CommandKind::Render: return runRender(command.render);
       case CommandKind::Compare: return runCompare(command.compare);
       case CommandKind::Info: return runInfo(command.info);

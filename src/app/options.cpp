@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/rotation.h"
+#include "app/viewer.h"
 
 namespace quatview {
 namespace {
@@ -26,6 +28,18 @@ struct CommandSpec {
 
 const std::vector<CommandSpec>& commandSpecs() {
   static const std::vector<CommandSpec> specs = {
+      {"view", "quatview [view] [MODEL] [options]",
+       "Open MODEL (default: the bundled model) in a window; drag to rotate (quatview view --help for the controls).",
+       {{"--size", "WxH", "window size in screen coordinates (default 1280x720)"},
+        {"--orientation", "W,X,Y,Z", "start orientation as a quaternion, scalar first"},
+        {"--axis-angle", "X,Y,Z,DEG", "start orientation as a turn of DEG degrees about the axis X,Y,Z"},
+        {"--projection", "perspective|ortho", "camera projection (default perspective)"},
+        {"--background", "R,G,B", "background colour, sRGB 0-1"},
+        {"--no-hud", nullptr, "hide the orientation/statistics panel"},
+        {"--record", "EVENTS.json", "write every input event, with its frame number, on exit"},
+        {"--replay", "EVENTS.json", "play recorded events back frame by frame instead of live input"},
+        {"--screenshot", "OUT.png", "save the last frame of the replay (or the first frame) without the HUD, and exit"},
+        {"--benchmark", nullptr, "with --replay: print mean and 99th percentile frame time, and exit"}}},
       {"render", "quatview render [MODEL] -o OUT.png [options]",
        "Render MODEL (default: the bundled model) offscreen with OSMesa to a PNG. No display needed.",
        {{"-o", "OUT.png", "output PNG (required); same input and flags give the same bytes"},
@@ -79,6 +93,14 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   throw InputError("", arg, std::string("unknown option for ") + spec.name +
                                 (best.empty() ? "; see quatview help " + std::string(spec.name)
                                               : " (did you mean " + best + "?)"));
+}
+
+// "rendr": close to a command name and not a file, so a typo rather than a model.
+bool looksLikeMistypedCommand(const std::string& word) {
+  if (word.empty() || word[0] == '-' || std::ifstream(word).good()) return false;
+  for (const CommandSpec& s : commandSpecs())
+    if (editDistance(word, s.name) <= 2) return true;
+  return false;
 }
 
 // argv -> positionals and (flag, value) pairs in the order given.
@@ -158,34 +180,58 @@ std::string modelArgument(const RawArgs& raw, const char* command) {
   return raw.positional.empty() ? "" : raw.positional[0];
 }
 
+// The flags render and view share; true when `flag` was one of them.
+bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSettings& view, int& width, int& height,
+                    std::vector<std::string>& warnings) {
+  if (flag == "--size") {
+      const auto x = value.find('x');
+    if (x == std::string::npos) throw InputError("", flag, "\"" + value + "\" is not WxH (e.g. 512x512)");
+    width = parseDimension(flag, value, value.substr(0, x));
+    height = parseDimension(flag, value, value.substr(x + 1));
+  } else if (flag == "--orientation") {
+    view.orientation = parseOrientation(flag, value, warnings) * view.orientation;
+  } else if (flag == "--axis-angle") {
+    view.orientation = parseAxisAngle(flag, value) * view.orientation;
+  } else if (flag == "--projection") {
+    if (value == "perspective") view.projection = Projection::Perspective;
+    else if (value == "ortho" || value == "orthographic") view.projection = Projection::Orthographic;
+    else throw InputError("", flag, "\"" + value + "\" is not perspective or ortho");
+  } else if (flag == "--background") {
+    const auto c = parseNumbers(flag, value, 3, "R,G,B");
+    for (double v : c)
+      if (v < 0 || v > 1) throw InputError("", flag, "\"" + value + "\": each channel must be from 0 to 1");
+    view.background = glm::vec3(glm::dvec3(c[0], c[1], c[2]));
+  } else {
+    return false;
+  }
+  // Products of unit quaternions drift by rounding only.
+  view.orientation = glm::normalize(view.orientation);
+  return true;
+}
+
 RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings) {
   RenderOptions o;
   o.model = modelArgument(raw, "render");
   for (const auto& [flag, value] : raw.options) {
-    if (flag == "-o") {
-      o.output = value;
-    } else if (flag == "--size") {
-      const auto x = value.find('x');
-      if (x == std::string::npos) throw InputError("", flag, "\"" + value + "\" is not WxH (e.g. 512x512)");
-      o.width = parseDimension(flag, value, value.substr(0, x));
-      o.height = parseDimension(flag, value, value.substr(x + 1));
-    } else if (flag == "--orientation") {
-      o.view.orientation = parseOrientation(flag, value, warnings) * o.view.orientation;
-    } else if (flag == "--axis-angle") {
-      o.view.orientation = parseAxisAngle(flag, value) * o.view.orientation;
-    } else if (flag == "--projection") {
-      if (value == "perspective") o.view.projection = Projection::Perspective;
-      else if (value == "ortho" || value == "orthographic") o.view.projection = Projection::Orthographic;
-      else throw InputError("", flag, "\"" + value + "\" is not perspective or ortho");
-    } else if (flag == "--background") {
-      const auto c = parseNumbers(flag, value, 3, "R,G,B");
-      for (double v : c)
-        if (v < 0 || v > 1) throw InputError("", flag, "\"" + value + "\": each channel must be from 0 to 1");
-      o.view.background = glm::vec3(glm::dvec3(c[0], c[1], c[2]));
-    }
+    if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
+    if (flag == "-o") o.output = value;
   }
-  o.view.orientation = glm::normalize(o.view.orientation);  // products of unit quaternions drift by rounding only
   if (o.output.empty()) throw InputError("", "-o", "render needs an output file: -o OUT.png");
+  return o;
+}
+
+ViewOptions parseView(const RawArgs& raw, std::vector<std::string>& warnings) {
+  ViewOptions o;
+  o.model = modelArgument(raw, "view");
+  for (const auto& [flag, value] : raw.options) {
+    if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
+    if (flag == "--no-hud") o.hud = false;
+    else if (flag == "--record") o.record = value;
+    else if (flag == "--replay") o.replay = value;
+    else if (flag == "--screenshot") o.screenshot = value;
+    else if (flag == "--benchmark") o.benchmark = true;
+  }
+  if (o.benchmark && o.replay.empty()) throw InputError("", "--benchmark", "needs --replay EVENTS.json to time");
   return o;
 }
 
@@ -225,7 +271,14 @@ glm::quat parseAxisAngle(const std::string& flag, const std::string& text) {
 
 Command parseCommandLine(const std::vector<std::string>& args) {
   Command command;
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+  // No command: the viewer (`quatview`, `quatview model.glb`, `quatview --size 800x600`).
+  if (args.empty() || (args[0] != "--help" && args[0] != "-h" && args[0] != "--version" && !findCommand(args[0]) &&
+                       args[0] != "help" && !looksLikeMistypedCommand(args[0]))) {
+    std::vector<std::string> viewArgs{"view"};
+    viewArgs.insert(viewArgs.end(), args.begin(), args.end());
+    return parseCommandLine(viewArgs);
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     command.kind = CommandKind::Help;
     if (args.size() > 1) {
       if (!findCommand(args[1])) throw InputError("", args[1], "no such command; see quatview --help");
@@ -251,7 +304,10 @@ Command parseCommandLine(const std::vector<std::string>& args) {
   }
   const RawArgs raw = split(*spec, args, 1);
   const std::string name = spec->name;
-  if (name == "render") {
+  if (name == "view") {
+    command.kind = CommandKind::View;
+    command.viewer = parseView(raw, command.warnings);
+  } else if (name == "render") {
     command.kind = CommandKind::Render;
     command.render = parseRender(raw, command.warnings);
   } else if (name == "compare") {
@@ -276,6 +332,7 @@ std::string helpText(const std::string& topic) {
   };
   if (!topic.empty()) {
     describe(*findCommand(topic));
+    if (topic == "view") out << "\n  Controls:\n" << kViewerControls;
     return out.str();
   }
   out << "quatview: a glTF 2.0 viewer whose rotations are quaternions done right.\n\n"

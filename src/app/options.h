@@ -14,13 +14,24 @@
 
 namespace quatview {
 
-enum class CommandKind { Help, Version, Render, Compare, Info };
+enum class CommandKind { Help, Version, View, Render, Compare, Info };
 
 struct RenderOptions {
   std::string model;   // "" for the bundled default model
   std::string output;  // PNG path, required
   int width = 512, height = 512;  // pixels, 1-16384
   ViewSettings view;  // orientation: the product of every rotation flag, each applied after the previous
+};
+
+struct ViewOptions {
+  std::string model;                // "" for the bundled default model
+  int width = 1280, height = 720;   // window size in screen coordinates, 1-16384
+  ViewSettings view;                // the start orientation, projection and background (R returns here)
+  bool hud = true;                  // --no-hud hides the stats panel
+  std::string record;               // --record EVENTS.json: write every input event on exit
+  std::string replay;               // --replay EVENTS.json: play events back instead of live input
+  std::string screenshot;           // --screenshot OUT.png: save the last frame (no HUD) and exit
+  bool benchmark = false;           // with --replay: print frame-time statistics and exit
 };
 
 struct CompareCommandOptions {
@@ -37,6 +48,7 @@ struct InfoOptions {
 struct Command {
   CommandKind kind = CommandKind::Help;
   std::string helpTopic;  // for Help: "" or a command name
+  ViewOptions viewer;
   RenderOptions render;
   CompareCommandOptions compare;
   InfoOptions info;

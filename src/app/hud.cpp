@@ -1,0 +1,96 @@
+#include "app/hud.h"
+
+#include <cmath>
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "app/viewer.h"
+#include "core/rotation.h"
+
+namespace quatview {
+
+Hud::Hud(GLFWwindow* window) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini litter in the working folder
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+Hud::~Hud() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+bool Hud::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool Hud::wantsKeyboard() const { return ImGui::GetIO().WantTextInput; }
+
+std::optional<glm::quat> Hud::draw(const HudInfo& info, const glm::quat& orientation) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  std::optional<glm::quat> typed;
+
+  if (info.showStats) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.75f);
+    ImGui::Begin("quatview", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+    ImGui::Text("%s", info.modelName.c_str());
+    ImGui::Text("%zu triangles   %.2f ms/frame", info.triangles, info.frameMilliseconds);
+    ImGui::Separator();
+    const AxisAngle aa = toAxisAngle(orientation);
+    ImGui::Text("q (w, x, y, z)  %+.5f %+.5f %+.5f %+.5f", orientation.w, orientation.x, orientation.y, orientation.z);
+    ImGui::Text("axis %+.4f %+.4f %+.4f   angle %.3f deg", aa.axis.x, aa.axis.y, aa.axis.z, glm::degrees(aa.radians));
+    if (info.constraintAxis != glm::vec3(0.0f))
+      ImGui::Text("constrained to view axis %+.0f %+.0f %+.0f", info.constraintAxis.x, info.constraintAxis.y,
+                  info.constraintAxis.z);
+    ImGui::Separator();
+    // The fields follow the model until the user edits one; Enter applies it.
+    const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue;
+    if (ImGui::InputFloat4("w x y z", typedQuaternion_, "%.5f", flags)) {
+      if (const auto q = normalizedRotation(glm::quat(typedQuaternion_[0], typedQuaternion_[1], typedQuaternion_[2],
+                                                      typedQuaternion_[3])))
+        typed = *q;
+    } else if (!ImGui::IsItemActive()) {
+      const float current[4] = {orientation.w, orientation.x, orientation.y, orientation.z};
+      std::copy(current, current + 4, typedQuaternion_);
+    }
+    if (ImGui::InputFloat4("axis, deg", typedAxisAngle_, "%.4f", flags)) {
+      const glm::vec3 axis(typedAxisAngle_[0], typedAxisAngle_[1], typedAxisAngle_[2]);
+      if (glm::length(axis) > 0 && std::isfinite(typedAxisAngle_[3]))
+        typed = rotationFromAxisAngle(axis, glm::radians(typedAxisAngle_[3]));
+    } else if (!ImGui::IsItemActive()) {
+      const AxisAngle current = toAxisAngle(orientation);
+      typedAxisAngle_[0] = current.axis.x;
+      typedAxisAngle_[1] = current.axis.y;
+      typedAxisAngle_[2] = current.axis.z;
+      typedAxisAngle_[3] = glm::degrees(current.radians);
+    }
+    ImGui::TextDisabled("H: help");
+    ImGui::End();
+  }
+  if (!info.error.empty()) {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(size.x * 0.5f, size.y - 10), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::Begin("error", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoTitleBar);
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", info.error.c_str());
+    ImGui::End();
+  }
+  if (info.showHelp) {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(size.x - 10, 10), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::Begin("controls", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::TextUnformatted(kViewerControls);
+    ImGui::End();
+  }
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return typed;
+}
+
+}  // namespace quatview

@@ -1,0 +1,42 @@
+#pragma once
+// The heads-up display (Dear ImGui over the window): the orientation as a quaternion and as axis and
+// angle, the model, triangles and frame time, fields to type an orientation, the help overlay and the
+// last load error. Drawn after the scene, so screenshots of the scene never contain it.
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+struct GLFWwindow;
+
+namespace quatview {
+
+struct HudInfo {
+  std::string modelName;
+  std::size_t triangles = 0;
+  double frameMilliseconds = 0;  // mean of the recent frames
+  glm::vec3 constraintAxis{0.0f};  // non-zero while a drag is constrained
+  std::string error;             // the last failed load, shown until the next success
+  bool showStats = true;         // false with --no-hud
+  bool showHelp = false;
+};
+
+class Hud {
+ public:
+  explicit Hud(GLFWwindow* window);  // after the window's own callbacks are installed: ImGui chains them
+  ~Hud();
+  Hud(const Hud&) = delete;
+  Hud& operator=(const Hud&) = delete;
+
+  bool wantsMouse() const;     // the pointer is over a HUD window
+  bool wantsKeyboard() const;  // a HUD text field is being edited
+  // Draws over the default framebuffer; returns an orientation the user typed and confirmed.
+  std::optional<glm::quat> draw(const HudInfo& info, const glm::quat& orientation);
+
+ private:
+  float typedQuaternion_[4] = {1, 0, 0, 0};  // w, x, y, z
+  float typedAxisAngle_[4] = {0, 1, 0, 0};   // x, y, z, degrees
+};
+
+}  // namespace quatview

@@ -1,0 +1,149 @@
+#include "app/viewer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>  // key and button numbers only
+
+#include "core/framing.h"
+
+namespace quatview {
+
+const char* const kViewerControls =
+    "left drag       rotate (Shoemake arcball)\n"
+    "  + hold X/Y/Z  about the view's x, y or z axis only\n"
+    "  + hold Shift  about the nearest of the three\n"
+    "right/middle drag  pan\n"
+    "scroll          zoom (dolly)\n"
+    "R               reset orientation and view\n"
+    "F               frame the model (zoom and pan back)\n"
+    "O               orthographic / perspective\n"
+    "S               save a screenshot PNG (path printed)\n"
+    "H               this help\n"
+    "Esc, Q          quit\n"
+    "drop a .gltf/.glb on the window to open it\n";
+
+
+ViewerController::ViewerController(const ViewSettings& initial, int width, int height)
+    : initial_(initial), view_(initial), width_(width), height_(height) {
+  arcball_.setViewport(width, height);
+}
+
+void ViewerController::setOrientation(const glm::quat& orientation) {
+  if (arcball_.dragging()) arcball_.endDrag();
+  view_.orientation = glm::normalize(orientation);
+}
+
+void ViewerController::resetFraming() {
+  view_.zoom = 1.0f;
+  view_.pan = glm::vec2(0.0f);
+}
+
+ArcballConstraint ViewerController::heldConstraint() const {
+  if (keyX_) return ArcballConstraint::X;
+  if (keyY_) return ArcballConstraint::Y;
+  if (keyZ_) return ArcballConstraint::Z;
+  if (shift_) return ArcballConstraint::Nearest;
+  return ArcballConstraint::None;
+}
+
+// Pressing or releasing X, Y, Z or Shift mid-drag continues the drag from where it is, under the new
+// constraint, so the model never jumps.
+void ViewerController::restartDragIfConstraintChanged() {
+  if (!arcball_.dragging() || heldConstraint() == dragConstraint_) return;
+  dragConstraint_ = heldConstraint();
+  const glm::vec2 cursor(cursor_);
+  view_.orientation = arcball_.dragTo(cursor);
+  arcball_.beginDrag(cursor, view_.orientation, dragConstraint_);
+}
+
+bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudWantsKeyboard) {
+  switch (e.type) {
+    case InputType::CursorMove: {
+      cursor_ = {e.x, e.y};
+      if (arcball_.dragging()) {
+        view_.orientation = arcball_.dragTo(glm::vec2(cursor_));
+        return true;
+      }
+      if (panning_) {
+        // In radii per screen unit: the fitted view spans 2 * 1.05 radii across the smaller side.
+        const double scale = 2.0 * kFramingMargin / std::min(width_, height_) / view_.zoom;
+        const glm::dvec2 delta = cursor_ - panStart_;
+        view_.pan = panAtStart_ + glm::vec2(static_cast<float>(-delta.x * scale), static_cast<float>(delta.y * scale));
+        return true;
+      }
+      return false;
+    }
+    case InputType::MouseButton: {
+      cursor_ = {e.x, e.y};
+      const bool press = e.action == GLFW_PRESS;
+      if (e.button == GLFW_MOUSE_BUTTON_LEFT) {
+        if (press && !hudWantsMouse && !panning_) {
+          shift_ = shift_ || (e.mods & GLFW_MOD_SHIFT);
+          dragConstraint_ = heldConstraint();
+          arcball_.beginDrag(glm::vec2(cursor_), view_.orientation, dragConstraint_);
+          return false;
+        }
+        if (!press && arcball_.dragging()) {
+          view_.orientation = arcball_.dragTo(glm::vec2(cursor_));
+          arcball_.endDrag();
+          return true;
+        }
+      } else if (e.button == GLFW_MOUSE_BUTTON_RIGHT || e.button == GLFW_MOUSE_BUTTON_MIDDLE) {
+        if (press && !hudWantsMouse && !arcball_.dragging()) {
+          panning_ = true;
+          panStart_ = cursor_;
+          panAtStart_ = view_.pan;
+        } else if (!press) {
+          panning_ = false;
+        }
+      }
+      return false;
+    }
+    case InputType::Key: {
+      const bool down = e.action != GLFW_RELEASE;
+      switch (e.key) {  // held keys are tracked even while the HUD types, so none stays stuck
+        case GLFW_KEY_X: keyX_ = down; break;
+        case GLFW_KEY_Y: keyY_ = down; break;
+        case GLFW_KEY_Z: keyZ_ = down; break;
+        case GLFW_KEY_LEFT_SHIFT:
+        case GLFW_KEY_RIGHT_SHIFT: shift_ = down; break;
+        default: break;
+      }
+      restartDragIfConstraintChanged();
+      if (e.action != GLFW_PRESS || hudWantsKeyboard) return false;
+      switch (e.key) {
+        case GLFW_KEY_R:
+          if (arcball_.dragging()) arcball_.endDrag();
+          panning_ = false;
+          view_ = initial_;
+          return true;
+        case GLFW_KEY_F: resetFraming(); return true;
+        case GLFW_KEY_O:
+          view_.projection = view_.projection == Projection::Perspective ? Projection::Orthographic : Projection::Perspective;
+          return true;
+        case GLFW_KEY_S: screenshot_ = true; return false;
+        case GLFW_KEY_H: helpVisible_ = !helpVisible_; return true;
+        case GLFW_KEY_ESCAPE:
+        case GLFW_KEY_Q: quit_ = true; return false;
+        default: return false;
+      }
+    }
+    case InputType::Scroll: {
+      if (hudWantsMouse || e.y == 0) return false;
+      view_.zoom = std::clamp(view_.zoom * std::pow(kZoomStep, static_cast<float>(e.y)), kMinZoom, kMaxZoom);
+      return true;
+    }
+    case InputType::Resize: {
+      width_ = e.width;
+      height_ = e.height;
+      arcball_.setViewport(width_, height_);
+      return true;
+    }
+    case InputType::Drop: dropped_.insert(dropped_.end(), e.paths.begin(), e.paths.end()); return false;
+  }
+  return false;
+}
+
+}  // namespace quatview

@@ -1,0 +1,60 @@
+#pragma once
+// What the viewer does with input, apart from any window or GL: the arcball drag, zoom, pan, and the
+// keys. Live events and replayed events go through the same handle(), so a replay is exact.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/arcball.h"
+#include "host/input_event.h"
+#include "render/renderer.h"
+
+namespace quatview {
+
+// The controls, as listed by `quatview view --help` and the help overlay (H).
+extern const char* const kViewerControls;
+
+// How far scroll zooms and where it stops.
+inline constexpr float kZoomStep = 1.1f;  // per scroll notch
+inline constexpr float kMinZoom = 0.2f, kMaxZoom = 20.0f;
+
+class ViewerController {
+ public:
+  // `initial` is what R returns to; the window is width x height screen coordinates.
+  ViewerController(const ViewSettings& initial, int width, int height);
+
+  // Applies one event; true when the picture may have changed. While the HUD has the mouse or the
+  // keyboard (typing in a field), those events are left to it.
+  bool handle(const InputEvent& event, bool hudWantsMouse = false, bool hudWantsKeyboard = false);
+
+  const ViewSettings& view() const { return view_; }
+  void setOrientation(const glm::quat& orientation);  // unit; e.g. typed into the HUD
+  void resetFraming();                                 // zoom 1, no pan (F, and after loading a model)
+  bool dragging() const { return arcball_.dragging(); }
+  glm::vec3 constraintAxis() const { return arcball_.constraintAxis(); }
+  bool helpVisible() const { return helpVisible_; }
+
+  // One-shot requests the loop acts on.
+  bool takeQuitRequest() { return std::exchange(quit_, false); }
+  bool takeScreenshotRequest() { return std::exchange(screenshot_, false); }
+  std::vector<std::string> takeDroppedPaths() { return std::exchange(dropped_, {}); }
+
+ private:
+  ArcballConstraint heldConstraint() const;
+  void restartDragIfConstraintChanged();
+
+  ViewSettings initial_, view_;
+  Arcball arcball_;
+  int width_, height_;
+  glm::dvec2 cursor_{0.0};
+  bool panning_ = false;
+  glm::dvec2 panStart_{0.0};
+  glm::vec2 panAtStart_{0.0f};
+  bool keyX_ = false, keyY_ = false, keyZ_ = false, shift_ = false;
+  ArcballConstraint dragConstraint_ = ArcballConstraint::None;
+  bool helpVisible_ = false;
+  bool quit_ = false, screenshot_ = false;
+  std::vector<std::string> dropped_;
+};
+
+}  // namespace quatview

@@ -1,0 +1,30 @@
+#pragma once
+// Input events as the viewer sees them, whether they come live from the window or from a recording.
+// Key and button numbers are GLFW's (stable across GLFW versions), so recordings stay readable.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace quatview {
+
+enum class InputType { CursorMove, MouseButton, Key, Scroll, Resize, Drop };
+
+struct InputEvent {
+  std::uint64_t frame = 0;  // the frame before which the event was handled
+  InputType type = InputType::CursorMove;
+  double x = 0, y = 0;      // CursorMove: window coordinates (y down); Scroll: offsets
+  int button = 0;           // MouseButton: GLFW_MOUSE_BUTTON_*
+  int key = 0;              // Key: GLFW_KEY_*
+  int action = 0;           // MouseButton/Key: GLFW_PRESS (1), GLFW_RELEASE (0), GLFW_REPEAT (2)
+  int mods = 0;             // MouseButton/Key: GLFW_MOD_* bits
+  int width = 0, height = 0;  // Resize: window size in screen coordinates
+  std::vector<std::string> paths;  // Drop
+};
+
+// A recorded session: the window size it started with and its events in order.
+struct InputRecording {
+  int width = 0, height = 0;
+  std::vector<InputEvent> events;
+};
+
+}  // namespace quatview

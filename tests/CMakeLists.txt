@@ -25,6 +25,7 @@ quatview_unit_test(arcball_test SOURCES arcball_test.cpp LIBS quatview_core)
 
 quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene NEEDS_MODELS)
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_app)
+quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_app)
 
 # The models the tests generate (assets/generate_models.py), written once per run.
 set(QUATVIEW_MODELS ${CMAKE_CURRENT_BINARY_DIR}/models)

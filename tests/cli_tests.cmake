@@ -90,3 +90,14 @@ add_test(NAME render.deterministic
          COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DMODEL=${QUATVIEW_MODELS}/hierarchy_textured.gltf
                  -DOUTPUT_DIR=${OUT} -P ${CMAKE_CURRENT_SOURCE_DIR}/deterministic_test.cmake)
 set_tests_properties(render.deterministic PROPERTIES FIXTURES_REQUIRED models)
+
+# The viewer without a display: exit 2 and advice, no crash.
+add_test(NAME cli.view_without_display
+         COMMAND ${CMAKE_COMMAND} -DEXPECT_EXIT=2 -DONE_LINE=ON
+                 "-DEXPECT_STDERR=^quatview: error: view: no display to open a window on \\(DISPLAY is not set\\); render offscreen with `quatview render MODEL -o OUT.png`, or run the window under a virtual X server: `xvfb-run -a quatview view MODEL`\n$"
+                 "-DCOMMAND=${CMAKE_COMMAND};-E;env;--unset=DISPLAY;--unset=WAYLAND_DISPLAY;$<TARGET_FILE:quatview>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+quatview_cli_test(view_bad_replay EXIT 2 ONE_LINE ARGS view --replay ${DATA}/invalid_json.gltf
+  STDERR "invalid_json.gltf: invalid JSON: ")
+quatview_cli_test(view_benchmark_needs_replay EXIT 2 ONE_LINE ARGS view --benchmark
+  STDERR "--benchmark: needs --replay EVENTS.json to time")

@@ -52,6 +52,7 @@ std::optional<glm::quat> Hud::draw(const HudInfo& info, const glm::quat& orienta
     ImGui::Separator();
     // The fields follow the model until the user edits one; Enter applies it.
     const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue;
+    ImGui::PushItemWidth(ImGui::GetFontSize() * 22);
     if (ImGui::InputFloat4("w x y z", typedQuaternion_, "%.5f", flags)) {
       if (const auto q = normalizedRotation(glm::quat(typedQuaternion_[0], typedQuaternion_[1], typedQuaternion_[2],
                                                       typedQuaternion_[3])))
@@ -71,7 +72,8 @@ std::optional<glm::quat> Hud::draw(const HudInfo& info, const glm::quat& orienta
       typedAxisAngle_[2] = current.axis.z;
       typedAxisAngle_[3] = glm::degrees(current.radians);
     }
-    ImGui::TextDisabled("H: help");
+    ImGui::PopItemWidth();
+    ImGui::TextDisabled("Enter applies a typed orientation.  H: help");
     ImGui::End();
   }
   if (!info.error.empty()) {

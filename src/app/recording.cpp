@@ -24,7 +24,13 @@ Json toJson(const InputEvent& e) {
   switch (e.type) {
     case InputType::CursorMove:
     case InputType::Scroll: j["x"] = e.x; j["y"] = e.y; break;
-    case InputType::MouseButton: j["button"] = e.button; j["action"] = e.action; j["mods"] = e.mods; break;
+    case InputType::MouseButton:
+      j["x"] = e.x;  // where the press or release happened
+      j["y"] = e.y;
+      j["button"] = e.button;
+      j["action"] = e.action;
+      j["mods"] = e.mods;
+      break;
     case InputType::Key: j["key"] = e.key; j["action"] = e.action; j["mods"] = e.mods; break;
     case InputType::Resize: j["width"] = e.width; j["height"] = e.height; break;
     case InputType::Drop: j["paths"] = e.paths; break;
@@ -65,6 +71,8 @@ InputEvent fromJson(const Json& j, const std::string& where, const std::string& 
       e.y = field<double>(j, "y", where, path);
       break;
     case InputType::MouseButton:
+      e.x = field<double>(j, "x", where, path);
+      e.y = field<double>(j, "y", where, path);
       e.button = field<int>(j, "button", where, path);
       e.action = field<int>(j, "action", where, path);
       e.mods = field<int>(j, "mods", where, path);

@@ -1,0 +1,223 @@
+// The viewer's input handling without a window: events in, view settings out. Live and replayed
+// input both go through ViewerController::handle, so these are also the rules of a replay.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app/recording.h"
+#include "app/viewer.h"
+#include "core/error.h"
+#include "core/rotation.h"
+
+using namespace quatview;
+
+namespace {
+
+InputEvent cursor(double x, double y) {
+  InputEvent e;
+  e.type = InputType::CursorMove;
+  e.x = x;
+  e.y = y;
+  return e;
+}
+InputEvent button(int b, int action, double x, double y, int mods = 0) {
+  InputEvent e;
+  e.type = InputType::MouseButton;
+  e.button = b;
+  e.action = action;
+  e.x = x;
+  e.y = y;
+  e.mods = mods;
+  return e;
+}
+InputEvent key(int k, int action) {
+  InputEvent e;
+  e.type = InputType::Key;
+  e.key = k;
+  e.action = action;
+  return e;
+}
+InputEvent scroll(double y) {
+  InputEvent e;
+  e.type = InputType::Scroll;
+  e.y = y;
+  return e;
+}
+
+void drag(ViewerController& v, glm::vec2 from, glm::vec2 to, int steps = 8) {
+  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, from.x, from.y));
+  for (int i = 1; i <= steps; ++i) {
+    const glm::vec2 p = from + (to - from) * (static_cast<float>(i) / static_cast<float>(steps));
+    v.handle(cursor(p.x, p.y));
+  }
+  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, to.x, to.y));
+}
+
+}  // namespace
+
+TEST(Viewer, DragIsTheArcballFromTheStart) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  drag(v, {400, 300}, {520, 250});
+  const glm::quat expected = arcballDragResult(glm::quat(1, 0, 0, 0), 800, 600, {400, 300}, {520, 250});
+  EXPECT_LT(angleBetween(v.view().orientation, expected), 1e-6f);
+  // Dragging right turned the front (+Z) towards +X.
+  EXPECT_GT((v.view().orientation * glm::vec3(0, 0, 1)).x, 0.3f);
+}
+
+TEST(Viewer, SecondDragStartsFromTheFirstsResult) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  drag(v, {400, 300}, {500, 300});
+  const glm::quat first = v.view().orientation;
+  drag(v, {400, 300}, {400, 200});
+  const glm::quat expected = arcballDragResult(first, 800, 600, {400, 300}, {400, 200});
+  EXPECT_LT(angleBetween(v.view().orientation, expected), 1e-6f);
+}
+
+TEST(Viewer, HeldAxisKeyConstrainsTheDrag) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  v.handle(key(GLFW_KEY_X, GLFW_PRESS));
+  drag(v, {400, 300}, {520, 220});
+  v.handle(key(GLFW_KEY_X, GLFW_RELEASE));
+  const AxisAngle aa = toAxisAngle(v.view().orientation);
+  EXPECT_NEAR(std::abs(aa.axis.x), 1.0f, 1e-5f);
+  const glm::quat expected =
+      arcballDragResult(glm::quat(1, 0, 0, 0), 800, 600, {400, 300}, {520, 220}, ArcballConstraint::X);
+  EXPECT_LT(angleBetween(v.view().orientation, expected), 1e-6f);
+}
+
+TEST(Viewer, ShiftSnapsToTheNearestAxis) {
+  ViewerController w(ViewSettings{}, 800, 600);
+  w.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 400, 100, GLFW_MOD_SHIFT));
+  w.handle(cursor(430, 60));
+  EXPECT_NE(w.constraintAxis(), glm::vec3(0.0f));
+  w.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 430, 60));
+  const AxisAngle aa = toAxisAngle(w.view().orientation);
+  const float largest = std::max({std::abs(aa.axis.x), std::abs(aa.axis.y), std::abs(aa.axis.z)});
+  EXPECT_NEAR(largest, 1.0f, 1e-5f);
+}
+
+TEST(Viewer, ResetZoomPanProjectionAndRequests) {
+  ViewSettings start;
+  start.orientation = rotationFromAxisAngle({0, 1, 0}, 0.5f);
+  ViewerController v(start, 800, 600);
+  drag(v, {400, 300}, {600, 300});
+  for (int i = 0; i < 100; ++i) v.handle(scroll(1));
+  EXPECT_FLOAT_EQ(v.view().zoom, kMaxZoom);
+  for (int i = 0; i < 200; ++i) v.handle(scroll(-1));
+  EXPECT_FLOAT_EQ(v.view().zoom, kMinZoom);
+  v.handle(button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_PRESS, 400, 300));
+  v.handle(cursor(500, 300));
+  v.handle(button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_RELEASE, 500, 300));
+  EXPECT_LT(v.view().pan.x, 0.0f);  // the camera moved left, so the model follows the cursor right
+  EXPECT_TRUE(v.handle(key(GLFW_KEY_O, GLFW_PRESS)));
+  EXPECT_EQ(v.view().projection, Projection::Orthographic);
+  EXPECT_TRUE(v.handle(key(GLFW_KEY_F, GLFW_PRESS)));
+  EXPECT_FLOAT_EQ(v.view().zoom, 1.0f);
+  EXPECT_EQ(v.view().pan, glm::vec2(0.0f));
+  EXPECT_TRUE(v.handle(key(GLFW_KEY_R, GLFW_PRESS)));
+  EXPECT_LT(angleBetween(v.view().orientation, start.orientation), 1e-7f);
+  EXPECT_EQ(v.view().projection, Projection::Perspective);
+  v.handle(key(GLFW_KEY_S, GLFW_PRESS));
+  EXPECT_TRUE(v.takeScreenshotRequest());
+  EXPECT_FALSE(v.takeScreenshotRequest());
+  v.handle(key(GLFW_KEY_Q, GLFW_PRESS));
+  EXPECT_TRUE(v.takeQuitRequest());
+}
+
+TEST(Viewer, HudKeepsTheMouseAndTheKeyboard) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 400, 300), /*hudWantsMouse=*/true);
+  v.handle(cursor(600, 300));
+  EXPECT_FALSE(v.dragging());
+  EXPECT_LT(angleBetween(v.view().orientation, glm::quat(1, 0, 0, 0)), 1e-7f);
+  v.handle(key(GLFW_KEY_Q, GLFW_PRESS), false, /*hudWantsKeyboard=*/true);  // typing a q into a field
+  EXPECT_FALSE(v.takeQuitRequest());
+}
+
+TEST(Viewer, ResizeChangesTheBallNotTheOrientation) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  drag(v, {400, 300}, {450, 320});
+  const glm::quat before = v.view().orientation;
+  InputEvent resize;
+  resize.type = InputType::Resize;
+  resize.width = 300;
+  resize.height = 900;
+  EXPECT_TRUE(v.handle(resize));
+  EXPECT_LT(angleBetween(v.view().orientation, before), 1e-7f);
+  drag(v, {150, 450}, {250, 450});  // the ball is now centred at (150, 450) with radius 150
+  const glm::quat expected = arcballDragResult(before, 300, 900, {150, 450}, {250, 450});
+  EXPECT_LT(angleBetween(v.view().orientation, expected), 1e-6f);
+}
+
+TEST(Viewer, DropsAreQueuedForTheLoop) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  InputEvent drop;
+  drop.type = InputType::Drop;
+  drop.paths = {"a.glb", "b.gltf"};
+  EXPECT_FALSE(v.handle(drop));
+  EXPECT_EQ(v.takeDroppedPaths(), (std::vector<std::string>{"a.glb", "b.gltf"}));
+  EXPECT_TRUE(v.takeDroppedPaths().empty());
+}
+
+TEST(Recording, RoundTripsEveryEventType) {
+  InputRecording r{640, 480, {}};
+  r.events.push_back(cursor(10.5, 20.25));
+  r.events.push_back(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 10.5, 20.25, GLFW_MOD_SHIFT));
+  r.events.push_back(key(GLFW_KEY_X, GLFW_PRESS));
+  r.events.push_back(scroll(-2));
+  InputEvent resize;
+  resize.type = InputType::Resize;
+  resize.width = 320;
+  resize.height = 200;
+  resize.frame = 3;
+  r.events.push_back(resize);
+  InputEvent drop;
+  drop.type = InputType::Drop;
+  drop.paths = {"/tmp/x y.glb"};
+  drop.frame = 4;
+  r.events.push_back(drop);
+  const std::string path = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/roundtrip.json";
+  writeRecording(path, r);
+  const InputRecording back = readRecording(path);
+  EXPECT_EQ(back.width, 640);
+  EXPECT_EQ(back.height, 480);
+  ASSERT_EQ(back.events.size(), r.events.size());
+  for (std::size_t i = 0; i < r.events.size(); ++i) {
+    EXPECT_EQ(back.events[i].type, r.events[i].type);
+    EXPECT_EQ(back.events[i].frame, r.events[i].frame);
+    EXPECT_EQ(back.events[i].x, r.events[i].x);
+    EXPECT_EQ(back.events[i].y, r.events[i].y);
+    EXPECT_EQ(back.events[i].button, r.events[i].button);
+    EXPECT_EQ(back.events[i].key, r.events[i].key);
+    EXPECT_EQ(back.events[i].action, r.events[i].action);
+    EXPECT_EQ(back.events[i].mods, r.events[i].mods);
+    EXPECT_EQ(back.events[i].width, r.events[i].width);
+    EXPECT_EQ(back.events[i].paths, r.events[i].paths);
+  }
+}
+
+TEST(Recording, ErrorsNameTheEventAndField) {
+  const std::string path = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/bad_recording.json";
+  const auto errorOf = [&](const std::string& json) {
+    std::ofstream(path) << json;
+    try {
+      readRecording(path);
+    } catch (const InputError& e) {
+      return e.where() + ": " + e.reason();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"cursor","x":1}]})"), "events[0].y: is missing");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"spin"}]})"),
+            "events[0].type: \"spin\" is not cursor, button, key, scroll, resize or drop");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":2,"type":"scroll","x":0,"y":1},{"frame":1,"type":"scroll","x":0,"y":1}]})"),
+            "events[1].frame: frames must not decrease");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"key","key":"x","action":1,"mods":0}]})"),
+            "events[0].key: must be an integer");
+  EXPECT_EQ(errorOf(R"({"window":[0,10],"events":[]})"), "window: size must be 1-16384");
+  EXPECT_EQ(errorOf(R"({"events":[]})"), "window: must be [width, height]");
+  EXPECT_EQ(errorOf(R"([1,2])"), "events: a recording is an object with an \"events\" array");
+}

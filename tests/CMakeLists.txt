@@ -26,6 +26,7 @@ quatview_unit_test(arcball_test SOURCES arcball_test.cpp LIBS quatview_core)
 quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene NEEDS_MODELS)
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_app)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_app)
+quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_app)
 
 # The models the tests generate (assets/generate_models.py), written once per run.
 set(QUATVIEW_MODELS ${CMAKE_CURRENT_BINARY_DIR}/models)
@@ -91,3 +92,17 @@ add_test(NAME render.quarter_degree_is_caught
 quatview_render_test(axes_yaw_30 MODEL ${AXES} ARGS --axis-angle 0,1,0,30)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
+
+# Sequences: frame k equals a single render at its orientation; the first and last are the keys.
+function(quatview_sequence_test name frames)
+  cmake_parse_arguments(T "" "" "ARGS;FIRST_ARGS;LAST_ARGS" ${ARGN})
+  add_test(NAME sequence.${name}
+           COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DOUTPUT_DIR=${QUATVIEW_TEST_OUTPUT_DIR}
+                   -DNAME=${name} -DFRAMES=${frames} "-DARGS=${T_ARGS}" "-DFIRST_ARGS=${T_FIRST_ARGS}"
+                   "-DLAST_ARGS=${T_LAST_ARGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/sequence_test.cmake)
+  set_tests_properties(sequence.${name} PROPERTIES LABELS render)
+endfunction()
+quatview_sequence_test(keyframes 7 ARGS --keyframes ${CMAKE_CURRENT_SOURCE_DIR}/data/keys_three.json --frames 7
+                       FIRST_ARGS --orientation 1,0,0,0 LAST_ARGS --axis-angle 0,1,0,120)
+quatview_sequence_test(turntable 12 ARGS --turntable 12 --axis 1,1,0 --axis-angle 0,1,0,30
+                       FIRST_ARGS --axis-angle 0,1,0,30)

@@ -1,5 +1,7 @@
 #include "app/commands.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <future>
 #include <memory>
@@ -7,10 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/keyframe_file.h"
+#include "app/sequence.h"
 #include "core/error.h"
 #include "core/rotation.h"
 #include "host/offscreen_host.h"
 #include "image/image.h"
+#include "image/png_write_queue.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 
@@ -58,6 +63,15 @@ void printWarning(const std::string& path, const std::string& text) {
 }
 
 int runRender(const RenderOptions& options) {
+  // Bad input is reported before any GL work: the track first, the model while the context is made.
+  std::optional<KeyframeTrack> track;
+  if (!options.keyframes.empty()) {
+    std::vector<std::string> warnings;
+    track = readKeyframes(options.keyframes, warnings);
+    for (const std::string& w : warnings) printWarning(options.keyframes, w);
+  }
+  const std::vector<glm::quat> orientations = sequenceOrientations(options, track ? &*track : nullptr);
+
   // Load the model on the second core while this one makes the context and compiles the shaders.
   auto loading = std::async(std::launch::async, loadModel, options.model);
   std::unique_ptr<OffscreenHost> host;
@@ -71,8 +85,32 @@ int runRender(const RenderOptions& options) {
   }
   const LoadedScene loaded = loading.get();
   renderer->setScene(loaded.scene);
-  renderer->render(options.view, options.width, options.height);
-  writeImageOrThrow(options.output, renderer->readPixels());
+
+  if (!options.sequence()) {
+    renderer->render(options.view, options.width, options.height);
+    writeImageOrThrow(options.output, renderer->readPixels());
+    return kExitOk;
+  }
+  // One context, one load: frame k+1 renders while frame k is encoded on the other core.
+  const bool progress = isatty(STDERR_FILENO);
+  PngWriteQueue queue;
+  ViewSettings view = options.view;
+  const int count = static_cast<int>(orientations.size());
+  try {
+    for (int k = 0; k < count; ++k) {
+      view.orientation = orientations[k];
+      renderer->render(view, options.width, options.height);
+      const std::string path = framePath(options.output, k);
+      queue.push(path, renderer->readPixels());
+      std::cout << path << " " << formatWxyz(orientations[k]) << "\n";
+      if (progress) std::cerr << "\rquatview: frame " << (k + 1) << "/" << count << std::flush;
+    }
+    queue.finish();
+  } catch (const ImageError& e) {
+    if (progress) std::cerr << "\n";
+    throw SystemError(std::string(e.what()));  // "PATH: reason"
+  }
+  if (progress) std::cerr << "\n";
   return kExitOk;
 }
 

@@ -1,6 +1,8 @@
 #include "app/hud.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -30,11 +32,52 @@ Hud::~Hud() {
 bool Hud::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool Hud::wantsKeyboard() const { return ImGui::GetIO().WantTextInput; }
 
-std::optional<glm::quat> Hud::draw(const HudInfo& info, const glm::quat& orientation) {
+// The keys as a list and a time line with the play head; a click on either jumps to that key.
+void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
+  const KeyframeTrack& track = *info.track;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(10, display.y - 10), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  ImGui::Begin("keyframes", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::Text("%zu keys, %.2f s, %s%s   t = %.2f s %s", track.size(), track.duration(),
+              track.interpolation() == Interpolation::Squad ? "squad" : "slerp", track.loops() ? ", loop" : "",
+              info.playTime, info.playing ? "(playing)" : "");
+  // Time line: markers at the keys, the play head as a line.
+  const float width = ImGui::GetFontSize() * 24, height = ImGui::GetFontSize() * 1.4f;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(60, 60, 70, 255), 3.0f);
+  const double span = track.duration() > 0 ? track.duration() : 1.0;
+  const auto xOf = [&](double t) { return origin.x + 6 + static_cast<float>((t - track.startTime()) / span) * (width - 12); };
+  for (std::size_t i = 0; i < track.size(); ++i) {
+    const float x = xOf(track.keys()[i].time);
+    ImGui::SetCursorScreenPos(ImVec2(x - 5, origin.y));
+    ImGui::PushID(static_cast<int>(i));
+    if (ImGui::InvisibleButton("key", ImVec2(10, height))) actions.jumpToKey = i;
+    ImGui::PopID();
+    const bool hovered = ImGui::IsItemHovered();
+    draw->AddRectFilled(ImVec2(x - 3, origin.y + 3), ImVec2(x + 3, origin.y + height - 3),
+                        hovered ? IM_COL32(255, 220, 120, 255) : IM_COL32(230, 180, 60, 255));
+  }
+  const float head = xOf(std::clamp(info.playTime, track.startTime(), track.endTime()));
+  draw->AddLine(ImVec2(head, origin.y), ImVec2(head, origin.y + height), IM_COL32(120, 200, 255, 255), 2.0f);
+  ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + height + 4));
+  for (std::size_t i = 0; i < track.size(); ++i) {
+    const Keyframe& k = track.keys()[i];
+    char label[128];
+    std::snprintf(label, sizeof label, "%2zu  %6.2f s   %+.4f %+.4f %+.4f %+.4f", i, k.time, k.orientation.w,
+                  k.orientation.x, k.orientation.y, k.orientation.z);
+    if (ImGui::Selectable(label)) actions.jumpToKey = i;
+  }
+  ImGui::End();
+}
+
+HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
-  std::optional<glm::quat> typed;
+  HudActions actions;
+  std::optional<glm::quat>& typed = actions.typedOrientation;
 
   if (info.showStats) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
@@ -90,9 +133,10 @@ std::optional<glm::quat> Hud::draw(const HudInfo& info, const glm::quat& orienta
     ImGui::TextUnformatted(kViewerControls);
     ImGui::End();
   }
+  if (info.showStats && info.track && !info.track->empty()) drawKeyframes(info, actions);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  return typed;
+  return actions;
 }
 
 }  // namespace quatview

@@ -8,6 +8,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/keyframes.h"
+
 struct GLFWwindow;
 
 namespace quatview {
@@ -20,6 +22,15 @@ struct HudInfo {
   std::string error;             // the last failed load, shown until the next success
   bool showStats = true;         // false with --no-hud
   bool showHelp = false;
+  const KeyframeTrack* track = nullptr;  // listed with a time line when it has keys
+  double playTime = 0;           // seconds, the play head
+  bool playing = false;
+};
+
+// What the user did in the HUD this frame.
+struct HudActions {
+  std::optional<glm::quat> typedOrientation;  // a quaternion or axis-angle typed and confirmed
+  std::optional<std::size_t> jumpToKey;       // a key clicked in the list or on the time line
 };
 
 class Hud {
@@ -31,12 +42,13 @@ class Hud {
 
   bool wantsMouse() const;     // the pointer is over a HUD window
   bool wantsKeyboard() const;  // a HUD text field is being edited
-  // Draws over the default framebuffer; returns an orientation the user typed and confirmed.
-  std::optional<glm::quat> draw(const HudInfo& info, const glm::quat& orientation);
+  // Draws over the default framebuffer.
+  HudActions draw(const HudInfo& info, const glm::quat& orientation);
 
  private:
   float typedQuaternion_[4] = {1, 0, 0, 0};  // w, x, y, z
   float typedAxisAngle_[4] = {0, 1, 0, 0};   // x, y, z, degrees
+  void drawKeyframes(const HudInfo& info, HudActions& actions);
 };
 
 }  // namespace quatview

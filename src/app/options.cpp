@@ -1,6 +1,7 @@
 #include "app/options.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -39,7 +40,8 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--record", "EVENTS.json", "write every input event, with its frame number, on exit"},
         {"--replay", "EVENTS.json", "play recorded events back frame by frame instead of live input"},
         {"--screenshot", "OUT.png", "save the last frame of the replay (or the first frame) without the HUD, and exit"},
-        {"--benchmark", nullptr, "with --replay: print mean and 99th percentile frame time, and exit"}}},
+        {"--benchmark", nullptr, "with --replay: print mean and 99th percentile frame time, and exit"},
+        {"--keyframes", "KEYS.json", "load a keyframe track at start (Space plays it); Ctrl+S writes it back"}}},
       {"render", "quatview render [MODEL] -o OUT.png [options]",
        "Render MODEL (default: the bundled model) offscreen with OSMesa to a PNG. No display needed.",
        {{"-o", "OUT.png", "output PNG (required); same input and flags give the same bytes"},
@@ -47,7 +49,11 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--orientation", "W,X,Y,Z", "model orientation as a quaternion, scalar first (normalised with a warning)"},
         {"--axis-angle", "X,Y,Z,DEG", "model orientation as a turn of DEG degrees about the axis X,Y,Z"},
         {"--projection", "perspective|ortho", "camera projection (default perspective, 45 degree vertical field of view)"},
-        {"--background", "R,G,B", "background colour, sRGB 0-1 (default 0.16,0.17,0.19)"}}},
+        {"--background", "R,G,B", "background colour, sRGB 0-1 (default 0.16,0.17,0.19)"},
+        {"--keyframes", "KEYS.json", "render a sequence sampled from this keyframe track (with --frames)"},
+        {"--frames", "N", "frames evenly spaced from the first to the last key time, both included"},
+        {"--turntable", "N", "render N frames of a full turn (no repeated last frame), after the orientation flags"},
+        {"--axis", "X,Y,Z", "the turntable's axis in view space (default 0,1,0)"}}},
       {"compare", "quatview compare ACTUAL.png REFERENCE.png [options]",
        "Compare two PNGs; exit 0 when they match, 1 when they differ, 2 when unreadable or of different sizes.",
        {{"--diff", "DIFF.png", "write an image that shows the differing pixels in magenta"},
@@ -204,19 +210,69 @@ bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSetti
   } else {
     return false;
   }
-  // Products of unit quaternions drift by rounding only.
-  view.orientation = glm::normalize(view.orientation);
+  // Products of unit quaternions drift by rounding only; a single flag's value is kept exactly.
+  view.orientation = *unitRotation(view.orientation);
   return true;
+}
+
+int parseCount(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || v < 1 || v > 1000000)
+    throw InputError("", flag, "\"" + text + "\" is not a whole number from 1 to 1000000");
+  return static_cast<int>(v);
+}
+
+// A printf pattern with exactly one integer conversion (%d, %4d, %04d) and otherwise only %%.
+bool isFramePattern(const std::string& pattern) {
+  int conversions = 0;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') continue;
+    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+    if (j >= pattern.size() || pattern[j] != 'd' || j - i > 4) return false;
+    ++conversions;
+    i = j;
+  }
+  return conversions == 1;
 }
 
 RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings) {
   RenderOptions o;
   o.model = modelArgument(raw, "render");
+  bool rotated = false;
   for (const auto& [flag, value] : raw.options) {
-    if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
-    if (flag == "-o") o.output = value;
+    if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) {
+      rotated = rotated || flag == "--orientation" || flag == "--axis-angle";
+      continue;
+    }
+    if (flag == "-o") {
+      o.output = value;
+    } else if (flag == "--keyframes") {
+      o.keyframes = value;
+    } else if (flag == "--frames") {
+      o.frames = parseCount(flag, value);
+    } else if (flag == "--turntable") {
+      o.turntable = parseCount(flag, value);
+    } else if (flag == "--axis") {
+      const auto v = parseNumbers(flag, value, 3, "X,Y,Z");
+      if (v[0] == 0 && v[1] == 0 && v[2] == 0) throw InputError("", flag, "\"" + value + "\" is a zero axis");
+      o.turntableAxis = glm::normalize(glm::vec3(glm::dvec3(v[0], v[1], v[2])));
+    }
   }
   if (o.output.empty()) throw InputError("", "-o", "render needs an output file: -o OUT.png");
+  if (!o.keyframes.empty() && o.turntable) throw InputError("", "--turntable", "cannot be combined with --keyframes");
+  if (!o.keyframes.empty() && rotated)
+    throw InputError("", "--keyframes", "the track sets the orientation; drop --orientation/--axis-angle");
+  if (!o.keyframes.empty() && !o.frames) throw InputError("", "--keyframes", "needs --frames N");
+  if (o.frames && o.keyframes.empty()) throw InputError("", "--frames", "needs --keyframes KEYS.json");
+  if (raw.has("--axis") && !o.turntable) throw InputError("", "--axis", "is the --turntable axis; add --turntable N");
+  if (o.sequence() && !isFramePattern(o.output))
+    throw InputError("", "-o", "\"" + o.output + "\" needs one frame number conversion for a sequence, e.g. frame_%04d.png");
   return o;
 }
 
@@ -230,6 +286,7 @@ ViewOptions parseView(const RawArgs& raw, std::vector<std::string>& warnings) {
     else if (flag == "--replay") o.replay = value;
     else if (flag == "--screenshot") o.screenshot = value;
     else if (flag == "--benchmark") o.benchmark = true;
+    else if (flag == "--keyframes") o.keyframes = value;
   }
   if (o.benchmark && o.replay.empty()) throw InputError("", "--benchmark", "needs --replay EVENTS.json to time");
   return o;
@@ -254,7 +311,7 @@ CompareCommandOptions parseCompare(const RawArgs& raw) {
 glm::quat parseOrientation(const std::string& flag, const std::string& text, std::vector<std::string>& warnings) {
   const auto v = parseNumbers(flag, text, 4, "W,X,Y,Z");
   const glm::quat q(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(v[3]));
-  const auto unit = normalizedRotation(q);
+  const auto unit = unitRotation(q);
   if (!unit) throw InputError("", flag, "\"" + text + "\" is a zero quaternion, which is no rotation");
   const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
   if (std::abs(norm - 1.0) > 1e-6)

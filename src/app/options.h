@@ -18,9 +18,14 @@ enum class CommandKind { Help, Version, View, Render, Compare, Info };
 
 struct RenderOptions {
   std::string model;   // "" for the bundled default model
-  std::string output;  // PNG path, required
+  std::string output;  // PNG path, required; for a sequence a printf pattern with one integer (frame_%04d.png)
   int width = 512, height = 512;  // pixels, 1-16384
   ViewSettings view;  // orientation: the product of every rotation flag, each applied after the previous
+  std::string keyframes;   // --keyframes KEYS.json: a sequence sampled from this track
+  int frames = 0;          // --frames N (>= 1) with --keyframes
+  int turntable = 0;       // --turntable N (>= 1): N frames of a full turn about turntableAxis
+  glm::vec3 turntableAxis{0, 1, 0};  // view space, --axis X,Y,Z
+  bool sequence() const { return !keyframes.empty() || turntable > 0; }
 };
 
 struct ViewOptions {
@@ -32,6 +37,7 @@ struct ViewOptions {
   std::string replay;               // --replay EVENTS.json: play events back instead of live input
   std::string screenshot;           // --screenshot OUT.png: save the last frame (no HUD) and exit
   bool benchmark = false;           // with --replay: print frame-time statistics and exit
+  std::string keyframes;            // --keyframes KEYS.json: loaded at start, written by Ctrl+S
 };
 
 struct CompareCommandOptions {

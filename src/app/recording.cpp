@@ -15,7 +15,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr const char* kTypeNames[] = {"cursor", "button", "key", "scroll", "resize", "drop"};
+constexpr const char* kTypeNames[] = {"cursor", "button", "key", "scroll", "resize", "drop", "tick"};
 
 Json toJson(const InputEvent& e) {
   Json j;
@@ -34,6 +34,7 @@ Json toJson(const InputEvent& e) {
     case InputType::Key: j["key"] = e.key; j["action"] = e.action; j["mods"] = e.mods; break;
     case InputType::Resize: j["width"] = e.width; j["height"] = e.height; break;
     case InputType::Drop: j["paths"] = e.paths; break;
+    case InputType::Tick: j["seconds"] = e.seconds; break;
   }
   return j;
 }
@@ -62,7 +63,7 @@ InputEvent fromJson(const Json& j, const std::string& where, const std::string& 
   const std::string type = field<std::string>(j, "type", where, path);
   const auto known = std::find(std::begin(kTypeNames), std::end(kTypeNames), type);
   if (known == std::end(kTypeNames))
-    throw InputError(path, where + ".type", "\"" + type + "\" is not cursor, button, key, scroll, resize or drop");
+    throw InputError(path, where + ".type", "\"" + type + "\" is not cursor, button, key, scroll, resize, drop or tick");
   e.type = static_cast<InputType>(known - std::begin(kTypeNames));
   switch (e.type) {
     case InputType::CursorMove:
@@ -89,6 +90,10 @@ InputEvent fromJson(const Json& j, const std::string& where, const std::string& 
         throw InputError(path, where, "window size must be 1-16384");
       break;
     case InputType::Drop: e.paths = field<std::vector<std::string>>(j, "paths", where, path); break;
+    case InputType::Tick:
+      e.seconds = field<double>(j, "seconds", where, path);
+      if (e.seconds < 0) throw InputError(path, where + ".seconds", "must not be negative");
+      break;
   }
   return e;
 }
@@ -112,7 +117,7 @@ InputRecording readRecording(const std::string& path) {
   Json j;
   try {
     j = Json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax errors, and numbers like 1e999
     throw InputError(path, "", std::string("invalid JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("events") || !j["events"].is_array())

@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/hud.h"
+#include "app/keyframe_file.h"
 #include "app/recording.h"
 #include "app/viewer.h"
 #include "core/error.h"
@@ -65,6 +66,14 @@ int runView(const ViewOptions& options) {
   if (!options.replay.empty()) replay = readRecording(options.replay);
   std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
   LoadedScene loaded = loadModelWithWarnings(modelPath);
+  // Ctrl+S writes the track back where it came from (a new file when --keyframes names none yet).
+  const std::string keyframesPath = options.keyframes.empty() ? "quatview_keyframes.json" : options.keyframes;
+  std::optional<KeyframeTrack> startTrack;
+  if (!options.keyframes.empty() && std::filesystem::exists(options.keyframes)) {
+    std::vector<std::string> warnings;
+    startTrack = readKeyframes(options.keyframes, warnings);
+    for (const std::string& w : warnings) printWarning(options.keyframes, w);
+  }
 
   const int width = replay ? replay->width : options.width;
   const int height = replay ? replay->height : options.height;
@@ -75,6 +84,8 @@ int runView(const ViewOptions& options) {
 
   const glm::ivec2 windowSize = window.windowSize();
   ViewerController viewer(options.view, windowSize.x, windowSize.y);
+  if (startTrack) viewer.setTrack(std::move(*startTrack));
+  auto lastFrameStart = Clock::now();
   InputRecording recording{windowSize.x, windowSize.y, {}};
   std::size_t nextReplayed = 0;
   std::uint64_t frame = 0;
@@ -87,10 +98,20 @@ int runView(const ViewOptions& options) {
 
   while (!window.shouldClose()) {
     const bool replaying = replay && nextReplayed < replay->events.size();
-    if (redraw || replaying) window.pollEvents();
+    if (redraw || replaying || viewer.playing()) window.pollEvents();
     else window.waitEvents();  // idle: no CPU until something happens
 
     std::vector<InputEvent> events = window.takeEvents();
+    const auto now = Clock::now();
+    if (viewer.playing() && (!replay || replayDone)) {
+      // The animation's clock, as an event so that recordings replay it exactly. A stall (a dragged
+      // window, a breakpoint) does not jump the animation by more than 0.1 s.
+      InputEvent tick;
+      tick.type = InputType::Tick;
+      tick.seconds = std::min(std::chrono::duration<double>(now - lastFrameStart).count(), 0.1);
+      events.push_back(tick);
+    }
+    lastFrameStart = now;
     if (replay && !replayDone) {
       // Recorded input replaces live input until the recording ends.
       events.clear();
@@ -123,6 +144,14 @@ int runView(const ViewOptions& options) {
       }
       redraw = true;
     }
+    if (viewer.takeSaveKeyframesRequest()) {
+      if (viewer.track().empty()) {
+        std::cerr << "quatview: warning: no keyframes to save (K adds one)\n";
+      } else {
+        writeKeyframes(keyframesPath, viewer.track());
+        std::cout << "keyframes: " << keyframesPath << std::endl;
+      }
+    }
     if (viewer.takeQuitRequest()) break;
 
     const bool lastReplayedFrame = replay && !replayDone && nextReplayed == replay->events.size();
@@ -137,11 +166,16 @@ int runView(const ViewOptions& options) {
       info.constraintAxis = viewer.constraintAxis();
       info.error = loadError;
       info.showHelp = viewer.helpVisible();
-      if (const auto typed = hud.draw(info, viewer.view().orientation)) viewer.setOrientation(*typed);
+      info.track = &viewer.track();
+      info.playTime = viewer.playTime();
+      info.playing = viewer.playing();
+      const HudActions actions = hud.draw(info, viewer.view().orientation);
+      if (actions.typedOrientation) viewer.setOrientation(*actions.typedOrientation);
+      if (actions.jumpToKey) viewer.jumpToKey(*actions.jumpToKey);
+      redraw = actions.typedOrientation || actions.jumpToKey;
       window.swapBuffers();
       frameTimes.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
       ++frame;
-      redraw = false;
     }
     if (viewer.takeScreenshotRequest()) {
       const std::string path = nextScreenshotPath();

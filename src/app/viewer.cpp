@@ -20,6 +20,11 @@ const char* const kViewerControls =
     "F               frame the model (zoom and pan back)\n"
     "O               orthographic / perspective\n"
     "S               save a screenshot PNG (path printed)\n"
+    "K               add the orientation as a keyframe (1 s after the last)\n"
+    "Backspace       remove the last keyframe\n"
+    "Space           play / pause the keyframes (slerp)\n"
+    "L               loop the keyframes on / off\n"
+    "Ctrl+S          save the keyframes (--keyframes FILE, or quatview_keyframes.json)\n"
     "H               this help\n"
     "Esc, Q          quit\n"
     "drop a .gltf/.glb on the window to open it\n";
@@ -38,6 +43,33 @@ void ViewerController::setOrientation(const glm::quat& orientation) {
 void ViewerController::resetFraming() {
   view_.zoom = 1.0f;
   view_.pan = glm::vec2(0.0f);
+}
+
+void ViewerController::setTrack(KeyframeTrack track) {
+  track_ = std::move(track);
+  playing_ = false;
+  if (!track_.empty()) jumpToKey(0);
+}
+
+void ViewerController::jumpToKey(std::size_t index) {
+  if (index >= track_.size()) return;
+  if (arcball_.dragging()) arcball_.endDrag();
+  playing_ = false;
+  playTime_ = track_.keys()[index].time;
+  view_.orientation = track_.keys()[index].orientation;
+}
+
+void ViewerController::togglePlay() {
+  if (track_.empty()) return;
+  if (playing_) {
+    playing_ = false;
+    return;
+  }
+  if (arcball_.dragging()) arcball_.endDrag();
+  // Playing from the end (or from outside the track) starts again at the first key.
+  if (playTime_ >= track_.endTime() || playTime_ < track_.startTime()) playTime_ = track_.startTime();
+  playing_ = true;
+  view_.orientation = track_.sample(playTime_);
 }
 
 ArcballConstraint ViewerController::heldConstraint() const {
@@ -80,6 +112,7 @@ bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudW
       const bool press = e.action == GLFW_PRESS;
       if (e.button == GLFW_MOUSE_BUTTON_LEFT) {
         if (press && !hudWantsMouse && !panning_) {
+          playing_ = false;  // a drag takes over from the animation
           shift_ = shift_ || (e.mods & GLFW_MOD_SHIFT);
           dragConstraint_ = heldConstraint();
           arcball_.beginDrag(glm::vec2(cursor_), view_.orientation, dragConstraint_);
@@ -123,7 +156,21 @@ bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudW
         case GLFW_KEY_O:
           view_.projection = view_.projection == Projection::Perspective ? Projection::Orthographic : Projection::Perspective;
           return true;
-        case GLFW_KEY_S: screenshot_ = true; return false;
+        case GLFW_KEY_S:
+          if (e.mods & GLFW_MOD_CONTROL) saveKeyframes_ = true;
+          else screenshot_ = true;
+          return false;
+        case GLFW_KEY_K:
+          track_.add(track_.empty() ? 0.0 : track_.endTime() + 1.0, view_.orientation);
+          playTime_ = track_.endTime();
+          return true;
+        case GLFW_KEY_BACKSPACE:
+          if (track_.empty()) return false;
+          track_.removeLast();
+          playing_ = playing_ && !track_.empty();
+          return true;
+        case GLFW_KEY_SPACE: togglePlay(); return true;
+        case GLFW_KEY_L: track_.setLoop(!track_.loops()); return true;
         case GLFW_KEY_H: helpVisible_ = !helpVisible_; return true;
         case GLFW_KEY_ESCAPE:
         case GLFW_KEY_Q: quit_ = true; return false;
@@ -142,6 +189,18 @@ bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudW
       return true;
     }
     case InputType::Drop: dropped_.insert(dropped_.end(), e.paths.begin(), e.paths.end()); return false;
+    case InputType::Tick: {
+      if (!playing_ || track_.empty()) return false;
+      playTime_ += e.seconds;
+      if (!track_.loops() && playTime_ >= track_.endTime()) {
+        playTime_ = track_.endTime();
+        playing_ = false;  // clamped at the last key
+      } else if (track_.loops() && track_.duration() > 0) {
+        playTime_ = track_.startTime() + std::fmod(playTime_ - track_.startTime(), track_.duration());
+      }
+      view_.orientation = track_.sample(playTime_);
+      return true;
+    }
   }
   return false;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/arcball.h"
+#include "core/keyframes.h"
 #include "host/input_event.h"
 #include "render/renderer.h"
 
@@ -34,6 +35,14 @@ class ViewerController {
   glm::vec3 constraintAxis() const { return arcball_.constraintAxis(); }
   bool helpVisible() const { return helpVisible_; }
 
+  // Keyframes (K adds, Backspace removes the last, Space plays or pauses, L loops, Ctrl+S saves).
+  const KeyframeTrack& track() const { return track_; }
+  void setTrack(KeyframeTrack track);  // e.g. loaded with --keyframes; shows its first key
+  bool playing() const { return playing_; }
+  double playTime() const { return playTime_; }  // seconds on the track's time line
+  void jumpToKey(std::size_t index);              // clicking a key in the HUD
+  bool takeSaveKeyframesRequest() { return std::exchange(saveKeyframes_, false); }
+
   // One-shot requests the loop acts on.
   bool takeQuitRequest() { return std::exchange(quit_, false); }
   bool takeScreenshotRequest() { return std::exchange(screenshot_, false); }
@@ -41,6 +50,7 @@ class ViewerController {
 
  private:
   ArcballConstraint heldConstraint() const;
+  void togglePlay();
   void restartDragIfConstraintChanged();
 
   ViewSettings initial_, view_;
@@ -53,7 +63,10 @@ class ViewerController {
   bool keyX_ = false, keyY_ = false, keyZ_ = false, shift_ = false;
   ArcballConstraint dragConstraint_ = ArcballConstraint::None;
   bool helpVisible_ = false;
-  bool quit_ = false, screenshot_ = false;
+  bool quit_ = false, screenshot_ = false, saveKeyframes_ = false;
+  KeyframeTrack track_;
+  bool playing_ = false;
+  double playTime_ = 0;
   std::vector<std::string> dropped_;
 };
 

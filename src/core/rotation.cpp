@@ -92,6 +92,12 @@ std::optional<glm::quat> normalizedRotation(const glm::quat& q) {
                      static_cast<float>(n.z));
 }
 
+std::optional<glm::quat> unitRotation(const glm::quat& q) {
+    const double len = glm::length(toDouble(q));
+    if (std::isfinite(len) && std::abs(len - 1.0) <= 1e-6) return q;
+    return normalizedRotation(q);
+}
+
 glm::quat quatFromGltf(const std::array<double, 4>& xyzw) {
     // glTF: [x, y, z, w]; GLM's constructor: (w, x, y, z).
     return glm::quat(static_cast<float>(xyzw[3]), static_cast<float>(xyzw[0]),

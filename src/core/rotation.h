@@ -50,6 +50,10 @@ bool sameRotation(const glm::quat& a, const glm::quat& b, float toleranceRadians
 // q / |q| (norm taken in double); nullopt when |q| is 0, below 1e-12, or not finite.
 std::optional<glm::quat> normalizedRotation(const glm::quat& q);
 
+// Like normalizedRotation, but a q whose norm is already within 1e-6 of 1 comes back bit for bit, so
+// an orientation printed with formatWxyz and read back renders exactly as before.
+std::optional<glm::quat> unitRotation(const glm::quat& q);
+
 // glTF's x,y,z,w array -> glm::quat(w, x, y, z): the ONE place the order is converted.
 // Values are copied as given (not normalised; use normalizedRotation to validate).
 glm::quat quatFromGltf(const std::array<double, 4>& xyzw);

@@ -7,7 +7,9 @@
 
 namespace quatview {
 
-enum class InputType { CursorMove, MouseButton, Key, Scroll, Resize, Drop };
+// Tick is not from a device: the time that passed before a frame while an animation plays, recorded
+// so that a replay of a playing animation is exact.
+enum class InputType { CursorMove, MouseButton, Key, Scroll, Resize, Drop, Tick };
 
 struct InputEvent {
   std::uint64_t frame = 0;  // the frame before which the event was handled
@@ -19,6 +21,7 @@ struct InputEvent {
   int mods = 0;             // MouseButton/Key: GLFW_MOD_* bits
   int width = 0, height = 0;  // Resize: window size in screen coordinates
   std::vector<std::string> paths;  // Drop
+  double seconds = 0;              // Tick: time since the previous frame
 };
 
 // A recorded session: the window size it started with and its events in order.

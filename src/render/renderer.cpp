@@ -76,7 +76,9 @@ struct Renderer::Impl {
   std::unique_ptr<GpuScene> gpu;
   Framebuffers framebuffers;
   GLint samples = 1;
+  bool resolved = false;  // the resolve target holds the last frame
 
+  void resolve();  // the draw target's samples into the resolve target, once per frame
   void drawNodes(const ViewSettings& view, const Camera& camera, bool blendPass);
 };
 
@@ -166,13 +168,22 @@ void Renderer::render(const ViewSettings& view, int width, int height) {
     glDisable(GL_BLEND);
   }
 
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, d.framebuffers.draw());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.framebuffers.resolved());
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  d.resolved = false;  // resolved on demand: a window resolves straight onto its own framebuffer
+}
+
+void Renderer::Impl::resolve() {
+  if (resolved) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers.draw());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers.resolved());
+  glBlitFramebuffer(0, 0, framebuffers.width(), framebuffers.height(), 0, 0, framebuffers.width(),
+                    framebuffers.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  resolved = true;
 }
 
 Image Renderer::readPixels() const {
+  impl_->resolve();
   const Framebuffers& f = impl_->framebuffers;
   Image image(f.width(), f.height());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
@@ -184,10 +195,22 @@ Image Renderer::readPixels() const {
 }
 
 void Renderer::present(int framebufferWidth, int framebufferHeight) const {
-  const Framebuffers& f = impl_->framebuffers;
+  Impl& d = *impl_;
+  const Framebuffers& f = d.framebuffers;
+  const bool sameSize = f.width() == framebufferWidth && f.height() == framebufferHeight;
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  if (sameSize && !d.resolved) {
+    // One full-screen pass instead of two: resolve the samples straight onto the window.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, f.draw());
+    glBlitFramebuffer(0, 0, f.width(), f.height(), 0, 0, f.width(), f.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (glGetError() == GL_NO_ERROR) {
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      return;
+    }
+  }
+  d.resolve();  // a different size (or a driver that cannot resolve across formats): resolve, then scale
   glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  const bool sameSize = f.width() == framebufferWidth && f.height() == framebufferHeight;
   glBlitFramebuffer(0, 0, f.width(), f.height(), 0, 0, framebufferWidth, framebufferHeight, GL_COLOR_BUFFER_BIT,
                     sameSize ? GL_NEAREST : GL_LINEAR);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -1,0 +1,24 @@
+#pragma once
+// What each frame of a `quatview render` sequence shows, and where it goes.
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "app/options.h"
+#include "core/keyframes.h"
+
+namespace quatview {
+
+// The orientation of every frame, k = 0 .. N-1:
+// --keyframes with --frames N: the track sampled at N times evenly spaced from the first to the last
+//   key time, both included (N = 1: the first key time);
+// --turntable N: a turn of 360 k / N degrees about the view-space axis, after the orientation flags
+//   (so frame N would repeat frame 0, and is not rendered);
+// otherwise the single orientation of the flags.
+std::vector<glm::quat> sequenceOrientations(const RenderOptions& options, const KeyframeTrack* track);
+
+// The pattern (checked by the option parser: one %d-style conversion) with frame number k.
+std::string framePath(const std::string& pattern, int k);
+
+}  // namespace quatview

@@ -1,0 +1,51 @@
+# Sequence rendering (quatview render --keyframes/--turntable): one process renders every frame, and
+# frame k must be byte-identical to a single `quatview render` at the orientation it reports.
+# Variables: QUATVIEW, OUTPUT_DIR, NAME, ARGS (;-list of the sequence flags), FRAMES (expected count),
+# FIRST_ARGS / LAST_ARGS (optional: flags that render the first / last frame directly, e.g. the keys).
+set(dir ${OUTPUT_DIR}/${NAME})
+file(REMOVE_RECURSE ${dir})
+file(MAKE_DIRECTORY ${dir})
+execute_process(COMMAND ${QUATVIEW} render --size 256x256 ${ARGS} -o ${dir}/frame_%03d.png
+                RESULT_VARIABLE code OUTPUT_VARIABLE manifest ERROR_VARIABLE errors)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "sequence failed (${code}): ${errors}")
+endif()
+string(REGEX MATCHALL "[^\n]+" lines "${manifest}")
+list(LENGTH lines count)
+file(GLOB written ${dir}/frame_*.png)
+list(LENGTH written files)
+if(NOT count EQUAL FRAMES OR NOT files EQUAL FRAMES)
+  message(FATAL_ERROR "expected ${FRAMES} frames, the manifest lists ${count} and ${files} files exist")
+endif()
+math(EXPR last "${FRAMES} - 1")
+foreach(line IN LISTS lines)
+  string(REPLACE " " ";" parts "${line}")
+  list(GET parts 0 path)
+  list(GET parts 1 orientation)
+  execute_process(COMMAND ${QUATVIEW} render --size 256x256 --orientation ${orientation} -o ${path}.single.png
+                  RESULT_VARIABLE code)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${path} ${path}.single.png RESULT_VARIABLE same)
+  if(NOT code EQUAL 0 OR NOT same EQUAL 0)
+    message(FATAL_ERROR "${path} is not byte-identical to a single render at ${orientation}")
+  endif()
+endforeach()
+# The first and last frames are the keys themselves (within the compare tolerance: the keys are
+# given here in their own form, e.g. an axis and angle).
+foreach(end FIRST LAST)
+  if(NOT ${end}_ARGS)
+    continue()
+  endif()
+  if(end STREQUAL FIRST)
+    set(k 0)
+  else()
+    set(k ${last})
+  endif()
+  list(GET lines ${k} line)  # "PATH ORIENTATION"
+  string(REPLACE " " ";" parts "${line}")
+  list(GET parts 0 frame)
+  execute_process(COMMAND ${QUATVIEW} render --size 256x256 ${${end}_ARGS} -o ${dir}/${end}_key.png RESULT_VARIABLE code)
+  execute_process(COMMAND ${QUATVIEW} compare ${frame} ${dir}/${end}_key.png RESULT_VARIABLE same OUTPUT_VARIABLE metrics)
+  if(NOT code EQUAL 0 OR NOT same EQUAL 0)
+    message(FATAL_ERROR "${frame} does not match the ${end} key's render:\n${metrics}")
+  endif()
+endforeach()

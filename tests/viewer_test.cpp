@@ -221,3 +221,67 @@ TEST(Recording, ErrorsNameTheEventAndField) {
   EXPECT_EQ(errorOf(R"({"events":[]})"), "window: must be [width, height]");
   EXPECT_EQ(errorOf(R"([1,2])"), "events: a recording is an object with an \"events\" array");
 }
+
+namespace {
+InputEvent tick(double seconds) {
+  InputEvent e;
+  e.type = InputType::Tick;
+  e.seconds = seconds;
+  return e;
+}
+}  // namespace
+
+TEST(ViewerKeyframes, KAddsOneSecondApartAndSpacePlaysTheSlerp) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  v.handle(key(GLFW_KEY_K, GLFW_PRESS));  // identity at t = 0
+  v.setOrientation(rotationFromAxisAngle({0, 0, 1}, glm::radians(90.0f)));
+  v.handle(key(GLFW_KEY_K, GLFW_PRESS));  // 90 degrees about z at t = 1
+  ASSERT_EQ(v.track().size(), 2u);
+  EXPECT_DOUBLE_EQ(v.track().keys()[1].time, 1.0);
+  v.handle(key(GLFW_KEY_SPACE, GLFW_PRESS));  // from the end: starts again at the first key
+  EXPECT_TRUE(v.playing());
+  EXPECT_LT(angleBetween(v.view().orientation, glm::quat(1, 0, 0, 0)), 1e-7f);
+  EXPECT_TRUE(v.handle(tick(0.5)));
+  // Halfway in time is halfway in angle: 45 degrees about z (the seed's half-angle form).
+  EXPECT_LT(angleBetween(v.view().orientation, rotationFromAxisAngle({0, 0, 1}, glm::radians(45.0f))), 1e-6f);
+  v.handle(tick(0.75));  // past the end: clamped at the last key, and stopped
+  EXPECT_FALSE(v.playing());
+  EXPECT_LT(angleBetween(v.view().orientation, v.track().keys()[1].orientation), 1e-7f);
+}
+
+TEST(ViewerKeyframes, LoopWrapsAndADragPauses) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  v.handle(key(GLFW_KEY_K, GLFW_PRESS));
+  v.setOrientation(rotationFromAxisAngle({0, 1, 0}, glm::radians(60.0f)));
+  v.handle(key(GLFW_KEY_K, GLFW_PRESS));
+  v.handle(key(GLFW_KEY_L, GLFW_PRESS));
+  EXPECT_TRUE(v.track().loops());
+  v.handle(key(GLFW_KEY_SPACE, GLFW_PRESS));
+  v.handle(tick(1.25));  // one period and a quarter
+  EXPECT_TRUE(v.playing());
+  EXPECT_NEAR(v.playTime(), 0.25, 1e-9);
+  EXPECT_LT(angleBetween(v.view().orientation, rotationFromAxisAngle({0, 1, 0}, glm::radians(15.0f))), 1e-6f);
+  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 400, 300));
+  EXPECT_FALSE(v.playing());
+  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 400, 300));
+}
+
+TEST(ViewerKeyframes, BackspaceJumpAndSaveRequest) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  EXPECT_FALSE(v.handle(key(GLFW_KEY_BACKSPACE, GLFW_PRESS)));  // nothing to remove
+  v.handle(key(GLFW_KEY_K, GLFW_PRESS));
+  const glm::quat turned = rotationFromAxisAngle({1, 0, 0}, glm::radians(30.0f));
+  v.setOrientation(turned);
+  v.handle(key(GLFW_KEY_K, GLFW_PRESS));
+  v.jumpToKey(0);
+  EXPECT_LT(angleBetween(v.view().orientation, glm::quat(1, 0, 0, 0)), 1e-7f);
+  v.jumpToKey(1);
+  EXPECT_LT(angleBetween(v.view().orientation, turned), 1e-7f);
+  EXPECT_TRUE(v.handle(key(GLFW_KEY_BACKSPACE, GLFW_PRESS)));
+  EXPECT_EQ(v.track().size(), 1u);
+  InputEvent ctrlS = key(GLFW_KEY_S, GLFW_PRESS);
+  ctrlS.mods = GLFW_MOD_CONTROL;
+  v.handle(ctrlS);
+  EXPECT_TRUE(v.takeSaveKeyframesRequest());
+  EXPECT_FALSE(v.takeScreenshotRequest());  // Ctrl+S saves keys, S alone takes a screenshot
+}

@@ -21,12 +21,14 @@ endfunction()
 
 quatview_unit_test(rotation_test SOURCES rotation_test.cpp LIBS quatview_core)
 quatview_unit_test(image_test SOURCES image_test.cpp LIBS quatview_image)
+quatview_unit_test(float_image_test SOURCES float_image_test.cpp LIBS quatview_image)
 quatview_unit_test(arcball_test SOURCES arcball_test.cpp LIBS quatview_core)
 
 quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene NEEDS_MODELS)
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_app)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_app)
 quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_app)
+quatview_unit_test(horn_test SOURCES horn_test.cpp LIBS quatview_verify)
 
 # The models the tests generate (assets/generate_models.py), written once per run.
 set(QUATVIEW_MODELS ${CMAKE_CURRENT_BINARY_DIR}/models)

@@ -101,3 +101,21 @@ quatview_cli_test(view_bad_replay EXIT 2 ONE_LINE ARGS view --replay ${DATA}/inv
   STDERR "invalid_json.gltf: invalid JSON: ")
 quatview_cli_test(view_benchmark_needs_replay EXIT 2 ONE_LINE ARGS view --benchmark
   STDERR "--benchmark: needs --replay EVENTS.json to time")
+
+# Files the fuzzer found (tests/fuzz/README.md): each is a clear error now, never a crash or a
+# runaway allocation.
+set(FUZZ ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
+quatview_cli_test(fuzz_png_idat_length EXIT 2 ONE_LINE ARGS info ${FUZZ}/png_idat_length.gltf
+  STDERR "images\\[0\\]: PNG chunk IDAT at byte 33 declares 603979908 bytes but only 0 follow")
+quatview_cli_test(fuzz_image_bufferview_out_of_buffer EXIT 2 ONE_LINE ARGS info ${FUZZ}/image_bufferview_out_of_buffer.gltf
+  STDERR "images\\[0\\]: bufferViews\\[0\\] \\(bytes 65536 \\+ 4096\\) runs past the end of buffers\\[0\\] \\(4 bytes\\)")
+quatview_cli_test(fuzz_buffer_uri_directory EXIT 2 ONE_LINE ARGS info ${FUZZ}/buffer_uri_directory.gltf
+  STDERR "buffers\\[0\\]\\.uri: cannot read \"\\.\": it is a directory")
+quatview_cli_test(fuzz_glb_buffer_zero_length EXIT 2 ONE_LINE ARGS info ${FUZZ}/glb_buffer_zero_length.glb
+  STDERR "buffers\\[0\\]\\.byteLength: is 0; a buffer must have at least 1 byte")
+quatview_cli_test(fuzz_deep_extras EXIT 2 ONE_LINE ARGS info ${FUZZ}/deep_extras.gltf
+  STDERR "JSON nested more than 128 levels deep")
+quatview_cli_test(fuzz_zero_filled_accessor_shared EXIT 2 ONE_LINE ARGS info ${FUZZ}/zero_filled_accessor_shared.gltf
+  STDERR "has 1048576 elements and no bufferView \\(implausibly large")
+quatview_cli_test(fuzz_textures_share_one_image EXIT 2 ONE_LINE ARGS info ${FUZZ}/textures_share_one_image.gltf
+  STDERR "textures\\[64\\]: its RGBA copy of images\\[0\\] would take the file's textures past 256 MiB")

@@ -2,7 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <future>
 #include <memory>
 #include <iostream>
@@ -12,6 +15,7 @@
 #include "app/keyframe_file.h"
 #include "app/sequence.h"
 #include "core/error.h"
+#include "verify/pixel_orientation.h"
 #include "core/rotation.h"
 #include "host/offscreen_host.h"
 #include "image/image.h"
@@ -40,7 +44,99 @@ std::string vec3Text(const glm::vec3& v) {
   return text;
 }
 
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Float images go to PFM or 16-bit PNG; a failure to write is the system's (exit 3).
+template <typename Write>
+void writeOrThrow(const std::string& path, Write write) {
+  try {
+    write();
+  } catch (const ImageError& e) {
+    throw SystemError(path + ": cannot write: " + e.what());
+  }
+}
+
+// The coordinates as an image file: PFM (RGB floats, NaN where empty), 16-bit or 8-bit PNG (RGBA).
+void writeCoordinates(const std::string& path, const FloatImage& coordinates, int bits) {
+  if (endsWith(path, ".pfm")) {
+    FloatImage rgb(coordinates.width, coordinates.height, 3);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(coordinates.width) * coordinates.height; ++i)
+      for (int c = 0; c < 3; ++c)
+        rgb.data[i * 3 + c] = coordinates.data[i * 4 + 3] > 0 ? coordinates.data[i * 4 + c]
+                                                               : std::numeric_limits<float>::quiet_NaN();
+    writeOrThrow(path, [&] { writePfm(path, rgb); });
+  } else if (bits == 16) {
+    writeOrThrow(path, [&] { writePng16(path, coordinates); });
+  } else {
+    Image image(coordinates.width, coordinates.height);
+    for (std::size_t i = 0; i < coordinates.data.size(); ++i)
+      image.rgba[i] = static_cast<std::uint8_t>(std::lround(std::clamp(coordinates.data[i], 0.0f, 1.0f) * 255.0f));
+    writeImageOrThrow(path, image);
+  }
+}
+
+// One image: the lit picture (or another shading mode), or the measuring pass for coordinates.
+void writeSingleRender(const RenderOptions& options, Renderer& renderer) {
+  const bool measuring = options.view.shading == Shading::Coordinates;
+  if (measuring || !options.depth.empty()) {
+    const MeasuredFrame frame = renderer.renderMeasured(options.view, options.width, options.height);
+    if (measuring) writeCoordinates(options.output, frame.coordinates, options.bits);
+    if (!options.depth.empty()) writeOrThrow(options.depth, [&] { writePfm(options.depth, frame.depth); });
+    if (measuring) return;
+  }
+  renderer.render(options.view, options.width, options.height);
+  writeImageOrThrow(options.output, renderer.readPixels());
+}
+
+FloatImage readFloatImage(const std::string& path) {
+  try {
+    return endsWith(path, ".pfm") ? readPfm(path) : readPngFloat(path);
+  } catch (const ImageError& e) {
+    throw InputError(path, "", e.what());
+  }
+}
+
 }  // namespace
+
+int runVerify(const VerifyOptions& options) {
+  const LoadedScene loaded = loadModel(options.model);
+  PixelCamera camera{loaded.scene.bounds, loaded.scene.boundingSphere, options.view.projection,
+                     options.view.zoom, options.view.pan};
+  FloatImage coordinates, depth;
+  if (!options.image.empty()) {
+    coordinates = readFloatImage(options.image);
+    depth = readFloatImage(options.depth);
+  } else {
+    const auto host = createOsmesaHost();
+    Renderer renderer(host->loader());
+    renderer.setScene(loaded.scene);
+    MeasuredFrame frame = renderer.renderMeasured(options.view, options.width, options.height);
+    coordinates = std::move(frame.coordinates);
+    depth = std::move(frame.depth);
+  }
+  PixelOrientation measured;
+  try {
+    measured = orientationFromPixels(coordinates, depth, camera);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(options.image, "", e.what());
+  }
+  const glm::quat recovered(measured.rotation);
+  const AxisAngle axisAngle = toAxisAngle(recovered);
+  const double error = glm::degrees(static_cast<double>(angleBetween(recovered, options.view.orientation)));
+  const bool matches = error <= options.maxErrorDegrees;
+  char line[256];
+  std::printf("requested: %s\n", formatWxyz(options.view.orientation).c_str());
+  std::printf("recovered: %s\n", formatWxyz(recovered).c_str());
+  std::snprintf(line, sizeof line, "recovered axis-angle: %.6f,%.6f,%.6f,%.6f deg", axisAngle.axis.x, axisAngle.axis.y,
+                axisAngle.axis.z, glm::degrees(static_cast<double>(axisAngle.radians)));
+  std::printf("%s\n", line);
+  std::printf("pixels: %zu, rms residual: %.3g scene units, conditioning: %.3g\n", measured.pixels,
+              measured.rmsResidual, measured.conditioning);
+  std::printf("error: %.6f deg (allowed %.6g)\nresult: %s\n", error, options.maxErrorDegrees, matches ? "match" : "differ");
+  return matches ? kExitOk : kExitDiffer;
+}
 
 std::string defaultModelPath() { return QUATVIEW_DEFAULT_MODEL; }
 
@@ -87,8 +183,7 @@ int runRender(const RenderOptions& options) {
   renderer->setScene(loaded.scene);
 
   if (!options.sequence()) {
-    renderer->render(options.view, options.width, options.height);
-    writeImageOrThrow(options.output, renderer->readPixels());
+    writeSingleRender(options, *renderer);
     return kExitOk;
   }
   // One context, one load: frame k+1 renders while frame k is encoded on the other core.

@@ -12,6 +12,7 @@ int runView(const ViewOptions& options);
 int runRender(const RenderOptions& options);
 int runCompare(const CompareCommandOptions& options);
 int runInfo(const InfoOptions& options);
+int runVerify(const VerifyOptions& options);
 
 // The bundled default model (assets/quatview_axes.gltf).
 std::string defaultModelPath();

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       case CommandKind::Render: return runRender(command.render);
       case CommandKind::Compare: return runCompare(command.compare);
       case CommandKind::Info: return runInfo(command.info);
+      case CommandKind::Verify: return runVerify(command.verify);
     }
   } catch (const InputError& e) {
     std::cerr << "quatview: error: " << e.what() << "\n";

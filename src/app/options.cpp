@@ -36,6 +36,7 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--axis-angle", "X,Y,Z,DEG", "start orientation as a turn of DEG degrees about the axis X,Y,Z"},
         {"--projection", "perspective|ortho", "camera projection (default perspective)"},
         {"--background", "R,G,B", "background colour, sRGB 0-1"},
+        {"--shading", "MODE", "lit (default), unlit, normals, silhouette or coordinates"},
         {"--no-hud", nullptr, "hide the orientation/statistics panel"},
         {"--record", "EVENTS.json", "write every input event, with its frame number, on exit"},
         {"--replay", "EVENTS.json", "play recorded events back frame by frame instead of live input"},
@@ -50,6 +51,9 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--axis-angle", "X,Y,Z,DEG", "model orientation as a turn of DEG degrees about the axis X,Y,Z"},
         {"--projection", "perspective|ortho", "camera projection (default perspective, 45 degree vertical field of view)"},
         {"--background", "R,G,B", "background colour, sRGB 0-1 (default 0.16,0.17,0.19)"},
+        {"--shading", "MODE", "lit (default), unlit, normals, silhouette or coordinates (see docs/TESTING.md)"},
+        {"--bits", "8|16", "PNG sample depth for coordinates/normals (default 8); -o X.pfm writes floats"},
+        {"--depth", "D.pfm", "also write the linear depth in scene units (PFM, +inf where empty)"},
         {"--keyframes", "KEYS.json", "render a sequence sampled from this keyframe track (with --frames)"},
         {"--frames", "N", "frames evenly spaced from the first to the last key time, both included"},
         {"--turntable", "N", "render N frames of a full turn (no repeated last frame), after the orientation flags"},
@@ -59,6 +63,16 @@ const std::vector<CommandSpec>& commandSpecs() {
        {{"--diff", "DIFF.png", "write an image that shows the differing pixels in magenta"},
         {"--tolerance", "LEVELS", "per-channel difference (0-255) a pixel may have and still match (default 8)"},
         {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)"}}},
+      {"verify", "quatview verify [MODEL] --orientation W,X,Y,Z | --axis-angle X,Y,Z,DEG [options]",
+       "Render MODEL's coordinates and depth, recover its orientation from the pixels (Horn's method) and "
+       "compare it with the requested one; exit 1 above --max-error-deg.",
+       {{"--orientation", "W,X,Y,Z", "the requested orientation (rotation flags compose as for render)"},
+        {"--axis-angle", "X,Y,Z,DEG", "the requested orientation as a turn about an axis"},
+        {"--projection", "perspective|ortho", "camera projection (default perspective)"},
+        {"--size", "WxH", "size of the measuring render (default 512x512)"},
+        {"--max-error-deg", "DEG", "largest angle allowed between recovered and requested (default 0.05)"},
+        {"--image", "C.png|C.pfm", "measure this coordinates image (e.g. a window screenshot) instead of rendering"},
+        {"--depth", "D.pfm", "the linear depth that goes with --image"}}},
       {"info", "quatview info [MODEL] [--json]",
        "Print what MODEL holds: scenes, nodes, meshes, primitives, vertices, triangles, materials, textures, "
        "animations and bounds.",
@@ -202,6 +216,12 @@ bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSetti
     if (value == "perspective") view.projection = Projection::Perspective;
     else if (value == "ortho" || value == "orthographic") view.projection = Projection::Orthographic;
     else throw InputError("", flag, "\"" + value + "\" is not perspective or ortho");
+  } else if (flag == "--shading") {
+    static const char* const names[] = {"lit", "unlit", "normals", "silhouette", "coordinates"};
+    const auto it = std::find(std::begin(names), std::end(names), value);
+    if (it == std::end(names))
+      throw InputError("", flag, "\"" + value + "\" is not lit, unlit, normals, silhouette or coordinates");
+    view.shading = static_cast<Shading>(it - std::begin(names));
   } else if (flag == "--background") {
     const auto c = parseNumbers(flag, value, 3, "R,G,B");
     for (double v : c)
@@ -252,6 +272,11 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
     }
     if (flag == "-o") {
       o.output = value;
+    } else if (flag == "--bits") {
+      if (value != "8" && value != "16") throw InputError("", flag, "\"" + value + "\" is not 8 or 16");
+      o.bits = value == "16" ? 16 : 8;
+    } else if (flag == "--depth") {
+      o.depth = value;
     } else if (flag == "--keyframes") {
       o.keyframes = value;
     } else if (flag == "--frames") {
@@ -271,8 +296,24 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
   if (!o.keyframes.empty() && !o.frames) throw InputError("", "--keyframes", "needs --frames N");
   if (o.frames && o.keyframes.empty()) throw InputError("", "--frames", "needs --keyframes KEYS.json");
   if (raw.has("--axis") && !o.turntable) throw InputError("", "--axis", "is the --turntable axis; add --turntable N");
+  if (o.sequence() && !o.depth.empty()) throw InputError("", "--depth", "is for single renders, not sequences");
   if (o.sequence() && !isFramePattern(o.output))
     throw InputError("", "-o", "\"" + o.output + "\" needs one frame number conversion for a sequence, e.g. frame_%04d.png");
+  return o;
+}
+
+VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings) {
+  VerifyOptions o;
+  o.model = modelArgument(raw, "verify");
+  for (const auto& [flag, value] : raw.options) {
+    if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
+    if (flag == "--max-error-deg") o.maxErrorDegrees = parseNumberIn(flag, value, 0, 180);
+    else if (flag == "--image") o.image = value;
+    else if (flag == "--depth") o.depth = value;
+  }
+  if (!raw.has("--orientation") && !raw.has("--axis-angle"))
+    throw InputError("", "verify", "needs the requested orientation: --orientation W,X,Y,Z or --axis-angle X,Y,Z,DEG");
+  if (o.image.empty() != o.depth.empty()) throw InputError("", "--image", "--image and --depth go together");
   return o;
 }
 
@@ -364,6 +405,9 @@ Command parseCommandLine(const std::vector<std::string>& args) {
   if (name == "view") {
     command.kind = CommandKind::View;
     command.viewer = parseView(raw, command.warnings);
+  } else if (name == "verify") {
+    command.kind = CommandKind::Verify;
+    command.verify = parseVerify(raw, command.warnings);
   } else if (name == "render") {
     command.kind = CommandKind::Render;
     command.render = parseRender(raw, command.warnings);

@@ -14,7 +14,7 @@
 
 namespace quatview {
 
-enum class CommandKind { Help, Version, View, Render, Compare, Info };
+enum class CommandKind { Help, Version, View, Render, Compare, Info, Verify };
 
 struct RenderOptions {
   std::string model;   // "" for the bundled default model
@@ -25,7 +25,17 @@ struct RenderOptions {
   int frames = 0;          // --frames N (>= 1) with --keyframes
   int turntable = 0;       // --turntable N (>= 1): N frames of a full turn about turntableAxis
   glm::vec3 turntableAxis{0, 1, 0};  // view space, --axis X,Y,Z
+  int bits = 8;             // --bits 8|16: PNG sample depth for the measuring modes
+  std::string depth;       // --depth D.pfm: also write the linear depth (scene units)
   bool sequence() const { return !keyframes.empty() || turntable > 0; }
+};
+
+struct VerifyOptions {
+  std::string model;                // "" for the bundled default model
+  int width = 512, height = 512;    // of the measuring render
+  ViewSettings view;                // the requested orientation and projection
+  double maxErrorDegrees = 0.05;    // exit 1 above this
+  std::string image, depth;         // --image C.png|.pfm --depth D.pfm: measure these instead of rendering
 };
 
 struct ViewOptions {
@@ -58,6 +68,7 @@ struct Command {
   RenderOptions render;
   CompareCommandOptions compare;
   InfoOptions info;
+  VerifyOptions verify;
   std::vector<std::string> warnings;  // e.g. a non-unit quaternion that was normalised
 };
 

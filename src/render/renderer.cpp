@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <limits>
 
 #include <glad/gl.h>
 #include <glm/gtc/type_ptr.hpp>
@@ -14,6 +15,14 @@ namespace quatview {
 namespace {
 
 constexpr GLint kWantedSamples = 4;
+
+void flipFloatRows(FloatImage& image) {
+  const std::size_t row = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.channels);
+  for (int y = 0; y < image.height / 2; ++y)
+    std::swap_ranges(image.data.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y)),
+                     image.data.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y + 1)),
+                     image.data.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(image.height - 1 - y)));
+}
 
 // A multisampled colour+depth target and the single-sample colour target it resolves into.
 class Framebuffers {
@@ -66,19 +75,63 @@ class Framebuffers {
   GLint samples_ = 0;
 };
 
+// The measuring target: one sample per pixel (each pixel is one surface point), float colour and a
+// float linear-depth attachment, no blending.
+class MeasureTargets {
+ public:
+  ~MeasureTargets() { release(); }
+  void ensure(int width, int height) {
+    if (width == width_ && height == height_) return;
+    release();
+    width_ = width;
+    height_ = height;
+    glGenRenderbuffers(3, renderbuffers_);
+    glGenFramebuffers(1, &framebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    const GLenum formats[3] = {GL_RGBA32F, GL_R32F, GL_DEPTH_COMPONENT24};
+    const GLenum attachments[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
+    for (int i = 0; i < 3; ++i) {
+      glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[i]);
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[i], GL_RENDERBUFFER, renderbuffers_[i]);
+    }
+    const GLenum drawBuffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, drawBuffers);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+      throw SystemError("the measuring framebuffer is incomplete (status " + std::to_string(status) + ")");
+  }
+  GLuint framebuffer() const { return framebuffer_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  void release() {
+    if (!width_) return;
+    glDeleteFramebuffers(1, &framebuffer_);
+    glDeleteRenderbuffers(3, renderbuffers_);
+    width_ = height_ = 0;
+  }
+  GLuint framebuffer_ = 0;
+  GLuint renderbuffers_[3] = {};
+  int width_ = 0, height_ = 0;
+};
+
 }  // namespace
 
 struct Renderer::Impl {
   std::unique_ptr<ShaderProgram> program;
   GLint uModelView = -1, uProjection = -1, uNormalMatrix = -1, uBaseColorFactor = -1, uBaseColorTexture = -1,
-        uAlphaMode = -1, uAlphaCutoff = -1;
+        uAlphaMode = -1, uAlphaCutoff = -1, uWorld = -1, uShading = -1, uBoundsMin = -1, uBoundsInverseSize = -1;
   const Scene* scene = nullptr;
   std::unique_ptr<GpuScene> gpu;
   Framebuffers framebuffers;
+  MeasureTargets measure;
   GLint samples = 1;
   bool resolved = false;  // the resolve target holds the last frame
 
   void resolve();  // the draw target's samples into the resolve target, once per frame
+  void drawScene(const ViewSettings& view, int width, int height, bool blending);
   void drawNodes(const ViewSettings& view, const Camera& camera, bool blendPass);
 };
 
@@ -101,6 +154,10 @@ Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
   impl_->uBaseColorTexture = p.uniform("uBaseColorTexture");
   impl_->uAlphaMode = p.uniform("uAlphaMode");
   impl_->uAlphaCutoff = p.uniform("uAlphaCutoff");
+  impl_->uWorld = p.uniform("uWorld");
+  impl_->uShading = p.uniform("uShading");
+  impl_->uBoundsMin = p.uniform("uBoundsMin");
+  impl_->uBoundsInverseSize = p.uniform("uBoundsInverseSize");
 }
 
 Renderer::~Renderer() = default;
@@ -121,6 +178,7 @@ void Renderer::Impl::drawNodes(const ViewSettings& view, const Camera& camera, b
     // A mirroring transform flips the winding, so front faces are clockwise (glTF 2.0, 3.7.4).
     glFrontFace(glm::determinant(glm::mat3(node.world)) < 0 ? GL_CW : GL_CCW);
     glUniformMatrix4fv(uModelView, 1, GL_FALSE, glm::value_ptr(modelView));
+    glUniformMatrix4fv(uWorld, 1, GL_FALSE, glm::value_ptr(node.world));
     glUniformMatrix3fv(uNormalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
     for (const GpuPrimitive& p : gpu->mesh(node.mesh)) {
       const Material& m = p.material >= 0 ? scene->materials[p.material] : kDefaultMaterial;
@@ -139,37 +197,76 @@ void Renderer::Impl::drawNodes(const ViewSettings& view, const Camera& camera, b
   glBindVertexArray(0);
 }
 
+// Draws the scene into the framebuffer bound now: opaque and masked primitives, then blended ones
+// over them without writing depth (when `blending`; the measuring pass draws them all opaque).
+void Renderer::Impl::drawScene(const ViewSettings& view, int width, int height, bool blending) {
+  glViewport(0, 0, width, height);
+  if (!scene) return;
+  const Camera camera = frameSphere(scene->boundingSphere, width, height, view.projection, view.zoom, view.pan);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glCullFace(GL_BACK);
+  glUseProgram(program->id());
+  glUniformMatrix4fv(uProjection, 1, GL_FALSE, glm::value_ptr(camera.projection));
+  glUniform1i(uShading, static_cast<GLint>(view.shading));
+  const glm::vec3 size = scene->bounds.empty() ? glm::vec3(0.0f) : scene->bounds.max - scene->bounds.min;
+  const glm::vec3 inverseSize(size.x > 0 ? 1 / size.x : 0, size.y > 0 ? 1 / size.y : 0, size.z > 0 ? 1 / size.z : 0);
+  glUniform3fv(uBoundsMin, 1, glm::value_ptr(scene->bounds.empty() ? glm::vec3(0.0f) : scene->bounds.min));
+  glUniform3fv(uBoundsInverseSize, 1, glm::value_ptr(inverseSize));
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(uBaseColorTexture, 0);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  drawNodes(view, camera, false);
+  if (blending) {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // keep the target opaque
+    glDepthMask(GL_FALSE);
+    drawNodes(view, camera, true);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  } else {
+    drawNodes(view, camera, true);
+  }
+}
+
 void Renderer::render(const ViewSettings& view, int width, int height) {
   Impl& d = *impl_;
   d.framebuffers.ensure(width, height, d.samples);
   glBindFramebuffer(GL_FRAMEBUFFER, d.framebuffers.draw());
-  glViewport(0, 0, width, height);
-  glClearColor(view.background.r, view.background.g, view.background.b, 1.0f);
+  // Coordinates keep the background transparent, so coverage is the alpha channel.
+  if (view.shading == Shading::Coordinates) glClearColor(0, 0, 0, 0);
+  else glClearColor(view.background.r, view.background.g, view.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-  if (d.scene) {
-    const Camera camera = frameSphere(d.scene->boundingSphere, width, height, view.projection, view.zoom, view.pan);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glCullFace(GL_BACK);
-    glUseProgram(d.program->id());
-    glUniformMatrix4fv(d.uProjection, 1, GL_FALSE, glm::value_ptr(camera.projection));
-    glActiveTexture(GL_TEXTURE0);
-    glUniform1i(d.uBaseColorTexture, 0);
-    // Opaque and masked first, then blended ones over them without writing depth.
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    d.drawNodes(view, camera, false);
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // keep the target opaque
-    glDepthMask(GL_FALSE);
-    d.drawNodes(view, camera, true);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-  }
-
+  d.drawScene(view, width, height, true);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   d.resolved = false;  // resolved on demand: a window resolves straight onto its own framebuffer
+}
+
+MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int height) {
+  Impl& d = *impl_;
+  d.measure.ensure(width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, d.measure.framebuffer());
+  const float transparent[4] = {0, 0, 0, 0};
+  const float far[4] = {std::numeric_limits<float>::infinity(), 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, transparent);
+  glClearBufferfv(GL_COLOR, 1, far);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  ViewSettings coordinates = view;
+  coordinates.shading = Shading::Coordinates;
+  d.drawScene(coordinates, width, height, false);
+
+  MeasuredFrame frame{FloatImage(width, height, 4), FloatImage(width, height, 1)};
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, frame.coordinates.data.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, frame.depth.data.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  flipFloatRows(frame.coordinates);  // GL's rows come bottom-up
+  flipFloatRows(frame.depth);
+  return frame;
 }
 
 void Renderer::Impl::resolve() {

@@ -9,6 +9,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/framing.h"
+#include "image/float_image.h"
 #include "image/image.h"
 #include "scene/scene.h"
 
@@ -19,6 +20,15 @@ namespace quatview {
 using GlFunction = void (*)();
 using GlLoader = GlFunction (*)(const char* name);
 
+// What the fragments show: the lit picture, or one of the measuring modes (docs/TESTING.md).
+enum class Shading {
+  Lit,          // base colour under the camera's key, fill and ambient lights (the default)
+  Unlit,        // base colour only
+  Normals,      // the view-space normal n as colour n * 0.5 + 0.5
+  Silhouette,   // white where the model is
+  Coordinates,  // the rest-pose scene position normalised to the bounding box, alpha = coverage
+};
+
 // Everything that decides the picture besides the scene.
 struct ViewSettings {
   glm::quat orientation{1, 0, 0, 0};   // unit; turns the model about its bounding sphere centre
@@ -26,6 +36,13 @@ struct ViewSettings {
   glm::vec3 background{0.16f, 0.17f, 0.19f};  // sRGB, 0-1
   float zoom = 1.0f;            // > 0; 1 fits the bounding sphere (see frameSphere)
   glm::vec2 pan{0.0f};          // camera offset in its x/y plane, in bounding-sphere radii
+  Shading shading = Shading::Lit;
+};
+
+// A measuring frame: one sample per pixel, no blending, float values.
+struct MeasuredFrame {
+  FloatImage coordinates;  // RGBA: rest-pose scene position normalised to the bounds; alpha 1 covered, 0 not
+  FloatImage depth;        // 1 channel: linear depth (distance along the view direction), scene units; +inf where not covered
 };
 
 class Renderer {
@@ -40,6 +57,8 @@ class Renderer {
   void setScene(const Scene& scene);
   // Draws the scene into the offscreen framebuffer of width x height pixels (> 0) and resolves it.
   void render(const ViewSettings& view, int width, int height);
+  // Draws the Coordinates mode and the linear depth, single-sampled in float, and reads both back.
+  MeasuredFrame renderMeasured(const ViewSettings& view, int width, int height);
   // The last resolved frame as RGBA8, top row first.
   Image readPixels() const;
   // Copies the last resolved frame onto the context's default framebuffer (a window), scaled to fit

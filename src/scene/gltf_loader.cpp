@@ -3,12 +3,25 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+// A private copy of stb_image (the same libstb-dev header tinygltf decodes with), used only to read
+// an image's header (stbi_info_from_memory) so its size is checked before tinygltf decodes it.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_NO_STDIO
+#include <stb/stb_image.h>
+
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -20,8 +33,31 @@
 namespace quatview {
 namespace {
 
-// Zero-filled accessors (no bufferView) are bounded by this instead of by the file size.
-constexpr std::size_t kMaxZeroFilledElements = std::size_t{1} << 24;
+// Zero-filled accessors (no bufferView) are not backed by the file, so all of them together (every
+// read counts: several primitives may share one) are bounded by this instead of by the file size.
+constexpr std::size_t kMaxZeroFilledElements = std::size_t{1} << 20;
+
+// Every primitive reads its accessors afresh, so a small file whose primitives all share one large
+// accessor multiplies it. All accessor elements read from one file are bounded by this (a
+// 10-million-triangle model reads about 45 million).
+constexpr std::size_t kMaxElementsRead = std::size_t{1} << 26;
+
+// Images are decoded by tinygltf (stb_image) while it parses; a few bytes of PNG or JPEG header can
+// ask for gigabytes. Checked from the header before decoding: each side, and the decoded size of
+// all images of one file together (RGBA, as tinygltf stores them; 16-bit and HDR images count two
+// and four bytes per channel). 256 MiB is one 8192x8192 RGBA8 image.
+constexpr int kMaxImageSide = 8192;
+constexpr std::uint64_t kMaxDecodedImageBytes = std::uint64_t{256} << 20;
+// Every texture gets its own RGBA copy of its image, and several textures may share one image.
+constexpr std::uint64_t kMaxTextureBytes = kMaxDecodedImageBytes;
+
+// tinygltf turns JSON "extras" and "extensions" into its own Value recursively, so deep nesting
+// overflows the stack. glTF itself nests about six levels deep.
+constexpr int kMaxJsonDepth = 128;
+
+// External files (buffers, images) are read whole; this bounds a URI that names something huge
+// that is not a model file, such as /proc/kcore.
+constexpr std::uint64_t kMaxExternalFileBytes = std::uint64_t{4} << 30;
 
 std::string indexed(const char* array, int index) {
   return std::string(array) + "[" + std::to_string(index) + "]";
@@ -126,13 +162,34 @@ class SceneBuilder {
   Mesh buildMesh(int meshIndex, SceneStats& stats);
   bool buildPrimitive(const tinygltf::Primitive& source, const std::string& where, Primitive& out);
   Material buildMaterial(int index) const;
-  Texture buildTexture(int index) const;
+  Texture buildTexture(int index, const std::vector<Texture>& built) const;
   void computeBounds(Scene& scene);
+  // Counts an accessor's elements against kMaxElementsRead (and kMaxZeroFilledElements) before it is read.
+  void chargeElements(std::size_t count, bool zeroFilled, const std::string& name, const std::string& where) const;
 
   const std::string& path_;
   const tinygltf::Model& model_;
   std::vector<std::string>& warnings_;
+  mutable std::size_t elementsRead_ = 0;
+  mutable std::size_t zeroFilledElements_ = 0;
+  mutable std::uint64_t textureBytes_ = 0;
+  mutable std::vector<int> imageTexture_;  // per image: the first texture that converted it, or -1
 };
+
+void SceneBuilder::chargeElements(std::size_t count, bool zeroFilled, const std::string& name,
+                                  const std::string& where) const {
+  if (zeroFilled) {
+    if (count > kMaxZeroFilledElements - zeroFilledElements_)
+      fail(where, name + " has " + std::to_string(count) + " elements and no bufferView (implausibly large: the file's " +
+                      "accessors without a bufferView may have " + std::to_string(kMaxZeroFilledElements) +
+                      " elements in all)");
+    zeroFilledElements_ += count;
+  }
+  if (count > kMaxElementsRead - elementsRead_)
+    fail(where, name + ": its " + std::to_string(count) + " elements would take the accessor elements read from the file past " +
+                    std::to_string(kMaxElementsRead) + " (too large a model)");
+  elementsRead_ += count;
+}
 
 const tinygltf::Accessor& SceneBuilder::accessorAt(int index, const std::string& where) const {
   if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
@@ -197,13 +254,13 @@ std::vector<float> SceneBuilder::readFloats(int accessorIndex, int type, const s
   const std::size_t count = accessor.count;
   std::vector<float> out;
   if (accessor.bufferView < 0) {
-    // No bufferView: all zeros (then maybe sparse). Not backed by the file, so bound it.
-    if (count > kMaxZeroFilledElements)
-      fail(where, name + " has " + std::to_string(count) + " elements and no bufferView (implausibly large)");
+    // No bufferView: all zeros (then maybe sparse).
+    chargeElements(count, true, name, where);
     out.assign(count * components, 0.0f);
   } else {
     const ElementSpan span =
         checkedSpan(accessor.bufferView, accessor.byteOffset, count, components * componentSize, true, name, where);
+    chargeElements(count, false, name, where);
     out.resize(count * components);
     for (std::size_t i = 0; i < count; ++i) {
       const unsigned char* element = span.data + i * span.stride;
@@ -259,6 +316,7 @@ std::vector<std::uint32_t> SceneBuilder::readIndices(int accessorIndex, const st
     fail(where, name + ": index accessors must have a bufferView and no sparse storage");
   const std::size_t size = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type)));
   const ElementSpan span = checkedSpan(accessor.bufferView, accessor.byteOffset, accessor.count, size, false, name, where);
+  chargeElements(accessor.count, false, name, where);
   std::vector<std::uint32_t> out(accessor.count);
   for (std::size_t i = 0; i < accessor.count; ++i) out[i] = componentToIndex(span.data + i * span.stride, type);
   return out;
@@ -500,7 +558,7 @@ Material SceneBuilder::buildMaterial(int index) const {
   if (factor.size() != 4) fail(where + ".pbrMetallicRoughness.baseColorFactor", "must have 4 numbers");
   material.baseColorFactor = glm::vec4(glm::make_vec4(factor.data()));
   const int texture = source.pbrMetallicRoughness.baseColorTexture.index;
-  if (texture >= static_cast<int>(model_.textures.size()))
+  if (texture >= static_cast<int>(model_.textures.size()) || texture < -1)
     fail(where + ".pbrMetallicRoughness.baseColorTexture.index",
          "texture index " + std::to_string(texture) + " is out of range (the file has " +
              std::to_string(model_.textures.size()) + " textures)");
@@ -514,7 +572,8 @@ Material SceneBuilder::buildMaterial(int index) const {
   return material;
 }
 
-Texture SceneBuilder::buildTexture(int index) const {
+// `built`: the textures before `index`; one that shows the same image lends its pixels.
+Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built) const {
   const tinygltf::Texture& source = model_.textures[index];
   const std::string where = indexed("textures", index);
   Texture texture;
@@ -540,8 +599,19 @@ Texture SceneBuilder::buildTexture(int index) const {
   const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
   if (image.image.size() < pixels * static_cast<std::size_t>(channels * bytesPerChannel))
     fail(imageWhere, "decoded data is shorter than its size");
+  const auto rgbaBytes = static_cast<std::uint64_t>(pixels) * 4;
+  if (rgbaBytes > kMaxTextureBytes - textureBytes_)
+    fail(where, "its RGBA copy of " + imageWhere + " would take the file's textures past " +
+                    std::to_string(kMaxTextureBytes >> 20) + " MiB");
+  textureBytes_ += rgbaBytes;
   texture.width = image.width;
   texture.height = image.height;
+  if (imageTexture_.empty()) imageTexture_.assign(model_.images.size(), -1);
+  if (const int earlier = imageTexture_[source.source]; earlier >= 0) {
+    texture.rgba = built[earlier].rgba;
+    return texture;
+  }
+  imageTexture_[source.source] = index;
   texture.rgba.resize(pixels * 4);
   for (std::size_t i = 0; i < pixels; ++i) {
     std::uint8_t c[4] = {0, 0, 0, 255};
@@ -626,7 +696,7 @@ Scene SceneBuilder::build() {
     built[m] = true;
   }
   for (int i = 0; i < static_cast<int>(model_.materials.size()); ++i) scene.materials.push_back(buildMaterial(i));
-  for (int i = 0; i < static_cast<int>(model_.textures.size()); ++i) scene.textures.push_back(buildTexture(i));
+  for (int i = 0; i < static_cast<int>(model_.textures.size()); ++i) scene.textures.push_back(buildTexture(i, scene.textures));
   computeBounds(scene);
   return scene;
 }
@@ -637,8 +707,9 @@ std::uint32_t readU32(const unsigned char* p) {
 }
 
 // The GLB container (header and chunk headers) checked against the file size before tinygltf reads
-// it, so a truncated or inconsistent file gets a precise message.
-void checkGlbContainer(const std::string& path, std::ifstream& file) {
+// it, so a truncated or inconsistent file gets a precise message. Returns the JSON chunk's length
+// (its data starts at byte 20).
+std::uint32_t checkGlbContainer(const std::string& path, std::ifstream& file) {
   file.clear();
   file.seekg(0, std::ios::end);
   const auto fileSize = static_cast<std::uint64_t>(file.tellg());
@@ -652,6 +723,7 @@ void checkGlbContainer(const std::string& path, std::ifstream& file) {
     throw InputError(path, "glb header", "declares " + std::to_string(length) + " bytes but the file has " +
                                              std::to_string(fileSize) + (length > fileSize ? " (truncated)" : ""));
   std::uint64_t offset = 12;
+  std::uint32_t jsonLength = 0;
   for (int chunk = 0; offset < fileSize; ++chunk) {
     unsigned char chunkHeader[8] = {};
     file.seekg(static_cast<std::streamoff>(offset));
@@ -663,12 +735,14 @@ void checkGlbContainer(const std::string& path, std::ifstream& file) {
     if (chunkLength > fileSize - offset - 8)
       throw InputError(path, where, std::to_string(chunkLength) + " bytes run past the end of the file (" +
                                         std::to_string(fileSize - offset - 8) + " bytes left)");
+    if (chunk == 0) jsonLength = chunkLength;
     offset += 8 + std::uint64_t{chunkLength};
   }
+  return jsonLength;
 }
 
 // tinygltf reports some failures as free text; name the place in the file where we can.
-InputError describeTinygltfError(const std::string& path, const std::string& error) {
+InputError describeTinygltfError(const std::string& path, const std::string& error, const std::string& jsonText) {
   std::string reason = oneLine(error.empty() ? "tinygltf could not load the file" : error);
   static const std::string kJsonPrefix = "[json.exception.parse_error.101] ";
   if (const auto at = reason.find(kJsonPrefix); at != std::string::npos)
@@ -679,8 +753,7 @@ InputError describeTinygltfError(const std::string& path, const std::string& err
     // Find which buffer or image refers to it (the JSON parsed, or tinygltf would not have got here).
     std::string where;
     try {
-      std::ifstream file(path);
-      const auto json = nlohmann::json::parse(file);
+      const auto json = nlohmann::json::parse(jsonText);
       for (const char* array : {"buffers", "images"})
         if (json.contains(array))
           for (std::size_t i = 0; i < json[array].size() && where.empty(); ++i)
@@ -690,6 +763,228 @@ InputError describeTinygltfError(const std::string& path, const std::string& err
     return InputError(path, where, "cannot open \"" + uri + "\" (no such file next to the model)");
   }
   return InputError(path, "", reason);
+}
+
+// --- Checks of what tinygltf would otherwise trip over -----------------------------------------
+
+// Rejects JSON nested deeper than kMaxJsonDepth before tinygltf recurses into it. `where` names the
+// first levels of the deep member (e.g. "meshes[0].extras"); the scan only tracks strings and
+// brackets, which is enough on valid JSON, and on invalid JSON tinygltf reports the syntax error.
+void checkJsonDepth(const std::string& path, const std::string& text, const char* what) {
+  struct Level {
+    bool array = false;
+    std::size_t index = 0;
+    std::string key;
+  };
+  std::vector<Level> levels;
+  std::string lastString;
+  bool inString = false, escaped = false;
+  for (std::size_t at = 0; at < text.size(); ++at) {
+    const char c = text[at];
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+      else if (levels.size() <= 4 && lastString.size() < 64) lastString += c;
+      continue;
+    }
+    switch (c) {
+      case '"': inString = true; lastString.clear(); break;
+      case ':': if (!levels.empty()) levels.back().key = lastString; break;
+      case ',': if (!levels.empty() && levels.back().array) ++levels.back().index; break;
+      case ']': case '}': if (!levels.empty()) levels.pop_back(); break;
+      case '[': case '{': {
+        if (static_cast<int>(levels.size()) == kMaxJsonDepth) {
+          std::string where;
+          for (std::size_t i = 0; i < levels.size() && i < 4; ++i) {
+            const Level& level = levels[i];
+            if (level.array) where += "[" + std::to_string(level.index) + "]";
+            else if (!level.key.empty()) where += (where.empty() ? "" : ".") + level.key;
+          }
+          throw InputError(path, where, "JSON nested more than " + std::to_string(kMaxJsonDepth) +
+                                            " levels deep (at byte " + std::to_string(at) + " of " + what + ")");
+        }
+        Level level;
+        level.array = c == '[';
+        levels.push_back(level);
+        break;
+      }
+      default: break;
+    }
+  }
+}
+
+// Checks on the parsed JSON that tinygltf does not make and crashes without. If the JSON does not
+// parse, tinygltf reports why.
+void checkJsonDocument(const std::string& path, const std::string& text) {
+  const nlohmann::json json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded() || !json.is_object()) return;
+  const auto buffers = json.find("buffers");
+  if (buffers == json.end() || !buffers->is_array()) return;
+  for (std::size_t i = 0; i < buffers->size(); ++i) {
+    const nlohmann::json& buffer = (*buffers)[i];
+    if (!buffer.is_object()) continue;
+    const auto length = buffer.find("byteLength");
+    // The schema's minimum; a GLB buffer of 0 bytes makes tinygltf index an empty vector.
+    if (length != buffer.end() && length->is_number() && length->get<double>() < 1)
+      throw InputError(path, indexed("buffers", static_cast<int>(i)) + ".byteLength",
+                       "is " + length->dump() + "; a buffer must have at least 1 byte");
+  }
+}
+
+// What the callbacks below found wrong, so the error can name the place instead of tinygltf's text.
+struct LoadContext {
+  const tinygltf::Model* model = nullptr;
+  std::uint64_t decodedImageBytes = 0;
+  std::string where, reason;  // the first image failure
+  std::string failedFile, fileReason;  // the first external file that could not be read
+
+  bool fail(const std::string& at, const std::string& why, std::string* err) {
+    if (where.empty() && reason.empty()) { where = at; reason = why; }
+    if (err) *err += at + ": " + why + "\n";
+    return false;
+  }
+};
+
+// stb_image's PNG decoder grows its buffer to the length an IDAT chunk declares before it reads the
+// chunk, so 40 bytes of PNG can ask for 2 GiB. Returns why the chunks do not fit in the data, or "".
+std::string pngChunkProblem(const unsigned char* bytes, std::size_t size) {
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (size < 8 || std::memcmp(bytes, kSignature, 8) != 0) return "";
+  std::size_t offset = 8;
+  while (size - offset >= 8) {
+    const std::uint32_t length = static_cast<std::uint32_t>(bytes[offset]) << 24 | static_cast<std::uint32_t>(bytes[offset + 1]) << 16 |
+                                 static_cast<std::uint32_t>(bytes[offset + 2]) << 8 | bytes[offset + 3];
+    std::string type;
+    for (std::size_t i = 4; i < 8; ++i) {
+      const char c = static_cast<char>(bytes[offset + i]);
+      type += std::isalpha(static_cast<unsigned char>(c)) ? c : '?';
+    }
+    const std::size_t left = size - offset - 8;
+    if (length > left)
+      return "PNG chunk " + type + " at byte " + std::to_string(offset) + " declares " + std::to_string(length) +
+             " bytes but only " + std::to_string(left) + " follow";
+    if (type == "IEND") break;
+    offset += 8 + std::size_t{length} + std::min<std::size_t>(4, left - length);  // + CRC
+  }
+  return "";
+}
+
+// tinygltf's image loader (stb_image) behind checks: an image in a bufferView must lie inside its
+// buffer (tinygltf does not check), and the image's header must be readable and its size within
+// kMaxImageSide and kMaxDecodedImageBytes before anything is decoded; a PNG's chunks must fit in it.
+bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
+                      int height, const unsigned char* bytes, int size, void* user) {
+  LoadContext& context = *static_cast<LoadContext*>(user);
+  const std::string where = indexed("images", index);
+  if (image->bufferView >= 0) {
+    // tinygltf has checked both indices before calling.
+    const tinygltf::BufferView& view = context.model->bufferViews[static_cast<std::size_t>(image->bufferView)];
+    const std::size_t bufferSize = context.model->buffers[static_cast<std::size_t>(view.buffer)].data.size();
+    const std::string viewName = indexed("bufferViews", image->bufferView);
+    if (view.byteOffset > bufferSize || view.byteLength > bufferSize - view.byteOffset)
+      return context.fail(where, viewName + " (bytes " + std::to_string(view.byteOffset) + " + " +
+                                     std::to_string(view.byteLength) + ") runs past the end of " +
+                                     indexed("buffers", view.buffer) + " (" + std::to_string(bufferSize) + " bytes)",
+                          err);
+    if (view.byteLength > static_cast<std::size_t>(INT_MAX))
+      return context.fail(where, viewName + " is larger than 2 GiB", err);
+  }
+  if (size <= 0 || bytes == nullptr) return context.fail(where, "has no image data", err);
+  if (const std::string problem = pngChunkProblem(bytes, static_cast<std::size_t>(size)); !problem.empty())
+    return context.fail(where, problem, err);
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(bytes, size, &w, &h, &channels)) {
+    const char* why = stbi_failure_reason();
+    return context.fail(where, std::string("is not an image quatview can decode (PNG, JPEG, BMP, GIF, ...): ") +
+                                   (why ? why : "unknown format"),
+                        err);
+  }
+  if (w > kMaxImageSide || h > kMaxImageSide)
+    return context.fail(where, std::to_string(w) + "x" + std::to_string(h) + " pixels is larger than the limit of " +
+                                   std::to_string(kMaxImageSide) + " pixels a side",
+                        err);
+  const int bytesPerChannel =
+      stbi_is_hdr_from_memory(bytes, size) ? 4 : stbi_is_16_bit_from_memory(bytes, size) ? 2 : 1;
+  const std::uint64_t decoded = std::uint64_t(w) * std::uint64_t(h) * 4u * std::uint64_t(bytesPerChannel);
+  if (context.decodedImageBytes + decoded > kMaxDecodedImageBytes)
+    return context.fail(where, "decoding it (" + std::to_string(w) + "x" + std::to_string(h) + ") would take the file's images to " +
+                                   std::to_string((context.decodedImageBytes + decoded) >> 20) + " MiB, more than the limit of " +
+                                   std::to_string(kMaxDecodedImageBytes >> 20) + " MiB",
+                        err);
+  context.decodedImageBytes += decoded;
+  std::string decodeError;  // no user data: tinygltf's default options (RGBA)
+  if (tinygltf::LoadImageData(image, index, &decodeError, warn, width, height, bytes, size, nullptr)) return true;
+  return context.fail(where, "could not be decoded: " + oneLine(decodeError), err);
+}
+
+// tinygltf's file callbacks without their traps: FileExists opens the file (a FIFO blocks), and
+// ReadWholeFile sizes its buffer by seeking to the end, which for a directory on ext4 says 2^63 - 1.
+bool fileExists(const std::string& file, void*) {
+  struct stat status {};
+  return ::stat(file.c_str(), &status) == 0;
+}
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
+  LoadContext& context = *static_cast<LoadContext*>(user);
+  const auto fail = [&](const std::string& reason) {
+    if (context.failedFile.empty()) { context.failedFile = file; context.fileReason = reason; }
+    if (err) *err += reason;
+    return false;
+  };
+  struct stat status {};
+  if (::stat(file.c_str(), &status) != 0) return fail(std::strerror(errno));
+  if (S_ISDIR(status.st_mode)) return fail("it is a directory");
+  if (!S_ISREG(status.st_mode)) return fail("it is not a regular file");
+  const auto size = static_cast<std::uint64_t>(status.st_size);
+  if (size > kMaxExternalFileBytes)
+    return fail("it has " + std::to_string(size) + " bytes, more than the limit of " +
+                std::to_string(kMaxExternalFileBytes >> 30) + " GiB");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return fail(std::strerror(errno));
+  out->resize(static_cast<std::size_t>(size));
+  if (size > 0) in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+  if (static_cast<std::uint64_t>(in.gcount()) != size) return fail("it could not be read whole");
+  return true;
+}
+
+std::string percentDecoded(const std::string& uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// An external file that readWholeFile refused: which buffer or image names it.
+InputError describeFileFailure(const std::string& path, const std::string& jsonText, const LoadContext& context) {
+  std::string where, uri;
+  const nlohmann::json json = nlohmann::json::parse(jsonText, nullptr, /*allow_exceptions=*/false);
+  if (json.is_object()) {
+    for (const char* array : {"buffers", "images"}) {
+      const auto items = json.find(array);
+      if (items == json.end() || !items->is_array()) continue;
+      for (std::size_t i = 0; i < items->size() && where.empty(); ++i) {
+        const nlohmann::json& item = (*items)[i];
+        if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+        const std::string candidate = percentDecoded(item["uri"].get<std::string>());
+        const std::string& file = context.failedFile;
+        if (!candidate.empty() && file.size() >= candidate.size() &&
+            file.compare(file.size() - candidate.size(), candidate.size(), candidate) == 0) {
+          where = std::string(array) + "[" + std::to_string(i) + "].uri";
+          uri = item["uri"].get<std::string>();
+        }
+      }
+      if (!where.empty()) break;
+    }
+  }
+  return InputError(path, where, "cannot read \"" + (uri.empty() ? context.failedFile : uri) + "\": " + context.fileReason);
 }
 
 bool startsWithGlbMagic(std::ifstream& file) {
@@ -728,12 +1023,28 @@ LoadedScene loadGltf(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
   const bool binary = startsWithGlbMagic(file);
-  if (binary) checkGlbContainer(path, file);
-  else if (!looksLikeJson(file)) throw InputError(path, "", "not a glTF file (neither JSON nor a binary glTF header)");
+  std::string jsonText;
+  if (binary) {
+    jsonText.resize(checkGlbContainer(path, file));
+    file.clear();
+    file.seekg(20);
+    file.read(jsonText.data(), static_cast<std::streamsize>(jsonText.size()));
+  } else {
+    if (!looksLikeJson(file)) throw InputError(path, "", "not a glTF file (neither JSON nor a binary glTF header)");
+    file.clear();
+    file.seekg(0);
+    jsonText.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  }
   file.close();
+  checkJsonDepth(path, jsonText, binary ? "the JSON chunk" : "the file");
+  checkJsonDocument(path, jsonText);
 
-  tinygltf::TinyGLTF gltf;
   tinygltf::Model model;
+  LoadContext context;
+  context.model = &model;
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(&loadImageChecked, &context);
+  gltf.SetFsCallbacks({&fileExists, &tinygltf::ExpandFilePath, &readWholeFile, &tinygltf::WriteWholeFile, &context});
   std::string error, warning;
   const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &error, &warning, path)
                          : gltf.LoadASCIIFromFile(&model, &error, &warning, path);
@@ -741,7 +1052,12 @@ LoadedScene loadGltf(const std::string& path) {
   std::istringstream warningLines(warning);
   for (std::string line; std::getline(warningLines, line);)
     if (!line.empty()) loaded.warnings.push_back(line);
-  if (!ok || !error.empty()) throw describeTinygltfError(path, error);
+  if (!ok || !error.empty()) {
+    if (!context.reason.empty()) throw InputError(path, context.where, context.reason);
+    if (!context.failedFile.empty() && error.find(context.failedFile) != std::string::npos)
+      throw describeFileFailure(path, jsonText, context);
+    throw describeTinygltfError(path, error, jsonText);
+  }
 
   loaded.scene = SceneBuilder(path, model, loaded.warnings).build();
   return loaded;

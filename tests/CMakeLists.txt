@@ -29,14 +29,17 @@ quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_app)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_app)
 quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_app)
 quatview_unit_test(horn_test SOURCES horn_test.cpp LIBS quatview_verify)
+quatview_unit_test(rotation_properties_test SOURCES rotation_properties_test.cpp LIBS quatview_app NEEDS_MODELS)
 
 # The models the tests generate (assets/generate_models.py), written once per run.
 set(QUATVIEW_MODELS ${CMAKE_CURRENT_BINARY_DIR}/models)
 add_test(NAME generate_models
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/assets/generate_models.py all ${QUATVIEW_MODELS})
 set_tests_properties(generate_models PROPERTIES FIXTURES_SETUP models)
-target_compile_definitions(scene_test PRIVATE QUATVIEW_MODELS_DIR="${QUATVIEW_MODELS}"
-                                              QUATVIEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+foreach(test scene_test rotation_properties_test)
+  target_compile_definitions(${test} PRIVATE QUATVIEW_MODELS_DIR="${QUATVIEW_MODELS}"
+                                             QUATVIEW_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+endforeach()
 # The committed default model is exactly what its generator writes.
 add_test(NAME default_model_is_generated
          COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf

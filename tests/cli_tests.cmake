@@ -119,3 +119,15 @@ quatview_cli_test(fuzz_zero_filled_accessor_shared EXIT 2 ONE_LINE ARGS info ${F
   STDERR "has 1048576 elements and no bufferView \\(implausibly large")
 quatview_cli_test(fuzz_textures_share_one_image EXIT 2 ONE_LINE ARGS info ${FUZZ}/textures_share_one_image.gltf
   STDERR "textures\\[64\\]: its RGBA copy of images\\[0\\] would take the file's textures past 256 MiB")
+
+# verify: the orientation read back from the pixels.
+quatview_cli_test(verify_match EXIT 0 ARGS verify --axis-angle 0.2,1,0.4,133
+  STDOUT "recovered: [^\n]*\nrecovered axis-angle: [^\n]*\npixels: [0-9]+, rms residual: [^\n]*\nerror: 0\\.000[0-9]+ deg \\(allowed 0\\.05\\)\nresult: match")
+quatview_cli_test(verify_glb_ortho EXIT 0 ARGS verify ${QUATVIEW_MODELS}/letter_f.glb --orientation 0.5,0.5,-0.5,0.5
+  --projection ortho STDOUT "result: match")
+quatview_cli_test(verify_needs_orientation EXIT 2 ONE_LINE ARGS verify
+  STDERR "verify: needs the requested orientation: --orientation W,X,Y,Z or --axis-angle X,Y,Z,DEG")
+add_test(NAME cli.verify_images
+         COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DOUTPUT_DIR=${QUATVIEW_TEST_OUTPUT_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.cmake)
+set_tests_properties(cli.verify_images PROPERTIES LABELS cli)

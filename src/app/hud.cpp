@@ -89,6 +89,14 @@ HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
     const AxisAngle aa = toAxisAngle(orientation);
     ImGui::Text("q (w, x, y, z)  %+.5f %+.5f %+.5f %+.5f", orientation.w, orientation.x, orientation.y, orientation.z);
     ImGui::Text("axis %+.4f %+.4f %+.4f   angle %.3f deg", aa.axis.x, aa.axis.y, aa.axis.z, glm::degrees(aa.radians));
+    if (info.recovered) {
+      // The live self-check: what the pixels say, against what the arcball holds.
+      const glm::quat& r = *info.recovered;
+      ImGui::Text("from pixels    %+.5f %+.5f %+.5f %+.5f", r.w, r.x, r.y, r.z);
+      const bool good = info.recoveredErrorDegrees <= 0.05;
+      ImGui::TextColored(good ? ImVec4(0.5f, 0.9f, 0.5f, 1.0f) : ImVec4(1.0f, 0.45f, 0.4f, 1.0f),
+                         "difference %.5f deg (Horn, from a coordinates pass)", info.recoveredErrorDegrees);
+    }
     if (info.constraintAxis != glm::vec3(0.0f))
       ImGui::Text("constrained to view axis %+.0f %+.0f %+.0f", info.constraintAxis.x, info.constraintAxis.y,
                   info.constraintAxis.z);
@@ -96,25 +104,28 @@ HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
     // The fields follow the model until the user edits one; Enter applies it.
     const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue;
     ImGui::PushItemWidth(ImGui::GetFontSize() * 22);
+    // Not being edited: show the current orientation (set before drawing, so it is this frame's).
+    if (!editingQuaternion_) {
+      const float current[4] = {orientation.w, orientation.x, orientation.y, orientation.z};
+      std::copy(current, current + 4, typedQuaternion_);
+    }
+    if (!editingAxisAngle_) {
+      const AxisAngle current = toAxisAngle(orientation);
+      const float values[4] = {current.axis.x, current.axis.y, current.axis.z, glm::degrees(current.radians)};
+      std::copy(values, values + 4, typedAxisAngle_);
+    }
     if (ImGui::InputFloat4("w x y z", typedQuaternion_, "%.5f", flags)) {
       if (const auto q = normalizedRotation(glm::quat(typedQuaternion_[0], typedQuaternion_[1], typedQuaternion_[2],
                                                       typedQuaternion_[3])))
         typed = *q;
-    } else if (!ImGui::IsItemActive()) {
-      const float current[4] = {orientation.w, orientation.x, orientation.y, orientation.z};
-      std::copy(current, current + 4, typedQuaternion_);
     }
+    editingQuaternion_ = ImGui::IsItemActive();
     if (ImGui::InputFloat4("axis, deg", typedAxisAngle_, "%.4f", flags)) {
       const glm::vec3 axis(typedAxisAngle_[0], typedAxisAngle_[1], typedAxisAngle_[2]);
       if (glm::length(axis) > 0 && std::isfinite(typedAxisAngle_[3]))
         typed = rotationFromAxisAngle(axis, glm::radians(typedAxisAngle_[3]));
-    } else if (!ImGui::IsItemActive()) {
-      const AxisAngle current = toAxisAngle(orientation);
-      typedAxisAngle_[0] = current.axis.x;
-      typedAxisAngle_[1] = current.axis.y;
-      typedAxisAngle_[2] = current.axis.z;
-      typedAxisAngle_[3] = glm::degrees(current.radians);
     }
+    editingAxisAngle_ = ImGui::IsItemActive();
     ImGui::PopItemWidth();
     ImGui::TextDisabled("Enter applies a typed orientation.  H: help");
     ImGui::End();

@@ -22,6 +22,9 @@ struct HudInfo {
   std::string error;             // the last failed load, shown until the next success
   bool showStats = true;         // false with --no-hud
   bool showHelp = false;
+  std::optional<glm::quat> recovered;  // the orientation read back from the last frame's pixels
+  double recoveredErrorDegrees = 0;    // its angle to the orientation the arcball holds
+  glm::quat measuredFor{1, 0, 0, 0};   // the orientation `recovered` was measured at
   const KeyframeTrack* track = nullptr;  // listed with a time line when it has keys
   double playTime = 0;           // seconds, the play head
   bool playing = false;
@@ -48,6 +51,7 @@ class Hud {
  private:
   float typedQuaternion_[4] = {1, 0, 0, 0};  // w, x, y, z
   float typedAxisAngle_[4] = {0, 1, 0, 0};   // x, y, z, degrees
+  bool editingQuaternion_ = false, editingAxisAngle_ = false;  // a field has the keyboard
   void drawKeyframes(const HudInfo& info, HudActions& actions);
 };
 

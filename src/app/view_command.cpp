@@ -17,6 +17,7 @@
 #include "host/window_host.h"
 #include "image/image.h"
 #include "scene/gltf_loader.h"
+#include "verify/pixel_orientation.h"
 
 namespace quatview {
 namespace {
@@ -57,6 +58,26 @@ class FrameTimes {
  private:
   std::vector<double> all_;
 };
+
+// The HUD's self-check: a small coordinates pass, and Horn's method on its pixels, whenever the
+// orientation changed since the last one.
+void measureOrientation(Renderer& renderer, const Scene& scene, const ViewSettings& view, HudInfo& info) {
+  constexpr int kSize = 128;
+  if (info.recovered && info.measuredFor == view.orientation) return;
+  ViewSettings fitted = view;  // the pixels are read with the fitted camera
+  fitted.zoom = 1.0f;
+  fitted.pan = glm::vec2(0.0f);
+  const MeasuredFrame frame = renderer.renderMeasured(fitted, kSize, kSize);
+  try {
+    const PixelCamera camera{scene.bounds, scene.boundingSphere, view.projection, 1.0f, glm::vec2(0.0f)};
+    const glm::quat recovered(orientationFromPixels(frame.coordinates, frame.depth, camera).rotation);
+    info.recovered = recovered;
+    info.recoveredErrorDegrees = glm::degrees(static_cast<double>(angleBetween(recovered, view.orientation)));
+  } catch (const std::invalid_argument&) {  // nothing on screen to measure (an empty scene)
+    info.recovered.reset();
+  }
+  info.measuredFor = view.orientation;
+}
 
 }  // namespace
 
@@ -136,6 +157,7 @@ int runView(const ViewOptions& options) {
         renderer.setScene(loaded.scene);
         modelPath = path;
         viewer.resetFraming();
+        info.recovered.reset();  // measure the new model
         window.setTitle("quatview - " + modelName(modelPath));
         loadError.clear();
       } catch (const InputError& e) {  // the current model stays
@@ -165,6 +187,7 @@ int runView(const ViewOptions& options) {
       info.frameMilliseconds = frameTimes.recentMean();
       info.constraintAxis = viewer.constraintAxis();
       info.error = loadError;
+      if (options.hud && !options.benchmark) measureOrientation(renderer, loaded.scene, viewer.view(), info);
       info.showHelp = viewer.helpVisible();
       info.track = &viewer.track();
       info.playTime = viewer.playTime();

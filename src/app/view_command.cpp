@@ -119,8 +119,11 @@ int runView(const ViewOptions& options) {
 
   while (!window.shouldClose()) {
     const bool replaying = replay && nextReplayed < replay->events.size();
-    if (redraw || replaying || viewer.playing()) window.pollEvents();
-    else window.waitEvents();  // idle: no CPU until something happens
+    // Idle, or minimised (nothing can be drawn): no CPU until something happens. A replay goes on.
+    const bool busy = redraw || replaying || viewer.playing();
+    if (busy && (replaying || !window.iconified())) window.pollEvents();
+    else window.waitEvents();
+    if (window.takeRefreshRequest()) redraw = true;
 
     std::vector<InputEvent> events = window.takeEvents();
     const auto now = Clock::now();
@@ -177,7 +180,9 @@ int runView(const ViewOptions& options) {
     if (viewer.takeQuitRequest()) break;
 
     const bool lastReplayedFrame = replay && !replayDone && nextReplayed == replay->events.size();
-    if ((redraw || replaying || lastReplayedFrame) && !window.iconified()) {
+    // A replay draws every frame, minimised or not, so that its frame count stays the recording's.
+    const bool replayFrame = replaying || lastReplayedFrame;
+    if ((redraw || replayFrame) && (replayFrame || !window.iconified())) {
       const auto start = Clock::now();
       const glm::ivec2 framebuffer = window.framebufferSize();
       renderer.render(viewer.view(), framebuffer.x, framebuffer.y);

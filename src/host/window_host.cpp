@@ -1,6 +1,7 @@
 #include "host/window_host.h"
 
 #include <cstdlib>
+#include <utility>
 
 #include <GLFW/glfw3.h>
 
@@ -25,6 +26,8 @@ struct WindowCallbacks {
   static void push(GLFWwindow* w, InputEvent e) { host(w).pending_.push_back(std::move(e)); }
 
   static void cursor(GLFWwindow* w, double x, double y) {
+    host(w).cursor_ = {x, y};
+    host(w).cursorKnown_ = true;
     InputEvent e;
     e.type = InputType::CursorMove;
     e.x = x;
@@ -37,8 +40,16 @@ struct WindowCallbacks {
     e.button = button;
     e.action = action;
     e.mods = mods;
-    // Where the press happened matters (the arcball starts there); GLFW does not say, so ask.
-    glfwGetCursorPos(w, &e.x, &e.y);
+    // Where the press happened matters (the arcball starts there). GLFW does not say; the last
+    // cursor event is where the pointer was in event order. Asking X now (glfwGetCursorPos) would
+    // give where it is after a quick drag, so that is only the fallback before any motion.
+    WindowHost& h = host(w);
+    if (h.cursorKnown_) {
+      e.x = h.cursor_.x;
+      e.y = h.cursor_.y;
+    } else {
+      glfwGetCursorPos(w, &e.x, &e.y);
+    }
     push(w, e);
   }
   static void key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
@@ -64,6 +75,10 @@ struct WindowCallbacks {
     e.height = height;
     push(w, e);
   }
+  // Exposed again (restored, uncovered) or iconified/restored: the picture must be drawn again.
+  // Not an input event: it changes nothing a recording has to replay.
+  static void refresh(GLFWwindow* w) { host(w).refreshNeeded_ = true; }
+  static void iconify(GLFWwindow* w, int /*iconified*/) { host(w).refreshNeeded_ = true; }
   static void drop(GLFWwindow* w, int count, const char** paths) {
     InputEvent e;
     e.type = InputType::Drop;
@@ -104,6 +119,8 @@ WindowHost::WindowHost(int width, int height, const std::string& title, bool vsy
   glfwSetScrollCallback(window_, WindowCallbacks::scroll);
   glfwSetWindowSizeCallback(window_, WindowCallbacks::resize);
   glfwSetDropCallback(window_, WindowCallbacks::drop);
+  glfwSetWindowRefreshCallback(window_, WindowCallbacks::refresh);
+  glfwSetWindowIconifyCallback(window_, WindowCallbacks::iconify);
 }
 
 WindowHost::~WindowHost() {
@@ -120,6 +137,8 @@ std::vector<InputEvent> WindowHost::takeEvents() {
   events.swap(pending_);
   return events;
 }
+
+bool WindowHost::takeRefreshRequest() { return std::exchange(refreshNeeded_, false); }
 
 bool WindowHost::shouldClose() const { return glfwWindowShouldClose(window_); }
 void WindowHost::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }

@@ -28,6 +28,7 @@ class WindowHost {
   void waitEvents();        // sleeps until an event arrives (no CPU while idle)
   void pollEvents();        // gathers pending events without waiting
   std::vector<InputEvent> takeEvents();  // what the callbacks gathered since the last call, in order
+  bool takeRefreshRequest();             // the window was exposed or restored: draw it again
   bool shouldClose() const;
   void requestClose();
   void swapBuffers();
@@ -42,6 +43,9 @@ class WindowHost {
   friend struct WindowCallbacks;
   GLFWwindow* window_ = nullptr;
   std::vector<InputEvent> pending_;
+  glm::dvec2 cursor_{0.0};    // the last cursor event's position
+  bool cursorKnown_ = false;
+  bool refreshNeeded_ = false;
 };
 
 }  // namespace quatview

@@ -1,0 +1,73 @@
+# Window tests: the real `quatview view` window under Xvfb, driven with xdotool as a person would
+# use it, checked against `quatview render` at the orientation the arcball predicts (window_test.py
+# says what each case proves). One CTest test per case, each in its own X server:
+#   xvfb-run -a -n N -s "-screen 0 1280x1024x24" python3 window_test.py CASE --quatview ... --workdir ...
+# scripts/setup.sh installs what they need (xvfb, xauth, xdotool, python3-xlib, twm); without it they
+# are listed but DISABLED, with a message here.
+find_program(QUATVIEW_XVFB_RUN xvfb-run)
+find_program(QUATVIEW_XDOTOOL xdotool)
+find_program(QUATVIEW_TWM twm)
+set(window_script ${CMAKE_CURRENT_SOURCE_DIR}/window_test.py)
+execute_process(COMMAND ${Python3_EXECUTABLE} ${window_script} --help
+                RESULT_VARIABLE window_script_rc OUTPUT_QUIET ERROR_VARIABLE window_script_error)
+
+set(window_missing "")
+if(NOT QUATVIEW_XVFB_RUN)
+  list(APPEND window_missing "xvfb-run (Debian: xvfb, xauth)")
+endif()
+if(NOT QUATVIEW_XDOTOOL)
+  list(APPEND window_missing "xdotool")
+endif()
+if(NOT window_script_rc EQUAL 0)
+  string(STRIP "${window_script_error}" window_script_error)
+  string(REGEX MATCH "[^\n]*$" window_script_error "${window_script_error}")  # the exception's line
+  list(APPEND window_missing "python3-xlib (${window_script_error})")
+endif()
+if(window_missing)
+  string(REPLACE ";" ", " window_missing_text "${window_missing}")
+  message(STATUS "quatview: window tests DISABLED, missing: ${window_missing_text} (scripts/setup.sh installs them)")
+endif()
+if(NOT QUATVIEW_TWM)
+  message(STATUS "quatview: window.minimise DISABLED, missing: twm (the window manager that iconifies)")
+endif()
+
+set(window_xvfb_run xvfb-run)
+if(QUATVIEW_XVFB_RUN)
+  set(window_xvfb_run ${QUATVIEW_XVFB_RUN})
+endif()
+set(window_server 140)  # xvfb-run -a searches for a free display from here: each test starts elsewhere
+# quatview_window_test(CASE [SCREEN WxHxD] [NEEDS_WM])
+function(quatview_window_test case)
+  cmake_parse_arguments(T "NEEDS_WM" "SCREEN" "" ${ARGN})
+  if(NOT T_SCREEN)
+    set(T_SCREEN 1280x1024x24)
+  endif()
+  set(name window.${case})
+  add_test(NAME ${name}
+           COMMAND ${window_xvfb_run} -a -n ${window_server} -s "-screen 0 ${T_SCREEN}"
+                   ${Python3_EXECUTABLE} ${window_script} ${case} --quatview $<TARGET_FILE:quatview>
+                   --workdir ${QUATVIEW_TEST_OUTPUT_DIR}/${name} --models ${QUATVIEW_MODELS})
+  math(EXPR next "${window_server} + 3")
+  set(window_server ${next} PARENT_SCOPE)
+  # Sanitizer builds (scripts/test --sanitize): no leak check here. At exit GLFW unloads Mesa's
+  # swrast_dri.so (GLX), which leaves two 56-byte blocks behind; LeakSanitizer can then no longer
+  # name the unloaded library, so no suppression can match them. ASan and UBSan errors still fail
+  # these tests; the leak check of our code runs in the offscreen tests.
+  set_tests_properties(${name} PROPERTIES LABELS window FIXTURES_REQUIRED models TIMEOUT 120
+                       ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0:detect_leaks=0")
+  if(window_missing OR (T_NEEDS_WM AND NOT QUATVIEW_TWM))
+    set_tests_properties(${name} PROPERTIES DISABLED TRUE)
+  endif()
+endfunction()
+
+quatview_window_test(drag_inside)
+quatview_window_test(drag_rim)
+quatview_window_test(drag_constrained)
+quatview_window_test(replay)
+quatview_window_test(resize)
+quatview_window_test(minimise NEEDS_WM)
+quatview_window_test(drop)
+# Viewer bugs these cases found, now fixed (each case's docstring says what it guards):
+quatview_window_test(quick_drag_press_position SCREEN 1920x1080x24)
+quatview_window_test(restore_redraw NEEDS_WM)
+quatview_window_test(minimised_idle NEEDS_WM)

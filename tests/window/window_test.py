@@ -1,0 +1,915 @@
+#!/usr/bin/env python3
+"""quatview's window tests: the real `quatview view` window, used as a person would use it.
+
+Each case starts `quatview view` in the X server it runs in (CTest runs every case under its own
+`xvfb-run`), finds the window with `xdotool search --sync`, moves the real pointer and presses keys
+with xdotool, saves the view (S, or --screenshot) and checks it against `quatview render` at the
+orientation Shoemake's arcball predicts for what was done. The prediction is computed here, in
+Python, from the press and release positions alone -- never by asking the C++ code.
+
+    xvfb-run -a -s "-screen 0 1280x1024x24" python3 tests/window/window_test.py CASE \\
+        --quatview build/quatview --workdir DIR [--models build/tests/models]
+
+CASE is one of the names listed by --help. Needs xdotool, python3-xlib (X connection: window
+images, the drag-and-drop source, syncing) and, for `minimise`, twm. Exit status 0 = pass.
+"""
+import argparse
+import math
+import os
+import queue
+import re
+import shutil
+import signal
+import struct
+import subprocess
+import sys
+import threading
+import time
+import urllib.parse
+import zlib
+from pathlib import Path
+
+try:
+    from Xlib import X, Xatom, display as xdisplay, error as xerror
+    from Xlib.protocol import event as xevent
+except ImportError:  # e.g. a pyenv python3: Debian's python3-xlib is pure Python
+    sys.path.append("/usr/lib/python3/dist-packages")
+    from Xlib import X, Xatom, display as xdisplay, error as xerror
+    from Xlib.protocol import event as xevent
+
+REPO = Path(__file__).resolve().parents[2]
+DATA = REPO / "tests" / "data"
+AXES = REPO / "assets" / "quatview_axes.gltf"
+
+SIZE = (512, 512)     # the window the drag cases use, in screen coordinates
+STEPS = 8             # pointer moves between press and release
+OFF_TURN = "0.3,1,0.2,1"  # the negative control: one degree about an oblique axis must be caught
+WATCHDOG = 100        # seconds for a whole case
+
+
+class Failure(Exception):
+    pass
+
+
+def log(message):
+    print(message, flush=True)
+
+
+# --- Shoemake's arcball, independently of src/core/arcball.cpp ---------------------------------
+# Ball: centre (w/2, h/2), radius min(w, h)/2, y up, z towards the viewer; a drag from p0 to p1
+# gives q = [p0.p1, p0 x p1], and the orientation is q * (orientation at the press).
+
+def ball_point(x, y, w, h):
+    r = min(w, h) / 2.0
+    px, py = (x - w / 2.0) / r, (h / 2.0 - y) / r
+    m = px * px + py * py
+    if m > 1.0:  # outside the ball: the nearest point of the rim
+        s = 1.0 / math.sqrt(m)
+        return (px * s, py * s, 0.0)
+    return (px, py, math.sqrt(1.0 - m))
+
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def constrain(p, axis):
+    """Shoemake's ConstrainToAxis: onto the plane through the centre perpendicular to the axis,
+    kept on the front half (negated if z < 0), normalised."""
+    d = dot(p, axis)
+    v = tuple(pi - d * ai for pi, ai in zip(p, axis))
+    n = math.sqrt(dot(v, v))
+    if n < 1e-6:
+        raise Failure("test error: a constrained point at the axis pole")
+    if v[2] < 0:
+        v = tuple(-c for c in v)
+    return tuple(c / n for c in v)
+
+
+def qmul(a, b):  # Hamilton product, w first
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw)
+
+
+def qnormalise(q):
+    n = math.sqrt(dot(q, q))
+    return tuple(c / n for c in q)
+
+
+IDENTITY = (1.0, 0.0, 0.0, 0.0)
+AXIS = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
+
+
+def predict(start, size, press, release, axis=None):
+    """The orientation after one drag from `press` to `release` (window coordinates, y down)."""
+    p0, p1 = ball_point(*press, *size), ball_point(*release, *size)
+    if axis:
+        p0, p1 = constrain(p0, AXIS[axis]), constrain(p1, AXIS[axis])
+    drag = (dot(p0, p1),) + cross(p0, p1)
+    return qnormalise(qmul(drag, start))
+
+
+def angle_between(a, b):  # degrees; q and -q are the same rotation
+    return math.degrees(2.0 * math.acos(min(1.0, abs(dot(a, b)))))
+
+
+def wxyz(q):
+    return ",".join(f"{c:.9f}" for c in q)
+
+
+# --- PNG, stdlib only --------------------------------------------------------------------------
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        raise Failure(f"{path}: not a PNG")
+    return struct.unpack(">II", head[16:24])
+
+
+def write_png(path, width, height, rgba):
+    rows = b"".join(b"\x00" + rgba[y * width * 4:(y + 1) * width * 4] for y in range(height))
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
+                + chunk(b"IDAT", zlib.compress(rows, 6)) + chunk(b"IEND", b""))
+
+
+# --- the session: X connection, tools, processes ---------------------------------------------
+
+class Session:
+    def __init__(self, args):
+        self.quatview = str(Path(args.quatview).resolve())
+        self.models = Path(args.models).resolve() if args.models else None
+        self.workdir = Path(args.workdir).resolve()
+        shutil.rmtree(self.workdir, ignore_errors=True)
+        self.workdir.mkdir(parents=True)
+        self.display = xdisplay.Display()
+        self.root = self.display.screen().root
+        self.viewers = []
+        self.helpers = []  # other processes to stop at the end (the window manager)
+        self.images = []   # every image made, for the report on failure
+        self.counter = 0
+
+    def model(self, name):
+        if self.models is None:
+            raise Failure("this case needs --models DIR (the generated models, build/tests/models)")
+        path = self.models / name
+        if not path.exists():
+            raise Failure(f"{path} is missing: run assets/generate_models.py all {self.models}")
+        return path
+
+    def name(self, stem):  # a fresh, numbered file name in the work folder
+        self.counter += 1
+        return self.workdir / (f"{self.counter:02d}_" + re.sub(r"[^A-Za-z0-9_.-]+", "_", stem))
+
+    def run(self, cmd, timeout=30, check=True, cwd=None):
+        try:
+            p = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=timeout, cwd=cwd)
+        except subprocess.TimeoutExpired:
+            raise Failure(f"timed out after {timeout} s: {' '.join(map(str, cmd))}")
+        if check and p.returncode != 0:
+            raise Failure(f"exit {p.returncode}: {' '.join(map(str, cmd))}\n{p.stdout}{p.stderr}")
+        return p
+
+    def xdotool(self, *args, check=True):
+        p = self.run(["xdotool", *args], check=check)
+        self.display.sync()  # a round trip: the X server has taken in what xdotool sent before this
+        return p
+
+    def render(self, model, orientation, size, stem, extra=()):
+        out = self.name(stem + ".png")
+        self.run([self.quatview, "render", model, "--size", f"{size[0]}x{size[1]}",
+                  "--orientation", wxyz(orientation), *extra, "-o", out])
+        self.images.append(out)
+        return out
+
+    def compare(self, actual, reference, expect_match=True, what=""):
+        diff = actual.with_name(actual.stem + ".diff.png")
+        p = self.run([self.quatview, "compare", actual, reference, "--diff", diff], check=False)
+        summary = " ".join(line.strip() for line in p.stdout.splitlines()[:1])
+        if p.returncode not in (0, 1):
+            raise Failure(f"compare failed (exit {p.returncode}): {actual} {reference}\n{p.stdout}{p.stderr}")
+        matched = p.returncode == 0
+        if matched != expect_match:
+            raise Failure(f"{what}: expected the images to {'match' if expect_match else 'differ'}, "
+                          f"but they {'match' if matched else 'differ'}\n  actual:    {actual}\n"
+                          f"  reference: {reference}\n  diff:      {diff}\n{p.stdout}")
+        log(f"ok: {what}: {'match' if matched else 'differ, as they must'} ({summary})")
+
+    def check_prediction(self, viewer, model, predicted, size, what, screenshot=None):
+        """S in the window, then the screenshot must match `quatview render` at `predicted`, and
+        must not match a render one degree off (the check can fail)."""
+        shot = screenshot or viewer.screenshot(what.replace(" ", "_"))
+        if png_size(shot) != tuple(size):
+            raise Failure(f"{shot} is {png_size(shot)}, the window is {size}")
+        ref = self.render(model, predicted, size, "predicted_" + what.replace(" ", "_"))
+        self.compare(shot, ref, True, f"{what}: screenshot vs render at the predicted {wxyz(predicted)}")
+        off = self.render(model, predicted, size, "off_" + what.replace(" ", "_"), ["--axis-angle", OFF_TURN])
+        self.compare(shot, off, False, f"{what}: screenshot vs render 1 degree off")
+        return shot
+
+    def wm_running(self):
+        catch = xerror.CatchError(xerror.BadAccess)
+        self.root.change_attributes(event_mask=X.SubstructureRedirectMask, onerror=catch)
+        self.display.sync()
+        if catch.get_error() is None:  # nobody had it: give it back
+            self.root.change_attributes(event_mask=0)
+            self.display.sync()
+            return False
+        return True
+
+    def start_window_manager(self):
+        rc = self.workdir / "twmrc"
+        rc.write_text("RandomPlacement\nNoTitle\n")  # no interactive placement, no title bar
+        wm_log = open(self.workdir / "twm.log", "w")
+        proc = subprocess.Popen(["twm", "-f", str(rc)], stdout=wm_log, stderr=subprocess.STDOUT)
+        self.helpers.append(proc)
+        deadline = time.monotonic() + 10
+        while not self.wm_running():
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise Failure(f"twm did not start (see {self.workdir / 'twm.log'})")
+            time.sleep(0.05)
+        log("ok: twm manages the screen")
+
+    def cleanup(self):
+        for v in self.viewers:
+            v.kill()
+        for p in self.helpers:
+            if p.poll() is None:
+                p.terminate()
+                try:
+                    p.wait(5)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+                    p.wait()
+
+
+class Viewer:
+    """One `quatview view` process and its window."""
+
+    def __init__(self, s, model, *flags, cwd=None, wait=True):
+        self.s = s
+        self.cwd = Path(cwd or s.workdir)
+        self.cwd.mkdir(parents=True, exist_ok=True)
+        self.cmd = [s.quatview, "view", str(model), *map(str, flags)]
+        log("start: " + " ".join(self.cmd))
+        self.proc = subprocess.Popen(self.cmd, cwd=self.cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                     text=True, bufsize=1)
+        s.viewers.append(self)
+        self.stdout, self.stderr = [], []
+        self.lines = queue.Queue()
+        self.readers = [threading.Thread(target=self._read, args=(self.proc.stdout, self.stdout, True), daemon=True),
+                        threading.Thread(target=self._read, args=(self.proc.stderr, self.stderr, False), daemon=True)]
+        for t in self.readers:
+            t.start()
+        self.wid = None
+        if wait:
+            self.find_window()
+            self.wait_drawn()
+
+    def _read(self, stream, lines, is_stdout):
+        for line in stream:
+            lines.append(line.rstrip("\n"))
+            if is_stdout:
+                self.lines.put(line.rstrip("\n"))
+
+    def alive(self):
+        return self.proc.poll() is None
+
+    def require_alive(self, what):
+        if not self.alive():
+            raise Failure(f"quatview exited ({self.proc.returncode}) {what}")
+        log(f"ok: quatview still running {what}")
+
+    def report(self):
+        return (f"  command: {' '.join(self.cmd)}\n  stdout:\n" + "".join(f"    {l}\n" for l in self.stdout)
+                + "  stderr:\n" + "".join(f"    {l}\n" for l in self.stderr))
+
+    def find_window(self, timeout=20):
+        # --sync waits until the window exists; --pid: the window of THIS process (_NET_WM_PID).
+        cmd = ["xdotool", "search", "--sync", "--onlyvisible", "--pid", str(self.proc.pid), "--name", "^quatview - "]
+        search = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        deadline = time.monotonic() + timeout
+        while search.poll() is None:
+            if not self.alive() or time.monotonic() > deadline:
+                search.kill()
+                search.wait()
+                if not self.alive():
+                    self.wait_readers()
+                    raise Failure(f"quatview exited ({self.proc.returncode}) before its window appeared")
+                raise Failure(f"no quatview window after {timeout} s")
+            time.sleep(0.02)
+        ids = search.stdout.read().split()
+        if len(ids) != 1:
+            raise Failure(f"expected one window of pid {self.proc.pid}, found {ids}")
+        self.wid = int(ids[0])
+        self.window = self.s.display.create_resource_object("window", self.wid)
+        log(f"ok: found the window {self.wid:#x} ({self.title()}) with xdotool search --sync --pid")
+
+    def title(self):
+        return self.s.run(["xdotool", "getwindowname", self.wid]).stdout.strip()
+
+    def geometry(self):
+        g = self.window.get_geometry()
+        return (g.width, g.height)
+
+    def capture(self):
+        """What the window shows, as (width, height, RGBA bytes)."""
+        w, h = self.geometry()
+        image = self.window.get_image(0, 0, w, h, X.ZPixmap, 0xFFFFFFFF)
+        info = self.s.display.display.info
+        if (image.depth != 24 or len(image.data) != w * h * 4 or info.image_byte_order != X.LSBFirst
+                or self.s.display.screen().root_depth != 24):
+            raise Failure(f"unexpected window image format (depth {image.depth}, {len(image.data)} bytes); "
+                          "run under Xvfb -screen 0 WxHx24")
+        data = image.data  # 32 bits per pixel, 0x00RRGGBB little-endian: B, G, R, X
+        rgba = bytearray(len(data))
+        rgba[0::4], rgba[1::4], rgba[2::4] = data[2::4], data[1::4], data[0::4]
+        rgba[3::4] = b"\xff" * (w * h)
+        return w, h, bytes(rgba)
+
+    def save_capture(self, stem):
+        w, h, rgba = self.capture()
+        path = self.s.name(stem + ".png")
+        write_png(path, w, h, rgba)
+        self.s.images.append(path)
+        return path
+
+    def wait_drawn(self, timeout=15):
+        """Until the window shows more than one colour (the first frame is on screen)."""
+        deadline = time.monotonic() + timeout
+        while True:
+            _, _, rgba = self.capture()
+            if len({rgba[i:i + 4] for i in range(0, len(rgba), 4 * 7)}) > 1:
+                break
+            if not self.alive() or time.monotonic() > deadline:
+                raise Failure("the window stayed blank")
+            time.sleep(0.05)
+        self.wait_idle()
+        log("ok: the window has drawn")
+
+    def wait_idle(self, timeout=10):
+        """Until quatview waits for input: its main thread sits in glfwWaitEvents' poll() (several
+        fds, no timeout) on two samples in a row, so everything sent so far has been handled and
+        drawn. Read from /proc/PID/syscall (x86-64 Linux); elsewhere a generous pause."""
+        path = Path(f"/proc/{self.proc.pid}/syscall")
+        deadline = time.monotonic() + timeout
+        seen = 0
+        while self.alive():
+            try:
+                fields = path.read_text().split()
+            except OSError:
+                fields = []
+            if os.uname().machine != "x86_64" or not fields or not (fields[0] == "running" or fields[0].isdigit()):
+                time.sleep(0.25)
+                return
+            waiting = (len(fields) >= 4 and fields[0] == "7"  # poll(fds, nfds, timeout)
+                       and int(fields[2], 16) >= 2 and int(fields[3], 16) & 0xFFFFFFFF == 0xFFFFFFFF)
+            seen = seen + 1 if waiting else 0
+            if seen >= 2:
+                return
+            if time.monotonic() > deadline:
+                raise Failure(f"quatview did not become idle within {timeout} s")
+            time.sleep(0.01)
+
+    # --- input, as a person gives it ---
+    def move(self, x, y):
+        self.s.xdotool("mousemove", "--window", self.wid, int(x), int(y))
+        self.wait_idle()
+
+    def drag(self, points, key=None, key_after=None, action_at=None):
+        """Press the left button at points[0], move through the rest, release at points[-1].
+        `key` is held through the whole drag (pressed before the button); `key_after=(k, i)`
+        presses key k once the pointer is at points[i], mid-drag. Keys are released after.
+        `action_at=(i, f)` calls f() once the pointer is at points[i] (the button still down)."""
+        self.move(*points[0])
+        if key:
+            self.s.xdotool("keydown", "--window", self.wid, key)
+            self.wait_idle()
+        self.s.xdotool("mousedown", "1")
+        self.wait_idle()
+        for i, (x, y) in enumerate(points[1:], start=1):
+            self.move(x, y)
+            if key_after and key_after[1] == i:
+                self.s.xdotool("keydown", "--window", self.wid, key_after[0])
+                self.wait_idle()
+            if action_at and action_at[0] == i:
+                action_at[1]()
+        self.s.xdotool("mouseup", "1")
+        self.wait_idle()
+        for k in filter(None, [key, key_after and key_after[0]]):
+            self.s.xdotool("keyup", "--window", self.wid, k)
+            self.wait_idle()
+        log(f"ok: dragged {points[0]} -> {points[-1]} in {len(points) - 1} moves"
+            + (f", holding {key}" if key else "") + (f", {key_after[0]} pressed at {points[key_after[1]]}" if key_after else ""))
+
+    def next_line(self, prefix, timeout=15):
+        deadline = time.monotonic() + timeout
+        while True:
+            try:
+                line = self.lines.get(timeout=max(0.01, deadline - time.monotonic()))
+            except queue.Empty:
+                raise Failure(f"no '{prefix}' line from quatview within {timeout} s")
+            if line.startswith(prefix):
+                return line[len(prefix):].strip()
+
+    def screenshot(self, stem):
+        """Press S; quatview writes quatview_screenshot_NNNN.png and prints its path."""
+        self.s.xdotool("key", "--window", self.wid, "s")
+        path = self.cwd / self.next_line("screenshot:")
+        if not path.exists():
+            raise Failure(f"quatview printed 'screenshot: {path}' but there is no such file")
+        kept = self.s.name(stem + ".png")
+        shutil.copyfile(path, kept)
+        self.s.images.append(kept)
+        log(f"ok: S saved {path.name} ({kept.name})")
+        self.wait_idle()
+        return kept
+
+    def quit(self, timeout=15):
+        """Press Q; quatview must exit 0 and print `orientation: w,x,y,z`, returned."""
+        # The window is gone before a key release could be sent to it: release Q afterwards, in
+        # the X server (xdotool sends keys to a focused window through XTEST).
+        self.s.xdotool("keydown", "--window", self.wid, "q")
+        try:
+            return self.wait_exit(timeout)
+        finally:
+            self.s.xdotool("keyup", "q", check=False)
+
+    def wait_exit(self, timeout=30):
+        try:
+            rc = self.proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            raise Failure(f"quatview did not exit within {timeout} s")
+        self.wait_readers()
+        if rc != 0:
+            raise Failure(f"quatview exited {rc}")
+        found = [l for l in self.stdout if l.startswith("orientation:")]
+        if len(found) != 1:
+            raise Failure("expected one 'orientation:' line on stdout")
+        q = tuple(float(c) for c in found[0].split(":", 1)[1].split(","))
+        log(f"ok: quatview exited 0, orientation: {wxyz(q)}")
+        return q
+
+    def wait_readers(self):
+        for t in self.readers:
+            t.join(5)
+
+    def kill(self):
+        if self.alive():
+            self.proc.kill()
+            self.proc.wait()
+
+
+def check_orientation(printed, predicted, what):
+    d = abs(dot(printed, predicted))
+    if not d > 1 - 1e-6:
+        raise Failure(f"{what}: quatview printed {wxyz(printed)}, the arcball predicts {wxyz(predicted)} "
+                      f"({angle_between(printed, predicted):.4f} degrees apart, |dot| = {d:.9f})")
+    log(f"ok: {what}: printed orientation = prediction (|dot| = {d:.9f})")
+
+
+def line(a, b, steps=STEPS):
+    return [(round(a[0] + (b[0] - a[0]) * i / steps), round(a[1] + (b[1] - a[1]) * i / steps)) for i in range(steps + 1)]
+
+
+# --- the cases ---------------------------------------------------------------------------------
+
+def case_drag_inside(s):
+    """A drag that stays inside the ball, with the HUD on (S leaves it out): the screenshot is
+    `quatview render` at the orientation Shoemake's formula gives for the press and release."""
+    model = s.model("letter_f.glb")
+    v = Viewer(s, model, "--size", "512x512")  # HUD on: its panel is at the top left; drag below it
+    press, release = (380, 300), (250, 430)
+    v.drag(line(press, release))
+    predicted = predict(IDENTITY, SIZE, press, release)
+    s.check_prediction(v, model, predicted, SIZE, "inside drag")
+    s.compare(v.save_capture("on_screen_with_hud"), s.render(model, predicted, SIZE, "predicted_on_screen"), False,
+              "inside drag: the window on the screen (with the HUD) vs render (so the HUD was there)")
+    check_orientation(v.quit(), predicted, "inside drag")
+
+
+def case_drag_rim(s):
+    """A drag that leaves the ball (its end maps onto the rim, z = 0), along a detour (only the
+    press and release count), without the HUD: the screenshot and what the window shows on the
+    screen both match the prediction."""
+    model = s.model("letter_f.glb")
+    v = Viewer(s, model, "--size", "512x512", "--no-hud")
+    press, release = (220, 300), (495, 45)
+    if math.hypot(release[0] - 256, release[1] - 256) <= 256:
+        raise Failure("test error: the release point is inside the ball")
+    path = line(press, (150, 120), 4) + line((150, 120), release, 5)[1:]
+    v.drag(path)
+    predicted = predict(IDENTITY, SIZE, press, release)
+    s.check_prediction(v, model, predicted, SIZE, "rim drag")
+    on_screen = v.save_capture("on_screen_rim_drag")
+    s.compare(on_screen, s.render(model, predicted, SIZE, "predicted_on_screen"), True,
+              "rim drag: the window's pixels on the screen vs render at the prediction")
+    check_orientation(v.quit(), predicted, "rim drag")
+
+
+def case_drag_constrained(s):
+    """Holding X through a drag turns about the view's x axis only (Shoemake's constraint: twice
+    the angle between the points projected onto the plane perpendicular to the axis); then a
+    second drag where Z is pressed mid-drag continues from where the model is, about z."""
+    model = s.model("letter_f.glb")
+    v = Viewer(s, model, "--size", "512x512", "--no-hud")
+    press, release = (300, 180), (230, 350)
+    v.drag(line(press, release), key="x")
+    q1 = predict(IDENTITY, SIZE, press, release, axis="x")
+    angle = angle_between(q1, IDENTITY)
+    if abs(q1[2]) > 1e-12 or abs(q1[3]) > 1e-12 or angle < 20:
+        raise Failure("test error: the X-constrained prediction is not a sizeable turn about x")
+    s.check_prediction(v, model, q1, SIZE, f"X held ({angle:.2f} deg about x)")
+
+    # second drag: free from a to m, then Z pressed: about z from m to b
+    a, m, b = (180, 300), (260, 330), (380, 200)
+    path = line(a, m, 4) + line(m, b, 4)[1:]
+    v.drag(path, key_after=("z", 4))
+    q2 = predict(predict(q1, SIZE, a, m), SIZE, m, b, axis="z")
+    s.check_prediction(v, model, q2, SIZE, "Z pressed mid-drag")
+    check_orientation(v.quit(), q2, "constrained drags")
+
+
+def case_replay(s):
+    """A recorded live drag (--record), replayed (--replay --screenshot), gives an image that
+    matches the live S screenshot and the same orientation; two replays give identical bytes."""
+    model = s.model("letter_f.glb")
+    rec = s.workdir / "drag.json"
+    v = Viewer(s, model, "--size", "512x512", "--no-hud", "--record", rec)
+    press, release = (320, 170), (200, 360)
+    v.drag(line(press, (420, 420), 4) + line((420, 420), release, 4)[1:])
+    predicted = predict(IDENTITY, SIZE, press, release)
+    live = s.check_prediction(v, model, predicted, SIZE, "live drag")
+    live_q = v.quit()
+    check_orientation(live_q, predicted, "live drag")
+    if not rec.exists():
+        raise Failure("--record wrote no file")
+    outputs = []
+    for run in (1, 2):
+        out = s.workdir / f"replay{run}" / "replay.png"
+        r = Viewer(s, model, "--size", "512x512", "--no-hud", "--replay", rec, "--screenshot", out,
+                   cwd=out.parent, wait=False)
+        q = r.wait_exit(60)
+        if wxyz(q) != wxyz(live_q):
+            raise Failure(f"replay {run} ends at {wxyz(q)}, the live session at {wxyz(live_q)}")
+        log(f"ok: replay {run} ends at the live orientation")
+        s.images.append(out)
+        outputs.append(out)
+    s.compare(outputs[0], live, True, "replay --screenshot vs the live S screenshot")
+    if outputs[0].read_bytes() != outputs[1].read_bytes():
+        raise Failure(f"two replays gave different bytes: {outputs[0]} {outputs[1]}")
+    log("ok: two replays gave identical PNG bytes")
+    same = outputs[0].read_bytes() == live.read_bytes()
+    log(f"note: the replay is {'byte for byte' if same else 'not byte for byte'} the live screenshot")
+
+
+def case_resize(s):
+    """Resizing the window (xdotool windowsize) does not crash; the view follows the new size
+    (S = render at that size), the arcball uses the new ball, a resize in the middle of a drag
+    turns nothing (the drag goes on from the same cursor on the new ball), and a replay of the
+    session, resizes included, ends on the same image."""
+    model = s.model("letter_f.glb")
+    rec = s.workdir / "resize.json"
+    v = Viewer(s, model, "--size", "512x512", "--no-hud", "--record", rec)
+    a0, a1 = (300, 200), (220, 320)
+    v.drag(line(a0, a1))
+    qa = predict(IDENTITY, SIZE, a0, a1)
+    wide = (700, 400)
+    v.s.xdotool("windowsize", "--sync", v.wid, *wide)
+    v.wait_idle()
+    if v.geometry() != wide:
+        raise Failure(f"the window is {v.geometry()} after windowsize {wide}")
+    v.require_alive("after the resize to 700x400")
+    s.check_prediction(v, model, qa, wide, "resized to 700x400")
+    b0, b1 = (470, 120), (330, 300)  # ball: centre (350, 200), radius 200
+    v.drag(line(b0, b1))
+    qb = predict(qa, wide, b0, b1)
+    s.check_prediction(v, model, qb, wide, "drag in 700x400")
+    on_screen = v.save_capture("on_screen_700x400")
+    s.compare(on_screen, s.render(model, qb, wide, "predicted_on_screen"), True,
+              "700x400: the window's pixels on the screen vs render at the prediction")
+
+    def back_to_512():  # in the middle of the next drag: the resize itself must turn nothing
+        v.s.xdotool("windowsize", "--sync", v.wid, *SIZE)
+        v.wait_idle()
+        if v.geometry() != SIZE:
+            raise Failure(f"the window is {v.geometry()} after windowsize {SIZE}")
+        v.require_alive("after the resize back to 512x512, mid-drag")
+    c0, cm, c1 = (420, 250), (330, 330), (200, 300)  # cm and c1 are inside both windows
+    v.drag(line(c0, cm, 4) + line(cm, c1, 4)[1:], action_at=(4, back_to_512))
+    # up to the resize: the 700x400 ball; from there on: the 512x512 ball, from the same cursor
+    qc = predict(predict(qb, wide, c0, cm), SIZE, cm, c1)
+    last = s.check_prediction(v, model, qc, SIZE, "drag resized to 512x512 midway")
+    check_orientation(v.quit(), qc, "resize session")
+    out = s.workdir / "replay" / "replay.png"
+    r = Viewer(s, model, "--no-hud", "--replay", rec, "--screenshot", out, cwd=out.parent, wait=False)
+    check_orientation(r.wait_exit(60), qc, "replay of the resize session")
+    s.images.append(out)
+    s.compare(out, last, True, "replay of the resize session vs the last live S screenshot")
+
+
+def wm_state(v):
+    prop = v.window.get_full_property(v.s.display.intern_atom("WM_STATE"), X.AnyPropertyType)
+    return {1: "normal", 3: "iconic", 0: "withdrawn"}.get(prop.value[0], str(prop.value[0])) if prop else None
+
+
+def wait_wm_state(v, state, timeout=10):
+    deadline = time.monotonic() + timeout
+    while wm_state(v) != state:
+        if time.monotonic() > deadline:
+            raise Failure(f"WM_STATE is {wm_state(v)}, not {state}, after {timeout} s")
+        time.sleep(0.05)
+
+
+def visible_windows(v):
+    p = v.s.run(["xdotool", "search", "--onlyvisible", "--pid", v.proc.pid, "--name", "^quatview - "], check=False)
+    return [int(w) for w in p.stdout.split()]
+
+
+def minimised_viewer(s, model):
+    s.start_window_manager()
+    v = Viewer(s, model, "--size", "512x512", "--no-hud")
+    wait_wm_state(v, "normal")
+    return v
+
+
+def minimise(v):
+    v.s.xdotool("windowminimize", "--sync", v.wid)
+    wait_wm_state(v, "iconic")
+    if visible_windows(v):
+        raise Failure("the window is still viewable after windowminimize")
+    log("ok: the window is iconified (WM_STATE Iconic, not viewable)")
+
+
+def restore(v):
+    v.s.xdotool("windowmap", "--sync", v.wid)
+    wait_wm_state(v, "normal")
+    if visible_windows(v) != [v.wid]:
+        raise Failure("the window is not viewable after windowmap")
+    # A person clicks into the window to type again; twm gives the focus back only on pointer
+    # moves. (Without focus xdotool would fall back to XSendEvent key events with time 0, which
+    # GLFW drops for a key it has seen with a real time: its XIM duplicate filter.)
+    v.s.xdotool("windowfocus", "--sync", v.wid)
+    v.wait_idle()
+    log("ok: the window is back (WM_STATE Normal, viewable, focused)")
+
+
+def case_minimise(s):
+    """Under a window manager (twm), minimising the window really iconifies it; quatview survives,
+    keeps running, and after it is mapped again S and the arcball still work."""
+    model = s.model("letter_f.glb")
+    v = minimised_viewer(s, model)
+    a0, a1 = (200, 180), (330, 290)
+    v.drag(line(a0, a1))
+    qa = predict(IDENTITY, SIZE, a0, a1)
+    before = s.check_prediction(v, model, qa, SIZE, "before minimising")
+    minimise(v)
+    time.sleep(0.5)
+    v.require_alive("0.5 s after being minimised")
+    restore(v)
+    v.require_alive("after being restored")
+    after = v.screenshot("after_restoring")
+    s.compare(after, before, True, "S after restoring vs S before minimising")
+    b0, b1 = (260, 330), (180, 200)
+    v.drag(line(b0, b1))
+    qb = predict(qa, SIZE, b0, b1)
+    s.check_prediction(v, model, qb, SIZE, "drag after restoring")
+    check_orientation(v.quit(), qb, "minimise session")
+
+
+class XdndSource:
+    """A minimal XDND (version 5) drag source: what a file manager does when a file is dropped on
+    a window. Owns XdndSelection and serves it as text/uri-list."""
+
+    def __init__(self, s):
+        self.d = s.display
+        self.atom = {n: self.d.intern_atom(n) for n in (
+            "XdndAware", "XdndSelection", "XdndEnter", "XdndPosition", "XdndStatus", "XdndDrop",
+            "XdndFinished", "XdndLeave", "XdndActionCopy", "text/uri-list")}
+        self.window = s.root.create_window(-10, -10, 1, 1, 0, X.CopyFromParent)
+        self.d.sync()
+
+    def send(self, target, kind, data):
+        e = xevent.ClientMessage(window=target, client_type=self.atom[kind], data=(32, data + [0] * (5 - len(data))))
+        target.send_event(e, event_mask=0, propagate=False)
+        self.d.flush()
+
+    def wait_event(self, wanted, timeout=10):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            while self.d.pending_events():
+                e = self.d.next_event()
+                result = wanted(e)
+                if result is not None:
+                    return result
+            self.d.sync()
+            time.sleep(0.01)
+        return None
+
+    def drop(self, viewer, path):
+        target = viewer.window
+        aware = target.get_full_property(self.atom["XdndAware"], Xatom.ATOM)
+        if not aware or aware.value[0] < 5:
+            raise Failure(f"the window does not accept XDND version 5 (XdndAware = {aware and list(aware.value)})")
+        uri = "file://" + urllib.parse.quote(str(path)) + "\r\n"
+        self.window.set_selection_owner(self.atom["XdndSelection"], X.CurrentTime)
+        self.d.sync()
+        me = self.window.id
+        self.send(target, "XdndEnter", [me, 5 << 24, self.atom["text/uri-list"]])
+        w, h = viewer.geometry()
+        pos = s_root_coords(viewer, w // 2, h // 2)
+        self.send(target, "XdndPosition", [me, 0, (pos[0] << 16) | pos[1], X.CurrentTime, self.atom["XdndActionCopy"]])
+
+        def status(e):
+            if e.type == X.ClientMessage and e.client_type == self.atom["XdndStatus"]:
+                return e.data[1][1]
+            return None
+        accepted = self.wait_event(status)
+        if accepted is None or not accepted & 1:
+            self.send(target, "XdndLeave", [me])
+            raise Failure(f"the window did not accept the drag (XdndStatus: {accepted})")
+        self.send(target, "XdndDrop", [me, 0, X.CurrentTime])
+
+        def serve(e):
+            if e.type == X.SelectionRequest and e.selection == self.atom["XdndSelection"]:
+                requestor = e.requestor
+                prop = e.property or e.target
+                ok = e.target == self.atom["text/uri-list"]
+                if ok:
+                    requestor.change_property(prop, e.target, 8, uri.encode())
+                reply = xevent.SelectionNotify(time=e.time, requestor=requestor, selection=e.selection,
+                                               target=e.target, property=prop if ok else X.NONE)
+                requestor.send_event(reply, event_mask=0, propagate=False)
+                self.d.flush()
+                return None
+            if e.type == X.ClientMessage and e.client_type == self.atom["XdndFinished"]:
+                return e.data[1][1]
+            return None
+        finished = self.wait_event(serve)
+        if finished is None:
+            raise Failure("no XdndFinished from the window")
+        if not finished:  # GLFW 3.3 puts the byte count of the data here, not just bit 0
+            raise Failure("the window reported the drop as not accepted (XdndFinished)")
+        viewer.wait_idle()
+        log(f"ok: dropped {path} (XdndStatus accepted, data served, XdndFinished)")
+
+
+def s_root_coords(viewer, x, y):
+    t = viewer.s.root.translate_coords(viewer.window, x, y)
+    return (t.x, t.y)
+
+
+def wait_title(v, title, timeout=10):
+    deadline = time.monotonic() + timeout
+    while v.title() != title:
+        if time.monotonic() > deadline:
+            raise Failure(f"the window title is {v.title()!r}, not {title!r}")
+        time.sleep(0.05)
+    log(f"ok: the window title is {title!r}")
+
+
+def case_drop(s):
+    """Dropping an invalid file (XDND, as a file manager does) prints one error line and leaves
+    the window running with its model; dropping a valid one opens it at the same orientation."""
+    letter = s.model("letter_f.glb")
+    v = Viewer(s, AXES, "--size", "512x512")  # HUD on: it shows the load error
+    a0, a1 = (330, 220), (240, 330)
+    v.drag(line(a0, a1))
+    q = predict(IDENTITY, SIZE, a0, a1)
+    before = s.check_prediction(v, AXES, q, SIZE, "axes after a drag")
+    source = XdndSource(s)
+    bad = DATA / "not_gltf.gltf"
+    source.drop(v, bad)
+    deadline = time.monotonic() + 10
+    while not v.stderr and time.monotonic() < deadline:
+        time.sleep(0.02)
+    expected = re.compile(r"^quatview: error: .*not_gltf\.gltf: not a glTF file")
+    if len(v.stderr) != 1 or not expected.match(v.stderr[0]):
+        raise Failure("expected one line 'quatview: error: .../not_gltf.gltf: not a glTF file ...' on stderr")
+    log(f"ok: one error line: {v.stderr[0]}")
+    v.require_alive("after the invalid drop")
+    wait_title(v, "quatview - quatview_axes.gltf")
+    after_bad = v.screenshot("after_invalid_drop")
+    s.compare(after_bad, before, True, "S after the invalid drop vs before it (the model stays)")
+    source.drop(v, letter)
+    wait_title(v, "quatview - letter_f.glb")
+    after_good = v.screenshot("after_valid_drop")
+    s.compare(after_good, before, False, "S after dropping letter_f.glb vs before (the model changed)")
+    s.check_prediction(v, letter, q, SIZE, "letter_f.glb after the drop", screenshot=after_good)
+    check_orientation(v.quit(), q, "drop session")
+    if len(v.stderr) != 1:
+        raise Failure("the valid drop wrote to stderr")
+
+
+# --- bugs these cases found, fixed: each keeps them fixed -----------------------------------------
+
+def case_quick_drag_press_position(s):
+    """A quick drag (no pause between the press and the first move) on a busy window (HUD on,
+    100k triangles, 1280x720): the rotation must still start where the button was pressed."""
+    model = s.model("bench_100k.glb")
+    size = (1280, 720)
+    v = Viewer(s, model, "--size", "1280x720")
+    press, release = (700, 400), (820, 460)
+    chain = ["mousemove", "--window", v.wid, 600, 380, "sleep", "0.05"]  # hover: the HUD redraws
+    for x, y in line(press, release, 4):
+        chain += ["mousemove", "--window", v.wid, x, y]
+        if (x, y) == press:
+            chain += ["mousedown", "1"]
+    chain += ["mouseup", "1"]
+    s.xdotool(*chain)
+    v.wait_idle()
+    predicted = predict(IDENTITY, size, press, release)
+    check_orientation(v.quit(), predicted, "quick drag")
+
+
+def case_restore_redraw(s):
+    """After the window is minimised and mapped again, it must show the model again (not stay
+    blank until the next input event)."""
+    model = s.model("letter_f.glb")
+    v = minimised_viewer(s, model)
+    ref = s.render(model, IDENTITY, SIZE, "identity")
+    minimise(v)
+    restore(v)
+    time.sleep(0.5)
+    shown = v.save_capture("on_screen_after_restore")
+    s.compare(shown, ref, True, "the window's pixels after restoring vs render")
+    v.quit()
+
+
+def case_minimised_idle(s):
+    """A minimised window with a redraw pending (a key arrived) must not spin the CPU."""
+    model = s.model("letter_f.glb")
+    v = minimised_viewer(s, model)
+    minimise(v)
+    s.xdotool("key", "--window", v.wid, "o")  # any live event asks for a redraw
+    stat = Path(f"/proc/{v.proc.pid}/stat")
+
+    def cpu():
+        fields = stat.read_text().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    time.sleep(0.2)
+    c0, t0 = cpu(), time.monotonic()
+    time.sleep(1.0)
+    used = (cpu() - c0) / (time.monotonic() - t0)
+    if used > 0.05:
+        raise Failure(f"quatview used {used:.0%} of a core per second while minimised")
+    log(f"ok: {used:.1%} of a core while minimised")
+    restore(v)
+    v.quit()
+
+
+CASES = {name[5:]: f for name, f in sorted(globals().items()) if name.startswith("case_")}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter,
+                                     epilog="cases:\n" + "\n".join(f"  {n}: {' '.join(f.__doc__.split())}"
+                                                                  for n, f in CASES.items()))
+    parser.add_argument("case", choices=sorted(CASES))
+    parser.add_argument("--quatview", required=True)
+    parser.add_argument("--workdir", required=True)
+    parser.add_argument("--models")
+    args = parser.parse_args()
+    start = time.monotonic()
+    s = None
+
+    def give_up(signum, _frame):  # before CTest's TIMEOUT (120 s) kills us without clean-up
+        raise Failure(f"the case took over {WATCHDOG} s" if signum == signal.SIGALRM else f"signal {signum}")
+    signal.signal(signal.SIGALRM, give_up)
+    signal.signal(signal.SIGTERM, give_up)
+    signal.alarm(WATCHDOG)
+    try:
+        s = Session(args)
+        log(f"case {args.case}: {' '.join(CASES[args.case].__doc__.split())}")
+        CASES[args.case](s)
+    except Failure as e:
+        print(f"FAIL: {e}", flush=True)
+        if s:
+            for v in s.viewers:
+                print(v.report(), end="", flush=True)
+            print(f"images and logs in {s.workdir}:", " ".join(p.name for p in s.images), flush=True)
+        return 1
+    finally:
+        signal.alarm(0)
+        if s:
+            s.cleanup()
+    log(f"PASS {args.case} in {time.monotonic() - start:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

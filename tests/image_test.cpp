@@ -17,30 +17,17 @@
 
 #include "image/compare.h"
 #include "image/image.h"
+#include "test_files.h"
 
 namespace quatview {
 namespace {
 
-using Bytes = std::vector<std::uint8_t>;
+using test::Bytes;
+using test::fileExists;
+using test::readFile;
+using test::writeFile;
 
-// A per-test path in the build's scratch folder, so parallel test processes never share files.
-std::string outputPath(const std::string& suffix) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/image_test_" + info->test_suite_name() + "_" + info->name() +
-         "_" + suffix;
-}
-
-Bytes readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return Bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
-
-void writeFile(const std::string& path, const Bytes& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-}
+std::string outputPath(const std::string& suffix) { return test::outputPath("image_test", suffix); }
 
 // Writes a PNG in any colour type / bit depth with libpng directly (rows already packed as PNG stores
 // them, big-endian for 16-bit). libpng aborts on error here, which is acceptable in a test helper.

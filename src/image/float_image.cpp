@@ -164,16 +164,7 @@ void writePfm(const std::string& path, const FloatImage& image) {
     }
     ok = std::fwrite(row.data(), 1, row.size(), file) == row.size();
   }
-  std::string failure = ok ? std::string() : std::string(std::strerror(errno));
-  // fclose flushes the stdio buffer, so a full disk may only show up here.
-  if (std::fclose(file) != 0 && ok) {
-    ok = false;
-    failure = std::strerror(errno);
-  }
-  if (!ok) {
-    std::remove(path.c_str());  // never leave a truncated PFM behind
-    throw ImageError("write failed: " + failure);
-  }
+  png_internal::closeWrittenFile(file, ok, ok ? std::string() : std::string(std::strerror(errno)), path);
 }
 
 FloatImage readPfm(const std::string& path) {

@@ -118,6 +118,20 @@ inline bool encodePng(PngWriteJob* job) {
   return true;
 }
 
+
+// Closes a file written with stdio and throws ImageError("write failed: ...") when writing or closing
+// failed (fclose flushes, so a full disk may only show there), removing the partial file first.
+inline void closeWrittenFile(std::FILE* file, bool ok, std::string failure, const std::string& path) {
+  if (std::fclose(file) != 0 && ok) {
+    ok = false;
+    failure = std::strerror(errno);
+  }
+  if (!ok) {
+    std::remove(path.c_str());  // never leave a truncated file behind
+    throw ImageError("write failed: " + failure);
+  }
+}
+
 // Writes job (all fields but file and message set) to path. Throws ImageError "cannot open: <strerror>" or
 // "write failed: <detail>"; a partly written file is removed.
 inline void writePngFile(const std::string& path, PngWriteJob job) {
@@ -125,17 +139,8 @@ inline void writePngFile(const std::string& path, PngWriteJob job) {
   if (file == nullptr) throw ImageError(std::string("cannot open: ") + std::strerror(errno));
   job.file = file;
   job.message[0] = '\0';
-  bool ok = encodePng(&job);
-  std::string failure = ok ? std::string() : std::string(job.message);
-  // fclose flushes the stdio buffer, so a full disk may only show up here.
-  if (std::fclose(file) != 0 && ok) {
-    ok = false;
-    failure = std::strerror(errno);
-  }
-  if (!ok) {
-    std::remove(path.c_str());  // never leave a truncated PNG behind
-    throw ImageError("write failed: " + failure);
-  }
+  const bool ok = encodePng(&job);
+  closeWrittenFile(file, ok, ok ? std::string() : std::string(job.message), path);
 }
 
 }  // namespace quatview::png_internal

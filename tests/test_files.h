@@ -1,0 +1,34 @@
+#pragma once
+// File helpers shared by the image tests: per-test scratch paths and whole-file bytes.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace quatview::test {
+
+using Bytes = std::vector<std::uint8_t>;
+
+// A per-test path in the build's scratch folder, so parallel test processes never share files.
+inline std::string outputPath(const std::string& prefix, const std::string& suffix) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/" + prefix + "_" + info->test_suite_name() + "_" + info->name() +
+         "_" + suffix;
+}
+
+inline Bytes readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return Bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+inline bool fileExists(const std::string& path) { return std::ifstream(path).good(); }
+
+inline void writeFile(const std::string& path, const Bytes& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace quatview::test

@@ -234,7 +234,10 @@ class Session:
         rc = self.workdir / "twmrc"
         rc.write_text("RandomPlacement\nNoTitle\n")  # no interactive placement, no title bar
         wm_log = open(self.workdir / "twm.log", "w")
-        proc = subprocess.Popen(["twm", "-f", str(rc)], stdout=wm_log, stderr=subprocess.STDOUT)
+        # twm builds its fonts for the locale; under a UTF-8 locale it needs fonts that Xvfb may not
+        # have (Debian's xfonts-base has only the ISO 8859-1 "variable"), so it runs in the C locale.
+        env = dict(os.environ, LC_ALL="C")
+        proc = subprocess.Popen(["twm", "-f", str(rc)], stdout=wm_log, stderr=subprocess.STDOUT, env=env)
         self.helpers.append(proc)
         deadline = time.monotonic() + 10
         while not self.wm_running():

@@ -131,3 +131,9 @@ add_test(NAME cli.verify_images
          COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DOUTPUT_DIR=${QUATVIEW_TEST_OUTPUT_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.cmake)
 set_tests_properties(cli.verify_images PROPERTIES LABELS cli)
+
+# The ways to ask for one rotation give one image: --axis-angle, --orientation, and two flags composed.
+add_test(NAME cli.same_rotation_same_image
+         COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DOUTPUT_DIR=${QUATVIEW_TEST_OUTPUT_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_rotation_test.cmake)
+set_tests_properties(cli.same_rotation_same_image PROPERTIES LABELS cli)

@@ -66,7 +66,8 @@ glm::quat randomRotation(std::mt19937& random) {
   return glm::normalize(glm::quat(normal(random), normal(random), normal(random), normal(random)));
 }
 
-// The image turned by `degrees` counter-clockwise about its centre (nearest pixel centre); pixels
+// The image turned by `degrees` counter-clockwise about its centre, each pixel taken from the
+// nearest source pixel centre (exact for quarter turns, which move centres onto centres); pixels
 // whose source falls outside are black.
 Image rotated2d(const Image& image, double degrees) {
   Image out(image.width, image.height);
@@ -76,8 +77,8 @@ Image rotated2d(const Image& image, double degrees) {
     for (int x = 0; x < image.width; ++x) {
       // Counter-clockwise on screen (y down): the source is the target turned back.
       const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
-      const double sx = c * dx - s * dy + cx, sy = s * dx + c * dy + cy;
-      const int ix = static_cast<int>(std::floor(sx)), iy = static_cast<int>(std::floor(sy));
+      const int ix = static_cast<int>(std::floor(c * dx - s * dy + cx));
+      const int iy = static_cast<int>(std::floor(s * dx + c * dy + cy));
       if (ix < 0 || iy < 0 || ix >= image.width || iy >= image.height) continue;
       std::copy(image.pixel(ix, iy), image.pixel(ix, iy) + 4, out.pixel(x, y));
     }
@@ -151,26 +152,34 @@ TEST(RotationProperties, QuarterTurnsAboutTheViewAxisPermuteThePixels) {
   }
 }
 
+// The coverage of a single-sampled measuring pass as an image: white where a surface point is.
+Image coverage(const MeasuredFrame& frame) {
+  Image mask(frame.coordinates.width, frame.coordinates.height);
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x)
+      std::fill(mask.pixel(x, y), mask.pixel(x, y) + 4, frame.coordinates.pixel(x, y)[3] > 0 ? 255 : 0);
+  return mask;
+}
+
 TEST(RotationProperties, AnyTurnAboutTheViewAxisIsA2dRotationInsideTheCircle) {
+  // Single-sampled coverage (no antialiasing to resample): rotated by nearest pixel, every pixel
+  // inside the inscribed circle must agree except those within a pixel of an edge, where a pixel
+  // centre can fall on either side; the same image turned 2 degrees further must not.
   Offscreen& gl = Offscreen::get();
   gl.load(kAxes);
   const glm::quat start = rotationFromAxisAngle({1, -1, 0.5f}, 0.9f);
-  Image first = gl.render(at(start, Projection::Orthographic, Shading::Silhouette), 256);
+  const Image first = coverage(gl.measure(at(start, Projection::Orthographic), 512));
   for (double degrees : {17.0, 45.0, 123.0, 301.5}) {
     const glm::quat turned = rotationFromAxisAngle({0, 0, 1}, static_cast<float>(glm::radians(degrees))) * start;
-    Image image = gl.render(at(turned, Projection::Orthographic, Shading::Silhouette), 256);
+    Image image = coverage(gl.measure(at(turned, Projection::Orthographic), 512));
     Image expected = rotated2d(first, degrees);
-    keepInscribedCircle(image);
-    keepInscribedCircle(expected);
-    // Resampling moves edges by up to half a pixel: allowed as the compare tolerance's fraction.
-    CompareOptions options;
-    options.maxDifferingFraction = 0.01;
-    const CompareResult r = compareImages(image, expected, options);
-    EXPECT_TRUE(r.matches) << degrees << " degrees: " << formatCompareResult(r, options);
-    // And the same check catches a wrong angle.
     Image wrong = rotated2d(first, degrees + 2);
-    keepInscribedCircle(wrong);
-    EXPECT_FALSE(compareImages(image, wrong, options).matches) << degrees << " + 2 degrees";
+    for (Image* im : {&image, &expected, &wrong}) keepInscribedCircle(*im);
+    EXPECT_EQ(interiorDifferences(image, expected), 0u) << degrees << " degrees";
+    // The check fails for a wrong angle: here 2 degrees moves the edges by up to 7 pixels.
+    const std::size_t wrongPixels = interiorDifferences(image, wrong);
+    std::cout << degrees << " + 2 degrees: " << wrongPixels << " interior pixels differ\n";
+    EXPECT_GT(wrongPixels, 20u) << degrees << " + 2 degrees";
   }
 }
 

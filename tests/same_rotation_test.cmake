@@ -1,0 +1,17 @@
+# 90 degrees about +Z asked for three ways must render the same picture.
+set(i 0)
+foreach(way "--axis-angle 0,0,1,90" "--orientation 0.70710678,0,0,0.70710678" "--axis-angle 0,0,1,30 --axis-angle 0,0,2,60")
+  separate_arguments(flags UNIX_COMMAND "${way}")
+  execute_process(COMMAND ${QUATVIEW} render ${flags} -o ${OUTPUT_DIR}/same_rotation_${i}.png RESULT_VARIABLE code)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "render ${way} failed")
+  endif()
+  if(i GREATER 0)
+    execute_process(COMMAND ${QUATVIEW} compare ${OUTPUT_DIR}/same_rotation_${i}.png ${OUTPUT_DIR}/same_rotation_0.png
+                    RESULT_VARIABLE same OUTPUT_VARIABLE metrics)
+    if(NOT same EQUAL 0)
+      message(FATAL_ERROR "\"${way}\" does not give the image of --axis-angle 0,0,1,90:\n${metrics}")
+    endif()
+  endif()
+  math(EXPR i "${i} + 1")
+endforeach()

@@ -44,17 +44,32 @@ class BenchError(Exception):
 # running one child and measuring it
 # ---------------------------------------------------------------------------------------------
 
-def measure(argv, env, log_path):
-    """Run argv; return (wall seconds, peak RSS bytes, exit status). Output goes to log_path."""
+def run_child(argv, env, log_path, stdout_path=None):
+    """Run argv; return (wall seconds, resource usage from os.wait4, exit status).
+
+    stderr (and stdout, unless stdout_path names a file to write it to instead) goes to log_path.
+    """
     with open(log_path, "ab") as log:
         log.write(("$ " + " ".join(argv) + "\n").encode())
         log.flush()
-        start = time.perf_counter()
-        proc = subprocess.Popen(argv, env=env, stdin=subprocess.DEVNULL, stdout=log, stderr=log)
-        _, status, usage = os.wait4(proc.pid, 0)
-        wall = time.perf_counter() - start
+        out = open(stdout_path, "wb") if stdout_path else log
+        try:
+            start = time.perf_counter()
+            proc = subprocess.Popen(argv, env=env, stdin=subprocess.DEVNULL, stdout=out,
+                                    stderr=log)
+            _, status, usage = os.wait4(proc.pid, 0)
+            wall = time.perf_counter() - start
+        finally:
+            if stdout_path:
+                out.close()
         proc.returncode = os.waitstatus_to_exitcode(status)  # already reaped: keep Popen quiet
-    return wall, usage.ru_maxrss * 1024, proc.returncode  # ru_maxrss is in KiB on Linux
+    return wall, usage, proc.returncode
+
+
+def measure(argv, env, log_path):
+    """Run argv; return (wall seconds, peak RSS bytes, exit status). Output goes to log_path."""
+    wall, usage, code = run_child(argv, env, log_path)
+    return wall, usage.ru_maxrss * 1024, code  # ru_maxrss is in KiB on Linux
 
 
 def tail(path, lines=20):
@@ -69,7 +84,8 @@ def tail(path, lines=20):
 # a small PNG reader (8-bit grey/RGB/RGBA, not interlaced) to check a frame is not blank
 # ---------------------------------------------------------------------------------------------
 
-def read_png(path):
+def png_stream(path):
+    """Return (IHDR fields as a tuple, the decompressed IDAT stream: filtered scanlines)."""
     with open(path, "rb") as f:
         data = f.read()
     if data[:8] != b"\x89PNG\r\n\x1a\n":
@@ -83,11 +99,15 @@ def read_png(path):
         elif kind == b"IDAT":
             idat.append(body)
         pos += 12 + length
+    return header, zlib.decompress(b"".join(idat))
+
+
+def read_png(path):
+    header, raw = png_stream(path)
     width, height, depth, colour, _, _, interlace = header
     channels = {0: 1, 2: 3, 4: 2, 6: 4}.get(colour)
     if depth != 8 or channels is None or interlace:
         raise BenchError("%s: unsupported PNG layout (depth %d, colour %d)" % (path, depth, colour))
-    raw = zlib.decompress(b"".join(idat))
     stride = width * channels
     rows, prev = [], bytearray(stride)
     for y in range(height):

@@ -153,6 +153,15 @@ def foreground_fraction(path):
 # Xvfb
 # ---------------------------------------------------------------------------------------------
 
+def prepare_model(model_arg, work):
+    """The model to time: the given file, or a fresh benchmark model in `work`."""
+    if model_arg:
+        return os.path.abspath(model_arg)
+    model = os.path.join(work, "bench.glb")
+    subprocess.run([sys.executable, GENERATOR, "bench", model], check=True, stdout=subprocess.DEVNULL)
+    return model
+
+
 def start_xvfb(log_path):
     """Start one Xvfb on a free display; return (Popen, ":N") once it accepts connections."""
     xvfb = shutil.which("Xvfb")
@@ -283,12 +292,7 @@ def main(argv):
     log_path = os.path.join(work, "bench.log")
     xvfb = None
     try:
-        if args.model:
-            model = os.path.abspath(args.model)
-        else:
-            model = os.path.join(work, "bench.glb")
-            subprocess.run([sys.executable, GENERATOR, "bench", model], check=True,
-                           stdout=subprocess.DEVNULL)
+        model = prepare_model(args.model, work)
         size_mb = os.path.getsize(model) / 1e6
 
         base_env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}

@@ -44,7 +44,6 @@ import render_vs_f3d as rvf  # noqa: E402  (measure, start_xvfb, stop, machine_l
 from render_vs_f3d import BenchError, MIB  # noqa: E402
 
 REPO = rvf.REPO
-GENERATOR = rvf.GENERATOR
 TINY_MODEL = os.path.join(REPO, "assets", "quatview_axes.gltf")
 FPS_GOAL = 100.0
 
@@ -290,12 +289,7 @@ def main(argv):
     log_path = os.path.join(work, "bench.log")
     xvfb = None
     try:
-        if args.model:
-            model = os.path.abspath(args.model)
-        else:
-            model = os.path.join(work, "bench.glb")
-            subprocess.run([sys.executable, GENERATOR, "bench", model], check=True,
-                           stdout=subprocess.DEVNULL)
+        model = rvf.prepare_model(args.model, work)
         bench = Bench(args, quatview, f3d, work, log_path)
         xvfb, display = rvf.start_xvfb(log_path)
         bench.f3d_env = dict(bench.env, DISPLAY=display)

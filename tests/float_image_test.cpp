@@ -699,19 +699,8 @@ TEST(PngFloatTest, TruncatedPngThrowsCorrupt) {
 
 TEST(PngFloatTest, CorruptDataThrowsCorruptWithLibpngMessage) {
   writePng16(outputPath("good.png"), makeUnitNoise(16, 16, 3));
-  const Bytes good = readFile(outputPath("good.png"));
-  ASSERT_GT(good.size(), 60u);
-
-  Bytes bytes = good;
-  bytes[8 + 8 + 3] ^= 0x01;  // IHDR width: the chunk's CRC no longer matches
-  writeFile(outputPath("bad_header.png"), bytes);
-  EXPECT_EQ(pngError(outputPath("bad_header.png")), "corrupt PNG: IHDR: CRC error");
-
-  bytes = good;
-  bytes[8 + 25 + 8 + 2] ^= 0x55;  // inside the first IDAT's deflate stream (past the zlib header)
-  writeFile(outputPath("bad_data.png"), bytes);
-  EXPECT_EQ(pngError(outputPath("bad_data.png")).rfind("corrupt PNG: IDAT: ", 0), 0u)
-      << pngError(outputPath("bad_data.png"));
+  test::expectCorruptPngErrors(readFile(outputPath("good.png")), outputPath(""),
+                               [](const std::string& path) { return pngError(path); });
 }
 
 TEST(PngFloatTest, OversizedDimensionsAreRejectedBeforeDecoding) {

@@ -260,19 +260,8 @@ TEST(PngTest, TruncatedPngThrowsCorrupt) {
 
 TEST(PngTest, CorruptDataThrowsCorruptWithLibpngMessage) {
   writePng(outputPath("good.png"), makePattern(16, 16));
-  const Bytes good = readFile(outputPath("good.png"));
-  ASSERT_GT(good.size(), 60u);
-
-  Bytes bytes = good;
-  bytes[8 + 8 + 3] ^= 0x01;  // IHDR width: the chunk's CRC no longer matches
-  writeFile(outputPath("bad_header.png"), bytes);
-  EXPECT_EQ(readError(outputPath("bad_header.png")), "corrupt PNG: IHDR: CRC error");
-
-  bytes = good;
-  bytes[8 + 25 + 8 + 2] ^= 0x55;  // inside the first IDAT's deflate stream (past the zlib header)
-  writeFile(outputPath("bad_data.png"), bytes);
-  EXPECT_EQ(readError(outputPath("bad_data.png")).rfind("corrupt PNG: IDAT: ", 0), 0u)
-      << readError(outputPath("bad_data.png"));
+  test::expectCorruptPngErrors(readFile(outputPath("good.png")), outputPath(""),
+                               [](const std::string& path) { return readError(path); });
 }
 
 TEST(PngTest, OversizedDimensionsAreRejectedBeforeDecoding) {

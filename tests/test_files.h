@@ -31,4 +31,20 @@ inline void writeFile(const std::string& path, const Bytes& bytes) {
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
+// The errors a PNG reader gives for a `good` PNG with its IHDR CRC broken and with its first IDAT's
+// deflate stream broken; `readError` reads a path and returns the ImageError text.
+template <typename ReadError>
+void expectCorruptPngErrors(const Bytes& good, const std::string& scratchPrefix, ReadError readError) {
+  ASSERT_GT(good.size(), 60u);
+  Bytes bytes = good;
+  bytes[8 + 8 + 3] ^= 0x01;  // IHDR width: the chunk's CRC no longer matches
+  writeFile(scratchPrefix + "bad_header.png", bytes);
+  EXPECT_EQ(readError(scratchPrefix + "bad_header.png"), "corrupt PNG: IHDR: CRC error");
+  bytes = good;
+  bytes[8 + 25 + 8 + 2] ^= 0x55;  // inside the first IDAT's deflate stream (past the zlib header)
+  writeFile(scratchPrefix + "bad_data.png", bytes);
+  const std::string data = readError(scratchPrefix + "bad_data.png");
+  EXPECT_EQ(data.rfind("corrupt PNG: IDAT: ", 0), 0u) << data;
+}
+
 }  // namespace quatview::test

@@ -153,6 +153,17 @@ def foreground_fraction(path):
 # Xvfb
 # ---------------------------------------------------------------------------------------------
 
+def run_main(name, main):
+    """Runs a benchmark's main(argv): a tool that fails to run is exit 1 with one line, ^C is 130."""
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except (BenchError, subprocess.CalledProcessError) as e:
+        print("%s: error: %s" % (name, e), file=sys.stderr)
+        sys.exit(1)
+    except KeyboardInterrupt:
+        sys.exit(130)
+
+
 def prepare_model(model_arg, work):
     """The model to time: the given file, or a fresh benchmark model in `work`."""
     if model_arg:
@@ -418,13 +429,4 @@ def breakdown(args, quatview, f3d, model, work, base_env, f3d_env, log_path):
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main(sys.argv[1:]))
-    except BenchError as e:
-        print("render_vs_f3d: error: %s" % e, file=sys.stderr)
-        sys.exit(1)
-    except subprocess.CalledProcessError as e:
-        print("render_vs_f3d: error: %s" % e, file=sys.stderr)
-        sys.exit(1)
-    except KeyboardInterrupt:
-        sys.exit(130)
+    run_main("render_vs_f3d", main)

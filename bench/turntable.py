@@ -443,13 +443,4 @@ def terminated(signum, frame):
 
 if __name__ == "__main__":
     signal.signal(signal.SIGTERM, terminated)
-    try:
-        sys.exit(main(sys.argv[1:]))
-    except BenchError as e:
-        print("turntable: error: %s" % e, file=sys.stderr)
-        sys.exit(1)
-    except subprocess.CalledProcessError as e:
-        print("turntable: error: %s" % e, file=sys.stderr)
-        sys.exit(1)
-    except KeyboardInterrupt:
-        sys.exit(130)
+    rvf.run_main("turntable", main)

@@ -147,11 +147,7 @@ LoadedScene loadModelWithWarnings(const std::string& path) {
 }
 
 void writeImageOrThrow(const std::string& path, const Image& image) {
-  try {
-    writePng(path, image);
-  } catch (const ImageError& e) {
-    throw SystemError(path + ": cannot write: " + e.what());
-  }
+  writeOrThrow(path, [&] { writePng(path, image); });
 }
 
 void printWarning(const std::string& path, const std::string& text) {

@@ -2,6 +2,8 @@
 
 #include <png.h>
 
+#include <algorithm>
+
 #include <cassert>
 #include <cerrno>
 #include <charconv>
@@ -140,6 +142,13 @@ const float* FloatImage::pixel(int x, int y) const {
   assert(x >= 0 && x < width && y >= 0 && y < height);
   return data.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) *
                            static_cast<std::size_t>(channels);
+}
+
+void flipRows(FloatImage& image) {
+  const auto row = static_cast<std::ptrdiff_t>(image.width) * image.channels;
+  for (int y = 0; y < image.height / 2; ++y)
+    std::swap_ranges(image.data.begin() + row * y, image.data.begin() + row * (y + 1),
+                     image.data.begin() + row * (image.height - 1 - y));
 }
 
 void writePfm(const std::string& path, const FloatImage& image) {

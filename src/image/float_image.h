@@ -26,6 +26,9 @@ struct FloatImage {
   const float* pixel(int x, int y) const;
 };
 
+// Reverses the row order in place (GL reads rows bottom-up).
+void flipRows(FloatImage& image);
+
 // Writes a 1-channel image as "Pf" (greyscale) or a 3-channel one as "PF" (RGB) PFM: header
 // "Pf\n<w> <h>\n-1.0\n", then little-endian floats, bottom row first; every bit pattern (NaN, inf, -0.0,
 // denormals) is kept. Throws std::invalid_argument for 2 or 4 channels (PFM has no alpha: the caller chooses

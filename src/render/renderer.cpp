@@ -16,13 +16,6 @@ namespace {
 
 constexpr GLint kWantedSamples = 4;
 
-void flipFloatRows(FloatImage& image) {
-  const std::size_t row = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.channels);
-  for (int y = 0; y < image.height / 2; ++y)
-    std::swap_ranges(image.data.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y)),
-                     image.data.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y + 1)),
-                     image.data.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(image.height - 1 - y)));
-}
 
 // A multisampled colour+depth target and the single-sample colour target it resolves into.
 class Framebuffers {
@@ -264,8 +257,8 @@ MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int 
   glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, frame.depth.data.data());
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  flipFloatRows(frame.coordinates);  // GL's rows come bottom-up
-  flipFloatRows(frame.depth);
+  flipRows(frame.coordinates);  // GL's rows come bottom-up
+  flipRows(frame.depth);
   return frame;
 }
 

@@ -69,12 +69,12 @@ Bytes bigEndian(float value) {
 // zeros, denormals, the extremes and ordinary numbers.
 const std::vector<std::uint32_t>& specialBits() {
   static const std::vector<std::uint32_t> bits = {
-      0x7FC00000u, 0x7FC12345u, 0xFFC00000u, 0x7F800001u, 0xFFBFFFFFu,  // NaNs
-      0x7F800000u, 0xFF800000u,                                          // +-inf
-      0x00000000u, 0x80000000u,                                          // +-0
-      0x00000001u, 0x007FFFFFu, 0x80000001u, 0x00400000u,                // denormals
-      bitsOf(FLT_MIN), bitsOf(FLT_MAX), bitsOf(-FLT_MAX), bitsOf(1e30f), bitsOf(-3.0e38f),
-      bitsOf(1.0f), bitsOf(0.5f), bitsOf(-0.1f), bitsOf(3.14159265f), bitsOf(123456.789f), bitsOf(1.0f / 3.0f)};
+      0x7FC00000u,     0x7FC12345u,     0xFFC00000u,         0x7F800001u,         0xFFBFFFFFu,  // NaNs
+      0x7F800000u,     0xFF800000u,                                                             // +-inf
+      0x00000000u,     0x80000000u,                                                             // +-0
+      0x00000001u,     0x007FFFFFu,     0x80000001u,         0x00400000u,                       // denormals
+      bitsOf(FLT_MIN), bitsOf(FLT_MAX), bitsOf(-FLT_MAX),    bitsOf(1e30f),       bitsOf(-3.0e38f),   bitsOf(1.0f),
+      bitsOf(0.5f),    bitsOf(-0.1f),   bitsOf(3.14159265f), bitsOf(123456.789f), bitsOf(1.0f / 3.0f)};
   return bits;
 }
 
@@ -160,7 +160,8 @@ void writeRawPng(const std::string& path, int width, int height, int bitDepth, i
   const std::size_t rowBytes = packedRows.size() / static_cast<std::size_t>(height);
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(packedRows.data()) + static_cast<std::size_t>(y) * rowBytes;
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(packedRows.data()) + static_cast<std::size_t>(y) * rowBytes;
   }
   png_write_image(png, rows.data());  // handles the interlace passes
   png_write_end(png, nullptr);
@@ -278,7 +279,8 @@ TEST(PfmTest, RoundTripKeepsEveryBitForOneAndThreeChannels) {
   for (int channels : {1, 3}) {
     for (const auto& size : sizes) {
       const FloatImage image = makeSpecial(size[0], size[1], channels);
-      const std::string name = std::to_string(channels) + "c_" + std::to_string(size[0]) + "x" + std::to_string(size[1]);
+      const std::string name =
+          std::to_string(channels) + "c_" + std::to_string(size[0]) + "x" + std::to_string(size[1]);
       writePfm(outputPath(name + ".pfm"), image);
       expectSameBits(readPfm(outputPath(name + ".pfm")), image, name);
     }
@@ -342,7 +344,7 @@ TEST(PfmTest, MissingFileOrDirectoryThrowsCannotOpen) {
 }
 
 TEST(PfmTest, OtherFilesThrowNotAPfm) {
-  const std::string files[] = {"", "hello world\n", "P6\n2 1\n255\nabcdef", "PFM\n2 1\n-1\n", "pf\n1 1\n-1\n",
+  const std::string files[] = {"",           "hello world\n", "P6\n2 1\n255\nabcdef", "PFM\n2 1\n-1\n", "pf\n1 1\n-1\n",
                                "Pg 1 1 -1\n"};
   for (const std::string& file : files) {
     writeFile(outputPath("other.pfm"), text(file));
@@ -357,8 +359,8 @@ TEST(PfmTest, TruncatedFilesThrowUnexpectedEnd) {
   const Bytes full = readFile(outputPath("full.pfm"));
   const std::size_t header = std::string("PF\n5 4\n-1.0\n").size();
   // In the magic, after it, in each number, before the data byte, in the first row, a byte short.
-  const std::size_t cuts[] = {1, 2, 3, 4, 5, 6, header - 2, header - 1, header, header + 7, full.size() / 2,
-                              full.size() - 1};
+  const std::size_t cuts[] = {
+      1, 2, 3, 4, 5, 6, header - 2, header - 1, header, header + 7, full.size() / 2, full.size() - 1};
   for (std::size_t cut : cuts) {
     writeFile(outputPath("cut.pfm"), Bytes(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(cut)));
     EXPECT_EQ(pfmError(outputPath("cut.pfm")), "corrupt PFM: unexpected end of file") << "cut at " << cut;
@@ -375,8 +377,8 @@ TEST(PfmTest, BadSizesThrowBadSize) {
       {"Pf\n2.5 2\n-1\n", "corrupt PFM: bad size: 2.5 2"},
       {"Pf\n2 1e3\n-1\n", "corrupt PFM: bad size: 2 1e3"},
       {"Pf\n2\x01 3\n-1\n", "corrupt PFM: bad size: 2? 3"},
-      {"Pf\n" + std::string(100, '7') + " 3\n-1\n", "corrupt PFM: bad size: " + std::string(64, '7') + "... " +
-                                                          std::string(36, '7')},
+      {"Pf\n" + std::string(100, '7') + " 3\n-1\n",
+       "corrupt PFM: bad size: " + std::string(64, '7') + "... " + std::string(36, '7')},
   };
   for (const auto& [file, message] : cases) {
     writeFile(outputPath("size.pfm"), text(file) + Bytes(64, 0));
@@ -386,10 +388,10 @@ TEST(PfmTest, BadSizesThrowBadSize) {
 
 TEST(PfmTest, BadOrNonFiniteScalesThrow) {
   const std::pair<std::string, std::string> cases[] = {
-      {"abc", "corrupt PFM: bad scale: abc"},  {"0", "corrupt PFM: bad scale: 0"},
-      {"-0.0", "corrupt PFM: bad scale: -0.0"}, {"1,5", "corrupt PFM: bad scale: 1,5"},
-      {"0x10", "corrupt PFM: bad scale: 0x10"}, {"1e999", "corrupt PFM: bad scale: 1e999"},
-      {"++1", "corrupt PFM: bad scale: ++1"},   {"+-1", "corrupt PFM: bad scale: +-1"},
+      {"abc", "corrupt PFM: bad scale: abc"},        {"0", "corrupt PFM: bad scale: 0"},
+      {"-0.0", "corrupt PFM: bad scale: -0.0"},      {"1,5", "corrupt PFM: bad scale: 1,5"},
+      {"0x10", "corrupt PFM: bad scale: 0x10"},      {"1e999", "corrupt PFM: bad scale: 1e999"},
+      {"++1", "corrupt PFM: bad scale: ++1"},        {"+-1", "corrupt PFM: bad scale: +-1"},
       {"inf", "corrupt PFM: non-finite scale: inf"}, {"-inf", "corrupt PFM: non-finite scale: -inf"},
       {"nan", "corrupt PFM: non-finite scale: nan"}, {"-NaN", "corrupt PFM: non-finite scale: -NaN"},
   };
@@ -422,7 +424,8 @@ TEST(PfmTest, ExtraBytesAfterThePixelsThrow) {
   EXPECT_EQ(pfmError(outputPath("long.pfm")), "corrupt PFM: extra bytes after the pixel data");
   // A CRLF after the scale shifts the data by one byte: caught by the same check.
   Bytes crlf = text("Pf\n3 2\n-1.0\r\n");
-  crlf.insert(crlf.end(), good.begin() + static_cast<std::ptrdiff_t>(std::string("Pf\n3 2\n-1.0\n").size()), good.end());
+  crlf.insert(crlf.end(), good.begin() + static_cast<std::ptrdiff_t>(std::string("Pf\n3 2\n-1.0\n").size()),
+              good.end());
   writeFile(outputPath("crlf.pfm"), crlf);
   EXPECT_EQ(pfmError(outputPath("crlf.pfm")), "corrupt PFM: extra bytes after the pixel data");
 }
@@ -448,8 +451,9 @@ TEST(PfmTest, WriteRejectsOtherChannelCountsAndInvalidImages) {
   noChannels.channels = 0;
   EXPECT_EQ(errorOf([&] { writePfm(outputPath("inconsistent.pfm"), noChannels); }),
             "invalid image: 0 channels (need 1-4)");
-  EXPECT_EQ(errorOf([&] { writePfm(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no_such_dir/out.pfm", FloatImage(1, 1, 1)); }),
-            "cannot open: No such file or directory");
+  EXPECT_EQ(
+      errorOf([&] { writePfm(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no_such_dir/out.pfm", FloatImage(1, 1, 1)); }),
+      "cannot open: No such file or directory");
   EXPECT_FALSE(fileExists(outputPath("channels.pfm")));
   EXPECT_FALSE(fileExists(outputPath("empty.pfm")));
   EXPECT_FALSE(fileExists(outputPath("inconsistent.pfm")));
@@ -516,9 +520,9 @@ TEST(Png16Test, WriteIsDeterministicWithOnlyCriticalChunks) {
     EXPECT_EQ(types.front(), "IHDR");
     EXPECT_EQ(types.back(), "IEND");
     for (std::size_t i = 1; i + 1 < types.size(); ++i) EXPECT_EQ(types[i], "IDAT");
-    EXPECT_EQ(a[8 + 8 + 8], 16);                                        // IHDR bit depth
-    EXPECT_EQ(a[8 + 8 + 9], colorTypes[channels - 1]) << channels;      // IHDR colour type
-    EXPECT_EQ(a[8 + 8 + 12], 0);                                        // not interlaced
+    EXPECT_EQ(a[8 + 8 + 8], 16);                                    // IHDR bit depth
+    EXPECT_EQ(a[8 + 8 + 9], colorTypes[channels - 1]) << channels;  // IHDR colour type
+    EXPECT_EQ(a[8 + 8 + 12], 0);                                    // not interlaced
   }
 }
 
@@ -540,7 +544,8 @@ TEST(Png16Test, SamplesAreStoredBigEndianAsLevels) {
 
 TEST(PngFloatTest, ReadsEightBitPngsFromWritePngExactly) {
   Image image(16, 16);  // every byte value in every channel
-  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<std::uint8_t>((i * 37 + i / 11) & 0xff);
+  for (std::size_t i = 0; i < image.rgba.size(); ++i)
+    image.rgba[i] = static_cast<std::uint8_t>((i * 37 + i / 11) & 0xff);
   for (int k = 0; k < 256; ++k) image.rgba[static_cast<std::size_t>(k) * 4 + 1] = static_cast<std::uint8_t>(k);
   writePng(outputPath("rgba8.png"), image);
   const FloatImage back = readPngFloat(outputPath("rgba8.png"));
@@ -579,13 +584,14 @@ TEST(PngFloatTest, ReadsGreyGreyAlphaAndRgbWithTheirOwnChannelCounts) {
   EXPECT_EQ(image.data, over255({1, 2, 3, 40, 50, 60, 200, 150, 100, 255, 0, 7}));
 
   // A tRNS colour key becomes an alpha channel: 0 for exactly that colour.
-  writeRawPng(outputPath("rgbkey.png"), 2, 1, 8, PNG_COLOR_TYPE_RGB, {1, 2, 3, 4, 5, 6}, [](png_structp p, png_infop i) {
-    png_color_16 key{};
-    key.red = 1;
-    key.green = 2;
-    key.blue = 3;
-    png_set_tRNS(p, i, nullptr, 0, &key);
-  });
+  writeRawPng(outputPath("rgbkey.png"), 2, 1, 8, PNG_COLOR_TYPE_RGB, {1, 2, 3, 4, 5, 6},
+              [](png_structp p, png_infop i) {
+                png_color_16 key{};
+                key.red = 1;
+                key.green = 2;
+                key.blue = 3;
+                png_set_tRNS(p, i, nullptr, 0, &key);
+              });
   image = readPngFloat(outputPath("rgbkey.png"));
   EXPECT_EQ(image.channels, 4);
   EXPECT_EQ(image.data, over255({1, 2, 3, 0, 4, 5, 6, 255}));
@@ -632,12 +638,13 @@ TEST(PngFloatTest, ExpandsPalettesToRgbOrRgba) {
   EXPECT_EQ(image.channels, 3);
   EXPECT_EQ(image.data, over255({255, 0, 128, 10, 20, 30, 200, 150, 100}));
 
-  writeRawPng(outputPath("palette_trns.png"), 3, 1, 8, PNG_COLOR_TYPE_PALETTE, {2, 0, 1}, [](png_structp p, png_infop i) {
-    png_color palette[3] = {{10, 20, 30}, {200, 150, 100}, {255, 0, 128}};
-    png_set_PLTE(p, i, palette, 3);
-    png_byte alpha[2] = {255, 77};  // entries past the tRNS list are opaque
-    png_set_tRNS(p, i, alpha, 2, nullptr);
-  });
+  writeRawPng(outputPath("palette_trns.png"), 3, 1, 8, PNG_COLOR_TYPE_PALETTE, {2, 0, 1},
+              [](png_structp p, png_infop i) {
+                png_color palette[3] = {{10, 20, 30}, {200, 150, 100}, {255, 0, 128}};
+                png_set_PLTE(p, i, palette, 3);
+                png_byte alpha[2] = {255, 77};  // entries past the tRNS list are opaque
+                png_set_tRNS(p, i, alpha, 2, nullptr);
+              });
   image = readPngFloat(outputPath("palette_trns.png"));
   EXPECT_EQ(image.channels, 4);
   EXPECT_EQ(image.data, over255({255, 0, 128, 255, 10, 20, 30, 255, 200, 150, 100, 77}));
@@ -663,8 +670,8 @@ TEST(PngFloatTest, InterlacedFilesReadLikeNonInterlacedOnes) {
     const FloatImage plain = readPngFloat(outputPath("plain" + depth + ".png"));
     const FloatImage adam7 = readPngFloat(outputPath("adam7_" + depth + ".png"));
     expectSameBits(adam7, plain, "Adam7 " + depth);
-    const float first = bitDepth == 8 ? static_cast<float>(rows[0]) / 255.0f
-                                      : static_cast<float>((rows[0] << 8) | rows[1]) / 65535.0f;
+    const float first =
+        bitDepth == 8 ? static_cast<float>(rows[0]) / 255.0f : static_cast<float>((rows[0] << 8) | rows[1]) / 65535.0f;
     EXPECT_EQ(plain.data[0], first);
   }
 }
@@ -712,8 +719,9 @@ TEST(PngFloatTest, OversizedDimensionsAreRejectedBeforeDecoding) {
 }
 
 TEST(Png16Test, WriteRejectsBadTargetsAndInvalidImages) {
-  EXPECT_EQ(errorOf([&] { writePng16(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no_such_dir/out.png", FloatImage(2, 2, 4)); }),
-            "cannot open: No such file or directory");
+  EXPECT_EQ(
+      errorOf([&] { writePng16(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no_such_dir/out.png", FloatImage(2, 2, 4)); }),
+      "cannot open: No such file or directory");
   EXPECT_EQ(errorOf([&] { writePng16(outputPath("empty.png"), FloatImage()); }),
             "invalid image: size 0x0 (PNG needs 1x1 to 16384x16384)");
   EXPECT_EQ(errorOf([&] { writePng16(outputPath("tall.png"), FloatImage(1, 16385, 1)); }),

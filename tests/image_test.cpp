@@ -5,8 +5,8 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -55,8 +55,8 @@ Image makePattern(int width, int height) {
   for (std::size_t i = 0; i < image.rgba.size(); ++i) {
     image.rgba[i] = static_cast<std::uint8_t>((i * 37 + i / 7) & 0xff);
   }
-  image.rgba[3] = 0;                                    // transparent, RGB kept (straight alpha)
-  if (image.rgba.size() > 7) image.rgba[7] = 255;        // opaque
+  image.rgba[3] = 0;                               // transparent, RGB kept (straight alpha)
+  if (image.rgba.size() > 7) image.rgba[7] = 255;  // opaque
   return image;
 }
 
@@ -341,7 +341,7 @@ TEST(CompareTest, UniformSmallNoisePassesAtDefaults) {
 TEST(CompareTest, OneChannelOverToleranceCountsOnePixel) {
   const Image reference = makeUniform(10, 10, 50, 50, 50, 255);
   Image actual = reference;
-  actual.pixel(3, 4)[2] = 50 + 9;  // blue only, one level over the default tolerance of 8
+  actual.pixel(3, 4)[2] = 50 + 9;   // blue only, one level over the default tolerance of 8
   actual.pixel(5, 5)[3] = 255 - 8;  // alpha at exactly the tolerance: not counted
   const CompareResult r = compareImages(actual, reference, CompareOptions{});
   EXPECT_EQ(r.differingPixels, 1u);

@@ -42,8 +42,8 @@ TEST(RenderOptions, AxisAngleIsHalfAngleForm) {
 TEST(RenderOptions, RotationFlagsComposeInOrderAfterEachOther) {
   // 90 about Y, then 90 about X (both in view space): q = qx * qy. +Z goes to +X, then stays +X.
   const Command c = parse({"render", "-o", "o.png", "--axis-angle", "0,1,0,90", "--axis-angle", "1,0,0,90"});
-  const glm::quat expected = rotationFromAxisAngle({1, 0, 0}, glm::radians(90.0f)) *
-                             rotationFromAxisAngle({0, 1, 0}, glm::radians(90.0f));
+  const glm::quat expected =
+      rotationFromAxisAngle({1, 0, 0}, glm::radians(90.0f)) * rotationFromAxisAngle({0, 1, 0}, glm::radians(90.0f));
   EXPECT_TRUE(sameRotation(c.render.view.orientation, expected, 1e-6f));
   const glm::vec3 z = c.render.view.orientation * glm::vec3(0, 0, 1);
   EXPECT_NEAR(z.x, 1, 1e-6);
@@ -74,10 +74,12 @@ TEST(RenderOptions, ErrorsNameTheFlag) {
   EXPECT_EQ(errorOf({"render", "-o", "o.png", "--background", "1,2,0"}),
             "--background: \"1,2,0\": each channel must be from 0 to 1");
   EXPECT_EQ(errorOf({"render", "-o"}), "-o: needs a value: OUT.png");
-  EXPECT_EQ(errorOf({"render", "a.gltf", "b.gltf", "-o", "o.png"}), "b.gltf: unexpected argument; render takes one MODEL");
+  EXPECT_EQ(errorOf({"render", "a.gltf", "b.gltf", "-o", "o.png"}),
+            "b.gltf: unexpected argument; render takes one MODEL");
   EXPECT_EQ(errorOf({"render", "-o", "o.png", "--projecton", "ortho"}),
             "--projecton: unknown option for render (did you mean --projection?)");
-  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--zzzzzzzz"}), "--zzzzzzzz: unknown option for render; see quatview help render");
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--zzzzzzzz"}),
+            "--zzzzzzzz: unknown option for render; see quatview help render");
 }
 
 TEST(CompareOptions, TolerancesAndDefaults) {

@@ -49,11 +49,16 @@ std::string writeTinyGltf(const std::string& name, const std::vector<float>& pos
   const std::size_t count = positions.size() / 3;
   std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[)" + nodeJson +
                      R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":)" + std::to_string(mode) +
-                     (indices.empty() ? "" : R"(,"indices":1)") + R"(}]}],"accessors":[{"bufferView":0,"componentType":5126,"count":)" +
-                     std::to_string(count) + R"(,"type":"VEC3"})" +
-                     (indices.empty() ? "" : R"(,{"bufferView":1,"componentType":5123,"count":)" + std::to_string(indices.size()) + R"(,"type":"SCALAR"})") +
+                     (indices.empty() ? "" : R"(,"indices":1)") +
+                     R"(}]}],"accessors":[{"bufferView":0,"componentType":5126,"count":)" + std::to_string(count) +
+                     R"(,"type":"VEC3"})" +
+                     (indices.empty() ? ""
+                                      : R"(,{"bufferView":1,"componentType":5123,"count":)" +
+                                            std::to_string(indices.size()) + R"(,"type":"SCALAR"})") +
                      R"(],"bufferViews":[{"buffer":0,"byteLength":)" + std::to_string(positionBytes) + "}" +
-                     (indices.empty() ? "" : R"(,{"buffer":0,"byteOffset":)" + std::to_string(positionBytes) + R"(,"byteLength":)" + std::to_string(indices.size() * 2) + "}") +
+                     (indices.empty() ? ""
+                                      : R"(,{"buffer":0,"byteOffset":)" + std::to_string(positionBytes) +
+                                            R"(,"byteLength":)" + std::to_string(indices.size() * 2) + "}") +
                      R"(],"buffers":[{"byteLength":)" + std::to_string(bytes.size()) +
                      R"(,"uri":"data:application/octet-stream;base64,)" + base64(bytes) + R"("}]})";
   const std::string path = kOutput + "/" + name + ".gltf";
@@ -95,8 +100,8 @@ TEST(Hierarchy, WorldMatricesAreParentTimesTRS) {
   const Node& root = scene.nodes[3];
   // root: T(0,0.3,0) * R(30 deg about (1,2,2)/3, stored x,y,z,w) * S(1.2,0.9,1).
   const glm::quat r = rotationFromAxisAngle({1, 2, 2}, glm::radians(30.0f));
-  const glm::mat4 expectedRoot = glm::translate(glm::mat4(1), {0, 0.3f, 0}) * glm::mat4_cast(r) *
-                                 glm::scale(glm::mat4(1), {1.2f, 0.9f, 1.0f});
+  const glm::mat4 expectedRoot =
+      glm::translate(glm::mat4(1), {0, 0.3f, 0}) * glm::mat4_cast(r) * glm::scale(glm::mat4(1), {1.2f, 0.9f, 1.0f});
   for (const glm::vec3 p : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0.3f, -0.2f, 0.9f)})
     expectNear(transformPoint(root.world, p), transformPoint(expectedRoot, p));
   // child_matrix: its matrix is 90 deg about +Z then translation (1.6, 0.2, 0), column-major.
@@ -121,11 +126,13 @@ TEST(Hierarchy, PrimitivesIndicesTexturesAndSkippedPoints) {
   EXPECT_TRUE(scene.materials[3].doubleSided);
   ASSERT_EQ(scene.textures.size(), 1u);
   EXPECT_GT(scene.textures[0].width, 0);
-  EXPECT_EQ(scene.textures[0].rgba.size(), static_cast<std::size_t>(scene.textures[0].width * scene.textures[0].height * 4));
+  EXPECT_EQ(scene.textures[0].rgba.size(),
+            static_cast<std::size_t>(scene.textures[0].width * scene.textures[0].height * 4));
   EXPECT_EQ(scene.textures[0].sampler.magFilter, 0x2600);  // NEAREST, from the file's sampler
   // The wedge mesh is drawn by two nodes.
-  EXPECT_EQ(std::count_if(scene.drawnNodes.begin(), scene.drawnNodes.end(),
-                          [&](int n) { return scene.nodes[n].mesh == 2; }), 2);
+  EXPECT_EQ(
+      std::count_if(scene.drawnNodes.begin(), scene.drawnNodes.end(), [&](int n) { return scene.nodes[n].mesh == 2; }),
+      2);
   EXPECT_EQ(scene.drawnTriangleCount(), 50u);  // 42 in the file, the 8-triangle wedge drawn twice
 }
 
@@ -136,7 +143,8 @@ TEST(Glb, LoadsAndGeneratesFlatNormals) {
     ASSERT_EQ(p.normals.size(), p.positions.size());
     ASSERT_TRUE(p.indices.empty());  // split per triangle so each corner carries its face normal
     for (std::size_t t = 0; t + 2 < p.positions.size(); t += 3) {
-      const glm::vec3 face = glm::normalize(glm::cross(p.positions[t + 1] - p.positions[t], p.positions[t + 2] - p.positions[t]));
+      const glm::vec3 face =
+          glm::normalize(glm::cross(p.positions[t + 1] - p.positions[t], p.positions[t + 2] - p.positions[t]));
       for (int k = 0; k < 3; ++k) expectNear(p.normals[t + k], face);
     }
   }
@@ -152,8 +160,8 @@ TEST(Glb, SameContentAsGltf) {
 
 TEST(NodeRotation, GltfQuaternionIsXyzw) {
   // 90 degrees about +Z, stored x,y,z,w: +X must land on +Y.
-  const std::string path = writeTinyGltf("rotated_node", kTriangle, {}, 4,
-                                         R"({"mesh":0,"rotation":[0,0,0.7071068,0.7071068]})");
+  const std::string path =
+      writeTinyGltf("rotated_node", kTriangle, {}, 4, R"({"mesh":0,"rotation":[0,0,0.7071068,0.7071068]})");
   const Scene scene = loadGltf(path).scene;
   expectNear(transformPoint(scene.nodes[0].world, {1, 0, 0}), {0, 1, 0});
 }
@@ -208,15 +216,19 @@ TEST_P(InvalidFile, NamesThePlaceAndTheReason) {
 
 INSTANTIATE_TEST_SUITE_P(
     Data, InvalidFile,
-    ::testing::Values(
-        InvalidCase{"not_gltf.gltf", "", "not a glTF file"},
-        InvalidCase{"invalid_json.gltf", "", "invalid JSON: parse error at line 7"},
-        InvalidCase{"truncated.glb", "glb header", "declares 604 bytes but the file has 580"},
-        InvalidCase{"accessor_out_of_bounds.gltf", "meshes[0].primitives[0].attributes.POSITION", "accessors[0] (offset 0, 4 elements"},
-        InvalidCase{"bufferview_out_of_bounds.gltf", "meshes[0].primitives[0].indices", "bufferViews[1] (bytes 36 + 12)"},
-        InvalidCase{"index_out_of_range.gltf", "meshes[0].primitives[0].indices", "index 7 at position 2"},
-        InvalidCase{"missing_bin.gltf", "buffers[0].uri", "cannot open \"missing_bin.bin\""},
-        InvalidCase{"bad_accessor_index.gltf", "meshes[0].primitives[0].attributes.POSITION", "accessor index 9 is out of range"},
-        InvalidCase{"wrong_component_type.gltf", "meshes[0].primitives[0].attributes.POSITION", "accessors[0] has componentType UNSIGNED_BYTE"},
-        InvalidCase{"node_cycle.gltf", "nodes[1].children", "node 0 is its own ancestor"},
-        InvalidCase{"does_not_exist.gltf", "", "cannot open: No such file or directory"}));
+    ::testing::Values(InvalidCase{"not_gltf.gltf", "", "not a glTF file"},
+                      InvalidCase{"invalid_json.gltf", "", "invalid JSON: parse error at line 7"},
+                      InvalidCase{"truncated.glb", "glb header", "declares 604 bytes but the file has 580"},
+                      InvalidCase{"accessor_out_of_bounds.gltf", "meshes[0].primitives[0].attributes.POSITION",
+                                  "accessors[0] (offset 0, 4 elements"},
+                      InvalidCase{"bufferview_out_of_bounds.gltf", "meshes[0].primitives[0].indices",
+                                  "bufferViews[1] (bytes 36 + 12)"},
+                      InvalidCase{"index_out_of_range.gltf", "meshes[0].primitives[0].indices",
+                                  "index 7 at position 2"},
+                      InvalidCase{"missing_bin.gltf", "buffers[0].uri", "cannot open \"missing_bin.bin\""},
+                      InvalidCase{"bad_accessor_index.gltf", "meshes[0].primitives[0].attributes.POSITION",
+                                  "accessor index 9 is out of range"},
+                      InvalidCase{"wrong_component_type.gltf", "meshes[0].primitives[0].attributes.POSITION",
+                                  "accessors[0] has componentType UNSIGNED_BYTE"},
+                      InvalidCase{"node_cycle.gltf", "nodes[1].children", "node 0 is its own ancestor"},
+                      InvalidCase{"does_not_exist.gltf", "", "cannot open: No such file or directory"}));

@@ -213,8 +213,10 @@ TEST(Recording, ErrorsNameTheEventAndField) {
   EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"cursor","x":1}]})"), "events[0].y: is missing");
   EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"spin"}]})"),
             "events[0].type: \"spin\" is not cursor, button, key, scroll, resize, drop or tick");
-  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":2,"type":"scroll","x":0,"y":1},{"frame":1,"type":"scroll","x":0,"y":1}]})"),
-            "events[1].frame: frames must not decrease");
+  EXPECT_EQ(
+      errorOf(
+          R"({"window":[10,10],"events":[{"frame":2,"type":"scroll","x":0,"y":1},{"frame":1,"type":"scroll","x":0,"y":1}]})"),
+      "events[1].frame: frames must not decrease");
   EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"key","key":"x","action":1,"mods":0}]})"),
             "events[0].key: must be an integer");
   EXPECT_EQ(errorOf(R"({"window":[0,10],"events":[]})"), "window: size must be 1-16384");

@@ -5,23 +5,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <future>
-#include <memory>
 #include <iostream>
+#include <limits>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "app/keyframe_file.h"
 #include "app/sequence.h"
 #include "core/error.h"
-#include "verify/pixel_orientation.h"
 #include "core/rotation.h"
 #include "host/offscreen_host.h"
 #include "image/image.h"
 #include "image/png_write_queue.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
+#include "verify/pixel_orientation.h"
 
 namespace quatview {
 namespace {
@@ -64,8 +64,8 @@ void writeCoordinates(const std::string& path, const FloatImage& coordinates, in
     FloatImage rgb(coordinates.width, coordinates.height, 3);
     for (std::size_t i = 0; i < static_cast<std::size_t>(coordinates.width) * coordinates.height; ++i)
       for (int c = 0; c < 3; ++c)
-        rgb.data[i * 3 + c] = coordinates.data[i * 4 + 3] > 0 ? coordinates.data[i * 4 + c]
-                                                               : std::numeric_limits<float>::quiet_NaN();
+        rgb.data[i * 3 + c] =
+            coordinates.data[i * 4 + 3] > 0 ? coordinates.data[i * 4 + c] : std::numeric_limits<float>::quiet_NaN();
     writeOrThrow(path, [&] { writePfm(path, rgb); });
   } else if (bits == 16) {
     writeOrThrow(path, [&] { writePng16(path, coordinates); });
@@ -102,8 +102,8 @@ FloatImage readFloatImage(const std::string& path) {
 
 int runVerify(const VerifyOptions& options) {
   const LoadedScene loaded = loadModel(options.model);
-  PixelCamera camera{loaded.scene.bounds, loaded.scene.boundingSphere, options.view.projection,
-                     options.view.zoom, options.view.pan};
+  PixelCamera camera{loaded.scene.bounds, loaded.scene.boundingSphere, options.view.projection, options.view.zoom,
+                     options.view.pan};
   FloatImage coordinates, depth;
   if (!options.image.empty()) {
     coordinates = readFloatImage(options.image);
@@ -134,7 +134,8 @@ int runVerify(const VerifyOptions& options) {
   std::printf("%s\n", line);
   std::printf("pixels: %zu, rms residual: %.3g scene units, conditioning: %.3g\n", measured.pixels,
               measured.rmsResidual, measured.conditioning);
-  std::printf("error: %.6f deg (allowed %.6g)\nresult: %s\n", error, options.maxErrorDegrees, matches ? "match" : "differ");
+  std::printf("error: %.6f deg (allowed %.6g)\nresult: %s\n", error, options.maxErrorDegrees,
+              matches ? "match" : "differ");
   return matches ? kExitOk : kExitDiffer;
 }
 
@@ -209,9 +210,10 @@ int runCompare(const CompareCommandOptions& options) {
   const Image actual = readImage(options.actual);
   const Image reference = readImage(options.reference);
   if (actual.width != reference.width || actual.height != reference.height)
-    throw InputError(options.actual, "", "size " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
-                                             " differs from the reference's " + std::to_string(reference.width) + "x" +
-                                             std::to_string(reference.height) + " (" + options.reference + ")");
+    throw InputError(options.actual, "",
+                     "size " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
+                         " differs from the reference's " + std::to_string(reference.width) + "x" +
+                         std::to_string(reference.height) + " (" + options.reference + ")");
   const CompareResult result = compareImages(actual, reference, options.compare);
   std::cout << formatCompareResult(result, options.compare);
   if (!options.diff.empty()) {
@@ -254,13 +256,14 @@ int runInfo(const InfoOptions& options) {
     return kExitOk;
   }
   std::cout << "file: " << path << "\n"
-            << "scenes: " << s.stats.sceneCount << " (drawn: "
-            << (s.sceneIndex < 0 ? "none, all root nodes" : std::to_string(s.sceneIndex)) 
+            << "scenes: " << s.stats.sceneCount
+            << " (drawn: " << (s.sceneIndex < 0 ? "none, all root nodes" : std::to_string(s.sceneIndex))
             << (s.name.empty() ? "" : " \"" + s.name + "\"") << ")\n"
             << "nodes: " << s.nodes.size() << " (" << s.drawnNodes.size() << " drawn with a mesh)\n"
             << "meshes: " << s.meshes.size() << "\n"
             << "primitives: " << primitives;
-  if (s.stats.skippedPrimitives) std::cout << " (" << s.stats.skippedPrimitives << " skipped: points, lines or no POSITION)";
+  if (s.stats.skippedPrimitives)
+    std::cout << " (" << s.stats.skippedPrimitives << " skipped: points, lines or no POSITION)";
   std::cout << "\n"
             << "vertices: " << s.drawnVertexCount() << " (drawn)\n"
             << "triangles: " << s.drawnTriangleCount() << " (drawn)\n"

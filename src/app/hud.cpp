@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include "app/viewer.h"
 #include "core/rotation.h"
@@ -48,7 +48,9 @@ void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(60, 60, 70, 255), 3.0f);
   const double span = track.duration() > 0 ? track.duration() : 1.0;
-  const auto xOf = [&](double t) { return origin.x + 6 + static_cast<float>((t - track.startTime()) / span) * (width - 12); };
+  const auto xOf = [&](double t) {
+    return origin.x + 6 + static_cast<float>((t - track.startTime()) / span) * (width - 12);
+  };
   for (std::size_t i = 0; i < track.size(); ++i) {
     const float x = xOf(track.keys()[i].time);
     ImGui::SetCursorScreenPos(ImVec2(x - 5, origin.y));
@@ -115,8 +117,8 @@ HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
       std::copy(values, values + 4, typedAxisAngle_);
     }
     if (ImGui::InputFloat4("w x y z", typedQuaternion_, "%.5f", flags)) {
-      if (const auto q = normalizedRotation(glm::quat(typedQuaternion_[0], typedQuaternion_[1], typedQuaternion_[2],
-                                                      typedQuaternion_[3])))
+      if (const auto q = normalizedRotation(
+              glm::quat(typedQuaternion_[0], typedQuaternion_[1], typedQuaternion_[2], typedQuaternion_[3])))
         typed = *q;
     }
     editingQuaternion_ = ImGui::IsItemActive();

@@ -17,16 +17,16 @@ namespace quatview {
 struct HudInfo {
   std::string modelName;
   std::size_t triangles = 0;
-  double frameMilliseconds = 0;  // mean of the recent frames
+  double frameMilliseconds = 0;    // mean of the recent frames
   glm::vec3 constraintAxis{0.0f};  // non-zero while a drag is constrained
-  std::string error;             // the last failed load, shown until the next success
-  bool showStats = true;         // false with --no-hud
+  std::string error;               // the last failed load, shown until the next success
+  bool showStats = true;           // false with --no-hud
   bool showHelp = false;
-  std::optional<glm::quat> recovered;  // the orientation read back from the last frame's pixels
-  double recoveredErrorDegrees = 0;    // its angle to the orientation the arcball holds
-  glm::quat measuredFor{1, 0, 0, 0};   // the orientation `recovered` was measured at
+  std::optional<glm::quat> recovered;    // the orientation read back from the last frame's pixels
+  double recoveredErrorDegrees = 0;      // its angle to the orientation the arcball holds
+  glm::quat measuredFor{1, 0, 0, 0};     // the orientation `recovered` was measured at
   const KeyframeTrack* track = nullptr;  // listed with a time line when it has keys
-  double playTime = 0;           // seconds, the play head
+  double playTime = 0;                   // seconds, the play head
   bool playing = false;
 };
 
@@ -49,8 +49,8 @@ class Hud {
   HudActions draw(const HudInfo& info, const glm::quat& orientation);
 
  private:
-  float typedQuaternion_[4] = {1, 0, 0, 0};  // w, x, y, z
-  float typedAxisAngle_[4] = {0, 1, 0, 0};   // x, y, z, degrees
+  float typedQuaternion_[4] = {1, 0, 0, 0};                    // w, x, y, z
+  float typedAxisAngle_[4] = {0, 1, 0, 0};                     // x, y, z, degrees
   bool editingQuaternion_ = false, editingAxisAngle_ = false;  // a field has the keyboard
   void drawKeyframes(const HudInfo& info, HudActions& actions);
 };

@@ -89,7 +89,8 @@ void rejectUnknownFields(const Json& object, std::initializer_list<const char*> 
 }
 
 double finiteNumber(const Json& value, const std::string& path, const std::string& where) {
-  if (!value.is_number()) throw InputError(path, where, std::string("must be a number (found ") + value.type_name() + ")");
+  if (!value.is_number())
+    throw InputError(path, where, std::string("must be a number (found ") + value.type_name() + ")");
   const double number = value.get<double>();
   if (!std::isfinite(number)) throw InputError(path, where, "must be a finite number");
   return number;
@@ -142,7 +143,8 @@ glm::quat readAxisAngle(const Json& value, const std::string& path, const std::s
 
 Interpolation readInterpolation(const Json& value, const std::string& path) {
   if (!value.is_string())
-    throw InputError(path, "interpolation", std::string("must be \"slerp\" or \"squad\" (found ") + value.type_name() + ")");
+    throw InputError(path, "interpolation",
+                     std::string("must be \"slerp\" or \"squad\" (found ") + value.type_name() + ")");
   const std::string name = value.get<std::string>();
   if (name == "slerp") return Interpolation::Slerp;
   if (name == "squad") return Interpolation::Squad;
@@ -156,12 +158,14 @@ KeyframeTrack readTrack(const Json& j, const std::string& path, std::vector<std:
   if (const auto it = j.find("interpolation"); it != j.end()) interpolation = readInterpolation(*it, path);
   bool loop = false;
   if (const auto it = j.find("loop"); it != j.end()) {
-    if (!it->is_boolean()) throw InputError(path, "loop", std::string("must be true or false (found ") + it->type_name() + ")");
+    if (!it->is_boolean())
+      throw InputError(path, "loop", std::string("must be true or false (found ") + it->type_name() + ")");
     loop = it->get<bool>();
   }
   const auto keys = j.find("keyframes");
   if (keys == j.end()) throw InputError(path, "keyframes", "is missing");
-  if (!keys->is_array()) throw InputError(path, "keyframes", std::string("must be an array (found ") + keys->type_name() + ")");
+  if (!keys->is_array())
+    throw InputError(path, "keyframes", std::string("must be an array (found ") + keys->type_name() + ")");
   if (keys->empty()) throw InputError(path, "keyframes", "has no keys (at least one is needed)");
 
   std::vector<Keyframe> keyframes;
@@ -169,14 +173,17 @@ KeyframeTrack readTrack(const Json& j, const std::string& path, std::vector<std:
   for (std::size_t i = 0; i < keys->size(); ++i) {
     const Json& key = (*keys)[i];
     const std::string where = index("keyframes", i);
-    if (!key.is_object()) throw InputError(path, where, std::string("must be an object (found ") + key.type_name() + ")");
-    rejectUnknownFields(key, {"time", "orientation", "axis_angle"}, path, where, "expected time, orientation or axis_angle");
+    if (!key.is_object())
+      throw InputError(path, where, std::string("must be an object (found ") + key.type_name() + ")");
+    rejectUnknownFields(key, {"time", "orientation", "axis_angle"}, path, where,
+                        "expected time, orientation or axis_angle");
     const auto time = key.find("time");
     if (time == key.end()) throw InputError(path, where + ".time", "is missing");
     const double t = finiteNumber(*time, path, where + ".time");
     if (!keyframes.empty() && !(t > keyframes.back().time))
-      throw InputError(path, where + ".time",
-                       "is " + numberText(t) + ", not greater than the previous key's time " + numberText(keyframes.back().time));
+      throw InputError(
+          path, where + ".time",
+          "is " + numberText(t) + ", not greater than the previous key's time " + numberText(keyframes.back().time));
     const auto orientation = key.find("orientation");
     const auto axisAngle = key.find("axis_angle");
     if (orientation != key.end() && axisAngle != key.end())
@@ -212,9 +219,8 @@ KeyframeTrack readKeyframes(const std::string& path, std::vector<std::string>& w
   JsonPathTracker tracker;
   Json j;
   try {
-    j = Json::parse(in, [&tracker](int depth, Json::parse_event_t event, Json& parsed) {
-      return tracker(depth, event, parsed);
-    });
+    j = Json::parse(
+        in, [&tracker](int depth, Json::parse_event_t event, Json& parsed) { return tracker(depth, event, parsed); });
   } catch (const nlohmann::json::out_of_range& e) {  // 406: a number too large for a double, e.g. 1e999
     throw InputError(path, tracker.path(), "must be a finite number (" + messageOf(e) + ")");
   } catch (const nlohmann::json::exception& e) {

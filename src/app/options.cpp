@@ -7,16 +7,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/viewer.h"
 #include "core/error.h"
 #include "core/rotation.h"
-#include "app/viewer.h"
 
 namespace quatview {
 namespace {
 
 struct OptionSpec {
-  const char* name;      // "--size"
-  const char* value;     // "WxH", or nullptr for a switch
+  const char* name;   // "--size"
+  const char* value;  // "WxH", or nullptr for a switch
   const char* help;
 };
 
@@ -29,7 +29,8 @@ struct CommandSpec {
 
 const std::vector<CommandSpec>& commandSpecs() {
   static const std::vector<CommandSpec> specs = {
-      {"view", "quatview [view] [MODEL] [options]",
+      {"view",
+       "quatview [view] [MODEL] [options]",
        "Open MODEL (default: the bundled model) in a window; drag to rotate (quatview view --help for the controls).",
        {{"--size", "WxH", "window size in screen coordinates (default 1280x720)"},
         {"--orientation", "W,X,Y,Z", "start orientation as a quaternion, scalar first"},
@@ -43,13 +44,15 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--screenshot", "OUT.png", "save the last frame of the replay (or the first frame) without the HUD, and exit"},
         {"--benchmark", nullptr, "with --replay: print mean and 99th percentile frame time, and exit"},
         {"--keyframes", "KEYS.json", "load a keyframe track at start (Space plays it); Ctrl+S writes it back"}}},
-      {"render", "quatview render [MODEL] -o OUT.png [options]",
+      {"render",
+       "quatview render [MODEL] -o OUT.png [options]",
        "Render MODEL (default: the bundled model) offscreen with OSMesa to a PNG. No display needed.",
        {{"-o", "OUT.png", "output PNG (required); same input and flags give the same bytes"},
         {"--size", "WxH", "image size in pixels (default 512x512)"},
         {"--orientation", "W,X,Y,Z", "model orientation as a quaternion, scalar first (normalised with a warning)"},
         {"--axis-angle", "X,Y,Z,DEG", "model orientation as a turn of DEG degrees about the axis X,Y,Z"},
-        {"--projection", "perspective|ortho", "camera projection (default perspective, 45 degree vertical field of view)"},
+        {"--projection", "perspective|ortho",
+         "camera projection (default perspective, 45 degree vertical field of view)"},
         {"--background", "R,G,B", "background colour, sRGB 0-1 (default 0.16,0.17,0.19)"},
         {"--shading", "MODE", "lit (default), unlit, normals, silhouette or coordinates (see docs/TESTING.md)"},
         {"--bits", "8|16", "PNG sample depth for coordinates/normals (default 8); -o X.pfm writes floats"},
@@ -58,12 +61,14 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--frames", "N", "frames evenly spaced from the first to the last key time, both included"},
         {"--turntable", "N", "render N frames of a full turn (no repeated last frame), after the orientation flags"},
         {"--axis", "X,Y,Z", "the turntable's axis in view space (default 0,1,0)"}}},
-      {"compare", "quatview compare ACTUAL.png REFERENCE.png [options]",
+      {"compare",
+       "quatview compare ACTUAL.png REFERENCE.png [options]",
        "Compare two PNGs; exit 0 when they match, 1 when they differ, 2 when unreadable or of different sizes.",
        {{"--diff", "DIFF.png", "write an image that shows the differing pixels in magenta"},
         {"--tolerance", "LEVELS", "per-channel difference (0-255) a pixel may have and still match (default 8)"},
         {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)"}}},
-      {"verify", "quatview verify [MODEL] --orientation W,X,Y,Z | --axis-angle X,Y,Z,DEG [options]",
+      {"verify",
+       "quatview verify [MODEL] --orientation W,X,Y,Z | --axis-angle X,Y,Z,DEG [options]",
        "Render MODEL's coordinates and depth, recover its orientation from the pixels (Horn's method) and "
        "compare it with the requested one; exit 1 above --max-error-deg.",
        {{"--orientation", "W,X,Y,Z", "the requested orientation (rotation flags compose as for render)"},
@@ -73,7 +78,8 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--max-error-deg", "DEG", "largest angle allowed between recovered and requested (default 0.05)"},
         {"--image", "C.png|C.pfm", "measure this coordinates image (e.g. a window screenshot) instead of rendering"},
         {"--depth", "D.pfm", "the linear depth that goes with --image"}}},
-      {"info", "quatview info [MODEL] [--json]",
+      {"info",
+       "quatview info [MODEL] [--json]",
        "Print what MODEL holds: scenes, nodes, meshes, primitives, vertices, triangles, materials, textures, "
        "animations and bounds.",
        {{"--json", nullptr, "print JSON instead of text"}}},
@@ -110,9 +116,10 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     const std::size_t d = editDistance(arg, o.name);
     if (d < bestDistance) bestDistance = d, best = o.name;
   }
-  throw InputError("", arg, std::string("unknown option for ") + spec.name +
-                                (best.empty() ? "; see quatview help " + std::string(spec.name)
-                                              : " (did you mean " + best + "?)"));
+  throw InputError(
+      "", arg,
+      std::string("unknown option for ") + spec.name +
+          (best.empty() ? "; see quatview help " + std::string(spec.name) : " (did you mean " + best + "?)"));
 }
 
 // "rendr": close to a command name and not a file, so a typo rather than a model.
@@ -147,8 +154,8 @@ RawArgs split(const CommandSpec& spec, const std::vector<std::string>& args, std
       arg = arg.substr(0, eq);
       inlineValue = true;
     }
-    const auto option = std::find_if(spec.options.begin(), spec.options.end(),
-                                     [&](const OptionSpec& o) { return arg == o.name; });
+    const auto option =
+        std::find_if(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) { return arg == o.name; });
     if (option == spec.options.end()) unknownOption(arg, spec);
     if (option->value && !inlineValue) {
       if (i + 1 >= args.size()) throw InputError("", arg, std::string("needs a value: ") + option->value);
@@ -204,7 +211,7 @@ std::string modelArgument(const RawArgs& raw, const char* command) {
 bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSettings& view, int& width, int& height,
                     std::vector<std::string>& warnings) {
   if (flag == "--size") {
-      const auto x = value.find('x');
+    const auto x = value.find('x');
     if (x == std::string::npos) throw InputError("", flag, "\"" + value + "\" is not WxH (e.g. 512x512)");
     width = parseDimension(flag, value, value.substr(0, x));
     height = parseDimension(flag, value, value.substr(x + 1));
@@ -213,9 +220,12 @@ bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSetti
   } else if (flag == "--axis-angle") {
     view.orientation = parseAxisAngle(flag, value) * view.orientation;
   } else if (flag == "--projection") {
-    if (value == "perspective") view.projection = Projection::Perspective;
-    else if (value == "ortho" || value == "orthographic") view.projection = Projection::Orthographic;
-    else throw InputError("", flag, "\"" + value + "\" is not perspective or ortho");
+    if (value == "perspective")
+      view.projection = Projection::Perspective;
+    else if (value == "ortho" || value == "orthographic")
+      view.projection = Projection::Orthographic;
+    else
+      throw InputError("", flag, "\"" + value + "\" is not perspective or ortho");
   } else if (flag == "--shading") {
     static const char* const names[] = {"lit", "unlit", "normals", "silhouette", "coordinates"};
     const auto it = std::find(std::begin(names), std::end(names), value);
@@ -298,7 +308,8 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
   if (raw.has("--axis") && !o.turntable) throw InputError("", "--axis", "is the --turntable axis; add --turntable N");
   if (o.sequence() && !o.depth.empty()) throw InputError("", "--depth", "is for single renders, not sequences");
   if (o.sequence() && !isFramePattern(o.output))
-    throw InputError("", "-o", "\"" + o.output + "\" needs one frame number conversion for a sequence, e.g. frame_%04d.png");
+    throw InputError("", "-o",
+                     "\"" + o.output + "\" needs one frame number conversion for a sequence, e.g. frame_%04d.png");
   return o;
 }
 
@@ -307,9 +318,12 @@ VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings
   o.model = modelArgument(raw, "verify");
   for (const auto& [flag, value] : raw.options) {
     if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
-    if (flag == "--max-error-deg") o.maxErrorDegrees = parseNumberIn(flag, value, 0, 180);
-    else if (flag == "--image") o.image = value;
-    else if (flag == "--depth") o.depth = value;
+    if (flag == "--max-error-deg")
+      o.maxErrorDegrees = parseNumberIn(flag, value, 0, 180);
+    else if (flag == "--image")
+      o.image = value;
+    else if (flag == "--depth")
+      o.depth = value;
   }
   if (!raw.has("--orientation") && !raw.has("--axis-angle"))
     throw InputError("", "verify", "needs the requested orientation: --orientation W,X,Y,Z or --axis-angle X,Y,Z,DEG");
@@ -322,12 +336,18 @@ ViewOptions parseView(const RawArgs& raw, std::vector<std::string>& warnings) {
   o.model = modelArgument(raw, "view");
   for (const auto& [flag, value] : raw.options) {
     if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
-    if (flag == "--no-hud") o.hud = false;
-    else if (flag == "--record") o.record = value;
-    else if (flag == "--replay") o.replay = value;
-    else if (flag == "--screenshot") o.screenshot = value;
-    else if (flag == "--benchmark") o.benchmark = true;
-    else if (flag == "--keyframes") o.keyframes = value;
+    if (flag == "--no-hud")
+      o.hud = false;
+    else if (flag == "--record")
+      o.record = value;
+    else if (flag == "--replay")
+      o.replay = value;
+    else if (flag == "--screenshot")
+      o.screenshot = value;
+    else if (flag == "--benchmark")
+      o.benchmark = true;
+    else if (flag == "--keyframes")
+      o.keyframes = value;
   }
   if (o.benchmark && o.replay.empty()) throw InputError("", "--benchmark", "needs --replay EVENTS.json to time");
   return o;
@@ -340,9 +360,12 @@ CompareCommandOptions parseCompare(const RawArgs& raw) {
   o.actual = raw.positional[0];
   o.reference = raw.positional[1];
   for (const auto& [flag, value] : raw.options) {
-    if (flag == "--diff") o.diff = value;
-    else if (flag == "--tolerance") o.compare.channelTolerance = static_cast<int>(parseNumberIn(flag, value, 0, 255));
-    else if (flag == "--max-fraction") o.compare.maxDifferingFraction = parseNumberIn(flag, value, 0, 1);
+    if (flag == "--diff")
+      o.diff = value;
+    else if (flag == "--tolerance")
+      o.compare.channelTolerance = static_cast<int>(parseNumberIn(flag, value, 0, 255));
+    else if (flag == "--max-fraction")
+      o.compare.maxDifferingFraction = parseNumberIn(flag, value, 0, 1);
   }
   return o;
 }
@@ -351,12 +374,14 @@ CompareCommandOptions parseCompare(const RawArgs& raw) {
 
 glm::quat parseOrientation(const std::string& flag, const std::string& text, std::vector<std::string>& warnings) {
   const auto v = parseNumbers(flag, text, 4, "W,X,Y,Z");
-  const glm::quat q(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), static_cast<float>(v[3]));
+  const glm::quat q(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
+                    static_cast<float>(v[3]));
   const auto unit = unitRotation(q);
   if (!unit) throw InputError("", flag, "\"" + text + "\" is a zero quaternion, which is no rotation");
   const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
   if (std::abs(norm - 1.0) > 1e-6)
-    warnings.push_back(flag + " " + text + " has norm " + std::to_string(norm) + "; normalised to " + formatWxyz(*unit));
+    warnings.push_back(flag + " " + text + " has norm " + std::to_string(norm) + "; normalised to " +
+                       formatWxyz(*unit));
   return *unit;
 }
 
@@ -393,7 +418,8 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     std::string best;
     for (const CommandSpec& s : commandSpecs())
       if (editDistance(args[0], s.name) <= 2) best = s.name;
-    throw InputError("", args[0], "no such command" + (best.empty() ? "; see quatview --help" : " (did you mean " + best + "?)"));
+    throw InputError("", args[0],
+                     "no such command" + (best.empty() ? "; see quatview --help" : " (did you mean " + best + "?)"));
   }
   if (std::find(args.begin() + 1, args.end(), "--help") != args.end()) {
     command.kind = CommandKind::Help;

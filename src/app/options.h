@@ -19,35 +19,35 @@ enum class CommandKind { Help, Version, View, Render, Compare, Info, Verify };
 struct RenderOptions {
   std::string model;   // "" for the bundled default model
   std::string output;  // PNG path, required; for a sequence a printf pattern with one integer (frame_%04d.png)
-  int width = 512, height = 512;  // pixels, 1-16384
-  ViewSettings view;  // orientation: the product of every rotation flag, each applied after the previous
-  std::string keyframes;   // --keyframes KEYS.json: a sequence sampled from this track
-  int frames = 0;          // --frames N (>= 1) with --keyframes
-  int turntable = 0;       // --turntable N (>= 1): N frames of a full turn about turntableAxis
+  int width = 512, height = 512;     // pixels, 1-16384
+  ViewSettings view;                 // orientation: the product of every rotation flag, each applied after the previous
+  std::string keyframes;             // --keyframes KEYS.json: a sequence sampled from this track
+  int frames = 0;                    // --frames N (>= 1) with --keyframes
+  int turntable = 0;                 // --turntable N (>= 1): N frames of a full turn about turntableAxis
   glm::vec3 turntableAxis{0, 1, 0};  // view space, --axis X,Y,Z
-  int bits = 8;             // --bits 8|16: PNG sample depth for the measuring modes
-  std::string depth;       // --depth D.pfm: also write the linear depth (scene units)
+  int bits = 8;                      // --bits 8|16: PNG sample depth for the measuring modes
+  std::string depth;                 // --depth D.pfm: also write the linear depth (scene units)
   bool sequence() const { return !keyframes.empty() || turntable > 0; }
 };
 
 struct VerifyOptions {
-  std::string model;                // "" for the bundled default model
-  int width = 512, height = 512;    // of the measuring render
-  ViewSettings view;                // the requested orientation and projection
-  double maxErrorDegrees = 0.05;    // exit 1 above this
-  std::string image, depth;         // --image C.png|.pfm --depth D.pfm: measure these instead of rendering
+  std::string model;              // "" for the bundled default model
+  int width = 512, height = 512;  // of the measuring render
+  ViewSettings view;              // the requested orientation and projection
+  double maxErrorDegrees = 0.05;  // exit 1 above this
+  std::string image, depth;       // --image C.png|.pfm --depth D.pfm: measure these instead of rendering
 };
 
 struct ViewOptions {
-  std::string model;                // "" for the bundled default model
-  int width = 1280, height = 720;   // window size in screen coordinates, 1-16384
-  ViewSettings view;                // the start orientation, projection and background (R returns here)
-  bool hud = true;                  // --no-hud hides the stats panel
-  std::string record;               // --record EVENTS.json: write every input event on exit
-  std::string replay;               // --replay EVENTS.json: play events back instead of live input
-  std::string screenshot;           // --screenshot OUT.png: save the last frame (no HUD) and exit
-  bool benchmark = false;           // with --replay: print frame-time statistics and exit
-  std::string keyframes;            // --keyframes KEYS.json: loaded at start, written by Ctrl+S
+  std::string model;               // "" for the bundled default model
+  int width = 1280, height = 720;  // window size in screen coordinates, 1-16384
+  ViewSettings view;               // the start orientation, projection and background (R returns here)
+  bool hud = true;                 // --no-hud hides the stats panel
+  std::string record;              // --record EVENTS.json: write every input event on exit
+  std::string replay;              // --replay EVENTS.json: play events back instead of live input
+  std::string screenshot;          // --screenshot OUT.png: save the last frame (no HUD) and exit
+  bool benchmark = false;          // with --replay: print frame-time statistics and exit
+  std::string keyframes;           // --keyframes KEYS.json: loaded at start, written by Ctrl+S
 };
 
 struct CompareCommandOptions {

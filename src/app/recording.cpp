@@ -23,7 +23,10 @@ Json toJson(const InputEvent& e) {
   j["type"] = kTypeNames[static_cast<int>(e.type)];
   switch (e.type) {
     case InputType::CursorMove:
-    case InputType::Scroll: j["x"] = e.x; j["y"] = e.y; break;
+    case InputType::Scroll:
+      j["x"] = e.x;
+      j["y"] = e.y;
+      break;
     case InputType::MouseButton:
       j["x"] = e.x;  // where the press or release happened
       j["y"] = e.y;
@@ -31,8 +34,15 @@ Json toJson(const InputEvent& e) {
       j["action"] = e.action;
       j["mods"] = e.mods;
       break;
-    case InputType::Key: j["key"] = e.key; j["action"] = e.action; j["mods"] = e.mods; break;
-    case InputType::Resize: j["width"] = e.width; j["height"] = e.height; break;
+    case InputType::Key:
+      j["key"] = e.key;
+      j["action"] = e.action;
+      j["mods"] = e.mods;
+      break;
+    case InputType::Resize:
+      j["width"] = e.width;
+      j["height"] = e.height;
+      break;
     case InputType::Drop: j["paths"] = e.paths; break;
     case InputType::Tick: j["seconds"] = e.seconds; break;
   }
@@ -46,7 +56,8 @@ T field(const Json& object, const char* name, const std::string& where, const st
   if (it == object.end()) throw InputError(path, where + "." + name, "is missing");
   try {
     if constexpr (std::is_same_v<T, double>) {
-      if (!it->is_number() || !std::isfinite(it->get<double>())) throw InputError(path, where + "." + name, "must be a finite number");
+      if (!it->is_number() || !std::isfinite(it->get<double>()))
+        throw InputError(path, where + "." + name, "must be a finite number");
     } else if constexpr (std::is_integral_v<T>) {
       if (!it->is_number_integer()) throw InputError(path, where + "." + name, "must be an integer");
     }
@@ -63,7 +74,8 @@ InputEvent fromJson(const Json& j, const std::string& where, const std::string& 
   const std::string type = field<std::string>(j, "type", where, path);
   const auto known = std::find(std::begin(kTypeNames), std::end(kTypeNames), type);
   if (known == std::end(kTypeNames))
-    throw InputError(path, where + ".type", "\"" + type + "\" is not cursor, button, key, scroll, resize, drop or tick");
+    throw InputError(path, where + ".type",
+                     "\"" + type + "\" is not cursor, button, key, scroll, resize, drop or tick");
   e.type = static_cast<InputType>(known - std::begin(kTypeNames));
   switch (e.type) {
     case InputType::CursorMove:

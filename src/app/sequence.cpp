@@ -17,15 +17,16 @@ std::vector<glm::quat> sequenceOrientations(const RenderOptions& options, const 
     const int n = options.frames;
     for (int k = 0; k < n; ++k) {
       // t_k computed from k alone (no accumulated sum), so the last frame is exactly the last key time.
-      const double t = n == 1 ? track->startTime()
-                              : track->startTime() + track->duration() * static_cast<double>(k) / (n - 1);
+      const double t =
+          n == 1 ? track->startTime() : track->startTime() + track->duration() * static_cast<double>(k) / (n - 1);
       orientations.push_back(once.sample(k == n - 1 && n > 1 ? track->endTime() : t));
     }
   } else if (options.turntable > 0) {
     const int n = options.turntable;
     for (int k = 0; k < n; ++k) {
       const float angle = static_cast<float>(2.0 * M_PI * k / n);
-      orientations.push_back(glm::normalize(rotationFromAxisAngle(options.turntableAxis, angle) * options.view.orientation));
+      orientations.push_back(
+          glm::normalize(rotationFromAxisAngle(options.turntableAxis, angle) * options.view.orientation));
     }
   } else {
     orientations.push_back(options.view.orientation);

@@ -41,14 +41,16 @@ class FrameTimes {
   void add(double ms) { all_.push_back(ms); }
   double recentMean() const {  // over the last 60 frames, for the HUD
     const std::size_t n = std::min<std::size_t>(all_.size(), 60);
-    return n ? std::accumulate(all_.end() - static_cast<std::ptrdiff_t>(n), all_.end(), 0.0) / static_cast<double>(n) : 0;
+    return n ? std::accumulate(all_.end() - static_cast<std::ptrdiff_t>(n), all_.end(), 0.0) / static_cast<double>(n)
+             : 0;
   }
   std::string summary() const {
     if (all_.empty()) return "frames: 0";
     std::vector<double> sorted = all_;
     std::sort(sorted.begin(), sorted.end());
     const double mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
-    const std::size_t p99 = std::min(sorted.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size())));
+    const std::size_t p99 =
+        std::min(sorted.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size())));
     char text[160];
     std::snprintf(text, sizeof text, "frames: %zu, mean frame time: %.3f ms, 99th percentile: %.3f ms, max: %.3f ms",
                   sorted.size(), mean, sorted[p99], sorted.back());
@@ -121,8 +123,10 @@ int runView(const ViewOptions& options) {
     const bool replaying = replay && nextReplayed < replay->events.size();
     // Idle, or minimised (nothing can be drawn): no CPU until something happens. A replay goes on.
     const bool busy = redraw || replaying || viewer.playing();
-    if (busy && (replaying || !window.iconified())) window.pollEvents();
-    else window.waitEvents();
+    if (busy && (replaying || !window.iconified()))
+      window.pollEvents();
+    else
+      window.waitEvents();
     if (window.takeRefreshRequest()) redraw = true;
 
     std::vector<InputEvent> events = window.takeEvents();

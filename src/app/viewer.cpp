@@ -29,7 +29,6 @@ const char* const kViewerControls =
     "Esc, Q          quit\n"
     "drop a .gltf/.glb on the window to open it\n";
 
-
 ViewerController::ViewerController(const ViewSettings& initial, int width, int height)
     : initial_(initial), view_(initial), width_(width), height_(height) {
   arcball_.setViewport(width, height);
@@ -154,11 +153,14 @@ bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudW
           return true;
         case GLFW_KEY_F: resetFraming(); return true;
         case GLFW_KEY_O:
-          view_.projection = view_.projection == Projection::Perspective ? Projection::Orthographic : Projection::Perspective;
+          view_.projection =
+              view_.projection == Projection::Perspective ? Projection::Orthographic : Projection::Perspective;
           return true;
         case GLFW_KEY_S:
-          if (e.mods & GLFW_MOD_CONTROL) saveKeyframes_ = true;
-          else screenshot_ = true;
+          if (e.mods & GLFW_MOD_CONTROL)
+            saveKeyframes_ = true;
+          else
+            screenshot_ = true;
           return false;
         case GLFW_KEY_K:
           track_.add(track_.empty() ? 0.0 : track_.endTime() + 1.0, view_.orientation);

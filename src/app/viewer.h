@@ -30,7 +30,7 @@ class ViewerController {
 
   const ViewSettings& view() const { return view_; }
   void setOrientation(const glm::quat& orientation);  // unit; e.g. typed into the HUD
-  void resetFraming();                                 // zoom 1, no pan (F, and after loading a model)
+  void resetFraming();                                // zoom 1, no pan (F, and after loading a model)
   bool dragging() const { return arcball_.dragging(); }
   glm::vec3 constraintAxis() const { return arcball_.constraintAxis(); }
   bool helpVisible() const { return helpVisible_; }
@@ -40,7 +40,7 @@ class ViewerController {
   void setTrack(KeyframeTrack track);  // e.g. loaded with --keyframes; shows its first key
   bool playing() const { return playing_; }
   double playTime() const { return playTime_; }  // seconds on the track's time line
-  void jumpToKey(std::size_t index);              // clicking a key in the HUD
+  void jumpToKey(std::size_t index);             // clicking a key in the HUD
   bool takeSaveKeyframesRequest() { return std::exchange(saveKeyframes_, false); }
 
   // One-shot requests the loop acts on.

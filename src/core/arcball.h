@@ -24,57 +24,57 @@ enum class ArcballConstraint { None, X, Y, Z, Nearest };
 
 // One arcball controller: a viewport, and the state of at most one drag.
 class Arcball {
-  public:
-    // Window size in screen coordinates (not framebuffer pixels), both > 0; non-positive sizes (a
-    // minimised window) are ignored. Default 1x1. Changes the ball, never the orientation: during a drag
-    // the drag is re-based at the last cursor, so dragTo(that cursor) still gives what it gave before.
-    void setViewport(int width, int height);
+ public:
+  // Window size in screen coordinates (not framebuffer pixels), both > 0; non-positive sizes (a
+  // minimised window) are ignored. Default 1x1. Changes the ball, never the orientation: during a drag
+  // the drag is re-based at the last cursor, so dragTo(that cursor) still gives what it gave before.
+  void setViewport(int width, int height);
 
-    // Window coordinates (pixels, origin top-left, y down) -> unit vector, y up, z >= 0 towards the
-    // viewer; outside the ball -> nearest rim point (z = 0). A non-finite cursor maps to the centre (0,0,1).
-    glm::vec3 mapToSphere(glm::vec2 cursor) const;
+  // Window coordinates (pixels, origin top-left, y down) -> unit vector, y up, z >= 0 towards the
+  // viewer; outside the ball -> nearest rim point (z = 0). A non-finite cursor maps to the centre (0,0,1).
+  glm::vec3 mapToSphere(glm::vec2 cursor) const;
 
-    // Starts (or restarts) a drag at `cursor` (window coordinates) from `orientation` (any non-zero
-    // finite scale; normalised here, throws std::invalid_argument otherwise). Nearest is resolved here.
-    void beginDrag(glm::vec2 cursor, const glm::quat& orientation,
-                   ArcballConstraint constraint = ArcballConstraint::None);
+  // Starts (or restarts) a drag at `cursor` (window coordinates) from `orientation` (any non-zero
+  // finite scale; normalised here, throws std::invalid_argument otherwise). Nearest is resolved here.
+  void beginDrag(glm::vec2 cursor, const glm::quat& orientation,
+                 ArcballConstraint constraint = ArcballConstraint::None);
 
-    // The orientation for the cursor now (window coordinates): q_drag * q_start, unit, never NaN.
-    // Depends only on the press point and `cursor` (it records `cursor` as the last one, for
-    // setViewport and endDrag). Outside a drag: the orientation the last drag ended at (identity
-    // before any drag); the cursor is ignored.
-    glm::quat dragTo(glm::vec2 cursor) const;
+  // The orientation for the cursor now (window coordinates): q_drag * q_start, unit, never NaN.
+  // Depends only on the press point and `cursor` (it records `cursor` as the last one, for
+  // setViewport and endDrag). Outside a drag: the orientation the last drag ended at (identity
+  // before any drag); the cursor is ignored.
+  glm::quat dragTo(glm::vec2 cursor) const;
 
-    // Ends the drag; its final orientation is that of the last cursor given to beginDrag/dragTo.
-    void endDrag();
+  // Ends the drag; its final orientation is that of the last cursor given to beginDrag/dragTo.
+  void endDrag();
 
-    // True between beginDrag and endDrag.
-    bool dragging() const;
+  // True between beginDrag and endDrag.
+  bool dragging() const;
 
-    // The unit view-space axis the current drag is constrained to (Nearest already resolved); the zero
-    // vector when unconstrained or not dragging.
-    glm::vec3 constraintAxis() const;
+  // The unit view-space axis the current drag is constrained to (Nearest already resolved); the zero
+  // vector when unconstrained or not dragging.
+  glm::vec3 constraintAxis() const;
 
-    // [from·to, from×to] (scalar first) for unit `from`, `to`: unit, turns by twice the arc between them
-    // about from×to; from = to gives [1, 0], from = -to gives [-1, 0] (a full 360° turn). No normalisation.
-    static glm::quat dragQuaternion(const glm::vec3& from, const glm::vec3& to);
+  // [from·to, from×to] (scalar first) for unit `from`, `to`: unit, turns by twice the arc between them
+  // about from×to; from = to gives [1, 0], from = -to gives [-1, 0] (a full 360° turn). No normalisation.
+  static glm::quat dragQuaternion(const glm::vec3& from, const glm::vec3& to);
 
-    // Shoemake's ConstrainToAxis for a unit `point` and unit `axis`: point - (point·axis)axis, negated if
-    // its z < 0 (kept on the front half), normalised. At the axis pole (projection shorter than 1e-6):
-    // (1,0,0) if the axis is ±Z, else normalise(-axis.y, axis.x, 0). Always a unit vector ⟂ axis.
-    static glm::vec3 constrainToAxis(const glm::vec3& point, const glm::vec3& axis);
+  // Shoemake's ConstrainToAxis for a unit `point` and unit `axis`: point - (point·axis)axis, negated if
+  // its z < 0 (kept on the front half), normalised. At the axis pole (projection shorter than 1e-6):
+  // (1,0,0) if the axis is ±Z, else normalise(-axis.y, axis.x, 0). Always a unit vector ⟂ axis.
+  static glm::vec3 constrainToAxis(const glm::vec3& point, const glm::vec3& axis);
 
-  private:
-    // The point the drag rotates from/to: the sphere point, constrained when an axis is in use.
-    glm::vec3 constrained(const glm::vec3& spherePoint) const;
+ private:
+  // The point the drag rotates from/to: the sphere point, constrained when an axis is in use.
+  glm::vec3 constrained(const glm::vec3& spherePoint) const;
 
-    int width_ = 1, height_ = 1;                 // screen coordinates, > 0
-    bool dragging_ = false;
-    glm::vec3 startPoint_{0.0f, 0.0f, 1.0f};     // press point on the ball (unconstrained)
-    glm::quat startOrientation_{1.0f, 0.0f, 0.0f, 0.0f};  // unit, at drag start
-    glm::vec3 axis_{0.0f};                       // unit constraint axis, or zero
-    mutable glm::vec2 lastCursor_{0.0f};         // last cursor given to beginDrag/dragTo
-    glm::quat restOrientation_{1.0f, 0.0f, 0.0f, 0.0f};  // where the last drag ended (unit)
+  int width_ = 1, height_ = 1;  // screen coordinates, > 0
+  bool dragging_ = false;
+  glm::vec3 startPoint_{0.0f, 0.0f, 1.0f};              // press point on the ball (unconstrained)
+  glm::quat startOrientation_{1.0f, 0.0f, 0.0f, 0.0f};  // unit, at drag start
+  glm::vec3 axis_{0.0f};                                // unit constraint axis, or zero
+  mutable glm::vec2 lastCursor_{0.0f};                  // last cursor given to beginDrag/dragTo
+  glm::quat restOrientation_{1.0f, 0.0f, 0.0f, 0.0f};   // where the last drag ended (unit)
 };
 
 // The orientation a whole recorded drag gives, for tests and replays: `start` orientation (non-zero),

@@ -12,7 +12,9 @@ class InputError : public std::runtime_error {
   // "meshes[2].primitives[0].attributes.POSITION" (or ""); reason: what is wrong.
   InputError(std::string path, std::string where, std::string reason)
       : std::runtime_error(join(path, where, reason)),
-        path_(std::move(path)), where_(std::move(where)), reason_(std::move(reason)) {}
+        path_(std::move(path)),
+        where_(std::move(where)),
+        reason_(std::move(reason)) {}
   const std::string& path() const { return path_; }
   const std::string& where() const { return where_; }
   const std::string& reason() const { return reason_; }

@@ -32,8 +32,7 @@ Camera frameSphere(const BoundingSphere& sphere, int width, int height, Projecti
     // Half-height = radius (with the same margin) on the smaller side of the image.
     const float halfHeight = (aspect >= 1 ? framedRadius : framedRadius / aspect) / zoom;
     const float halfWidth = halfHeight * aspect;
-    camera.projection =
-        glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, camera.nearPlane, camera.farPlane);
+    camera.projection = glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, camera.nearPlane, camera.farPlane);
   }
   return camera;
 }

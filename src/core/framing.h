@@ -19,7 +19,7 @@ struct BoundingSphere {
 struct Camera {
   glm::mat4 view{1.0f};
   glm::mat4 projection{1.0f};
-  float distance = 0;  // camera to sphere centre, scene units
+  float distance = 0;                 // camera to sphere centre, scene units
   float nearPlane = 0, farPlane = 0;  // scene units
 };
 

@@ -43,8 +43,8 @@ enum class Interpolation { Slerp, Squad };
 
 // One key: time in seconds (finite), orientation a unit quaternion.
 struct Keyframe {
-    double time;
-    glm::quat orientation;
+  double time;
+  glm::quat orientation;
 };
 
 // A key orientation whose norm is within this of 1 is stored exactly as given; any other non-zero
@@ -53,68 +53,68 @@ inline constexpr double kKeyUnitNormTolerance = 1e-6;
 
 // A keyframe track: keys sorted by strictly increasing time, an interpolation mode and a loop flag.
 class KeyframeTrack {
-  public:
-    // An empty track (sample throws until a key is added).
-    KeyframeTrack() = default;
+ public:
+  // An empty track (sample throws until a key is added).
+  KeyframeTrack() = default;
 
-    // Throws std::invalid_argument when a time is not finite or not strictly greater than the one
-    // before, or an orientation is zero or not finite (not unit-normalisable). Orientations are kept
-    // as given when unit within kKeyUnitNormTolerance, else normalised.
-    explicit KeyframeTrack(std::vector<Keyframe> keys, Interpolation interpolation = Interpolation::Slerp,
-                           bool loop = false);
+  // Throws std::invalid_argument when a time is not finite or not strictly greater than the one
+  // before, or an orientation is zero or not finite (not unit-normalisable). Orientations are kept
+  // as given when unit within kKeyUnitNormTolerance, else normalised.
+  explicit KeyframeTrack(std::vector<Keyframe> keys, Interpolation interpolation = Interpolation::Slerp,
+                         bool loop = false);
 
-    // Appends a key at `time` seconds (finite, > endTime() unless empty), same orientation rules and
-    // exceptions (std::invalid_argument) as the constructor.
-    void add(double time, const glm::quat& orientation);
+  // Appends a key at `time` seconds (finite, > endTime() unless empty), same orientation rules and
+  // exceptions (std::invalid_argument) as the constructor.
+  void add(double time, const glm::quat& orientation);
 
-    // Removes the last key; std::logic_error when the track is empty.
-    void removeLast();
+  // Removes the last key; std::logic_error when the track is empty.
+  void removeLast();
 
-    // The keys, as stored (sorted, orientations unit).
-    const std::vector<Keyframe>& keys() const;
+  // The keys, as stored (sorted, orientations unit).
+  const std::vector<Keyframe>& keys() const;
 
-    // True when there are no keys.
-    bool empty() const;
+  // True when there are no keys.
+  bool empty() const;
 
-    // Number of keys.
-    std::size_t size() const;
+  // Number of keys.
+  std::size_t size() const;
 
-    // First key time in seconds (0 for an empty track).
-    double startTime() const;
+  // First key time in seconds (0 for an empty track).
+  double startTime() const;
 
-    // Last key time in seconds (0 for an empty track).
-    double endTime() const;
+  // Last key time in seconds (0 for an empty track).
+  double endTime() const;
 
-    // endTime() - startTime() in seconds, >= 0 (0 for 0 or 1 keys).
-    double duration() const;
+  // endTime() - startTime() in seconds, >= 0 (0 for 0 or 1 keys).
+  double duration() const;
 
-    // The interpolation between keys (default Slerp).
-    Interpolation interpolation() const;
+  // The interpolation between keys (default Slerp).
+  Interpolation interpolation() const;
 
-    // Selects the interpolation for this track.
-    void setInterpolation(Interpolation interpolation);
+  // Selects the interpolation for this track.
+  void setInterpolation(Interpolation interpolation);
 
-    // True when sampling wraps time into [startTime(), endTime()) (default false: clamp).
-    bool loops() const;
+  // True when sampling wraps time into [startTime(), endTime()) (default false: clamp).
+  bool loops() const;
 
-    // Turns looping on or off.
-    void setLoop(bool loop);
+  // Turns looping on or off.
+  void setLoop(bool loop);
 
-    // The orientation at `time` seconds (unit); rules at the top of this file. Throws std::logic_error
-    // for 0 keys, std::invalid_argument for a non-finite time.
-    glm::quat sample(double time) const;
+  // The orientation at `time` seconds (unit); rules at the top of this file. Throws std::logic_error
+  // for 0 keys, std::invalid_argument for a non-finite time.
+  glm::quat sample(double time) const;
 
-  private:
-    // Checks and stores one key after the existing ones (no control-point update).
-    void append(double time, const glm::quat& orientation, std::size_t index);
-    // Recomputes the sign-aligned keys and squad control points (double) from keys_.
-    void rebuildSquad();
+ private:
+  // Checks and stores one key after the existing ones (no control-point update).
+  void append(double time, const glm::quat& orientation, std::size_t index);
+  // Recomputes the sign-aligned keys and squad control points (double) from keys_.
+  void rebuildSquad();
 
-    std::vector<Keyframe> keys_;
-    Interpolation interpolation_ = Interpolation::Slerp;
-    bool loop_ = false;
-    std::vector<glm::dquat> aligned_;   // keys_ sign-aligned, for squad
-    std::vector<glm::dquat> controls_;  // Shoemake's s_i, for squad
+  std::vector<Keyframe> keys_;
+  Interpolation interpolation_ = Interpolation::Slerp;
+  bool loop_ = false;
+  std::vector<glm::dquat> aligned_;   // keys_ sign-aligned, for squad
+  std::vector<glm::dquat> controls_;  // Shoemake's s_i, for squad
 };
 
 // The plain shortest-arc slerp with the fallback, exposed for tests and reuse: a, b unit, t in [0, 1]

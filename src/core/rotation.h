@@ -30,8 +30,8 @@ glm::vec3 rotateBySandwich(const glm::quat& q, const glm::vec3& p);
 
 // A rotation as a unit axis and an angle in [0, π] radians; the identity is axis (1,0,0), angle 0.
 struct AxisAngle {
-    glm::vec3 axis;
-    float radians;
+  glm::vec3 axis;
+  float radians;
 };
 
 // Axis-angle of q (any non-zero scale), angle = 2·atan2(|v|, |w|) with sign(w) folded into the axis:

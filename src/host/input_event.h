@@ -14,12 +14,12 @@ enum class InputType { CursorMove, MouseButton, Key, Scroll, Resize, Drop, Tick 
 struct InputEvent {
   std::uint64_t frame = 0;  // the frame before which the event was handled
   InputType type = InputType::CursorMove;
-  double x = 0, y = 0;      // CursorMove: window coordinates (y down); Scroll: offsets
-  int button = 0;           // MouseButton: GLFW_MOUSE_BUTTON_*
-  int key = 0;              // Key: GLFW_KEY_*
-  int action = 0;           // MouseButton/Key: GLFW_PRESS (1), GLFW_RELEASE (0), GLFW_REPEAT (2)
-  int mods = 0;             // MouseButton/Key: GLFW_MOD_* bits
-  int width = 0, height = 0;  // Resize: window size in screen coordinates
+  double x = 0, y = 0;             // CursorMove: window coordinates (y down); Scroll: offsets
+  int button = 0;                  // MouseButton: GLFW_MOUSE_BUTTON_*
+  int key = 0;                     // Key: GLFW_KEY_*
+  int action = 0;                  // MouseButton/Key: GLFW_PRESS (1), GLFW_RELEASE (0), GLFW_REPEAT (2)
+  int mods = 0;                    // MouseButton/Key: GLFW_MOD_* bits
+  int width = 0, height = 0;       // Resize: window size in screen coordinates
   std::vector<std::string> paths;  // Drop
   double seconds = 0;              // Tick: time since the previous frame
 };

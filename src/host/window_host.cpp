@@ -102,8 +102,8 @@ WindowHost::WindowHost(int width, int height, const std::string& title, bool vsy
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // HiDPI: the window keeps its size in points
-  glfwWindowHint(GLFW_SAMPLES, 0);       // the renderer antialiases in its own framebuffer
-  glfwWindowHint(GLFW_DEPTH_BITS, 0);    // and has its own depth buffer
+  glfwWindowHint(GLFW_SAMPLES, 0);                   // the renderer antialiases in its own framebuffer
+  glfwWindowHint(GLFW_DEPTH_BITS, 0);                // and has its own depth buffer
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     const std::string error = lastGlfwError();

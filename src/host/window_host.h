@@ -24,9 +24,9 @@ class WindowHost {
   WindowHost(const WindowHost&) = delete;
   WindowHost& operator=(const WindowHost&) = delete;
 
-  GlLoader loader() const;  // glfwGetProcAddress
-  void waitEvents();        // sleeps until an event arrives (no CPU while idle)
-  void pollEvents();        // gathers pending events without waiting
+  GlLoader loader() const;               // glfwGetProcAddress
+  void waitEvents();                     // sleeps until an event arrives (no CPU while idle)
+  void pollEvents();                     // gathers pending events without waiting
   std::vector<InputEvent> takeEvents();  // what the callbacks gathered since the last call, in order
   bool takeRefreshRequest();             // the window was exposed or restored: draw it again
   bool shouldClose() const;
@@ -43,7 +43,7 @@ class WindowHost {
   friend struct WindowCallbacks;
   GLFWwindow* window_ = nullptr;
   std::vector<InputEvent> pending_;
-  glm::dvec2 cursor_{0.0};    // the last cursor event's position
+  glm::dvec2 cursor_{0.0};  // the last cursor event's position
   bool cursorKnown_ = false;
   bool refreshNeeded_ = false;
 };

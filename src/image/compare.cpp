@@ -12,12 +12,12 @@ namespace quatview {
 namespace {
 
 // Diff image palette. The grey base is kept dark so the highlights stand out.
-constexpr int kGreyBase = 48;                  // grey level of a black reference pixel
-constexpr double kGreyContrast = 0.25;         // grey = base + contrast * luminance: 48..112
-constexpr std::uint8_t kWithinRed = 160;       // dim orange: differs, but within tolerance
+constexpr int kGreyBase = 48;             // grey level of a black reference pixel
+constexpr double kGreyContrast = 0.25;    // grey = base + contrast * luminance: 48..112
+constexpr std::uint8_t kWithinRed = 160;  // dim orange: differs, but within tolerance
 constexpr std::uint8_t kWithinGreen = 96;
-constexpr int kOverMinLevel = 192;             // magenta brightness just over tolerance...
-constexpr int kOverMaxLevel = 255;             // ...and at the largest possible difference
+constexpr int kOverMinLevel = 192;  // magenta brightness just over tolerance...
+constexpr int kOverMaxLevel = 255;  // ...and at the largest possible difference
 
 // Absorbs rounding in differingFraction so "exactly at the allowed fraction" matches; far below the
 // fraction one pixel makes even at the 16384x16384 size limit (~3.7e-9).
@@ -25,11 +25,11 @@ constexpr double kFractionEpsilon = 1e-12;
 
 void requireComparable(const Image& actual, const Image& reference) {
   if (actual.width != reference.width || actual.height != reference.height) {
-    throw ImageError("sizes differ: " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
-                     " vs " + std::to_string(reference.width) + "x" + std::to_string(reference.height));
+    throw ImageError("sizes differ: " + std::to_string(actual.width) + "x" + std::to_string(actual.height) + " vs " +
+                     std::to_string(reference.width) + "x" + std::to_string(reference.height));
   }
-  const std::size_t bytes = static_cast<std::size_t>(std::max(actual.width, 0)) *
-                            static_cast<std::size_t>(std::max(actual.height, 0)) * 4;
+  const std::size_t bytes =
+      static_cast<std::size_t>(std::max(actual.width, 0)) * static_cast<std::size_t>(std::max(actual.height, 0)) * 4;
   if (actual.rgba.size() != bytes || reference.rgba.size() != bytes) {
     throw ImageError("invalid image: pixel buffer does not match " + std::to_string(actual.width) + "x" +
                      std::to_string(actual.height) + " RGBA");
@@ -119,8 +119,8 @@ Image makeDiffImage(const Image& actual, const Image& reference, const CompareOp
 std::string formatCompareResult(const CompareResult& r, const CompareOptions& o) {
   char line[256];
   std::string text;
-  text += "differing pixels: " + std::to_string(r.differingPixels) + " of " + std::to_string(r.totalPixels) +
-          " (" + formatPercent(r.differingFraction) + "%) over tolerance " + std::to_string(o.channelTolerance) +
+  text += "differing pixels: " + std::to_string(r.differingPixels) + " of " + std::to_string(r.totalPixels) + " (" +
+          formatPercent(r.differingFraction) + "%) over tolerance " + std::to_string(o.channelTolerance) +
           " (allowed " + formatPercent(o.maxDifferingFraction) + "%)\n";
   text += "max channel difference: " + std::to_string(r.maxChannelDifference) + "\n";
   std::snprintf(line, sizeof line, "RMSE: %.2f\n", r.rmse);

@@ -46,8 +46,7 @@ void requireConsistent(const FloatImage& image) {
 
 // Both writers take 1x1 to 16384x16384, what the readers accept.
 void requireWritableSize(const FloatImage& image, const char* format) {
-  if (image.width <= 0 || image.height <= 0 || image.width > kMaxImageDimension ||
-      image.height > kMaxImageDimension) {
+  if (image.width <= 0 || image.height <= 0 || image.width > kMaxImageDimension || image.height > kMaxImageDimension) {
     throw ImageError("invalid image: size " + sizeText(image.width, image.height) + " (" + format + " needs 1x1 to " +
                      sizeText(kMaxImageDimension, kMaxImageDimension) + ")");
   }
@@ -79,7 +78,7 @@ ImageError readFailure(std::FILE* file) {
 constexpr std::size_t kMaxTokenLength = 64;
 
 struct HeaderToken {
-  std::string text;    // the bytes read, at most kMaxTokenLength
+  std::string text;  // the bytes read, at most kMaxTokenLength
   bool tooLong = false;
 };
 
@@ -160,8 +159,8 @@ void writePfm(const std::string& path, const FloatImage& image) {
 
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (file == nullptr) throw ImageError(std::string("cannot open: ") + std::strerror(errno));
-  const std::string header = std::string(image.channels == 1 ? "Pf" : "PF") + "\n" +
-                             std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
+  const std::string header = std::string(image.channels == 1 ? "Pf" : "PF") + "\n" + std::to_string(image.width) + " " +
+                             std::to_string(image.height) + "\n-1.0\n";
   const std::size_t rowFloats = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.channels);
   std::vector<unsigned char> row(rowFloats * 4);
   bool ok = std::fwrite(header.data(), 1, header.size(), file) == header.size();
@@ -169,7 +168,8 @@ void writePfm(const std::string& path, const FloatImage& image) {
     const float* values = image.pixel(0, y);
     for (std::size_t i = 0; i < rowFloats; ++i) {
       const std::uint32_t bits = floatBits(values[i]);
-      for (int b = 0; b < 4; ++b) row[i * 4 + static_cast<std::size_t>(b)] = static_cast<unsigned char>(bits >> (8 * b));
+      for (int b = 0; b < 4; ++b)
+        row[i * 4 + static_cast<std::size_t>(b)] = static_cast<unsigned char>(bits >> (8 * b));
     }
     ok = std::fwrite(row.data(), 1, row.size(), file) == row.size();
   }
@@ -358,9 +358,14 @@ void writePng16(const std::string& path, const FloatImage& image) {
     rows[2 * i + 1] = static_cast<std::uint8_t>(value & 0xff);
   }
   const auto width = static_cast<png_uint_32>(image.width);
-  png_internal::writePngFile(path, {nullptr, rows.data(), width, static_cast<png_uint_32>(image.height), 16,
+  png_internal::writePngFile(path, {nullptr,
+                                    rows.data(),
+                                    width,
+                                    static_cast<png_uint_32>(image.height),
+                                    16,
                                     colorTypeFor(image.channels),
-                                    static_cast<std::size_t>(width) * static_cast<std::size_t>(image.channels) * 2, {}});
+                                    static_cast<std::size_t>(width) * static_cast<std::size_t>(image.channels) * 2,
+                                    {}});
 }
 
 FloatImage readPngFloat(const std::string& path) {

@@ -89,16 +89,21 @@ Image readPng(const std::string& path) {
 }
 
 void writePng(const std::string& path, const Image& image) {
-  if (image.width <= 0 || image.height <= 0 || image.width > kMaxImageDimension ||
-      image.height > kMaxImageDimension) {
+  if (image.width <= 0 || image.height <= 0 || image.width > kMaxImageDimension || image.height > kMaxImageDimension) {
     throw ImageError("invalid image: size " + sizeText(image.width, image.height) + " (PNG needs 1x1 to " +
                      sizeText(kMaxImageDimension, kMaxImageDimension) + ")");
   }
   requireConsistent(image);
 
   const auto width = static_cast<png_uint_32>(image.width);
-  png_internal::writePngFile(path, {nullptr, image.rgba.data(), width, static_cast<png_uint_32>(image.height), 8,
-                                    PNG_COLOR_TYPE_RGB_ALPHA, static_cast<std::size_t>(width) * 4, {}});
+  png_internal::writePngFile(path, {nullptr,
+                                    image.rgba.data(),
+                                    width,
+                                    static_cast<png_uint_32>(image.height),
+                                    8,
+                                    PNG_COLOR_TYPE_RGB_ALPHA,
+                                    static_cast<std::size_t>(width) * 4,
+                                    {}});
 }
 
 void flipRows(Image& image) {

@@ -118,7 +118,6 @@ inline bool encodePng(PngWriteJob* job) {
   return true;
 }
 
-
 // Closes a file written with stdio and throws ImageError("write failed: ...") when writing or closing
 // failed (fclose flushes, so a full disk may only show there), removing the partial file first.
 inline void closeWrittenFile(std::FILE* file, bool ok, std::string failure, const std::string& path) {

@@ -28,7 +28,8 @@ GpuPrimitive upload(const Primitive& p) {
   glBindVertexArray(gpu.vertexArray);
   glGenBuffers(1, &gpu.vertexBuffer);
   glBindBuffer(GL_ARRAY_BUFFER, gpu.vertexBuffer);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
+               GL_STATIC_DRAW);
   const auto attribute = [](GLuint location, GLint size, std::size_t offset) {
     glEnableVertexAttribArray(location);
     glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offset));
@@ -50,9 +51,7 @@ GpuPrimitive upload(const Primitive& p) {
   return gpu;
 }
 
-bool usesMipmaps(int minFilter) {
-  return minFilter != GL_NEAREST && minFilter != GL_LINEAR;
-}
+bool usesMipmaps(int minFilter) { return minFilter != GL_NEAREST && minFilter != GL_LINEAR; }
 
 GLuint upload(const Texture& t) {
   GLuint id = 0;

@@ -10,7 +10,7 @@ namespace quatview {
 
 struct GpuPrimitive {
   GLuint vertexArray = 0, vertexBuffer = 0, indexBuffer = 0;
-  GLsizei count = 0;    // indices, or vertices when not indexed
+  GLsizei count = 0;  // indices, or vertices when not indexed
   bool indexed = false;
   int material = -1;
 };

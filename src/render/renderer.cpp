@@ -16,7 +16,6 @@ namespace {
 
 constexpr GLint kWantedSamples = 4;
 
-
 // A multisampled colour+depth target and the single-sample colour target it resolves into.
 class Framebuffers {
  public:
@@ -54,7 +53,8 @@ class Framebuffers {
   static void check(const char* which) {
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
-      throw SystemError(std::string("the ") + which + " framebuffer is incomplete (status " + std::to_string(status) + ")");
+      throw SystemError(std::string("the ") + which + " framebuffer is incomplete (status " + std::to_string(status) +
+                        ")");
   }
   void release() {
     if (!width_) return;
@@ -132,8 +132,8 @@ Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
   const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(load));
   if (version == 0) throw SystemError("cannot load OpenGL functions from the context");
   if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33)
-    throw SystemError("OpenGL 3.3 core is needed; the context has " + std::to_string(GLAD_VERSION_MAJOR(version)) + "." +
-                      std::to_string(GLAD_VERSION_MINOR(version)));
+    throw SystemError("OpenGL 3.3 core is needed; the context has " + std::to_string(GLAD_VERSION_MAJOR(version)) +
+                      "." + std::to_string(GLAD_VERSION_MINOR(version)));
   GLint maxSamples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
   impl_->samples = std::clamp<GLint>(maxSamples, 1, kWantedSamples);
@@ -176,15 +176,19 @@ void Renderer::Impl::drawNodes(const ViewSettings& view, const Camera& camera, b
     for (const GpuPrimitive& p : gpu->mesh(node.mesh)) {
       const Material& m = p.material >= 0 ? scene->materials[p.material] : kDefaultMaterial;
       if ((m.alphaMode == AlphaMode::Blend) != blendPass) continue;
-      if (m.doubleSided) glDisable(GL_CULL_FACE);
-      else glEnable(GL_CULL_FACE);
+      if (m.doubleSided)
+        glDisable(GL_CULL_FACE);
+      else
+        glEnable(GL_CULL_FACE);
       glUniform4fv(uBaseColorFactor, 1, glm::value_ptr(m.baseColorFactor));
       glUniform1i(uAlphaMode, static_cast<GLint>(m.alphaMode));
       glUniform1f(uAlphaCutoff, m.alphaCutoff);
       glBindTexture(GL_TEXTURE_2D, gpu->texture(m.baseColorTexture));
       glBindVertexArray(p.vertexArray);
-      if (p.indexed) glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
-      else glDrawArrays(GL_TRIANGLES, 0, p.count);
+      if (p.indexed)
+        glDrawElements(GL_TRIANGLES, p.count, GL_UNSIGNED_INT, nullptr);
+      else
+        glDrawArrays(GL_TRIANGLES, 0, p.count);
     }
   }
   glBindVertexArray(0);
@@ -228,8 +232,10 @@ void Renderer::render(const ViewSettings& view, int width, int height) {
   d.framebuffers.ensure(width, height, d.samples);
   glBindFramebuffer(GL_FRAMEBUFFER, d.framebuffers.draw());
   // Coordinates keep the background transparent, so coverage is the alpha channel.
-  if (view.shading == Shading::Coordinates) glClearColor(0, 0, 0, 0);
-  else glClearColor(view.background.r, view.background.g, view.background.b, 1.0f);
+  if (view.shading == Shading::Coordinates)
+    glClearColor(0, 0, 0, 0);
+  else
+    glClearColor(view.background.r, view.background.g, view.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   d.drawScene(view, width, height, true);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

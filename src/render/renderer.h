@@ -31,18 +31,18 @@ enum class Shading {
 
 // Everything that decides the picture besides the scene.
 struct ViewSettings {
-  glm::quat orientation{1, 0, 0, 0};   // unit; turns the model about its bounding sphere centre
+  glm::quat orientation{1, 0, 0, 0};  // unit; turns the model about its bounding sphere centre
   Projection projection = Projection::Perspective;
   glm::vec3 background{0.16f, 0.17f, 0.19f};  // sRGB, 0-1
-  float zoom = 1.0f;            // > 0; 1 fits the bounding sphere (see frameSphere)
-  glm::vec2 pan{0.0f};          // camera offset in its x/y plane, in bounding-sphere radii
+  float zoom = 1.0f;                          // > 0; 1 fits the bounding sphere (see frameSphere)
+  glm::vec2 pan{0.0f};                        // camera offset in its x/y plane, in bounding-sphere radii
   Shading shading = Shading::Lit;
 };
 
 // A measuring frame: one sample per pixel, no blending, float values.
 struct MeasuredFrame {
   FloatImage coordinates;  // RGBA: rest-pose scene position normalised to the bounds; alpha 1 covered, 0 not
-  FloatImage depth;        // 1 channel: linear depth (distance along the view direction), scene units; +inf where not covered
+  FloatImage depth;  // 1 channel: linear depth (distance along the view direction), scene units; +inf where not covered
 };
 
 class Renderer {

@@ -1,7 +1,7 @@
 #include "scene/gltf_loader.h"
 
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 // A private copy of stb_image (the same libstb-dev header tinygltf decodes with), used only to read
 // an image's header (stbi_info_from_memory) so its size is checked before tinygltf decodes it.
@@ -59,9 +59,7 @@ constexpr int kMaxJsonDepth = 128;
 // that is not a model file, such as /proc/kcore.
 constexpr std::uint64_t kMaxExternalFileBytes = std::uint64_t{4} << 30;
 
-std::string indexed(const char* array, int index) {
-  return std::string(array) + "[" + std::to_string(index) + "]";
-}
+std::string indexed(const char* array, int index) { return std::string(array) + "[" + std::to_string(index) + "]"; }
 
 std::string componentTypeName(int type) {
   switch (type) {
@@ -98,22 +96,29 @@ std::string oneLine(std::string text) {
 // Converts one stored component to float, applying the glTF rules for normalized integers.
 float componentToFloat(const unsigned char* p, int componentType, bool normalized) {
   switch (componentType) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0f : *p;
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
       const auto v = static_cast<signed char>(*p);
       return normalized ? std::max(v / 127.0f, -1.0f) : v;
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t v; std::memcpy(&v, p, 2);
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
       return normalized ? v / 65535.0f : v;
     }
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t v; std::memcpy(&v, p, 2);
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
       return normalized ? std::max(v / 32767.0f, -1.0f) : v;
     }
     default: {  // UNSIGNED_INT: not allowed for float attributes, callers reject it first
-      std::uint32_t v; std::memcpy(&v, p, 4);
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
       return static_cast<float>(v);
     }
   }
@@ -122,8 +127,16 @@ float componentToFloat(const unsigned char* p, int componentType, bool normalize
 std::uint32_t componentToIndex(const unsigned char* p, int componentType) {
   switch (componentType) {
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-    default: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return v;
+    }
+    default: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
   }
 }
 
@@ -146,9 +159,8 @@ class SceneBuilder {
     const unsigned char* data = nullptr;
     std::size_t stride = 0;
   };
-  ElementSpan checkedSpan(int bufferViewIndex, std::size_t byteOffset, std::size_t count,
-                          std::size_t elementSize, bool useViewStride, const std::string& owner,
-                          const std::string& where) const;
+  ElementSpan checkedSpan(int bufferViewIndex, std::size_t byteOffset, std::size_t count, std::size_t elementSize,
+                          bool useViewStride, const std::string& owner, const std::string& where) const;
   const tinygltf::Accessor& accessorAt(int index, const std::string& where) const;
   std::vector<float> readFloats(int accessorIndex, int type, const std::vector<int>& componentTypes,
                                 bool requireNormalizedInts, const std::string& where) const;
@@ -180,13 +192,15 @@ void SceneBuilder::chargeElements(std::size_t count, bool zeroFilled, const std:
                                   const std::string& where) const {
   if (zeroFilled) {
     if (count > kMaxZeroFilledElements - zeroFilledElements_)
-      fail(where, name + " has " + std::to_string(count) + " elements and no bufferView (implausibly large: the file's " +
+      fail(where, name + " has " + std::to_string(count) +
+                      " elements and no bufferView (implausibly large: the file's " +
                       "accessors without a bufferView may have " + std::to_string(kMaxZeroFilledElements) +
                       " elements in all)");
     zeroFilledElements_ += count;
   }
   if (count > kMaxElementsRead - elementsRead_)
-    fail(where, name + ": its " + std::to_string(count) + " elements would take the accessor elements read from the file past " +
+    fail(where, name + ": its " + std::to_string(count) +
+                    " elements would take the accessor elements read from the file past " +
                     std::to_string(kMaxElementsRead) + " (too large a model)");
   elementsRead_ += count;
 }
@@ -198,10 +212,9 @@ const tinygltf::Accessor& SceneBuilder::accessorAt(int index, const std::string&
   return model_.accessors[index];
 }
 
-SceneBuilder::ElementSpan SceneBuilder::checkedSpan(int bufferViewIndex, std::size_t byteOffset,
-                                                    std::size_t count, std::size_t elementSize,
-                                                    bool useViewStride, const std::string& owner,
-                                                    const std::string& where) const {
+SceneBuilder::ElementSpan SceneBuilder::checkedSpan(int bufferViewIndex, std::size_t byteOffset, std::size_t count,
+                                                    std::size_t elementSize, bool useViewStride,
+                                                    const std::string& owner, const std::string& where) const {
   if (bufferViewIndex < 0 || static_cast<std::size_t>(bufferViewIndex) >= model_.bufferViews.size())
     fail(where, owner + ": bufferView " + std::to_string(bufferViewIndex) + " is out of range (the file has " +
                     std::to_string(model_.bufferViews.size()) + ")");
@@ -212,9 +225,9 @@ SceneBuilder::ElementSpan SceneBuilder::checkedSpan(int bufferViewIndex, std::si
   const tinygltf::Buffer& buffer = model_.buffers[view.buffer];
   const std::size_t bufferSize = buffer.data.size();
   if (view.byteOffset > bufferSize || view.byteLength > bufferSize - view.byteOffset)
-    fail(where, viewName + " (bytes " + std::to_string(view.byteOffset) + " + " +
-                    std::to_string(view.byteLength) + ") runs past the end of " + indexed("buffers", view.buffer) +
-                    " (" + std::to_string(bufferSize) + " bytes)");
+    fail(where, viewName + " (bytes " + std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
+                    ") runs past the end of " + indexed("buffers", view.buffer) + " (" + std::to_string(bufferSize) +
+                    " bytes)");
   // Sparse storage is always tightly packed; vertex attributes may be interleaved.
   const std::size_t stride = useViewStride && view.byteStride > 0 ? view.byteStride : elementSize;
   if (stride < elementSize)
@@ -226,8 +239,8 @@ SceneBuilder::ElementSpan SceneBuilder::checkedSpan(int bufferViewIndex, std::si
     const bool fits = byteOffset <= length && elementSize <= length - byteOffset &&
                       (count - 1) <= (length - byteOffset - elementSize) / stride;
     if (!fits)
-      fail(where, owner + " (offset " + std::to_string(byteOffset) + ", " + std::to_string(count) +
-                      " elements of " + std::to_string(elementSize) + " bytes, stride " + std::to_string(stride) +
+      fail(where, owner + " (offset " + std::to_string(byteOffset) + ", " + std::to_string(count) + " elements of " +
+                      std::to_string(elementSize) + " bytes, stride " + std::to_string(stride) +
                       ") runs past the end of " + viewName + " (" + std::to_string(length) + " bytes)");
   }
   return {buffer.data.data() + view.byteOffset + byteOffset, stride};
@@ -265,7 +278,8 @@ std::vector<float> SceneBuilder::readFloats(int accessorIndex, int type, const s
     for (std::size_t i = 0; i < count; ++i) {
       const unsigned char* element = span.data + i * span.stride;
       for (std::size_t c = 0; c < components; ++c)
-        out[i * components + c] = componentToFloat(element + c * componentSize, accessor.componentType, accessor.normalized);
+        out[i * components + c] =
+            componentToFloat(element + c * componentSize, accessor.componentType, accessor.normalized);
     }
   }
   if (accessor.sparse.isSparse) applySparse(accessor, accessorIndex, components, out, where);
@@ -287,8 +301,9 @@ void SceneBuilder::applySparse(const tinygltf::Accessor& accessor, int accessorI
       static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(indexType)));
   const std::size_t componentSize =
       static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType)));
-  const ElementSpan indices = checkedSpan(sparse.indices.bufferView, static_cast<std::size_t>(sparse.indices.byteOffset),
-                                          count, indexSize, false, name + ".indices", where);
+  const ElementSpan indices =
+      checkedSpan(sparse.indices.bufferView, static_cast<std::size_t>(sparse.indices.byteOffset), count, indexSize,
+                  false, name + ".indices", where);
   const ElementSpan values = checkedSpan(sparse.values.bufferView, static_cast<std::size_t>(sparse.values.byteOffset),
                                          count, components * componentSize, false, name + ".values", where);
   for (std::size_t i = 0; i < count; ++i) {
@@ -298,7 +313,7 @@ void SceneBuilder::applySparse(const tinygltf::Accessor& accessor, int accessorI
                       std::to_string(accessor.count) + ")");
     for (std::size_t c = 0; c < components; ++c)
       out[target * components + c] = componentToFloat(values.data + i * values.stride + c * componentSize,
-                                                       accessor.componentType, accessor.normalized);
+                                                      accessor.componentType, accessor.normalized);
   }
 }
 
@@ -314,8 +329,10 @@ std::vector<std::uint32_t> SceneBuilder::readIndices(int accessorIndex, const st
                     "; indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
   if (accessor.bufferView < 0 || accessor.sparse.isSparse)
     fail(where, name + ": index accessors must have a bufferView and no sparse storage");
-  const std::size_t size = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type)));
-  const ElementSpan span = checkedSpan(accessor.bufferView, accessor.byteOffset, accessor.count, size, false, name, where);
+  const std::size_t size =
+      static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type)));
+  const ElementSpan span =
+      checkedSpan(accessor.bufferView, accessor.byteOffset, accessor.count, size, false, name, where);
   chargeElements(accessor.count, false, name, where);
   std::vector<std::uint32_t> out(accessor.count);
   for (std::size_t i = 0; i < accessor.count; ++i) out[i] = componentToIndex(span.data + i * span.stride, type);
@@ -334,7 +351,8 @@ glm::mat4 SceneBuilder::localMatrix(const tinygltf::Node& node, int index) {
   }
   glm::mat4 t(1.0f), r(1.0f), s(1.0f);
   if (!node.translation.empty()) {
-    if (node.translation.size() != 3 || !finite(node.translation)) fail(where + ".translation", "must be 3 finite numbers");
+    if (node.translation.size() != 3 || !finite(node.translation))
+      fail(where + ".translation", "must be 3 finite numbers");
     t = glm::translate(glm::mat4(1.0f), glm::vec3(glm::make_vec3(node.translation.data())));
   }
   if (!node.rotation.empty()) {
@@ -361,14 +379,16 @@ void SceneBuilder::buildNodes(Scene& scene) {
     node.name = source.name;
     node.local = localMatrix(source, i);
     if (source.mesh >= static_cast<int>(model_.meshes.size()) || source.mesh < -1)
-      fail(indexed("nodes", i) + ".mesh", "mesh index " + std::to_string(source.mesh) + " is out of range (the file has " +
-                                              std::to_string(model_.meshes.size()) + " meshes)");
+      fail(indexed("nodes", i) + ".mesh", "mesh index " + std::to_string(source.mesh) +
+                                              " is out of range (the file has " + std::to_string(model_.meshes.size()) +
+                                              " meshes)");
     node.mesh = source.mesh;
     for (std::size_t c = 0; c < source.children.size(); ++c) {
       const int child = source.children[c];
       if (child < 0 || child >= count)
-        fail(indexed("nodes", i) + ".children[" + std::to_string(c) + "]",
-             "node index " + std::to_string(child) + " is out of range (the file has " + std::to_string(count) + " nodes)");
+        fail(indexed("nodes", i) + ".children[" + std::to_string(c) + "]", "node index " + std::to_string(child) +
+                                                                               " is out of range (the file has " +
+                                                                               std::to_string(count) + " nodes)");
       node.children.push_back(child);
     }
   }
@@ -379,7 +399,10 @@ void SceneBuilder::buildNodes(Scene& scene) {
 void SceneBuilder::traverse(Scene& scene) {
   enum class State { Unvisited, OnPath, Done };
   std::vector<State> state(scene.nodes.size(), State::Unvisited);
-  struct Frame { int node; std::size_t nextChild; };
+  struct Frame {
+    int node;
+    std::size_t nextChild;
+  };
   for (int root : scene.roots) {
     if (state[root] != State::Unvisited)
       fail(indexed("scenes", scene.sceneIndex) + ".nodes", "node " + std::to_string(root) + " is listed twice");
@@ -399,8 +422,7 @@ void SceneBuilder::traverse(Scene& scene) {
       const std::string where = indexed("nodes", frame.node) + ".children";
       if (state[child] == State::OnPath)
         fail(where, "node " + std::to_string(child) + " is its own ancestor (a cycle)");
-      if (state[child] == State::Done)
-        fail(where, "node " + std::to_string(child) + " has more than one parent");
+      if (state[child] == State::Done) fail(where, "node " + std::to_string(child) + " has more than one parent");
       scene.nodes[child].world = node.world * scene.nodes[child].local;
       state[child] = State::OnPath;
       if (scene.nodes[child].mesh >= 0) scene.drawnNodes.push_back(child);
@@ -473,7 +495,8 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
     return false;
   }
   const std::string positionWhere = where + ".attributes.POSITION";
-  out.positions = toVec3(readFloats(position, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false, positionWhere));
+  out.positions =
+      toVec3(readFloats(position, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false, positionWhere));
   for (std::size_t i = 0; i < out.positions.size(); ++i)
     if (!std::isfinite(out.positions[i].x) || !std::isfinite(out.positions[i].y) || !std::isfinite(out.positions[i].z))
       fail(positionWhere, "vertex " + std::to_string(i) + " is not finite");
@@ -484,8 +507,8 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
     const std::string normalWhere = where + ".attributes.NORMAL";
     out.normals = toVec3(readFloats(normal, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false, normalWhere));
     if (out.normals.size() != vertexCount)
-      fail(normalWhere, "has " + std::to_string(out.normals.size()) + " elements but POSITION has " +
-                            std::to_string(vertexCount));
+      fail(normalWhere,
+           "has " + std::to_string(out.normals.size()) + " elements but POSITION has " + std::to_string(vertexCount));
     for (glm::vec3& n : out.normals) {
       const float length = glm::length(n);
       n = std::isfinite(length) && length > 0 ? n / length : glm::vec3(0, 0, 1);
@@ -498,7 +521,8 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
         {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
         true, uvWhere);
     if (uv.size() / 2 != vertexCount)
-      fail(uvWhere, "has " + std::to_string(uv.size() / 2) + " elements but POSITION has " + std::to_string(vertexCount));
+      fail(uvWhere,
+           "has " + std::to_string(uv.size() / 2) + " elements but POSITION has " + std::to_string(vertexCount));
     out.texcoords.resize(vertexCount);
     for (std::size_t i = 0; i < vertexCount; ++i) out.texcoords[i] = {uv[2 * i], uv[2 * i + 1]};
   }
@@ -541,7 +565,8 @@ Mesh SceneBuilder::buildMesh(int meshIndex, SceneStats& stats) {
   mesh.name = source.name;
   for (std::size_t p = 0; p < source.primitives.size(); ++p) {
     Primitive primitive;
-    if (buildPrimitive(source.primitives[p], indexed("meshes", meshIndex) + ".primitives[" + std::to_string(p) + "]", primitive))
+    if (buildPrimitive(source.primitives[p], indexed("meshes", meshIndex) + ".primitives[" + std::to_string(p) + "]",
+                       primitive))
       mesh.primitives.push_back(std::move(primitive));
     else
       ++stats.skippedPrimitives;
@@ -563,8 +588,10 @@ Material SceneBuilder::buildMaterial(int index) const {
          "texture index " + std::to_string(texture) + " is out of range (the file has " +
              std::to_string(model_.textures.size()) + " textures)");
   material.baseColorTexture = texture;
-  if (source.alphaMode == "MASK") material.alphaMode = AlphaMode::Mask;
-  else if (source.alphaMode == "BLEND") material.alphaMode = AlphaMode::Blend;
+  if (source.alphaMode == "MASK")
+    material.alphaMode = AlphaMode::Mask;
+  else if (source.alphaMode == "BLEND")
+    material.alphaMode = AlphaMode::Blend;
   else if (source.alphaMode != "OPAQUE" && !source.alphaMode.empty())
     fail(where + ".alphaMode", "\"" + source.alphaMode + "\" is not OPAQUE, MASK or BLEND");
   material.alphaCutoff = static_cast<float>(source.alphaCutoff);
@@ -696,7 +723,8 @@ Scene SceneBuilder::build() {
     built[m] = true;
   }
   for (int i = 0; i < static_cast<int>(model_.materials.size()); ++i) scene.materials.push_back(buildMaterial(i));
-  for (int i = 0; i < static_cast<int>(model_.textures.size()); ++i) scene.textures.push_back(buildTexture(i, scene.textures));
+  for (int i = 0; i < static_cast<int>(model_.textures.size()); ++i)
+    scene.textures.push_back(buildTexture(i, scene.textures));
   computeBounds(scene);
   return scene;
 }
@@ -716,12 +744,15 @@ std::uint32_t checkGlbContainer(const std::string& path, std::ifstream& file) {
   file.seekg(0);
   unsigned char header[20] = {};
   file.read(reinterpret_cast<char*>(header), sizeof header);
-  if (fileSize < 20) throw InputError(path, "glb header", "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 20");
+  if (fileSize < 20)
+    throw InputError(path, "glb header",
+                     "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 20");
   const std::uint32_t version = readU32(header + 4), length = readU32(header + 8);
   if (version != 2) throw InputError(path, "glb header", "version " + std::to_string(version) + " is not 2");
   if (length != fileSize)
-    throw InputError(path, "glb header", "declares " + std::to_string(length) + " bytes but the file has " +
-                                             std::to_string(fileSize) + (length > fileSize ? " (truncated)" : ""));
+    throw InputError(path, "glb header",
+                     "declares " + std::to_string(length) + " bytes but the file has " + std::to_string(fileSize) +
+                         (length > fileSize ? " (truncated)" : ""));
   std::uint64_t offset = 12;
   std::uint32_t jsonLength = 0;
   for (int chunk = 0; offset < fileSize; ++chunk) {
@@ -733,8 +764,9 @@ std::uint32_t checkGlbContainer(const std::string& path, std::ifstream& file) {
     const std::uint32_t chunkLength = readU32(chunkHeader), type = readU32(chunkHeader + 4);
     if (chunk == 0 && type != 0x4E4F534Au) throw InputError(path, where, "the first chunk must be JSON");
     if (chunkLength > fileSize - offset - 8)
-      throw InputError(path, where, std::to_string(chunkLength) + " bytes run past the end of the file (" +
-                                        std::to_string(fileSize - offset - 8) + " bytes left)");
+      throw InputError(path, where,
+                       std::to_string(chunkLength) + " bytes run past the end of the file (" +
+                           std::to_string(fileSize - offset - 8) + " bytes left)");
     if (chunk == 0) jsonLength = chunkLength;
     offset += 8 + std::uint64_t{chunkLength};
   }
@@ -782,27 +814,45 @@ void checkJsonDepth(const std::string& path, const std::string& text, const char
   for (std::size_t at = 0; at < text.size(); ++at) {
     const char c = text[at];
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
-      else if (levels.size() <= 4 && lastString.size() < 64) lastString += c;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
+      else if (levels.size() <= 4 && lastString.size() < 64)
+        lastString += c;
       continue;
     }
     switch (c) {
-      case '"': inString = true; lastString.clear(); break;
-      case ':': if (!levels.empty()) levels.back().key = lastString; break;
-      case ',': if (!levels.empty() && levels.back().array) ++levels.back().index; break;
-      case ']': case '}': if (!levels.empty()) levels.pop_back(); break;
-      case '[': case '{': {
+      case '"':
+        inString = true;
+        lastString.clear();
+        break;
+      case ':':
+        if (!levels.empty()) levels.back().key = lastString;
+        break;
+      case ',':
+        if (!levels.empty() && levels.back().array) ++levels.back().index;
+        break;
+      case ']':
+      case '}':
+        if (!levels.empty()) levels.pop_back();
+        break;
+      case '[':
+      case '{': {
         if (static_cast<int>(levels.size()) == kMaxJsonDepth) {
           std::string where;
           for (std::size_t i = 0; i < levels.size() && i < 4; ++i) {
             const Level& level = levels[i];
-            if (level.array) where += "[" + std::to_string(level.index) + "]";
-            else if (!level.key.empty()) where += (where.empty() ? "" : ".") + level.key;
+            if (level.array)
+              where += "[" + std::to_string(level.index) + "]";
+            else if (!level.key.empty())
+              where += (where.empty() ? "" : ".") + level.key;
           }
-          throw InputError(path, where, "JSON nested more than " + std::to_string(kMaxJsonDepth) +
-                                            " levels deep (at byte " + std::to_string(at) + " of " + what + ")");
+          throw InputError(path, where,
+                           "JSON nested more than " + std::to_string(kMaxJsonDepth) + " levels deep (at byte " +
+                               std::to_string(at) + " of " + what + ")");
         }
         Level level;
         level.array = c == '[';
@@ -836,11 +886,14 @@ void checkJsonDocument(const std::string& path, const std::string& text) {
 struct LoadContext {
   const tinygltf::Model* model = nullptr;
   std::uint64_t decodedImageBytes = 0;
-  std::string where, reason;  // the first image failure
+  std::string where, reason;           // the first image failure
   std::string failedFile, fileReason;  // the first external file that could not be read
 
   bool fail(const std::string& at, const std::string& why, std::string* err) {
-    if (where.empty() && reason.empty()) { where = at; reason = why; }
+    if (where.empty() && reason.empty()) {
+      where = at;
+      reason = why;
+    }
     if (err) *err += at + ": " + why + "\n";
     return false;
   }
@@ -853,7 +906,8 @@ std::string pngChunkProblem(const unsigned char* bytes, std::size_t size) {
   if (size < 8 || std::memcmp(bytes, kSignature, 8) != 0) return "";
   std::size_t offset = 8;
   while (size - offset >= 8) {
-    const std::uint32_t length = static_cast<std::uint32_t>(bytes[offset]) << 24 | static_cast<std::uint32_t>(bytes[offset + 1]) << 16 |
+    const std::uint32_t length = static_cast<std::uint32_t>(bytes[offset]) << 24 |
+                                 static_cast<std::uint32_t>(bytes[offset + 1]) << 16 |
                                  static_cast<std::uint32_t>(bytes[offset + 2]) << 8 | bytes[offset + 3];
     std::string type;
     for (std::size_t i = 4; i < 8; ++i) {
@@ -883,9 +937,10 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
     const std::size_t bufferSize = context.model->buffers[static_cast<std::size_t>(view.buffer)].data.size();
     const std::string viewName = indexed("bufferViews", image->bufferView);
     if (view.byteOffset > bufferSize || view.byteLength > bufferSize - view.byteOffset)
-      return context.fail(where, viewName + " (bytes " + std::to_string(view.byteOffset) + " + " +
-                                     std::to_string(view.byteLength) + ") runs past the end of " +
-                                     indexed("buffers", view.buffer) + " (" + std::to_string(bufferSize) + " bytes)",
+      return context.fail(where,
+                          viewName + " (bytes " + std::to_string(view.byteOffset) + " + " +
+                              std::to_string(view.byteLength) + ") runs past the end of " +
+                              indexed("buffers", view.buffer) + " (" + std::to_string(bufferSize) + " bytes)",
                           err);
     if (view.byteLength > static_cast<std::size_t>(INT_MAX))
       return context.fail(where, viewName + " is larger than 2 GiB", err);
@@ -896,21 +951,26 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_memory(bytes, size, &w, &h, &channels)) {
     const char* why = stbi_failure_reason();
-    return context.fail(where, std::string("is not an image quatview can decode (PNG, JPEG, BMP, GIF, ...): ") +
-                                   (why ? why : "unknown format"),
+    return context.fail(where,
+                        std::string("is not an image quatview can decode (PNG, JPEG, BMP, GIF, ...): ") +
+                            (why ? why : "unknown format"),
                         err);
   }
   if (w > kMaxImageSide || h > kMaxImageSide)
-    return context.fail(where, std::to_string(w) + "x" + std::to_string(h) + " pixels is larger than the limit of " +
-                                   std::to_string(kMaxImageSide) + " pixels a side",
+    return context.fail(where,
+                        std::to_string(w) + "x" + std::to_string(h) + " pixels is larger than the limit of " +
+                            std::to_string(kMaxImageSide) + " pixels a side",
                         err);
-  const int bytesPerChannel =
-      stbi_is_hdr_from_memory(bytes, size) ? 4 : stbi_is_16_bit_from_memory(bytes, size) ? 2 : 1;
+  const int bytesPerChannel = stbi_is_hdr_from_memory(bytes, size)      ? 4
+                              : stbi_is_16_bit_from_memory(bytes, size) ? 2
+                                                                        : 1;
   const std::uint64_t decoded = std::uint64_t(w) * std::uint64_t(h) * 4u * std::uint64_t(bytesPerChannel);
   if (context.decodedImageBytes + decoded > kMaxDecodedImageBytes)
-    return context.fail(where, "decoding it (" + std::to_string(w) + "x" + std::to_string(h) + ") would take the file's images to " +
-                                   std::to_string((context.decodedImageBytes + decoded) >> 20) + " MiB, more than the limit of " +
-                                   std::to_string(kMaxDecodedImageBytes >> 20) + " MiB",
+    return context.fail(where,
+                        "decoding it (" + std::to_string(w) + "x" + std::to_string(h) +
+                            ") would take the file's images to " +
+                            std::to_string((context.decodedImageBytes + decoded) >> 20) +
+                            " MiB, more than the limit of " + std::to_string(kMaxDecodedImageBytes >> 20) + " MiB",
                         err);
   context.decodedImageBytes += decoded;
   std::string decodeError;  // no user data: tinygltf's default options (RGBA)
@@ -928,7 +988,10 @@ bool fileExists(const std::string& file, void*) {
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
   LoadContext& context = *static_cast<LoadContext*>(user);
   const auto fail = [&](const std::string& reason) {
-    if (context.failedFile.empty()) { context.failedFile = file; context.fileReason = reason; }
+    if (context.failedFile.empty()) {
+      context.failedFile = file;
+      context.fileReason = reason;
+    }
     if (err) *err += reason;
     return false;
   };
@@ -984,7 +1047,8 @@ InputError describeFileFailure(const std::string& path, const std::string& jsonT
       if (!where.empty()) break;
     }
   }
-  return InputError(path, where, "cannot read \"" + (uri.empty() ? context.failedFile : uri) + "\": " + context.fileReason);
+  return InputError(path, where,
+                    "cannot read \"" + (uri.empty() ? context.failedFile : uri) + "\": " + context.fileReason);
 }
 
 bool startsWithGlbMagic(std::ifstream& file) {

@@ -57,7 +57,7 @@ struct Primitive {
   std::vector<glm::vec3> normals;    // unit, one per position (generated flat when the file has none)
   std::vector<glm::vec2> texcoords;  // TEXCOORD_0, one per position, or empty
   std::vector<std::uint32_t> indices;
-  int material = -1;  // index into Scene::materials, -1 for the glTF default material
+  int material = -1;                  // index into Scene::materials, -1 for the glTF default material
   std::size_t sourceVertexCount = 0;  // POSITION count in the file (before flat normals split vertices)
   std::size_t triangleCount() const { return (indices.empty() ? positions.size() : indices.size()) / 3; }
 };
@@ -83,15 +83,15 @@ struct SceneStats {
 };
 
 struct Scene {
-  std::string name;        // of the glTF scene drawn
-  int sceneIndex = -1;     // which glTF scene, -1 when the file has none and all root nodes are drawn
+  std::string name;     // of the glTF scene drawn
+  int sceneIndex = -1;  // which glTF scene, -1 when the file has none and all root nodes are drawn
   std::vector<Node> nodes;
   std::vector<int> roots;  // nodes of the drawn scene
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
   std::vector<Texture> textures;
   SceneStats stats;
-  Bounds bounds;                // of every drawn triangle at the rest pose, world space
+  Bounds bounds;                  // of every drawn triangle at the rest pose, world space
   BoundingSphere boundingSphere;  // centred on `bounds`, enclosing every drawn vertex
 
   // Nodes of the drawn scene that carry a mesh, in traversal order.

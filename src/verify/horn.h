@@ -18,18 +18,19 @@ namespace quatview {
 
 // One correspondence: the same physical point in both frames, in any consistent length unit.
 struct PointPair {
-    glm::dvec3 object;  // a_i: position in object (model) space
-    glm::dvec3 view;    // b_i: position in view space, ≈ s R a_i + t
+  glm::dvec3 object;  // a_i: position in object (model) space
+  glm::dvec3 view;    // b_i: position in view space, ≈ s R a_i + t
 };
 
 // The similarity b ≈ s R a + t that best fits the pairs (least squares), and how well it does.
 struct AbsoluteOrientation {
-    glm::dquat rotation{1, 0, 0, 0};  // unit, takes object-space directions to view space (w >= 0)
-    double scale = 1;                 // s, dimensionless view/object length ratio (1 when not estimated)
-    glm::dvec3 translation{0.0};      // t, in view-space units: b̄ - s R ā
-    double rmsResidual = 0;           // sqrt(mean |s R a + t - b|^2), in the points' units
-    std::size_t pairs = 0;            // number of pairs used
-    double conditioning = 0;          // (λ1 - λ2) / λ1 of N, in [0, 4/3] (trace N = 0): near 0 the rotation is ill-determined (e.g. all points on a line)
+  glm::dquat rotation{1, 0, 0, 0};  // unit, takes object-space directions to view space (w >= 0)
+  double scale = 1;                 // s, dimensionless view/object length ratio (1 when not estimated)
+  glm::dvec3 translation{0.0};      // t, in view-space units: b̄ - s R ā
+  double rmsResidual = 0;           // sqrt(mean |s R a + t - b|^2), in the points' units
+  std::size_t pairs = 0;            // number of pairs used
+  double conditioning = 0;  // (λ1 - λ2) / λ1 of N, in [0, 4/3] (trace N = 0): near 0 the rotation is ill-determined
+                            // (e.g. all points on a line)
 };
 
 // Conditioning below this means the point set is degenerate (collinear or coincident): throw.

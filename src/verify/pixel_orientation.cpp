@@ -8,7 +8,8 @@
 
 namespace quatview {
 
-PixelOrientation orientationFromPixels(const FloatImage& coordinates, const FloatImage& depth, const PixelCamera& camera) {
+PixelOrientation orientationFromPixels(const FloatImage& coordinates, const FloatImage& depth,
+                                       const PixelCamera& camera) {
   if (coordinates.width != depth.width || coordinates.height != depth.height)
     throw std::invalid_argument("the coordinates image is " + std::to_string(coordinates.width) + "x" +
                                 std::to_string(coordinates.height) + " but the depth image " +

@@ -14,8 +14,8 @@ namespace quatview {
 
 // How the images were drawn: the scene's bounds and sphere, and the camera's settings.
 struct PixelCamera {
-  Bounds bounds;                // the bounding box the coordinates are normalised to
-  BoundingSphere sphere;        // the model turns about its centre
+  Bounds bounds;          // the bounding box the coordinates are normalised to
+  BoundingSphere sphere;  // the model turns about its centre
   Projection projection = Projection::Perspective;
   float zoom = 1.0f;
   glm::vec2 pan{0.0f};
@@ -31,6 +31,7 @@ struct PixelOrientation {
 // coordinates: RGB(A) in 0-1, alpha (when present) >= 0.999 marks a fully covered pixel; depth: one
 // channel, scene units, finite where covered. Throws std::invalid_argument when the sizes differ or
 // fewer than 3 usable pixels remain.
-PixelOrientation orientationFromPixels(const FloatImage& coordinates, const FloatImage& depth, const PixelCamera& camera);
+PixelOrientation orientationFromPixels(const FloatImage& coordinates, const FloatImage& depth,
+                                       const PixelCamera& camera);
 
 }  // namespace quatview

@@ -1,0 +1,239 @@
+#include "core/files.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <climits>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+
+#include "core/error.h"
+
+namespace quatview {
+namespace {
+
+std::string kindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// --- Temporaries removed on SIGINT/SIGTERM/SIGHUP ------------------------------------------------
+// A fixed table, so the handler only reads plain memory and calls unlink (async-signal-safe).
+struct TempSlot {
+  std::atomic<bool> used{false};
+  char path[PATH_MAX] = {};
+};
+std::array<TempSlot, 32> gTempSlots;
+std::mutex gTempMutex;
+
+extern "C" void removeTemporariesAndReraise(int signal) {
+  for (TempSlot& slot : gTempSlots)
+    if (slot.used.load()) ::unlink(slot.path);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+void installSignalHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction previous {};
+      sigaction(s, nullptr, &previous);
+      if (previous.sa_handler != SIG_DFL) continue;  // someone (a test harness) handles it already
+      struct sigaction action {};
+      action.sa_handler = removeTemporariesAndReraise;
+      sigemptyset(&action.sa_mask);
+      sigaction(s, &action, nullptr);
+    }
+  });
+}
+
+int registerTemporary(const std::string& path) {
+  if (path.size() >= PATH_MAX) return -1;
+  installSignalHandlers();
+  std::lock_guard<std::mutex> lock(gTempMutex);
+  for (std::size_t i = 0; i < gTempSlots.size(); ++i) {
+    if (gTempSlots[i].used.load()) continue;
+    std::memcpy(gTempSlots[i].path, path.c_str(), path.size() + 1);
+    gTempSlots[i].used.store(true);
+    return static_cast<int>(i);
+  }
+  return -1;  // more than 32 at once: still removed on failure, only not on a signal
+}
+
+void unregisterTemporary(int slot) {
+  if (slot < 0) return;
+  std::lock_guard<std::mutex> lock(gTempMutex);
+  gTempSlots[static_cast<std::size_t>(slot)].used.store(false);
+}
+
+mode_t currentUmask() {
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+  }();
+  return mask;
+}
+
+std::string folderOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string baseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// The absolute form of `path` with symlinks resolved as far as the path exists.
+std::string resolvedPath(const std::string& path) {
+  char buffer[PATH_MAX];
+  if (::realpath(path.c_str(), buffer)) return buffer;
+  const std::string folder = folderOf(path);
+  if (::realpath(folder.c_str(), buffer)) return std::string(buffer) + "/" + baseName(path);
+  return path;
+}
+
+}  // namespace
+
+int openRegularFile(const std::string& path) {
+  struct stat before {};
+  if (::stat(path.c_str(), &before) != 0)
+    throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  if (!S_ISREG(before.st_mode)) throw InputError(path, "", "cannot open: " + kindOf(before.st_mode));
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  struct stat after {};
+  if (::fstat(fd, &after) != 0 || !S_ISREG(after.st_mode)) {
+    ::close(fd);
+    throw InputError(path, "", "cannot open: " + kindOf(after.st_mode));
+  }
+  // Reads of a regular file never block; clear the flag so stdio behaves as usual.
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
+}
+
+std::FILE* openRegularFileStream(const std::string& path) {
+  const int fd = openRegularFile(path);
+  std::FILE* stream = ::fdopen(fd, "rb");
+  if (!stream) {
+    ::close(fd);
+    throw SystemError(path + ": cannot open: " + std::strerror(errno));
+  }
+  return stream;
+}
+
+std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, const std::string& limitName) {
+  const int fd = openRegularFile(path);
+  struct stat status {};
+  ::fstat(fd, &status);
+  const auto size = static_cast<std::uint64_t>(status.st_size);
+  if (size > maxBytes) {
+    ::close(fd);
+    throw InputError(path, "",
+                     "has " + std::to_string(size) + " bytes, more than the limit of " + std::to_string(maxBytes) +
+                         (limitName.empty() ? "" : " (" + limitName + ")"));
+  }
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? std::strerror(errno) : "it became shorter while being read";
+      ::close(fd);
+      throw InputError(path, "", "cannot read: " + why);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  return bytes;
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  struct stat sa {
+  }, sb{};
+  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0)
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  return resolvedPath(a) == resolvedPath(b);
+}
+
+AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
+  if (target_.empty()) throw InputError("", "", "an output path is empty");
+  struct stat status {};
+  const bool exists = ::stat(target_.c_str(), &status) == 0;
+  if (exists && !S_ISREG(status.st_mode))
+    throw InputError(target_, "",
+                     "cannot write: it exists and is " + kindOf(status.st_mode) + " (only regular files are replaced)");
+  std::string pattern = folderOf(target_) + "/." + baseName(target_) + ".XXXXXX";
+  const int fd = ::mkostemp(pattern.data(), O_CLOEXEC);
+  if (fd < 0) {
+    const int error = errno;
+    const std::string why = std::string("cannot write: ") + std::strerror(error);
+    if (error == ENOENT || error == ENOTDIR) throw InputError(target_, "", why + " (its folder does not exist)");
+    throw SystemError(target_ + ": " + why);
+  }
+  temp_ = pattern;
+  slot_ = registerTemporary(temp_);
+  // mkstemp makes the file 0600; an output gets the target's mode, or what a new file would get.
+  ::fchmod(fd, exists ? (status.st_mode & 07777) : (0666 & ~currentUmask()));
+  stream_ = ::fdopen(fd, "wb");
+  if (!stream_) {
+    ::close(fd);
+    discard();
+    throw SystemError(target_ + ": cannot write: " + std::strerror(errno));
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) discard();
+}
+
+void AtomicFile::discard() {
+  if (stream_) std::fclose(stream_);
+  stream_ = nullptr;
+  if (!temp_.empty()) ::unlink(temp_.c_str());
+  unregisterTemporary(slot_);
+  slot_ = -1;
+}
+
+void AtomicFile::commit() {
+  if (committed_) return;
+  const bool written = std::fflush(stream_) == 0 && !std::ferror(stream_);
+  const int error = errno;
+  const bool closed = std::fclose(stream_) == 0;
+  stream_ = nullptr;
+  if (!written || !closed) {
+    discard();
+    throw SystemError(target_ + ": write failed: " + std::strerror(written ? errno : error));
+  }
+  if (::rename(temp_.c_str(), target_.c_str()) != 0) {
+    const int renameError = errno;
+    discard();
+    throw SystemError(target_ + ": cannot replace: " + std::strerror(renameError));
+  }
+  committed_ = true;
+  unregisterTemporary(slot_);
+  slot_ = -1;
+}
+
+void writeFileAtomically(const std::string& target, const std::string& bytes) {
+  AtomicFile file(target);
+  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file.stream()) != bytes.size())
+    throw SystemError(target + ": write failed: " + std::strerror(errno));
+  file.commit();
+}
+
+}  // namespace quatview

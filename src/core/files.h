@@ -1,0 +1,58 @@
+#pragma once
+// Files opened so that hostile paths cannot hurt: inputs are regular files only, never blocking (a FIFO or a
+// device named as input is refused before it is opened), bounded before they are read; outputs are written
+// to a temporary file beside the target and renamed over it only when complete, so a failure, a kill or a
+// full disk never leaves the target lost or half-written.
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace quatview {
+
+// Opens `path` for reading if it is a regular file: stat before open (so a FIFO, device, socket or
+// directory is never opened), O_NONBLOCK|O_CLOEXEC, and fstat after (the file may have been swapped in
+// between). Returns the descriptor; the caller closes it. Throws InputError(path, "", reason).
+int openRegularFile(const std::string& path);
+
+// openRegularFile as a stdio stream ("rb"); the caller fcloses it.
+std::FILE* openRegularFileStream(const std::string& path);
+
+// Reads a regular file whole. A file larger than `maxBytes` is refused before anything is allocated
+// (InputError naming the limit and `limitName`, e.g. "--max-file-bytes").
+std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, const std::string& limitName = "");
+
+// True when `a` and `b` name the same file: the same device and inode when both exist, else the same
+// absolute path once the existing part of each is resolved (symlinks followed).
+bool sameFile(const std::string& a, const std::string& b);
+
+// An output written whole or not at all. The constructor refuses a target that exists and is not a
+// regular file (InputError: it is never unlinked or written through) and creates `.NAME.XXXXXX` in the
+// target's folder; commit() renames it over the target. Destroyed without commit() (an exception, a
+// failed write), only the temporary is removed. SIGINT, SIGTERM and SIGHUP remove open temporaries too.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string target);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  const std::string& target() const { return target_; }
+  const std::string& tempPath() const { return temp_; }
+  // The temporary as a stdio stream, opened for writing.
+  std::FILE* stream() { return stream_; }
+  // Flushes and closes the temporary and renames it over the target. Throws SystemError when a write
+  // failed (a full disk is noticed here at the latest).
+  void commit();
+
+ private:
+  void discard();
+  std::string target_, temp_;
+  std::FILE* stream_ = nullptr;
+  int slot_ = -1;  // in the signal handler's list of temporaries
+  bool committed_ = false;
+};
+
+// Writes `bytes` to `target` through an AtomicFile.
+void writeFileAtomically(const std::string& target, const std::string& bytes);
+
+}  // namespace quatview

@@ -11,6 +11,7 @@
 #include <stb/stb_image.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -28,6 +29,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "core/rotation.h"
 
 namespace quatview {
@@ -1084,6 +1086,7 @@ std::size_t Scene::drawnTriangleCount() const {
 }
 
 LoadedScene loadGltf(const std::string& path) {
+  ::close(openRegularFile(path));  // a FIFO or device is refused, never opened
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
   const bool binary = startsWithGlbMagic(file);

@@ -141,8 +141,8 @@ int runVerify(const VerifyOptions& options) {
 
 std::string defaultModelPath() { return QUATVIEW_DEFAULT_MODEL; }
 
-LoadedScene loadModelWithWarnings(const std::string& path) {
-  LoadedScene loaded = loadGltf(path);
+LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& options) {
+  LoadedScene loaded = loadGltf(path, options);
   for (const std::string& w : loaded.warnings) printWarning(path, w);
   return loaded;
 }

@@ -13,12 +13,13 @@ int runRender(const RenderOptions& options);
 int runCompare(const CompareCommandOptions& options);
 int runInfo(const InfoOptions& options);
 int runVerify(const VerifyOptions& options);
+int runValidate(const ValidateOptions& options);  // validate_command.cpp
 
 // The bundled default model (assets/quatview_axes.gltf).
 std::string defaultModelPath();
 
 // Loads a model and prints its warnings; throws InputError.
-LoadedScene loadModelWithWarnings(const std::string& path);
+LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& options = {});
 
 // Writes a PNG; throws SystemError (exit 3) when it cannot.
 void writeImageOrThrow(const std::string& path, const Image& image);

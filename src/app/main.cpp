@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       case CommandKind::Compare: return runCompare(command.compare);
       case CommandKind::Info: return runInfo(command.info);
       case CommandKind::Verify: return runVerify(command.verify);
+      case CommandKind::Validate: return runValidate(command.validate);
     }
   } catch (const InputError& e) {
     std::cerr << "quatview: error: " << e.what() << "\n";

@@ -11,10 +11,11 @@
 #include "core/framing.h"
 #include "image/compare.h"
 #include "render/renderer.h"
+#include "scene/load_options.h"
 
 namespace quatview {
 
-enum class CommandKind { Help, Version, View, Render, Compare, Info, Verify };
+enum class CommandKind { Help, Version, View, Render, Compare, Info, Verify, Validate };
 
 struct RenderOptions {
   std::string model;   // "" for the bundled default model
@@ -27,6 +28,7 @@ struct RenderOptions {
   glm::vec3 turntableAxis{0, 1, 0};  // view space, --axis X,Y,Z
   int bits = 8;                      // --bits 8|16: PNG sample depth for the measuring modes
   std::string depth;                 // --depth D.pfm: also write the linear depth (scene units)
+  LoadOptions load;                  // --resource-dir, --strict, --limit
   bool sequence() const { return !keyframes.empty() || turntable > 0; }
 };
 
@@ -36,6 +38,7 @@ struct VerifyOptions {
   ViewSettings view;              // the requested orientation and projection
   double maxErrorDegrees = 0.05;  // exit 1 above this
   std::string image, depth;       // --image C.png|.pfm --depth D.pfm: measure these instead of rendering
+  LoadOptions load;
 };
 
 struct ViewOptions {
@@ -48,6 +51,7 @@ struct ViewOptions {
   std::string screenshot;          // --screenshot OUT.png: save the last frame (no HUD) and exit
   bool benchmark = false;          // with --replay: print frame-time statistics and exit
   std::string keyframes;           // --keyframes KEYS.json: loaded at start, written by Ctrl+S
+  LoadOptions load;                // also for files dropped on the window
 };
 
 struct CompareCommandOptions {
@@ -59,6 +63,13 @@ struct CompareCommandOptions {
 struct InfoOptions {
   std::string model;  // "" for the bundled default model
   bool json = false;
+  LoadOptions load;
+};
+
+struct ValidateOptions {
+  std::string model;  // required
+  bool json = false;  // print the report as JSON
+  LoadOptions load;
 };
 
 struct Command {
@@ -69,6 +80,7 @@ struct Command {
   CompareCommandOptions compare;
   InfoOptions info;
   VerifyOptions verify;
+  ValidateOptions validate;
   std::vector<std::string> warnings;  // e.g. a non-unit quaternion that was normalised
 };
 

@@ -1085,7 +1085,8 @@ std::size_t Scene::drawnTriangleCount() const {
   return count;
 }
 
-LoadedScene loadGltf(const std::string& path) {
+LoadedScene loadGltf(const std::string& path, const LoadOptions& options) {
+  (void)options;
   ::close(openRegularFile(path));  // a FIFO or device is refused, never opened
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));

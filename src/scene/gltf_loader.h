@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/load_options.h"
 #include "scene/scene.h"
 
 namespace quatview {
@@ -14,6 +15,6 @@ struct LoadedScene {
 };
 
 // Loads `path`. Throws InputError (core/error.h) naming the file, the place in it and the reason.
-LoadedScene loadGltf(const std::string& path);
+LoadedScene loadGltf(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace quatview

@@ -29,19 +29,19 @@ quatview_cli_test(invalid_json EXIT 2 ONE_LINE ARGS info ${DATA}/invalid_json.gl
 quatview_cli_test(truncated_glb EXIT 2 ONE_LINE ARGS render ${DATA}/truncated.glb -o ${OUT}/never.png
   STDERR "truncated.glb: glb header: declares 604 bytes but the file has 580 \\(truncated\\)\n$")
 quatview_cli_test(accessor_out_of_bounds EXIT 2 ONE_LINE ARGS info ${DATA}/accessor_out_of_bounds.gltf
-  STDERR "accessor_out_of_bounds.gltf: meshes\\[0\\]\\.primitives\\[0\\]\\.attributes\\.POSITION: accessors\\[0\\] \\(offset 0, 4 elements of 12 bytes, stride 12\\) runs past the end of bufferViews\\[0\\] \\(36 bytes\\)\n$")
+  STDERR "accessor_out_of_bounds.gltf: accessors\\[0\\]: offset 0, 4 elements of 12 bytes \\(stride 12\\) do not fit bufferViews\\[0\\] \\(36 bytes\\)\n$")
 quatview_cli_test(bufferview_out_of_bounds EXIT 2 ONE_LINE ARGS info ${DATA}/bufferview_out_of_bounds.gltf
-  STDERR "meshes\\[0\\]\\.primitives\\[0\\]\\.indices: bufferViews\\[1\\] \\(bytes 36 \\+ 12\\) runs past the end of buffers\\[0\\] \\(42 bytes\\)\n$")
+  STDERR "bufferview_out_of_bounds.gltf: bufferViews\\[1\\]: bytes 36 \\+ 12 do not fit buffers\\[0\\] \\(42 bytes\\)\n$")
 quatview_cli_test(index_out_of_range EXIT 2 ONE_LINE ARGS render ${DATA}/index_out_of_range.gltf -o ${OUT}/never.png
   STDERR "index_out_of_range.gltf: meshes\\[0\\]\\.primitives\\[0\\]\\.indices: index 7 at position 2 is out of range \\(POSITION has 3 vertices\\)\n$")
 quatview_cli_test(missing_bin EXIT 2 ONE_LINE ARGS render ${DATA}/missing_bin.gltf -o ${OUT}/never.png
-  STDERR "missing_bin.gltf: buffers\\[0\\]\\.uri: cannot open \"missing_bin.bin\" \\(no such file next to the model\\)\n$")
+  STDERR "missing_bin.gltf: buffers\\[0\\]\\.uri: \"missing_bin.bin\" names no file in the model's folder\n$")
 quatview_cli_test(bad_accessor_index EXIT 2 ONE_LINE ARGS info ${DATA}/bad_accessor_index.gltf
-  STDERR "meshes\\[0\\]\\.primitives\\[0\\]\\.attributes\\.POSITION: accessor index 9 is out of range \\(the file has 2 accessors\\)\n$")
+  STDERR "meshes\\[0\\]\\.primitives\\[0\\]\\.attributes\\.POSITION: refers to accessors\\[9\\], but the file has 2 accessors\n$")
 quatview_cli_test(wrong_component_type EXIT 2 ONE_LINE ARGS info ${DATA}/wrong_component_type.gltf
   STDERR "attributes\\.POSITION: accessors\\[0\\] has componentType UNSIGNED_BYTE \\(5121\\); expected FLOAT\n$")
 quatview_cli_test(node_cycle EXIT 2 ONE_LINE ARGS info ${DATA}/node_cycle.gltf
-  STDERR "node_cycle.gltf: nodes\\[1\\]\\.children: node 0 is its own ancestor \\(a cycle\\)\n$")
+  STDERR "node_cycle.gltf: nodes\\[0\\]: node 0 is its own ancestor \\(a cycle\\)\n$")
 # Valid by the spec (a primitive without POSITION is skipped), so a warning, not an error.
 quatview_cli_test(no_position_is_skipped EXIT 0 ARGS info ${DATA}/no_position.gltf
   STDERR "warning: [^\n]*no_position.gltf: meshes\\[0\\]\\.primitives\\[0\\]\\.attributes: has no POSITION; primitive skipped"
@@ -108,17 +108,17 @@ set(FUZZ ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
 quatview_cli_test(fuzz_png_idat_length EXIT 2 ONE_LINE ARGS info ${FUZZ}/png_idat_length.gltf
   STDERR "images\\[0\\]: PNG chunk IDAT at byte 33 declares 603979908 bytes but only 0 follow")
 quatview_cli_test(fuzz_image_bufferview_out_of_buffer EXIT 2 ONE_LINE ARGS info ${FUZZ}/image_bufferview_out_of_buffer.gltf
-  STDERR "images\\[0\\]: bufferViews\\[0\\] \\(bytes 65536 \\+ 4096\\) runs past the end of buffers\\[0\\] \\(4 bytes\\)")
+  STDERR "bufferViews\\[0\\]: bytes 65536 \\+ 4096 do not fit buffers\\[0\\] \\(4 bytes\\)")
 quatview_cli_test(fuzz_buffer_uri_directory EXIT 2 ONE_LINE ARGS info ${FUZZ}/buffer_uri_directory.gltf
-  STDERR "buffers\\[0\\]\\.uri: cannot read \"\\.\": it is a directory")
+  STDERR "buffers\\[0\\]\\.uri: cannot read \"\\.\": cannot open: a directory")
 quatview_cli_test(fuzz_glb_buffer_zero_length EXIT 2 ONE_LINE ARGS info ${FUZZ}/glb_buffer_zero_length.glb
-  STDERR "buffers\\[0\\]\\.byteLength: is 0; a buffer must have at least 1 byte")
+  STDERR "buffers\\[0\\]\\.byteLength: value 0 is out of range")
 quatview_cli_test(fuzz_deep_extras EXIT 2 ONE_LINE ARGS info ${FUZZ}/deep_extras.gltf
   STDERR "JSON nested more than 128 levels deep")
 quatview_cli_test(fuzz_zero_filled_accessor_shared EXIT 2 ONE_LINE ARGS info ${FUZZ}/zero_filled_accessor_shared.gltf
-  STDERR "has 1048576 elements and no bufferView \\(implausibly large")
+  STDERR "meshes\\[0\\]\\.primitives\\[24\\]: its 349525 triangles \\(drawn by nodes\\[0\\]\\) would take the model past the limit of 8388608 triangles")
 quatview_cli_test(fuzz_textures_share_one_image EXIT 2 ONE_LINE ARGS info ${FUZZ}/textures_share_one_image.gltf
-  STDERR "textures\\[64\\]: its RGBA copy of images\\[0\\] would take the file's textures past 256 MiB")
+  STDERR "textures\\[64\\]: its RGBA copy of images\\[0\\] \\(4194304 bytes\\) would take the model past the limit of 268435456 image-bytes")
 
 # verify: the orientation read back from the pixels.
 quatview_cli_test(verify_match EXIT 0 ARGS verify --axis-angle 0.2,1,0.4,133

@@ -216,19 +216,16 @@ TEST_P(InvalidFile, NamesThePlaceAndTheReason) {
 
 INSTANTIATE_TEST_SUITE_P(
     Data, InvalidFile,
-    ::testing::Values(InvalidCase{"not_gltf.gltf", "", "not a glTF file"},
-                      InvalidCase{"invalid_json.gltf", "", "invalid JSON: parse error at line 7"},
-                      InvalidCase{"truncated.glb", "glb header", "declares 604 bytes but the file has 580"},
-                      InvalidCase{"accessor_out_of_bounds.gltf", "meshes[0].primitives[0].attributes.POSITION",
-                                  "accessors[0] (offset 0, 4 elements"},
-                      InvalidCase{"bufferview_out_of_bounds.gltf", "meshes[0].primitives[0].indices",
-                                  "bufferViews[1] (bytes 36 + 12)"},
-                      InvalidCase{"index_out_of_range.gltf", "meshes[0].primitives[0].indices",
-                                  "index 7 at position 2"},
-                      InvalidCase{"missing_bin.gltf", "buffers[0].uri", "cannot open \"missing_bin.bin\""},
-                      InvalidCase{"bad_accessor_index.gltf", "meshes[0].primitives[0].attributes.POSITION",
-                                  "accessor index 9 is out of range"},
-                      InvalidCase{"wrong_component_type.gltf", "meshes[0].primitives[0].attributes.POSITION",
-                                  "accessors[0] has componentType UNSIGNED_BYTE"},
-                      InvalidCase{"node_cycle.gltf", "nodes[1].children", "node 0 is its own ancestor"},
-                      InvalidCase{"does_not_exist.gltf", "", "cannot open: No such file or directory"}));
+    ::testing::Values(
+        InvalidCase{"not_gltf.gltf", "", "not a glTF file"},
+        InvalidCase{"invalid_json.gltf", "", "invalid JSON: parse error at line 7"},
+        InvalidCase{"truncated.glb", "glb header", "declares 604 bytes but the file has 580"},
+        InvalidCase{"accessor_out_of_bounds.gltf", "accessors[0]", "offset 0, 4 elements"},
+        InvalidCase{"bufferview_out_of_bounds.gltf", "bufferViews[1]", "bytes 36 + 12"},
+        InvalidCase{"index_out_of_range.gltf", "meshes[0].primitives[0].indices", "index 7 at position 2"},
+        InvalidCase{"missing_bin.gltf", "buffers[0].uri", "\"missing_bin.bin\" names no file"},
+        InvalidCase{"bad_accessor_index.gltf", "meshes[0].primitives[0].attributes.POSITION", "refers to accessors[9]"},
+        InvalidCase{"wrong_component_type.gltf", "meshes[0].primitives[0].attributes.POSITION",
+                    "accessors[0] has componentType UNSIGNED_BYTE"},
+        InvalidCase{"node_cycle.gltf", "nodes[0]", "node 0 is its own ancestor"},
+        InvalidCase{"does_not_exist.gltf", "", "cannot open: No such file or directory"}));

@@ -23,6 +23,8 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -31,35 +33,22 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rotation.h"
+#include "scene/geometry.h"
+#include "scene/gltf_checks.h"
+#include "scene/model_source.h"
 
 namespace quatview {
 namespace {
 
-// Zero-filled accessors (no bufferView) are not backed by the file, so all of them together (every
-// read counts: several primitives may share one) are bounded by this instead of by the file size.
-constexpr std::size_t kMaxZeroFilledElements = std::size_t{1} << 20;
-
-// Every primitive reads its accessors afresh, so a small file whose primitives all share one large
-// accessor multiplies it. All accessor elements read from one file are bounded by this (a
-// 10-million-triangle model reads about 45 million).
-constexpr std::size_t kMaxElementsRead = std::size_t{1} << 26;
-
 // Images are decoded by tinygltf (stb_image) while it parses; a few bytes of PNG or JPEG header can
-// ask for gigabytes. Checked from the header before decoding: each side, and the decoded size of
-// all images of one file together (RGBA, as tinygltf stores them; 16-bit and HDR images count two
-// and four bytes per channel). 256 MiB is one 8192x8192 RGBA8 image.
+// ask for gigabytes. Checked from the header before decoding: each side, and the decoded bytes of all
+// images together against --limit image-bytes (RGBA, as tinygltf stores them; 16-bit and HDR images
+// count two and four bytes per channel).
 constexpr int kMaxImageSide = 8192;
-constexpr std::uint64_t kMaxDecodedImageBytes = std::uint64_t{256} << 20;
-// Every texture gets its own RGBA copy of its image, and several textures may share one image.
-constexpr std::uint64_t kMaxTextureBytes = kMaxDecodedImageBytes;
 
 // tinygltf turns JSON "extras" and "extensions" into its own Value recursively, so deep nesting
 // overflows the stack. glTF itself nests about six levels deep.
 constexpr int kMaxJsonDepth = 128;
-
-// External files (buffers, images) are read whole; this bounds a URI that names something huge
-// that is not a model file, such as /proc/kcore.
-constexpr std::uint64_t kMaxExternalFileBytes = std::uint64_t{4} << 30;
 
 std::string indexed(const char* array, int index) { return std::string(array) + "[" + std::to_string(index) + "]"; }
 
@@ -145,8 +134,10 @@ std::uint32_t componentToIndex(const unsigned char* p, int componentType) {
 // Turns a validated tinygltf::Model into a Scene; every error names the file and the place.
 class SceneBuilder {
  public:
-  SceneBuilder(const std::string& path, const tinygltf::Model& model, std::vector<std::string>& warnings)
-      : path_(path), model_(model), warnings_(warnings) {}
+  // decodedImageBytes: what decoding the images already took of --limit image-bytes.
+  SceneBuilder(const std::string& path, tinygltf::Model& model, const LoadLimits& limits,
+               std::uint64_t decodedImageBytes, std::vector<std::string>& warnings)
+      : path_(path), model_(model), limits_(limits), warnings_(warnings), imageBytes_(decodedImageBytes) {}
 
   Scene build();
 
@@ -166,7 +157,7 @@ class SceneBuilder {
   const tinygltf::Accessor& accessorAt(int index, const std::string& where) const;
   std::vector<float> readFloats(int accessorIndex, int type, const std::vector<int>& componentTypes,
                                 bool requireNormalizedInts, const std::string& where) const;
-  std::vector<std::uint32_t> readIndices(int accessorIndex, const std::string& where) const;
+  std::vector<std::uint32_t> readIndices(int accessorIndex, const std::string& where);
   void applySparse(const tinygltf::Accessor& accessor, int accessorIndex, std::size_t components,
                    std::vector<float>& out, const std::string& where) const;
 
@@ -176,35 +167,49 @@ class SceneBuilder {
   Mesh buildMesh(int meshIndex, SceneStats& stats);
   bool buildPrimitive(const tinygltf::Primitive& source, const std::string& where, Primitive& out);
   Material buildMaterial(int index) const;
-  Texture buildTexture(int index, const std::vector<Texture>& built) const;
+  Texture buildTexture(int index, const std::vector<Texture>& built);
   void computeBounds(Scene& scene);
-  // Counts an accessor's elements against kMaxElementsRead (and kMaxZeroFilledElements) before it is read.
-  void chargeElements(std::size_t count, bool zeroFilled, const std::string& name, const std::string& where) const;
+  // Adds `amount` to `used`, refusing (before anything is allocated) past the limit named `name`.
+  void charge(std::uint64_t& used, std::uint64_t limit, std::uint64_t amount, const char* name,
+              const std::string& where, const std::string& what) const;
+  // Draw calls and triangles of the whole drawn scene, from the accessors' counts, before any is read.
+  void chargeDrawing(const Scene& scene);
 
   const std::string& path_;
-  const tinygltf::Model& model_;
+  tinygltf::Model& model_;  // image pixels are moved out of it into the Scene
+  const LoadLimits& limits_;
   std::vector<std::string>& warnings_;
-  mutable std::size_t elementsRead_ = 0;
-  mutable std::size_t zeroFilledElements_ = 0;
-  mutable std::uint64_t textureBytes_ = 0;
-  mutable std::vector<int> imageTexture_;  // per image: the first texture that converted it, or -1
+  std::uint64_t vertices_ = 0, indices_ = 0, triangles_ = 0, drawCalls_ = 0, imageBytes_;
+  std::vector<int> imageTexture_;  // per image: the first texture that converted it, or -1
 };
 
-void SceneBuilder::chargeElements(std::size_t count, bool zeroFilled, const std::string& name,
-                                  const std::string& where) const {
-  if (zeroFilled) {
-    if (count > kMaxZeroFilledElements - zeroFilledElements_)
-      fail(where, name + " has " + std::to_string(count) +
-                      " elements and no bufferView (implausibly large: the file's " +
-                      "accessors without a bufferView may have " + std::to_string(kMaxZeroFilledElements) +
-                      " elements in all)");
-    zeroFilledElements_ += count;
+void SceneBuilder::charge(std::uint64_t& used, std::uint64_t limit, std::uint64_t amount, const char* name,
+                          const std::string& where, const std::string& what) const {
+  if (amount > limit || used > limit - amount)
+    fail(where, what + " would take the model past the limit of " + std::to_string(limit) + " " + name + " (--limit " +
+                    name + "=N raises it)");
+  used += amount;
+}
+
+void SceneBuilder::chargeDrawing(const Scene& scene) {
+  for (int n : scene.drawnNodes) {
+    const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(scene.nodes[n].mesh)];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const tinygltf::Primitive& primitive = mesh.primitives[p];
+      const std::string where = indexed("meshes", scene.nodes[n].mesh) + ".primitives[" + std::to_string(p) + "]";
+      const int mode = primitive.mode < 0 ? kTriangles : primitive.mode;
+      if (mode < kTriangles || mode > kTriangleFan) continue;  // points and lines are skipped
+      const auto position = primitive.attributes.find("POSITION");
+      if (position == primitive.attributes.end()) continue;
+      const int counted = primitive.indices >= 0 ? primitive.indices : position->second;
+      if (counted < 0 || static_cast<std::size_t>(counted) >= model_.accessors.size()) continue;
+      const std::string by = " (drawn by " + indexed("nodes", n) + ")";
+      charge(drawCalls_, limits_.drawCalls, 1, "draw-calls", where, "drawing it" + by);
+      const std::uint64_t triangles = triangleCount(mode, model_.accessors[counted].count);
+      charge(triangles_, limits_.triangles, triangles, "triangles", where,
+             "its " + std::to_string(triangles) + " triangles" + by);
+    }
   }
-  if (count > kMaxElementsRead - elementsRead_)
-    fail(where, name + ": its " + std::to_string(count) +
-                    " elements would take the accessor elements read from the file past " +
-                    std::to_string(kMaxElementsRead) + " (too large a model)");
-  elementsRead_ += count;
 }
 
 const tinygltf::Accessor& SceneBuilder::accessorAt(int index, const std::string& where) const {
@@ -270,12 +275,10 @@ std::vector<float> SceneBuilder::readFloats(int accessorIndex, int type, const s
   std::vector<float> out;
   if (accessor.bufferView < 0) {
     // No bufferView: all zeros (then maybe sparse).
-    chargeElements(count, true, name, where);
     out.assign(count * components, 0.0f);
   } else {
     const ElementSpan span =
         checkedSpan(accessor.bufferView, accessor.byteOffset, count, components * componentSize, true, name, where);
-    chargeElements(count, false, name, where);
     out.resize(count * components);
     for (std::size_t i = 0; i < count; ++i) {
       const unsigned char* element = span.data + i * span.stride;
@@ -319,7 +322,7 @@ void SceneBuilder::applySparse(const tinygltf::Accessor& accessor, int accessorI
   }
 }
 
-std::vector<std::uint32_t> SceneBuilder::readIndices(int accessorIndex, const std::string& where) const {
+std::vector<std::uint32_t> SceneBuilder::readIndices(int accessorIndex, const std::string& where) {
   const tinygltf::Accessor& accessor = accessorAt(accessorIndex, where);
   const std::string name = indexed("accessors", accessorIndex);
   if (accessor.type != TINYGLTF_TYPE_SCALAR)
@@ -335,7 +338,8 @@ std::vector<std::uint32_t> SceneBuilder::readIndices(int accessorIndex, const st
       static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type)));
   const ElementSpan span =
       checkedSpan(accessor.bufferView, accessor.byteOffset, accessor.count, size, false, name, where);
-  chargeElements(accessor.count, false, name, where);
+  charge(indices_, limits_.indices, accessor.count, "indices", where,
+         "its " + std::to_string(accessor.count) + " indices");
   std::vector<std::uint32_t> out(accessor.count);
   for (std::size_t i = 0; i < accessor.count; ++i) out[i] = componentToIndex(span.data + i * span.stride, type);
   return out;
@@ -362,7 +366,6 @@ glm::mat4 SceneBuilder::localMatrix(const tinygltf::Node& node, int index) {
     const glm::quat q = quatFromGltf(node.rotation.data());
     const auto unit = normalizedRotation(q);
     if (!unit) fail(where + ".rotation", "is a zero quaternion");
-    if (std::abs(glm::length(q) - 1.0f) > 1e-3f) warn(where + ".rotation", "is not a unit quaternion; normalised");
     r = glm::mat4_cast(*unit);
   }
   if (!node.scale.empty()) {
@@ -433,46 +436,6 @@ void SceneBuilder::traverse(Scene& scene) {
   }
 }
 
-// Expands a strip or fan into a triangle list (glTF 2.0 section 3.7.2.1 vertex order).
-std::vector<std::uint32_t> triangulate(int mode, const std::vector<std::uint32_t>& v) {
-  std::vector<std::uint32_t> out;
-  if (v.size() < 3) return out;
-  out.reserve((v.size() - 2) * 3);
-  for (std::size_t i = 2; i < v.size(); ++i) {
-    if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
-      out.insert(out.end(), {v[0], v[i - 1], v[i]});
-    } else if (i % 2 == 0) {
-      out.insert(out.end(), {v[i - 2], v[i - 1], v[i]});
-    } else {
-      out.insert(out.end(), {v[i - 1], v[i - 2], v[i]});
-    }
-  }
-  return out;
-}
-
-// Flat normals for a primitive without NORMAL (the spec asks for them): every triangle gets its own
-// three vertices so each can carry the face normal.
-void generateFlatNormals(Primitive& p) {
-  const std::size_t corners = p.indices.empty() ? p.positions.size() : p.indices.size();
-  std::vector<glm::vec3> positions(corners), normals(corners);
-  std::vector<glm::vec2> texcoords(p.texcoords.empty() ? 0 : corners);
-  for (std::size_t c = 0; c < corners; ++c) {
-    const std::uint32_t v = p.indices.empty() ? static_cast<std::uint32_t>(c) : p.indices[c];
-    positions[c] = p.positions[v];
-    if (!texcoords.empty()) texcoords[c] = p.texcoords[v];
-  }
-  for (std::size_t t = 0; t + 2 < corners; t += 3) {
-    const glm::vec3 n = glm::cross(positions[t + 1] - positions[t], positions[t + 2] - positions[t]);
-    const float length = glm::length(n);
-    const glm::vec3 unit = length > 0 ? n / length : glm::vec3(0, 0, 1);  // degenerate: any unit vector
-    normals[t] = normals[t + 1] = normals[t + 2] = unit;
-  }
-  p.positions = std::move(positions);
-  p.normals = std::move(normals);
-  p.texcoords = std::move(texcoords);
-  p.indices.clear();
-}
-
 std::vector<glm::vec3> toVec3(const std::vector<float>& f) {
   std::vector<glm::vec3> out(f.size() / 3);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
@@ -480,10 +443,10 @@ std::vector<glm::vec3> toVec3(const std::vector<float>& f) {
 }
 
 bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::string& where, Primitive& out) {
-  const int mode = source.mode < 0 ? TINYGLTF_MODE_TRIANGLES : source.mode;
-  if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
+  const int mode = source.mode < 0 ? kTriangles : source.mode;
+  if (mode < 0 || mode > kTriangleFan)
     fail(where + ".mode", "mode " + std::to_string(mode) + " is not a glTF primitive mode (0-6)");
-  if (mode < TINYGLTF_MODE_TRIANGLES) {
+  if (mode < kTriangles) {
     warn(where + ".mode", "points and lines are not drawn yet; primitive skipped");
     return false;
   }
@@ -497,6 +460,10 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
     return false;
   }
   const std::string positionWhere = where + ".attributes.POSITION";
+  // Every use of an accessor counts: primitives sharing one large accessor multiply it.
+  const std::uint64_t positionCount = accessorAt(position, positionWhere).count;
+  charge(vertices_, limits_.vertices, positionCount, "vertices", positionWhere,
+         "its " + std::to_string(positionCount) + " vertices");
   out.positions =
       toVec3(readFloats(position, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false, positionWhere));
   for (std::size_t i = 0; i < out.positions.size(); ++i)
@@ -537,7 +504,10 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
         fail(indicesWhere, "index " + std::to_string(out.indices[i]) + " at position " + std::to_string(i) +
                                " is out of range (POSITION has " + std::to_string(vertexCount) + " vertices)");
   }
-  if (mode != TINYGLTF_MODE_TRIANGLES) {
+  if (mode != kTriangles) {
+    const std::uint64_t corners = out.indices.empty() ? vertexCount : out.indices.size();
+    charge(indices_, limits_.indices, 3 * triangleCount(mode, corners), "indices", where,
+           "expanding its strip or fan to " + std::to_string(triangleCount(mode, corners)) + " triangles");
     std::vector<std::uint32_t> sequence = out.indices;
     if (sequence.empty())
       for (std::uint32_t i = 0; i < vertexCount; ++i) sequence.push_back(i);
@@ -552,7 +522,12 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
       out.indices.resize(corners - corners % 3);
     }
   }
-  if (out.normals.empty()) generateFlatNormals(out);
+  if (out.normals.empty()) {
+    const std::uint64_t flatCorners = out.indices.empty() ? out.positions.size() : out.indices.size();
+    charge(vertices_, limits_.vertices, flatCorners, "vertices", where,
+           "flat normals for its " + std::to_string(flatCorners / 3) + " triangles");
+    generateFlatNormals(out);
+  }
 
   if (source.material >= static_cast<int>(model_.materials.size()) || source.material < -1)
     fail(where + ".material", "material index " + std::to_string(source.material) + " is out of range (the file has " +
@@ -602,7 +577,7 @@ Material SceneBuilder::buildMaterial(int index) const {
 }
 
 // `built`: the textures before `index`; one that shows the same image lends its pixels.
-Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built) const {
+Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built) {
   const tinygltf::Texture& source = model_.textures[index];
   const std::string where = indexed("textures", index);
   Texture texture;
@@ -619,8 +594,18 @@ Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built)
   if (source.source < 0) return texture;  // no image (e.g. an extension's only): drawn untextured
   if (source.source >= static_cast<int>(model_.images.size()))
     fail(where + ".source", "image index " + std::to_string(source.source) + " is out of range");
-  const tinygltf::Image& image = model_.images[source.source];
+  tinygltf::Image& image = model_.images[source.source];
   const std::string imageWhere = indexed("images", source.source);
+  if (imageTexture_.empty()) imageTexture_.assign(model_.images.size(), -1);
+  if (const int earlier = imageTexture_[source.source]; earlier >= 0) {  // the image is converted already
+    const Texture& first = built[static_cast<std::size_t>(earlier)];
+    charge(imageBytes_, limits_.imageBytes, first.rgba.size(), "image-bytes", where,
+           "its RGBA copy of " + imageWhere + " (" + std::to_string(first.rgba.size()) + " bytes)");
+    texture.width = first.width;
+    texture.height = first.height;
+    texture.rgba = first.rgba;
+    return texture;
+  }
   const int channels = image.component;
   const int bytesPerChannel = image.bits == 16 ? 2 : 1;
   if (image.width <= 0 || image.height <= 0 || channels < 1 || channels > 4 || (image.bits != 8 && image.bits != 16))
@@ -629,17 +614,15 @@ Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built)
   if (image.image.size() < pixels * static_cast<std::size_t>(channels * bytesPerChannel))
     fail(imageWhere, "decoded data is shorter than its size");
   const auto rgbaBytes = static_cast<std::uint64_t>(pixels) * 4;
-  if (rgbaBytes > kMaxTextureBytes - textureBytes_)
-    fail(where, "its RGBA copy of " + imageWhere + " would take the file's textures past " +
-                    std::to_string(kMaxTextureBytes >> 20) + " MiB");
-  textureBytes_ += rgbaBytes;
   texture.width = image.width;
   texture.height = image.height;
-  if (imageTexture_.empty()) imageTexture_.assign(model_.images.size(), -1);
-  if (const int earlier = imageTexture_[source.source]; earlier >= 0) {
-    texture.rgba = built[earlier].rgba;
+  if (channels == 4 && bytesPerChannel == 1 && image.image.size() == rgbaBytes) {
+    imageTexture_[source.source] = index;
+    texture.rgba = std::move(image.image);  // already RGBA8: no copy
     return texture;
   }
+  charge(imageBytes_, limits_.imageBytes, rgbaBytes, "image-bytes", where,
+         "its RGBA copy of " + imageWhere + " (" + std::to_string(rgbaBytes) + " bytes)");
   imageTexture_[source.source] = index;
   texture.rgba.resize(pixels * 4);
   for (std::size_t i = 0; i < pixels; ++i) {
@@ -715,6 +698,7 @@ Scene SceneBuilder::build() {
       if (!isChild[i]) scene.roots.push_back(static_cast<int>(i));
   }
   traverse(scene);
+  chargeDrawing(scene);
 
   // Only meshes the drawn scene uses are read; the others keep their slot, empty.
   scene.meshes.resize(model_.meshes.size());
@@ -729,74 +713,6 @@ Scene SceneBuilder::build() {
     scene.textures.push_back(buildTexture(i, scene.textures));
   computeBounds(scene);
   return scene;
-}
-
-std::uint32_t readU32(const unsigned char* p) {
-  return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-         static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-}
-
-// The GLB container (header and chunk headers) checked against the file size before tinygltf reads
-// it, so a truncated or inconsistent file gets a precise message. Returns the JSON chunk's length
-// (its data starts at byte 20).
-std::uint32_t checkGlbContainer(const std::string& path, std::ifstream& file) {
-  file.clear();
-  file.seekg(0, std::ios::end);
-  const auto fileSize = static_cast<std::uint64_t>(file.tellg());
-  file.seekg(0);
-  unsigned char header[20] = {};
-  file.read(reinterpret_cast<char*>(header), sizeof header);
-  if (fileSize < 20)
-    throw InputError(path, "glb header",
-                     "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 20");
-  const std::uint32_t version = readU32(header + 4), length = readU32(header + 8);
-  if (version != 2) throw InputError(path, "glb header", "version " + std::to_string(version) + " is not 2");
-  if (length != fileSize)
-    throw InputError(path, "glb header",
-                     "declares " + std::to_string(length) + " bytes but the file has " + std::to_string(fileSize) +
-                         (length > fileSize ? " (truncated)" : ""));
-  std::uint64_t offset = 12;
-  std::uint32_t jsonLength = 0;
-  for (int chunk = 0; offset < fileSize; ++chunk) {
-    unsigned char chunkHeader[8] = {};
-    file.seekg(static_cast<std::streamoff>(offset));
-    file.read(reinterpret_cast<char*>(chunkHeader), 8);
-    const std::string where = "glb chunk " + std::to_string(chunk);
-    if (fileSize - offset < 8) throw InputError(path, where, "header runs past the end of the file");
-    const std::uint32_t chunkLength = readU32(chunkHeader), type = readU32(chunkHeader + 4);
-    if (chunk == 0 && type != 0x4E4F534Au) throw InputError(path, where, "the first chunk must be JSON");
-    if (chunkLength > fileSize - offset - 8)
-      throw InputError(path, where,
-                       std::to_string(chunkLength) + " bytes run past the end of the file (" +
-                           std::to_string(fileSize - offset - 8) + " bytes left)");
-    if (chunk == 0) jsonLength = chunkLength;
-    offset += 8 + std::uint64_t{chunkLength};
-  }
-  return jsonLength;
-}
-
-// tinygltf reports some failures as free text; name the place in the file where we can.
-InputError describeTinygltfError(const std::string& path, const std::string& error, const std::string& jsonText) {
-  std::string reason = oneLine(error.empty() ? "tinygltf could not load the file" : error);
-  static const std::string kJsonPrefix = "[json.exception.parse_error.101] ";
-  if (const auto at = reason.find(kJsonPrefix); at != std::string::npos)
-    return InputError(path, "", "invalid JSON: " + reason.substr(at + kJsonPrefix.size()));
-  static const std::string kNotFound = "File not found : ";
-  if (const auto at = reason.find(kNotFound); at != std::string::npos) {
-    const std::string uri = reason.substr(at + kNotFound.size());
-    // Find which buffer or image refers to it (the JSON parsed, or tinygltf would not have got here).
-    std::string where;
-    try {
-      const auto json = nlohmann::json::parse(jsonText);
-      for (const char* array : {"buffers", "images"})
-        if (json.contains(array))
-          for (std::size_t i = 0; i < json[array].size() && where.empty(); ++i)
-            if (json[array][i].value("uri", "") == uri) where = std::string(array) + "[" + std::to_string(i) + "].uri";
-    } catch (const nlohmann::json::exception&) {
-    }
-    return InputError(path, where, "cannot open \"" + uri + "\" (no such file next to the model)");
-  }
-  return InputError(path, "", reason);
 }
 
 // --- Checks of what tinygltf would otherwise trip over -----------------------------------------
@@ -866,30 +782,13 @@ void checkJsonDepth(const std::string& path, const std::string& text, const char
   }
 }
 
-// Checks on the parsed JSON that tinygltf does not make and crashes without. If the JSON does not
-// parse, tinygltf reports why.
-void checkJsonDocument(const std::string& path, const std::string& text) {
-  const nlohmann::json json = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (json.is_discarded() || !json.is_object()) return;
-  const auto buffers = json.find("buffers");
-  if (buffers == json.end() || !buffers->is_array()) return;
-  for (std::size_t i = 0; i < buffers->size(); ++i) {
-    const nlohmann::json& buffer = (*buffers)[i];
-    if (!buffer.is_object()) continue;
-    const auto length = buffer.find("byteLength");
-    // The schema's minimum; a GLB buffer of 0 bytes makes tinygltf index an empty vector.
-    if (length != buffer.end() && length->is_number() && length->get<double>() < 1)
-      throw InputError(path, indexed("buffers", static_cast<int>(i)) + ".byteLength",
-                       "is " + length->dump() + "; a buffer must have at least 1 byte");
-  }
-}
-
-// What the callbacks below found wrong, so the error can name the place instead of tinygltf's text.
+// What the callbacks below need and found wrong, so an error can name the place instead of tinygltf's text.
 struct LoadContext {
   const tinygltf::Model* model = nullptr;
+  const LoadLimits* limits = nullptr;
+  std::map<std::string, Bytes>* resources = nullptr;  // what the pre-pass read, by the name tinygltf asks for
   std::uint64_t decodedImageBytes = 0;
-  std::string where, reason;           // the first image failure
-  std::string failedFile, fileReason;  // the first external file that could not be read
+  std::string where, reason;  // the first image failure
 
   bool fail(const std::string& at, const std::string& why, std::string* err) {
     if (where.empty() && reason.empty()) {
@@ -901,6 +800,24 @@ struct LoadContext {
   }
 };
 
+// tinygltf's file callbacks: it never touches the file system. Every URI was resolved, contained and
+// read by the pre-pass, and renamed in the JSON to a key of LoadContext::resources.
+bool resourceExists(const std::string& name, void* user) {
+  return static_cast<LoadContext*>(user)->resources->count(name) > 0;
+}
+std::string resourceName(const std::string& name, void*) { return name; }
+bool readResource(std::vector<unsigned char>* out, std::string* err, const std::string& name, void* user) {
+  auto& resources = *static_cast<LoadContext*>(user)->resources;
+  const auto it = resources.find(name);
+  if (it == resources.end()) {
+    if (err) *err += "not read by the pre-pass: " + name;
+    return false;
+  }
+  out->swap(it->second);
+  resources.erase(it);
+  return true;
+}
+bool writeNothing(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
 // stb_image's PNG decoder grows its buffer to the length an IDAT chunk declares before it reads the
 // chunk, so 40 bytes of PNG can ask for 2 GiB. Returns why the chunks do not fit in the data, or "".
 std::string pngChunkProblem(const unsigned char* bytes, std::size_t size) {
@@ -928,7 +845,7 @@ std::string pngChunkProblem(const unsigned char* bytes, std::size_t size) {
 
 // tinygltf's image loader (stb_image) behind checks: an image in a bufferView must lie inside its
 // buffer (tinygltf does not check), and the image's header must be readable and its size within
-// kMaxImageSide and kMaxDecodedImageBytes before anything is decoded; a PNG's chunks must fit in it.
+// kMaxImageSide and --limit image-bytes before anything is decoded; a PNG's chunks must fit in it.
 bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
                       int height, const unsigned char* bytes, int size, void* user) {
   LoadContext& context = *static_cast<LoadContext*>(user);
@@ -967,12 +884,13 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
                               : stbi_is_16_bit_from_memory(bytes, size) ? 2
                                                                         : 1;
   const std::uint64_t decoded = std::uint64_t(w) * std::uint64_t(h) * 4u * std::uint64_t(bytesPerChannel);
-  if (context.decodedImageBytes + decoded > kMaxDecodedImageBytes)
+  const std::uint64_t limit = context.limits->imageBytes;
+  if (decoded > limit || context.decodedImageBytes > limit - decoded)
     return context.fail(where,
                         "decoding it (" + std::to_string(w) + "x" + std::to_string(h) +
-                            ") would take the file's images to " +
-                            std::to_string((context.decodedImageBytes + decoded) >> 20) +
-                            " MiB, more than the limit of " + std::to_string(kMaxDecodedImageBytes >> 20) + " MiB",
+                            ") would take the file's images to " + std::to_string(context.decodedImageBytes + decoded) +
+                            " bytes, more than the limit of " + std::to_string(limit) +
+                            " (--limit image-bytes=N raises it)",
                         err);
   context.decodedImageBytes += decoded;
   std::string decodeError;  // no user data: tinygltf's default options (RGBA)
@@ -980,155 +898,245 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
   return context.fail(where, "could not be decoded: " + oneLine(decodeError), err);
 }
 
-// tinygltf's file callbacks without their traps: FileExists opens the file (a FIFO blocks), and
-// ReadWholeFile sizes its buffer by seeking to the end, which for a directory on ext4 says 2^63 - 1.
-bool fileExists(const std::string& file, void*) {
-  struct stat status {};
-  return ::stat(file.c_str(), &status) == 0;
-}
+// --- The load: pre-pass, then tinygltf, then the conversion ----------------------------------------
 
-bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* user) {
-  LoadContext& context = *static_cast<LoadContext*>(user);
-  const auto fail = [&](const std::string& reason) {
-    if (context.failedFile.empty()) {
-      context.failedFile = file;
-      context.fileReason = reason;
-    }
-    if (err) *err += reason;
-    return false;
-  };
-  struct stat status {};
-  if (::stat(file.c_str(), &status) != 0) return fail(std::strerror(errno));
-  if (S_ISDIR(status.st_mode)) return fail("it is a directory");
-  if (!S_ISREG(status.st_mode)) return fail("it is not a regular file");
-  const auto size = static_cast<std::uint64_t>(status.st_size);
-  if (size > kMaxExternalFileBytes)
-    return fail("it has " + std::to_string(size) + " bytes, more than the limit of " +
-                std::to_string(kMaxExternalFileBytes >> 30) + " GiB");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return fail(std::strerror(errno));
-  out->resize(static_cast<std::size_t>(size));
-  if (size > 0) in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
-  if (static_cast<std::uint64_t>(in.gcount()) != size) return fail("it could not be read whole");
-  return true;
-}
-
-std::string percentDecoded(const std::string& uri) {
-  std::string out;
-  for (std::size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
-        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
-      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
-      out += uri[i];
-    }
-  }
-  return out;
-}
-
-// An external file that readWholeFile refused: which buffer or image names it.
-InputError describeFileFailure(const std::string& path, const std::string& jsonText, const LoadContext& context) {
-  std::string where, uri;
-  const nlohmann::json json = nlohmann::json::parse(jsonText, nullptr, /*allow_exceptions=*/false);
-  if (json.is_object()) {
-    for (const char* array : {"buffers", "images"}) {
-      const auto items = json.find(array);
-      if (items == json.end() || !items->is_array()) continue;
-      for (std::size_t i = 0; i < items->size() && where.empty(); ++i) {
-        const nlohmann::json& item = (*items)[i];
-        if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
-        const std::string candidate = percentDecoded(item["uri"].get<std::string>());
-        const std::string& file = context.failedFile;
-        if (!candidate.empty() && file.size() >= candidate.size() &&
-            file.compare(file.size() - candidate.size(), candidate.size(), candidate) == 0) {
-          where = std::string(array) + "[" + std::to_string(i) + "].uri";
-          uri = item["uri"].get<std::string>();
-        }
+// Bytes of JSON under every "extras" (quatview never uses them; tinygltf would keep them at about 100
+// times their size), found before they are stripped.
+std::uint64_t extrasBytes(const nlohmann::json& value, std::string& firstPointer, const std::string& pointer,
+                          std::uint64_t limit, std::uint64_t& total) {
+  if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string p = pointer + "/" + it.key();
+      if (it.key() == "extras") {
+        total += it->dump().size();
+        if (total > limit && firstPointer.empty()) firstPointer = p;
+      } else {
+        extrasBytes(*it, firstPointer, p, limit, total);
       }
-      if (!where.empty()) break;
+    }
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i)
+      extrasBytes(value[i], firstPointer, pointer + "/" + std::to_string(i), limit, total);
+  }
+  return total;
+}
+
+// The document as tinygltf 2.7 can read it: what quatview ignores is removed and what 2.7 is stricter
+// about than the specification is worked around (docs/CLI.md, "What quatview reads"):
+// - "extras" everywhere are dropped (never used; tinygltf keeps them at ~100x their size);
+// - integers written as 2.0 become 2 (tinygltf treats a float where it wants an integer as missing);
+// - animation channels without a node (KHR_animation_pointer, or ignored per the spec) are dropped;
+// - a buffer without uri that no bufferView reads gets one byte (2.7 refuses a buffer without data);
+// - every buffer or image the pre-pass read is renamed to a key of `resources`.
+void prepareForTinygltf(nlohmann::json& value) {
+  if (value.is_object()) {
+    value.erase("extras");
+    for (auto& member : value) prepareForTinygltf(member);
+  } else if (value.is_array()) {
+    for (auto& element : value) prepareForTinygltf(element);
+  } else if (value.is_number_float()) {
+    const double d = value.get<double>();
+    if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9007199254740992.0)
+      value = static_cast<std::int64_t>(d);
+  }
+}
+
+class Loader {
+ public:
+  Loader(const std::string& path, const LoadOptions& options) : path_(path), options_(options) {}
+
+  // Runs every step while nothing refuses the file; problems go to issues(). Throws InputError when
+  // the file cannot be read at all.
+  std::optional<LoadedScene> run();
+  std::vector<Issue>& issues() { return issues_; }
+
+ private:
+  bool refused() const {
+    for (const Issue& i : issues_)
+      if (i.refuses || (options_.strict && i.severity != Severity::Info)) return true;
+    return false;
+  }
+  void refuse(const std::string& code, const std::string& pointer, const std::string& message) {
+    issues_.push_back({Severity::Error, code, pointer, message, true});
+  }
+  // Reads the bytes every buffer and image URI names (data: URIs decoded), or refuses the URI.
+  void readResources();
+  std::optional<Bytes> readUri(const std::string& uri, const std::string& pointer);
+
+  const std::string& path_;
+  const LoadOptions& options_;
+  std::vector<Issue> issues_;
+  ModelFile file_;
+  nlohmann::json root_;
+  std::vector<std::optional<Bytes>> buffers_, images_;
+  std::uint64_t resourceBytes_ = 0;
+};
+
+std::optional<Bytes> Loader::readUri(const std::string& uri, const std::string& pointer) {
+  const std::string shown = "\"" + shortened(uri) + "\"";
+  if (uri.compare(0, 5, "data:") == 0) {
+    std::string mime, reason;
+    auto bytes = decodeDataUri(uri, mime, reason);
+    if (!bytes) refuse("INVALID_URI", pointer, "the data URI " + reason);
+    return bytes;
+  }
+  const ResolvedUri resolved = resolveUri(path_, uri, options_.resourceDirs);
+  if (resolved.file.empty()) {
+    refuse("QUATVIEW_URI_NOT_READ", pointer, shown + " " + resolved.reason);
+    return std::nullopt;
+  }
+  const std::uint64_t limit = options_.limits.fileBytes;
+  try {
+    std::string bytes = readRegularFile(resolved.file, limit - std::min(limit, resourceBytes_), "--limit file-bytes");
+    resourceBytes_ += bytes.size();
+    return Bytes(bytes.begin(), bytes.end());
+  } catch (const InputError& e) {
+    // The reason only: the resolved path is inside the allowed folders, but the URI is what the file says.
+    refuse("IO_ERROR", pointer, "cannot read " + shown + ": " + e.reason());
+    return std::nullopt;
+  }
+}
+
+void Loader::readResources() {
+  for (const char* array : {"buffers", "images"}) {
+    auto& out = std::string(array) == "buffers" ? buffers_ : images_;
+    const auto items = root_.find(array);
+    if (items == root_.end() || !items->is_array()) continue;
+    out.resize(items->size());
+    for (std::size_t i = 0; i < items->size(); ++i) {
+      const nlohmann::json& item = (*items)[i];
+      const std::string pointer = "/" + std::string(array) + "/" + std::to_string(i);
+      const auto uri = item.find("uri");
+      if (uri != item.end() && uri->is_string())
+        out[i] = readUri(uri->get<std::string>(), pointer + "/uri");
+      else if (out.data() == buffers_.data() && i == 0 && file_.bin)
+        out[i] = std::move(*file_.bin);
     }
   }
-  return InputError(path, where,
-                    "cannot read \"" + (uri.empty() ? context.failedFile : uri) + "\": " + context.fileReason);
 }
 
-bool startsWithGlbMagic(std::ifstream& file) {
-  char magic[4] = {};
-  file.read(magic, 4);
-  return file.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
-}
-
-// First non-space byte: JSON glTF starts with '{'.
-bool looksLikeJson(std::ifstream& file) {
-  file.clear();
-  file.seekg(0);
-  char c = 0;
-  while (file.get(c))
-    if (!std::isspace(static_cast<unsigned char>(c))) return c == '{';
-  return false;
-}
-
-}  // namespace
-
-std::size_t Scene::drawnVertexCount() const {
-  std::size_t count = 0;
-  for (int n : drawnNodes)
-    for (const Primitive& p : meshes[nodes[n].mesh].primitives) count += p.sourceVertexCount;
-  return count;
-}
-
-std::size_t Scene::drawnTriangleCount() const {
-  std::size_t count = 0;
-  for (int n : drawnNodes)
-    for (const Primitive& p : meshes[nodes[n].mesh].primitives) count += p.triangleCount();
-  return count;
-}
-
-LoadedScene loadGltf(const std::string& path, const LoadOptions& options) {
-  (void)options;
-  ::close(openRegularFile(path));  // a FIFO or device is refused, never opened
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  const bool binary = startsWithGlbMagic(file);
-  std::string jsonText;
-  if (binary) {
-    jsonText.resize(checkGlbContainer(path, file));
-    file.clear();
-    file.seekg(20);
-    file.read(jsonText.data(), static_cast<std::streamsize>(jsonText.size()));
-  } else {
-    if (!looksLikeJson(file)) throw InputError(path, "", "not a glTF file (neither JSON nor a binary glTF header)");
-    file.clear();
-    file.seekg(0);
-    jsonText.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+std::optional<LoadedScene> Loader::run() {
+  file_ = readModelFile(path_, options_.limits);
+  issues_ = file_.issues;
+  checkJsonDepth(path_, file_.json, file_.binary ? "the JSON chunk" : "the file");
+  try {
+    root_ = nlohmann::json::parse(file_.json);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = e.what();
+    if (const auto bracket = what.find("] "); what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+      what = what.substr(bracket + 2);
+    refuse("INVALID_JSON", "", "invalid JSON: " + shortened(what, 200));
+    return std::nullopt;
   }
-  file.close();
-  checkJsonDepth(path, jsonText, binary ? "the JSON chunk" : "the file");
-  checkJsonDocument(path, jsonText);
+  std::string().swap(file_.json);
+  if (!root_.is_object()) {
+    refuse("INVALID_JSON", "", "the JSON is not an object");
+    return std::nullopt;
+  }
+  std::string extrasPointer;
+  std::uint64_t extrasTotal = 0;
+  extrasBytes(root_, extrasPointer, "", options_.limits.extrasBytes, extrasTotal);
+  if (!extrasPointer.empty())
+    refuse("QUATVIEW_EXTRAS_TOO_LARGE", extrasPointer,
+           "the file's \"extras\" reach " + std::to_string(extrasTotal) + " bytes, more than the limit of " +
+               std::to_string(options_.limits.extrasBytes) + " (--limit extras-bytes=N)");
+  checkDocument(root_, file_.binary, file_.bin.has_value(), issues_);
+  if (refused()) return std::nullopt;
+  readResources();
+  checkData(root_, buffers_, images_, issues_);
+  if (refused()) return std::nullopt;
+
+  // Hand tinygltf the document with every resource renamed to a key of `resources`.
+  std::map<std::string, Bytes> resources;
+  prepareForTinygltf(root_);
+  if (auto buffers = root_.find("buffers"); buffers != root_.end()) {
+    std::vector<bool> read(buffers->size(), false);
+    if (auto views = root_.find("bufferViews"); views != root_.end())
+      for (const auto& view : *views) read[view["buffer"].get<std::size_t>()] = true;
+    for (std::size_t i = 0; i < buffers->size(); ++i) {
+      nlohmann::json& buffer = (*buffers)[i];
+      const std::string key = "quatview-buffer-" + std::to_string(i);
+      Bytes bytes = i < buffers_.size() && buffers_[i] ? std::move(*buffers_[i]) : Bytes();
+      if (bytes.empty() && !read[i]) bytes.assign(1, 0), buffer["byteLength"] = 1;
+      if (bytes.empty()) {
+        refuse("BUFFER_MISSING_GLB_DATA", "/buffers/" + std::to_string(i), "the buffer has no data (no uri)");
+        return std::nullopt;
+      }
+      bytes.resize(buffer["byteLength"].get<std::size_t>());  // a GLB chunk's padding, a longer file
+      resources[key] = std::move(bytes);
+      buffer["uri"] = key;
+    }
+  }
+  if (auto images = root_.find("images"); images != root_.end())
+    for (std::size_t i = 0; i < images->size(); ++i)
+      if (i < images_.size() && images_[i]) {
+        const std::string key = "quatview-image-" + std::to_string(i);
+        resources[key] = std::move(*images_[i]);
+        (*images)[i]["uri"] = key;
+      }
+  if (auto animations = root_.find("animations"); animations != root_.end())
+    for (auto& animation : *animations) {
+      auto& channels = animation["channels"];
+      nlohmann::json kept = nlohmann::json::array();
+      for (auto& channel : channels)
+        if (channel["target"].contains("node") && channel["target"]["path"] != "pointer") kept.push_back(channel);
+      channels = std::move(kept);
+    }
+  const std::string json = root_.dump();
+  root_ = nlohmann::json();
 
   tinygltf::Model model;
   LoadContext context;
   context.model = &model;
+  context.limits = &options_.limits;
+  context.resources = &resources;
   tinygltf::TinyGLTF gltf;
   gltf.SetImageLoader(&loadImageChecked, &context);
-  gltf.SetFsCallbacks({&fileExists, &tinygltf::ExpandFilePath, &readWholeFile, &tinygltf::WriteWholeFile, &context});
+  gltf.SetFsCallbacks({&resourceExists, &resourceName, &readResource, &writeNothing, &context});
   std::string error, warning;
-  const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &error, &warning, path)
-                         : gltf.LoadASCIIFromFile(&model, &error, &warning, path);
-  LoadedScene loaded;
-  std::istringstream warningLines(warning);
-  for (std::string line; std::getline(warningLines, line);)
-    if (!line.empty()) loaded.warnings.push_back(line);
-  if (!ok || !error.empty()) {
-    if (!context.reason.empty()) throw InputError(path, context.where, context.reason);
-    if (!context.failedFile.empty() && error.find(context.failedFile) != std::string::npos)
-      throw describeFileFailure(path, jsonText, context);
-    throw describeTinygltfError(path, error, jsonText);
+  // tinygltf's own complaints about what the pre-pass accepted (a skin without inverseBindMatrices)
+  // are not failures: only its result is.
+  const bool ok =
+      gltf.LoadASCIIFromString(&model, &error, &warning, json.c_str(), static_cast<unsigned int>(json.size()), "");
+  if (!context.reason.empty()) {
+    refuse("IMAGE_DATA_INVALID", pointerFromDotted(context.where), context.reason);
+    return std::nullopt;
   }
-
-  loaded.scene = SceneBuilder(path, model, loaded.warnings).build();
+  if (!ok) {
+    refuse("QUATVIEW_TINYGLTF", "", "tinygltf could not read it: " + shortened(oneLine(error), 200));
+    return std::nullopt;
+  }
+  LoadedScene loaded;
+  for (const Issue& i : issues_)
+    loaded.warnings.push_back((i.pointer.empty() ? "" : dottedPointer(i.pointer) + ": ") + i.message);
+  try {
+    loaded.scene = SceneBuilder(path_, model, options_.limits, context.decodedImageBytes, loaded.warnings).build();
+  } catch (const InputError& e) {
+    refuse("QUATVIEW_LOAD_ERROR", pointerFromDotted(e.where()), e.reason());
+    return std::nullopt;
+  }
   return loaded;
+}
+
+}  // namespace
+
+LoadedScene loadGltf(const std::string& path, const LoadOptions& options) {
+  Loader loader(path, options);
+  std::optional<LoadedScene> loaded = loader.run();
+  for (const Issue& i : loader.issues())
+    if (i.refuses || (options.strict && i.severity != Severity::Info))
+      throw InputError(path, dottedPointer(i.pointer),
+                       i.message + (i.refuses ? "" : " (--strict refuses " + i.code + ")"));
+  if (!loaded) throw InputError(path, "", "could not be loaded");
+  return std::move(*loaded);
+}
+
+ValidationReport validateGltf(const std::string& path, const LoadOptions& options) {
+  Loader loader(path, options);
+  loader.run();
+  ValidationReport report;
+  report.issues = std::move(loader.issues());
+  return report;
 }
 
 }  // namespace quatview

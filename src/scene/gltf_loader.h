@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/issues.h"
 #include "scene/load_options.h"
 #include "scene/scene.h"
 
@@ -15,6 +16,12 @@ struct LoadedScene {
 };
 
 // Loads `path`. Throws InputError (core/error.h) naming the file, the place in it and the reason.
+// Refuses (InputError naming the place) what the Khronos glTF-Validator calls an error that changes what
+// would be drawn, and with options.strict any warning too; other findings become warnings.
 LoadedScene loadGltf(const std::string& path, const LoadOptions& options = {});
+
+// Everything the pre-pass and the conversion find, the file's warnings included. Throws InputError only
+// when the file cannot be read at all (missing, not a regular file, not glTF, a broken GLB container).
+ValidationReport validateGltf(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace quatview

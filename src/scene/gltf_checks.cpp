@@ -1,0 +1,939 @@
+#include "scene/gltf_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <set>
+
+#include <glm/glm.hpp>
+
+namespace quatview {
+namespace {
+
+using json = nlohmann::json;
+
+// An index path builder: "/meshes/0" + "primitives" -> "/meshes/0/primitives".
+std::string at(const std::string& pointer, const std::string& key) {
+  std::string escaped;
+  for (char c : key) escaped += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return pointer + "/" + escaped;
+}
+std::string at(const std::string& pointer, std::size_t index) { return pointer + "/" + std::to_string(index); }
+
+// A JSON value as the file wrote it, short.
+std::string shown(const json& value) { return shortened(value.dump(), 60); }
+
+const char* kindName(json::value_t t) {
+  switch (t) {
+    case json::value_t::object: return "object";
+    case json::value_t::array: return "array";
+    case json::value_t::string: return "string";
+    case json::value_t::boolean: return "boolean";
+    case json::value_t::null: return "null";
+    default: return "number";
+  }
+}
+
+bool isInteger(const json& v) {
+  if (v.is_number_integer()) return true;
+  if (!v.is_number_float()) return false;
+  const double d = v.get<double>();
+  return std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9007199254740992.0;
+}
+
+// An integer JSON value as a signed 64-bit number, saturated (so a huge value stays huge, never wraps).
+std::int64_t asInt64(const json& v) {
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    return u > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())
+               ? std::numeric_limits<std::int64_t>::max()
+               : static_cast<std::int64_t>(u);
+  }
+  if (v.is_number_integer()) return v.get<std::int64_t>();
+  return static_cast<std::int64_t>(v.get<double>());
+}
+
+std::size_t componentSize(std::int64_t type) {
+  switch (type) {
+    case 5120: case 5121: return 1;
+    case 5122: case 5123: return 2;
+    case 5125: case 5126: return 4;
+    default: return 0;
+  }
+}
+
+std::size_t componentCount(const std::string& type) {
+  if (type == "SCALAR") return 1;
+  if (type == "VEC2") return 2;
+  if (type == "VEC3") return 3;
+  if (type == "VEC4" || type == "MAT2") return 4;
+  if (type == "MAT3") return 9;
+  if (type == "MAT4") return 16;
+  return 0;
+}
+
+class Checker {
+ public:
+  Checker(const json& root, std::vector<Issue>& issues) : root_(root), issues_(issues) {}
+
+  void add(Severity severity, bool refuses, const std::string& code, const std::string& pointer,
+           const std::string& message) {
+    issues_.push_back({severity, code, pointer, message, refuses});
+  }
+  // A validator error that changes what would be drawn: render and view refuse the file.
+  void refuse(const std::string& code, const std::string& pointer, const std::string& message) {
+    add(Severity::Error, true, code, pointer, message);
+  }
+  // A validator error quatview can draw through (e.g. a wrong min/max): reported, not refused.
+  void tolerate(const std::string& code, const std::string& pointer, const std::string& message) {
+    add(Severity::Error, false, code, pointer, message);
+  }
+  void warn(const std::string& code, const std::string& pointer, const std::string& message) {
+    add(Severity::Warning, false, code, pointer, message);
+  }
+
+  // The member `key` of `object` if present and of `kind`; a wrong type is TYPE_MISMATCH.
+  const json* member(const json& object, const std::string& pointer, const char* key, json::value_t kind,
+                     bool required = false) {
+    const auto it = object.find(key);
+    if (it == object.end()) {
+      if (required) refuse("UNDEFINED_PROPERTY", pointer, std::string("property \"") + key + "\" must be defined");
+      return nullptr;
+    }
+    const bool numberWanted = kind == json::value_t::number_float;
+    const bool ok = numberWanted ? it->is_number() : it->type() == kind;
+    if (!ok) {
+      refuse("TYPE_MISMATCH", at(pointer, key), shown(*it) + " is not " + article(kind));
+      return nullptr;
+    }
+    return &*it;
+  }
+  const json* object(const json& o, const std::string& p, const char* key, bool required = false) {
+    return member(o, p, key, json::value_t::object, required);
+  }
+  const json* array(const json& o, const std::string& p, const char* key, bool required = false) {
+    return member(o, p, key, json::value_t::array, required);
+  }
+  const json* string(const json& o, const std::string& p, const char* key, bool required = false) {
+    return member(o, p, key, json::value_t::string, required);
+  }
+  const json* boolean(const json& o, const std::string& p, const char* key) {
+    return member(o, p, key, json::value_t::boolean);
+  }
+  std::optional<double> number(const json& o, const std::string& p, const char* key, double low = -INFINITY,
+                               double high = INFINITY, bool required = false) {
+    const json* v = member(o, p, key, json::value_t::number_float, required);
+    if (!v) return std::nullopt;
+    const double d = v->get<double>();
+    if (!(d >= low && d <= high)) {
+      refuse("VALUE_NOT_IN_RANGE", at(p, key), "value " + shown(*v) + " is out of range");
+      return std::nullopt;
+    }
+    return d;
+  }
+  // A whole number in [low, high].
+  std::optional<std::int64_t> integer(const json& o, const std::string& p, const char* key, std::int64_t low,
+                                      std::int64_t high = std::numeric_limits<std::int64_t>::max(),
+                                      bool required = false) {
+    const json* v = member(o, p, key, json::value_t::number_float, required);
+    if (!v) return std::nullopt;
+    if (!isInteger(*v)) {
+      refuse("TYPE_MISMATCH", at(p, key), shown(*v) + " is not an integer");
+      return std::nullopt;
+    }
+    const std::int64_t i = asInt64(*v);
+    if (i < low || i > high || (v->is_number_unsigned() && i == std::numeric_limits<std::int64_t>::max())) {
+      refuse("VALUE_NOT_IN_RANGE", at(p, key), "value " + shown(*v) + " is out of range");
+      return std::nullopt;
+    }
+    return i;
+  }
+  // An index into the top-level array `target`: INVALID_INDEX when not a non-negative integer,
+  // UNRESOLVED_REFERENCE when past its end.
+  std::optional<std::size_t> indexValue(const json& v, const std::string& pointer, const char* target) {
+    if (!isInteger(v) || asInt64(v) < 0) {
+      refuse("INVALID_INDEX", pointer, shown(v) + " is not a valid index (a non-negative integer)");
+      return std::nullopt;
+    }
+    const auto i = static_cast<std::uint64_t>(asInt64(v));
+    if (i >= size(target)) {  // a huge index saturates in asInt64, so it lands here too
+      refuse("UNRESOLVED_REFERENCE", pointer,
+             "refers to " + std::string(target) + "[" + shown(v) + "], but the file has " +
+                 std::to_string(size(target)) + " " + target);
+      return std::nullopt;
+    }
+    return static_cast<std::size_t>(i);
+  }
+  std::optional<std::size_t> index(const json& o, const std::string& p, const char* key, const char* target,
+                                   bool required = false) {
+    const auto it = o.find(key);
+    if (it == o.end()) {
+      if (required) refuse("UNDEFINED_PROPERTY", p, std::string("property \"") + key + "\" must be defined");
+      return std::nullopt;
+    }
+    return indexValue(*it, at(p, key), target);
+  }
+  // A fixed-length array of numbers.
+  const json* numbers(const json& o, const std::string& p, const char* key, std::size_t length) {
+    const json* a = array(o, p, key);
+    if (!a) return nullptr;
+    if (a->size() != length) {
+      refuse("ARRAY_LENGTH_NOT_IN_LIST", at(p, key),
+             "has " + std::to_string(a->size()) + " elements; " + std::to_string(length) + " expected");
+      return nullptr;
+    }
+    for (std::size_t i = 0; i < a->size(); ++i)
+      if (!(*a)[i].is_number()) {
+        refuse("ARRAY_TYPE_MISMATCH", at(at(p, key), i), shown((*a)[i]) + " is not a number");
+        return nullptr;
+      }
+    return a;
+  }
+  // Top-level array `name`: each element must be an object; `each` checks one.
+  void forEach(const char* name, const std::function<void(const json&, const std::string&, std::size_t)>& each) {
+    const auto it = root_.find(name);
+    if (it == root_.end() || !it->is_array()) return;
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const std::string p = at(at("", name), i);
+      if (!(*it)[i].is_object()) {
+        refuse("TYPE_MISMATCH", p, shown((*it)[i]) + " is not an object");
+        continue;
+      }
+      each((*it)[i], p, i);
+    }
+  }
+  std::size_t size(const char* name) const {
+    const auto it = root_.find(name);
+    return it != root_.end() && it->is_array() ? it->size() : 0;
+  }
+  const json* element(const char* name, std::size_t i) const {
+    const auto it = root_.find(name);
+    if (it == root_.end() || !it->is_array() || i >= it->size() || !(*it)[i].is_object()) return nullptr;
+    return &(*it)[i];
+  }
+  const json& root() const { return root_; }
+
+ private:
+  static std::string article(json::value_t kind) {
+    const std::string name = kindName(kind);
+    return (name[0] == 'a' || name[0] == 'o' ? "an " : "a ") + name;
+  }
+  const json& root_;
+  std::vector<Issue>& issues_;
+};
+
+void checkAsset(Checker& c, bool& supported) {
+  const json& root = c.root();
+  const json* asset = c.object(root, "", "asset", true);
+  supported = asset != nullptr;
+  if (!asset) return;
+  const json* version = c.string(*asset, "/asset", "version", true);
+  if (!version) {
+    supported = false;
+    return;
+  }
+  const auto parse = [](const std::string& text, int& major, int& minor) {
+    char* end = nullptr;
+    const long ma = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '.') return false;
+    const char* minorStart = end + 1;
+    const long mi = std::strtol(minorStart, &end, 10);
+    if (end == minorStart || *end != '\0' || ma < 0 || mi < 0 || ma > 1000 || mi > 1000) return false;
+    major = static_cast<int>(ma);
+    minor = static_cast<int>(mi);
+    return true;
+  };
+  int major = 0, minor = 0;
+  const std::string text = version->get<std::string>();
+  if (!parse(text, major, minor)) {
+    c.refuse("PATTERN_MISMATCH", "/asset/version", shown(*version) + " is not a version MAJOR.MINOR");
+    supported = false;
+    return;
+  }
+  if (major == 1) {
+    c.refuse("UNKNOWN_ASSET_MAJOR_VERSION", "/asset/version",
+             "this is a glTF 1.0 file (version " + shown(*version) + "); quatview reads glTF 2.0 only");
+    supported = false;
+  } else if (major != 2) {
+    c.refuse("UNKNOWN_ASSET_MAJOR_VERSION", "/asset/version",
+             "glTF version " + shown(*version) + " is not 2.x; quatview reads glTF 2.0");
+    supported = false;
+  } else if (minor > 0) {
+    c.warn("UNKNOWN_ASSET_MINOR_VERSION", "/asset/version",
+           "glTF version " + shown(*version) + " is newer than 2.0; read as 2.0");
+  }
+  if (const json* minVersion = c.string(*asset, "/asset", "minVersion")) {
+    int minMajor = 0, minMinor = 0;
+    if (!parse(minVersion->get<std::string>(), minMajor, minMinor)) {
+      c.refuse("PATTERN_MISMATCH", "/asset/minVersion", shown(*minVersion) + " is not a version MAJOR.MINOR");
+    } else if (minMajor != 2) {
+      c.refuse("UNKNOWN_ASSET_MAJOR_VERSION", "/asset/minVersion",
+               "minVersion " + shown(*minVersion) + " is not 2.x; quatview reads glTF 2.0");
+    } else if (supported && (minMajor > major || (minMajor == major && minMinor > minor))) {
+      c.refuse("ASSET_MIN_VERSION_GREATER_THAN_VERSION", "/asset/minVersion",
+               "minVersion " + shown(*minVersion) + " is greater than version " + shown(*version));
+    }
+  }
+}
+
+// glTF 1.0 keeps its top-level collections in objects keyed by id, not arrays.
+bool looksLikeGltf1(const json& root) {
+  for (const char* name : {"meshes", "nodes", "accessors", "bufferViews", "buffers", "materials", "scenes"}) {
+    const auto it = root.find(name);
+    if (it != root.end() && it->is_object()) return true;
+  }
+  return false;
+}
+
+void checkExtensions(Checker& c) {
+  const json& root = c.root();
+  std::set<std::string> used;
+  if (const json* list = c.array(root, "", "extensionsUsed"))
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      if (!(*list)[i].is_string()) {
+        c.refuse("ARRAY_TYPE_MISMATCH", at("/extensionsUsed", i), shown((*list)[i]) + " is not a string");
+        continue;
+      }
+      if (!used.insert((*list)[i].get<std::string>()).second)
+        c.tolerate("DUPLICATE_ELEMENTS", at("/extensionsUsed", i), "duplicate element " + shown((*list)[i]));
+    }
+  if (const json* list = c.array(root, "", "extensionsRequired"))
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::string p = at("/extensionsRequired", i);
+      if (!(*list)[i].is_string()) {
+        c.refuse("ARRAY_TYPE_MISMATCH", p, shown((*list)[i]) + " is not a string");
+        continue;
+      }
+      const std::string name = (*list)[i].get<std::string>();
+      if (!used.count(name))
+        c.refuse("UNUSED_EXTENSION_REQUIRED", p, "extension " + shown((*list)[i]) + " is required but not in extensionsUsed");
+      else if (!isSupportedRequiredExtension(name))
+        c.refuse("QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION", p,
+                 "the file requires " + shown((*list)[i]) + ", which quatview does not support yet");
+    }
+}
+
+void checkBuffers(Checker& c, bool binary, bool hasBinChunk) {
+  c.forEach("buffers", [&](const json& b, const std::string& p, std::size_t i) {
+    c.integer(b, p, "byteLength", 1, std::numeric_limits<std::int64_t>::max(), true);
+    const json* uri = c.string(b, p, "uri");
+    if (!uri && binary && i == 0 && !hasBinChunk)
+      c.refuse("BUFFER_MISSING_GLB_DATA", p, "refers to the GLB's BIN chunk, but the file has none");
+  });
+}
+
+void checkBufferViews(Checker& c) {
+  c.forEach("bufferViews", [&](const json& v, const std::string& p, std::size_t) {
+    const auto buffer = c.index(v, p, "buffer", "buffers", true);
+    const auto offset = c.integer(v, p, "byteOffset", 0).value_or(0);
+    const auto length = c.integer(v, p, "byteLength", 1, std::numeric_limits<std::int64_t>::max(), true);
+    if (const auto stride = c.integer(v, p, "byteStride", 4, 252)) {
+      if (*stride % 4 != 0)
+        c.refuse("VALUE_MULTIPLE_OF", at(p, "byteStride"), "byteStride " + std::to_string(*stride) + " is not a multiple of 4");
+      if (length && *stride > *length)
+        c.refuse("BUFFER_VIEW_TOO_BIG_BYTE_STRIDE", at(p, "byteStride"),
+                 "byteStride " + std::to_string(*stride) + " is greater than byteLength " + std::to_string(*length));
+    }
+    if (const json* target = c.member(v, p, "target", json::value_t::number_float))
+      if (!isInteger(*target) || (asInt64(*target) != 34962 && asInt64(*target) != 34963))
+        c.refuse("INVALID_GL_VALUE", at(p, "target"), "target " + shown(*target) + " is not 34962 or 34963");
+    if (buffer && length) {
+      const json* b = c.element("buffers", *buffer);
+      const auto bl = b ? b->find("byteLength") : json::const_iterator();
+      if (b && bl != b->end() && isInteger(*bl)) {
+        const std::int64_t bufferLength = asInt64(*bl);
+        if (offset > bufferLength || *length > bufferLength - offset)
+          c.refuse("BUFFER_VIEW_TOO_LONG", p,
+                   "bytes " + std::to_string(offset) + " + " + std::to_string(*length) + " do not fit buffers[" +
+                       std::to_string(*buffer) + "] (" + std::to_string(bufferLength) + " bytes)");
+      }
+    }
+  });
+}
+
+struct AccessorShape {
+  std::int64_t componentType = 0;
+  std::size_t components = 0;
+  std::int64_t count = 0;
+  bool valid = false;
+};
+
+void checkAccessors(Checker& c, std::vector<AccessorShape>& shapes) {
+  shapes.assign(c.size("accessors"), {});
+  c.forEach("accessors", [&](const json& a, const std::string& p, std::size_t i) {
+    const auto view = c.index(a, p, "bufferView", "bufferViews");
+    const auto offset = c.integer(a, p, "byteOffset", 0);
+    if (offset && !a.contains("bufferView"))
+      c.refuse("UNSATISFIED_DEPENDENCY", at(p, "byteOffset"), "byteOffset needs a bufferView");
+    const json* ct = c.member(a, p, "componentType", json::value_t::number_float, true);
+    std::int64_t componentType = 0;
+    if (ct) {
+      componentType = isInteger(*ct) ? asInt64(*ct) : 0;
+      if (componentSize(componentType) == 0) {
+        c.refuse("INVALID_GL_VALUE", at(p, "componentType"), "componentType " + shown(*ct) + " is not a glTF component type");
+        componentType = 0;
+      }
+    }
+    const auto count = c.integer(a, p, "count", 1, std::numeric_limits<std::int64_t>::max(), true);
+    const json* type = c.string(a, p, "type", true);
+    const std::size_t components = type ? componentCount(type->get<std::string>()) : 0;
+    if (type && components == 0)
+      c.refuse("VALUE_NOT_IN_LIST", at(p, "type"), shown(*type) + " is not SCALAR, VEC2-4 or MAT2-4");
+    if (const json* normalized = c.boolean(a, p, "normalized"))
+      if (normalized->get<bool>() && (componentType == 5125 || componentType == 5126))
+        c.refuse("ACCESSOR_NORMALIZED_INVALID", at(p, "normalized"), "only (u)byte and (u)short accessors can be normalized");
+    for (const char* bound : {"min", "max"})
+      if (const json* values = c.array(a, p, bound))
+        if (components && values->size() != components)
+          c.tolerate("ARRAY_LENGTH_NOT_IN_LIST", at(p, bound),
+                     "has " + std::to_string(values->size()) + " elements; " + std::to_string(components) + " expected");
+    const std::size_t size = componentSize(componentType);
+    if (!count || !components || !size) return;
+    shapes[i] = {componentType, components, *count, true};
+    const std::size_t elementSize = components * size;
+    if (offset && *offset % static_cast<std::int64_t>(size) != 0)
+      c.refuse("ACCESSOR_OFFSET_ALIGNMENT", at(p, "byteOffset"),
+               "byteOffset " + std::to_string(*offset) + " is not a multiple of the component size " + std::to_string(size));
+    if (view) {
+      const json* v = c.element("bufferViews", *view);
+      if (v) {
+        const auto vo = v->find("byteOffset");
+        const std::int64_t viewOffset = vo != v->end() && isInteger(*vo) ? asInt64(*vo) : 0;
+        const auto vl = v->find("byteLength");
+        const auto vs = v->find("byteStride");
+        const std::int64_t stride = vs != v->end() && isInteger(*vs) ? asInt64(*vs) : 0;
+        const std::int64_t total = viewOffset + offset.value_or(0);
+        if (total % static_cast<std::int64_t>(size) != 0)
+          c.refuse("ACCESSOR_TOTAL_OFFSET_ALIGNMENT", p,
+                   "total byteOffset " + std::to_string(total) + " is not a multiple of the component size " +
+                       std::to_string(size));
+        if (stride > 0 && stride < static_cast<std::int64_t>(elementSize))
+          c.refuse("ACCESSOR_SMALL_BYTESTRIDE", p,
+                   "bufferViews[" + std::to_string(*view) + "].byteStride " + std::to_string(stride) +
+                       " is less than the element size " + std::to_string(elementSize));
+        if (vl != v->end() && isInteger(*vl)) {
+          const std::int64_t viewLength = asInt64(*vl);
+          const std::int64_t step = stride > 0 ? stride : static_cast<std::int64_t>(elementSize);
+          const std::int64_t o = offset.value_or(0);
+          const bool fits = o <= viewLength && static_cast<std::int64_t>(elementSize) <= viewLength - o &&
+                            (*count - 1) <= (viewLength - o - static_cast<std::int64_t>(elementSize)) / step;
+          if (!fits)
+            c.refuse("ACCESSOR_TOO_LONG", p,
+                     "offset " + std::to_string(o) + ", " + std::to_string(*count) + " elements of " +
+                         std::to_string(elementSize) + " bytes (stride " + std::to_string(step) +
+                         ") do not fit bufferViews[" + std::to_string(*view) + "] (" + std::to_string(viewLength) +
+                         " bytes)");
+        }
+      }
+    }
+    if (const json* sparse = c.object(a, p, "sparse")) {
+      const std::string sp = at(p, "sparse");
+      const auto sparseCount = c.integer(*sparse, sp, "count", 1, std::numeric_limits<std::int64_t>::max(), true);
+      if (sparseCount && *sparseCount > *count)
+        c.refuse("ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE", at(sp, "count"),
+                 "sparse count " + std::to_string(*sparseCount) + " is more than the accessor's " + std::to_string(*count));
+      if (const json* indices = c.object(*sparse, sp, "indices", true)) {
+        const std::string ip = at(sp, "indices");
+        c.index(*indices, ip, "bufferView", "bufferViews", true);
+        c.integer(*indices, ip, "byteOffset", 0);
+        if (const auto t = c.integer(*indices, ip, "componentType", 0, 1 << 20, true))
+          if (*t != 5121 && *t != 5123 && *t != 5125)
+            c.refuse("INVALID_GL_VALUE", at(ip, "componentType"),
+                     "componentType " + std::to_string(*t) + " is not 5121, 5123 or 5125");
+      }
+      if (const json* values = c.object(*sparse, sp, "values", true)) {
+        const std::string vp = at(sp, "values");
+        c.index(*values, vp, "bufferView", "bufferViews", true);
+        c.integer(*values, vp, "byteOffset", 0);
+      }
+    }
+  });
+}
+
+void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
+  std::set<std::size_t> indexViews, vertexViews;
+  c.forEach("meshes", [&](const json& m, const std::string& p, std::size_t) {
+    const json* primitives = c.array(m, p, "primitives", true);
+    if (!primitives) return;
+    if (primitives->empty()) c.tolerate("EMPTY_ENTITY", at(p, "primitives"), "a mesh needs at least one primitive");
+    for (std::size_t k = 0; k < primitives->size(); ++k) {
+      const std::string pp = at(at(p, "primitives"), k);
+      const json& prim = (*primitives)[k];
+      if (!prim.is_object()) {
+        c.refuse("TYPE_MISMATCH", pp, shown(prim) + " is not an object");
+        continue;
+      }
+      if (const auto mode = c.integer(prim, pp, "mode", 0, 6)) (void)mode;
+      c.index(prim, pp, "material", "materials");
+      std::int64_t vertexCount = -1;
+      if (const json* attributes = c.object(prim, pp, "attributes", true)) {
+        for (auto it = attributes->begin(); it != attributes->end(); ++it) {
+          const std::string ap = at(at(pp, "attributes"), it.key());
+          const auto accessor = c.indexValue(*it, ap, "accessors");
+          if (!accessor || !shapes[*accessor].valid) continue;
+          const AccessorShape& shape = shapes[*accessor];
+          if (vertexCount < 0) vertexCount = shape.count;
+          else if (shape.count != vertexCount)
+            c.refuse("MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", ap,
+                     "accessors[" + std::to_string(*accessor) + "] has " + std::to_string(shape.count) +
+                         " elements, another attribute " + std::to_string(vertexCount));
+          if (shape.componentType == 5125)
+            c.refuse("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_UNSIGNED_INT", ap, "vertex attributes cannot be UNSIGNED_INT");
+          if (const json* a = c.element("accessors", *accessor)) {
+            const auto bv = a->find("bufferView");
+            if (bv != a->end() && isInteger(*bv)) {
+              vertexViews.insert(static_cast<std::size_t>(asInt64(*bv)));
+              const json* v = c.element("bufferViews", static_cast<std::size_t>(asInt64(*bv)));
+              const auto ao = a->find("byteOffset");
+              const std::int64_t accessorOffset = ao != a->end() && isInteger(*ao) ? asInt64(*ao) : 0;
+              const auto vo = v ? v->find("byteOffset") : json::const_iterator();
+              const std::int64_t viewOffset = v && vo != v->end() && isInteger(*vo) ? asInt64(*vo) : 0;
+              const auto vs = v ? v->find("byteStride") : json::const_iterator();
+              const std::int64_t stride = v && vs != v->end() && isInteger(*vs) ? asInt64(*vs) : 0;
+              if ((accessorOffset + viewOffset) % 4 != 0 || stride % 4 != 0)
+                c.refuse("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap,
+                         "vertex attribute data of accessors[" + std::to_string(*accessor) +
+                             "] is not aligned to 4 bytes");
+            }
+          }
+        }
+      }
+      if (const auto indices = c.index(prim, pp, "indices", "accessors")) {
+        const AccessorShape& shape = shapes[*indices];
+        if (shape.valid && (shape.components != 1 || (shape.componentType != 5121 && shape.componentType != 5123 &&
+                                                       shape.componentType != 5125)))
+          c.refuse("MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT", at(pp, "indices"),
+                   "indices must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
+        if (const json* a = c.element("accessors", *indices)) {
+          const auto bv = a->find("bufferView");
+          if (bv == a->end())
+            c.refuse("QUATVIEW_INDICES_WITHOUT_BUFFER_VIEW", at(pp, "indices"), "index accessors must have a bufferView");
+          else if (isInteger(*bv)) {
+            const auto view = static_cast<std::size_t>(asInt64(*bv));
+            indexViews.insert(view);
+            const json* v = c.element("bufferViews", view);
+            if (v && v->contains("byteStride"))
+              c.refuse("MESH_PRIMITIVE_INDICES_ACCESSOR_WITH_BYTESTRIDE", at(pp, "indices"),
+                       "bufferViews[" + std::to_string(view) + "] of the indices has a byteStride");
+          }
+          if (a->contains("sparse"))
+            c.refuse("QUATVIEW_SPARSE_INDICES", at(pp, "indices"), "index accessors cannot be sparse");
+        }
+      }
+      if (const json* targets = c.array(prim, pp, "targets"))
+        for (std::size_t t = 0; t < targets->size(); ++t) {
+          if (!(*targets)[t].is_object()) {
+            c.refuse("TYPE_MISMATCH", at(at(pp, "targets"), t), shown((*targets)[t]) + " is not an object");
+            continue;
+          }
+          for (auto it = (*targets)[t].begin(); it != (*targets)[t].end(); ++it)
+            c.indexValue(*it, at(at(at(pp, "targets"), t), it.key()), "accessors");
+        }
+    }
+    if (const json* weights = c.array(m, p, "weights"))
+      for (std::size_t w = 0; w < weights->size(); ++w)
+        if (!(*weights)[w].is_number())
+          c.refuse("ARRAY_TYPE_MISMATCH", at(at(p, "weights"), w), shown((*weights)[w]) + " is not a number");
+  });
+}
+
+// A column-major matrix whose last row is (0, 0, 0, 1) and whose upper 3x3 is a rotation times a
+// positive or negative scale along its own axes (columns orthogonal): decomposable into T * R * S.
+bool isTrsDecomposable(const json& m) {
+  glm::dmat4 matrix;
+  for (int i = 0; i < 16; ++i) matrix[i / 4][i % 4] = m[static_cast<std::size_t>(i)].get<double>();
+  const double eps = 1e-5;
+  if (std::abs(matrix[0][3]) > eps || std::abs(matrix[1][3]) > eps || std::abs(matrix[2][3]) > eps ||
+      std::abs(matrix[3][3] - 1.0) > eps)
+    return false;
+  const glm::dvec3 x(matrix[0]), y(matrix[1]), z(matrix[2]);
+  const double lx = glm::length(x), ly = glm::length(y), lz = glm::length(z);
+  if (lx == 0 || ly == 0 || lz == 0) return true;  // a zero scale hides the object: still TRS
+  const double xy = std::abs(glm::dot(x, y)) / (lx * ly), yz = std::abs(glm::dot(y, z)) / (ly * lz),
+               zx = std::abs(glm::dot(z, x)) / (lz * lx);
+  return xy < 1e-4 && yz < 1e-4 && zx < 1e-4;
+}
+
+void checkNodes(Checker& c) {
+  const std::size_t count = c.size("nodes");
+  std::vector<long> parent(count, -1);
+  c.forEach("nodes", [&](const json& n, const std::string& p, std::size_t i) {
+    c.index(n, p, "mesh", "meshes");
+    c.index(n, p, "camera", "cameras");
+    if (c.index(n, p, "skin", "skins") && !n.contains("mesh"))
+      c.tolerate("UNSATISFIED_DEPENDENCY", at(p, "skin"), "a skin needs a mesh on the same node");
+    const json* matrix = c.numbers(n, p, "matrix", 16);
+    const json* t = c.numbers(n, p, "translation", 3);
+    const json* r = c.numbers(n, p, "rotation", 4);
+    const json* s = c.numbers(n, p, "scale", 3);
+    if (matrix && (n.contains("translation") || n.contains("rotation") || n.contains("scale")))
+      c.refuse("NODE_MATRIX_TRS", at(p, "matrix"), "a node has either a matrix or translation/rotation/scale, not both");
+    else if (matrix && !isTrsDecomposable(*matrix))
+      c.refuse("NODE_MATRIX_NON_TRS", at(p, "matrix"), "the matrix is not decomposable into translation, rotation and scale");
+    (void)t;
+    (void)s;
+    if (r) {
+      double norm = 0;
+      for (const json& v : *r) norm += v.get<double>() * v.get<double>();
+      norm = std::sqrt(norm);
+      if (norm == 0) c.refuse("ROTATION_NON_UNIT", at(p, "rotation"), "is a zero quaternion");
+      else if (std::abs(norm - 1.0) > 5e-4)
+        c.tolerate("ROTATION_NON_UNIT", at(p, "rotation"), "is not a unit quaternion; normalised");
+    }
+    if (const json* children = c.array(n, p, "children"))
+      for (std::size_t k = 0; k < children->size(); ++k) {
+        const auto child = c.indexValue((*children)[k], at(at(p, "children"), k), "nodes");
+        if (!child) continue;
+        if (parent[*child] >= 0)
+          c.refuse(parent[*child] == static_cast<long>(i) ? "DUPLICATE_ELEMENTS" : "NODE_PARENT_OVERRIDE",
+                   at(at(p, "children"), k), "node " + std::to_string(*child) + " has more than one parent");
+        else
+          parent[*child] = static_cast<long>(i);
+      }
+    if (const json* weights = c.array(n, p, "weights"))
+      for (std::size_t w = 0; w < weights->size(); ++w)
+        if (!(*weights)[w].is_number())
+          c.refuse("ARRAY_TYPE_MISMATCH", at(at(p, "weights"), w), shown((*weights)[w]) + " is not a number");
+  });
+  // Loops: follow parents from every node; a walk longer than the node count is a cycle.
+  std::vector<char> state(count, 0);  // 0 unvisited, 1 on the current walk, 2 done
+  for (std::size_t start = 0; start < count; ++start) {
+    std::vector<std::size_t> walk;
+    long n = static_cast<long>(start);
+    while (n >= 0 && state[static_cast<std::size_t>(n)] == 0) {
+      state[static_cast<std::size_t>(n)] = 1;
+      walk.push_back(static_cast<std::size_t>(n));
+      n = parent[static_cast<std::size_t>(n)];
+    }
+    if (n >= 0 && state[static_cast<std::size_t>(n)] == 1)
+      c.refuse("NODE_LOOP", at("/nodes", static_cast<std::size_t>(n)), "node " + std::to_string(n) + " is its own ancestor (a cycle)");
+    for (std::size_t w : walk) state[w] = 2;
+  }
+  c.forEach("scenes", [&](const json& s, const std::string& p, std::size_t) {
+    if (const json* nodes = c.array(s, p, "nodes"))
+      for (std::size_t k = 0; k < nodes->size(); ++k) {
+        const auto node = c.indexValue((*nodes)[k], at(at(p, "nodes"), k), "nodes");
+        if (node && parent[*node] >= 0)
+          c.refuse("SCENE_NON_ROOT_NODE", at(at(p, "nodes"), k), "node " + std::to_string(*node) + " is not a root node");
+      }
+  });
+  c.index(c.root(), "", "scene", "scenes");
+}
+
+void checkTextureInfo(Checker& c, const json& o, const std::string& p, const char* key) {
+  const json* info = c.object(o, p, key);
+  if (!info) return;
+  const std::string ip = at(p, key);
+  c.index(*info, ip, "index", "textures", true);
+  c.integer(*info, ip, "texCoord", 0, 1 << 20);
+  c.number(*info, ip, "scale");
+  c.number(*info, ip, "strength", 0, 1);
+}
+
+void checkMaterials(Checker& c) {
+  c.forEach("materials", [&](const json& m, const std::string& p, std::size_t) {
+    if (const json* pbr = c.object(m, p, "pbrMetallicRoughness")) {
+      const std::string pp = at(p, "pbrMetallicRoughness");
+      if (const json* factor = c.numbers(*pbr, pp, "baseColorFactor", 4))
+        for (std::size_t i = 0; i < 4; ++i)
+          if (!((*factor)[i].get<double>() >= 0 && (*factor)[i].get<double>() <= 1))
+            c.refuse("VALUE_NOT_IN_RANGE", at(at(pp, "baseColorFactor"), i), "value " + shown((*factor)[i]) + " is out of range");
+      checkTextureInfo(c, *pbr, pp, "baseColorTexture");
+      checkTextureInfo(c, *pbr, pp, "metallicRoughnessTexture");
+      c.number(*pbr, pp, "metallicFactor", 0, 1);
+      c.number(*pbr, pp, "roughnessFactor", 0, 1);
+    }
+    checkTextureInfo(c, m, p, "normalTexture");
+    checkTextureInfo(c, m, p, "occlusionTexture");
+    checkTextureInfo(c, m, p, "emissiveTexture");
+    c.numbers(m, p, "emissiveFactor", 3);
+    if (const json* mode = c.string(m, p, "alphaMode")) {
+      const std::string v = mode->get<std::string>();
+      if (v != "OPAQUE" && v != "MASK" && v != "BLEND")
+        c.refuse("VALUE_NOT_IN_LIST", at(p, "alphaMode"), shown(*mode) + " is not OPAQUE, MASK or BLEND");
+    }
+    c.number(m, p, "alphaCutoff", 0);
+    c.boolean(m, p, "doubleSided");
+  });
+}
+
+void checkTexturesImagesSamplers(Checker& c) {
+  c.forEach("samplers", [&](const json& s, const std::string& p, std::size_t) {
+    const auto gl = [&](const char* key, std::initializer_list<std::int64_t> allowed) {
+      if (const auto v = c.integer(s, p, key, std::numeric_limits<std::int64_t>::min()))
+        if (std::find(allowed.begin(), allowed.end(), *v) == allowed.end())
+          c.refuse("INVALID_GL_VALUE", at(p, key), std::string(key) + " " + std::to_string(*v) + " is not a valid value");
+    };
+    gl("magFilter", {9728, 9729});
+    gl("minFilter", {9728, 9729, 9984, 9985, 9986, 9987});
+    gl("wrapS", {33071, 33648, 10497});
+    gl("wrapT", {33071, 33648, 10497});
+  });
+  c.forEach("textures", [&](const json& t, const std::string& p, std::size_t) {
+    c.index(t, p, "sampler", "samplers");
+    if (const auto source = c.index(t, p, "source", "images"))
+      if (const json* image = c.element("images", *source)) {
+        const auto mime = image->find("mimeType");
+        if (mime != image->end() && mime->is_string() && *mime != "image/png" && *mime != "image/jpeg")
+          c.refuse("TEXTURE_INVALID_IMAGE_MIME_TYPE", at(p, "source"),
+                   "images[" + std::to_string(*source) + "] has MIME type " + shown(*mime) +
+                       "; a texture source must be image/png or image/jpeg");
+      }
+  });
+  c.forEach("images", [&](const json& im, const std::string& p, std::size_t) {
+    const json* uri = c.string(im, p, "uri");
+    const auto view = c.index(im, p, "bufferView", "bufferViews");
+    const json* mime = c.string(im, p, "mimeType");
+    if (uri && im.contains("bufferView"))
+      c.refuse("ONE_OF_MISMATCH", p, "an image has either a uri or a bufferView, not both");
+    if (!uri && !im.contains("bufferView")) c.refuse("ONE_OF_MISMATCH", p, "an image needs a uri or a bufferView");
+    if (view && !mime) c.refuse("UNSATISFIED_DEPENDENCY", p, "an image in a bufferView needs a mimeType");
+    if (mime) {
+      const std::string m = mime->get<std::string>();
+      if (m != "image/png" && m != "image/jpeg")
+        c.warn("VALUE_NOT_IN_LIST", at(p, "mimeType"), shown(*mime) + " is not image/png or image/jpeg");
+    }
+  });
+}
+
+void checkCamerasSkinsAnimations(Checker& c) {
+  c.forEach("cameras", [&](const json& cam, const std::string& p, std::size_t) {
+    const json* type = c.string(cam, p, "type", true);
+    if (!type) return;
+    const std::string t = type->get<std::string>();
+    if (t == "perspective") {
+      if (const json* persp = c.object(cam, p, "perspective", true)) {
+        const std::string pp = at(p, "perspective");
+        c.number(*persp, pp, "yfov", std::numeric_limits<double>::min(), INFINITY, true);
+        const auto znear = c.number(*persp, pp, "znear", std::numeric_limits<double>::min(), INFINITY, true);
+        const auto zfar = c.number(*persp, pp, "zfar", std::numeric_limits<double>::min());
+        if (znear && zfar && *zfar <= *znear)
+          c.refuse("CAMERA_ZFAR_LEQUAL_ZNEAR", at(pp, "zfar"), "zfar must be greater than znear");
+        c.number(*persp, pp, "aspectRatio", std::numeric_limits<double>::min());
+      }
+    } else if (t == "orthographic") {
+      if (const json* ortho = c.object(cam, p, "orthographic", true)) {
+        const std::string op = at(p, "orthographic");
+        for (const char* key : {"xmag", "ymag"})
+          if (const auto v = c.number(*ortho, op, key, -INFINITY, INFINITY, true))
+            if (*v == 0) c.refuse("CAMERA_XMAG_YMAG_ZERO", at(op, key), "xmag and ymag must not be zero");
+        const auto znear = c.number(*ortho, op, "znear", 0, INFINITY, true);
+        const auto zfar = c.number(*ortho, op, "zfar", std::numeric_limits<double>::min(), INFINITY, true);
+        if (znear && zfar && *zfar <= *znear)
+          c.refuse("CAMERA_ZFAR_LEQUAL_ZNEAR", at(op, "zfar"), "zfar must be greater than znear");
+      }
+    } else {
+      c.refuse("VALUE_NOT_IN_LIST", at(p, "type"), shown(*type) + " is not perspective or orthographic");
+    }
+  });
+  c.forEach("skins", [&](const json& s, const std::string& p, std::size_t) {
+    c.index(s, p, "inverseBindMatrices", "accessors");
+    c.index(s, p, "skeleton", "nodes");
+    if (const json* joints = c.array(s, p, "joints", true))
+      for (std::size_t k = 0; k < joints->size(); ++k) c.indexValue((*joints)[k], at(at(p, "joints"), k), "nodes");
+  });
+  c.forEach("animations", [&](const json& a, const std::string& p, std::size_t) {
+    const json* samplers = c.array(a, p, "samplers", true);
+    const std::size_t samplerCount = samplers ? samplers->size() : 0;
+    if (samplers)
+      for (std::size_t k = 0; k < samplers->size(); ++k) {
+        const std::string sp = at(at(p, "samplers"), k);
+        const json& sampler = (*samplers)[k];
+        if (!sampler.is_object()) {
+          c.refuse("TYPE_MISMATCH", sp, shown(sampler) + " is not an object");
+          continue;
+        }
+        c.index(sampler, sp, "input", "accessors", true);
+        c.index(sampler, sp, "output", "accessors", true);
+        if (const json* interpolation = c.string(sampler, sp, "interpolation")) {
+          const std::string v = interpolation->get<std::string>();
+          if (v != "LINEAR" && v != "STEP" && v != "CUBICSPLINE")
+            c.refuse("VALUE_NOT_IN_LIST", at(sp, "interpolation"), shown(*interpolation) + " is not LINEAR, STEP or CUBICSPLINE");
+        }
+      }
+    if (const json* channels = c.array(a, p, "channels", true))
+      for (std::size_t k = 0; k < channels->size(); ++k) {
+        const std::string cp = at(at(p, "channels"), k);
+        const json& channel = (*channels)[k];
+        if (!channel.is_object()) {
+          c.refuse("TYPE_MISMATCH", cp, shown(channel) + " is not an object");
+          continue;
+        }
+        if (const json* sampler = channel.contains("sampler") ? &channel["sampler"] : nullptr) {
+          if (!isInteger(*sampler) || asInt64(*sampler) < 0)
+            c.refuse("INVALID_INDEX", at(cp, "sampler"), shown(*sampler) + " is not a valid index");
+          else if (static_cast<std::uint64_t>(asInt64(*sampler)) >= samplerCount)
+            c.refuse("UNRESOLVED_REFERENCE", at(cp, "sampler"),
+                     "refers to samplers[" + shown(*sampler) + "] of this animation, which has " +
+                         std::to_string(samplerCount));
+        } else {
+          c.refuse("UNDEFINED_PROPERTY", cp, "property \"sampler\" must be defined");
+        }
+        if (const json* target = c.object(channel, cp, "target", true)) {
+          const std::string tp = at(cp, "target");
+          c.index(*target, tp, "node", "nodes");
+          if (const json* path = c.string(*target, tp, "path", true)) {
+            const std::string v = path->get<std::string>();
+            if (v != "translation" && v != "rotation" && v != "scale" && v != "weights" && v != "pointer")
+              c.refuse("VALUE_NOT_IN_LIST", at(tp, "path"), shown(*path) + " is not translation, rotation, scale or weights");
+          }
+        }
+      }
+  });
+}
+
+}  // namespace
+
+bool isSupportedRequiredExtension(const std::string& name) {
+  // Extensions whose meaning the loader implements; anything else required cannot be drawn right.
+  return name == "KHR_mesh_quantization";
+}
+
+void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<Issue>& issues) {
+  Checker c(root, issues);
+  if (looksLikeGltf1(root)) {
+    c.refuse("UNKNOWN_ASSET_MAJOR_VERSION", "",
+             "this is a glTF 1.0 file (its collections are objects, not arrays); quatview reads glTF 2.0 only");
+    return;
+  }
+  bool supported = true;
+  checkAsset(c, supported);
+  if (!supported) return;  // another format: its other properties mean something else
+  for (const char* name : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
+                           "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
+    const json* a = c.array(root, "", name);
+    if (a && a->empty()) c.tolerate("EMPTY_ENTITY", at("", name), std::string(name) + " is an empty array");
+  }
+  checkExtensions(c);
+  checkBuffers(c, binary, hasBinChunk);
+  checkBufferViews(c);
+  std::vector<AccessorShape> shapes;
+  checkAccessors(c, shapes);
+  checkMeshes(c, shapes);
+  checkNodes(c);
+  checkMaterials(c);
+  checkTexturesImagesSamplers(c);
+  checkCamerasSkinsAnimations(c);
+}
+
+namespace {
+
+// The image format its first bytes show: "image/png", "image/jpeg", ... or "" when not recognised.
+std::string sniffImage(const Bytes& b) {
+  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (b.size() >= 8 && std::memcmp(b.data(), png, 8) == 0) return "image/png";
+  if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) return "image/jpeg";
+  if (b.size() >= 12 && std::memcmp(b.data(), "RIFF", 4) == 0 && std::memcmp(b.data() + 8, "WEBP", 4) == 0)
+    return "image/webp";
+  if (b.size() >= 12 && std::memcmp(b.data() + 4, "ftypavif", 8) == 0) return "image/avif";
+  if (b.size() >= 12 && std::memcmp(b.data(), "\xABKTX 20\xBB", 8) == 0) return "image/ktx2";
+  return "";
+}
+
+std::uint32_t readIndex(const unsigned char* p, std::int64_t type) {
+  switch (type) {
+    case 5121: return *p;
+    case 5123: return static_cast<std::uint32_t>(p[0] | p[1] << 8);
+    default:
+      return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+             static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+  }
+}
+
+}  // namespace
+
+void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffers,
+               const std::vector<std::optional<Bytes>>& images, std::vector<Issue>& issues) {
+  Checker c(root, issues);
+  c.forEach("buffers", [&](const json& b, const std::string& p, std::size_t i) {
+    const auto length = b.find("byteLength");
+    if (i >= buffers.size() || !buffers[i] || length == b.end() || !isInteger(*length)) return;
+    const auto declared = static_cast<std::uint64_t>(asInt64(*length));
+    if (buffers[i]->size() < declared)
+      c.refuse("BUFFER_BYTE_LENGTH_MISMATCH", at(p, "byteLength"),
+               "the data has " + std::to_string(buffers[i]->size()) + " bytes, less than the declared " + shown(*length));
+    else if (buffers[i]->size() > declared + 3 && !b.contains("uri"))
+      c.warn("BUFFER_GLB_CHUNK_TOO_BIG", p,
+             "the BIN chunk has " + std::to_string(buffers[i]->size() - declared) + " bytes more than byteLength");
+  });
+  // The bytes of bufferViews[v], if it lies inside data that was read.
+  const auto viewBytes = [&](std::size_t v, std::size_t& size) -> const unsigned char* {
+    const json* view = c.element("bufferViews", v);
+    if (!view) return nullptr;
+    const auto b = view->find("buffer"), o = view->find("byteOffset"), l = view->find("byteLength");
+    if (b == view->end() || !isInteger(*b) || l == view->end() || !isInteger(*l)) return nullptr;
+    const auto bi = static_cast<std::size_t>(asInt64(*b));
+    const std::int64_t offset = o != view->end() && isInteger(*o) ? asInt64(*o) : 0, length = asInt64(*l);
+    if (bi >= buffers.size() || !buffers[bi] || offset < 0 || length < 0 ||
+        static_cast<std::uint64_t>(offset) + static_cast<std::uint64_t>(length) > buffers[bi]->size())
+      return nullptr;
+    size = static_cast<std::size_t>(length);
+    return buffers[bi]->data() + offset;
+  };
+  c.forEach("accessors", [&](const json& a, const std::string& p, std::size_t) {
+    const auto sparse = a.find("sparse");
+    const auto countIt = a.find("count");
+    if (sparse == a.end() || !sparse->is_object() || countIt == a.end() || !isInteger(*countIt)) return;
+    const auto n = sparse->find("count");
+    const auto indices = sparse->find("indices");
+    if (n == sparse->end() || !isInteger(*n) || indices == sparse->end() || !indices->is_object()) return;
+    const auto bv = indices->find("bufferView"), ct = indices->find("componentType"), bo = indices->find("byteOffset");
+    if (bv == indices->end() || !isInteger(*bv) || ct == indices->end() || !isInteger(*ct)) return;
+    const std::int64_t type = asInt64(*ct);
+    const std::size_t size = componentSize(type);
+    if (size == 0 || (size == 4 && type != 5125)) return;
+    std::size_t viewSize = 0;
+    const unsigned char* data = viewBytes(static_cast<std::size_t>(asInt64(*bv)), viewSize);
+    const std::int64_t offset = bo != indices->end() && isInteger(*bo) ? asInt64(*bo) : 0;
+    const std::int64_t count = asInt64(*n);
+    if (!data || offset < 0 || count < 1 ||
+        static_cast<std::uint64_t>(offset) + static_cast<std::uint64_t>(count) * size > viewSize)
+      return;  // the structural checks report what does not fit
+    const std::int64_t elements = asInt64(*countIt);
+    const std::string ip = at(at(p, "sparse"), "indices");
+    std::int64_t previous = -1;
+    for (std::int64_t i = 0; i < count; ++i) {
+      const std::int64_t value = readIndex(data + offset + i * static_cast<std::int64_t>(size), type);
+      if (value <= previous) {
+        c.refuse("ACCESSOR_SPARSE_INDICES_NON_INCREASING", ip,
+                 "element " + std::to_string(i) + " (" + std::to_string(value) + ") is not greater than the previous (" +
+                     std::to_string(previous) + ")");
+        return;
+      }
+      if (value >= elements) {
+        c.refuse("ACCESSOR_SPARSE_INDEX_OOB", ip,
+                 "element " + std::to_string(i) + " (" + std::to_string(value) + ") is not less than the accessor's count " +
+                     std::to_string(elements));
+        return;
+      }
+      previous = value;
+    }
+  });
+  c.forEach("images", [&](const json& im, const std::string& p, std::size_t i) {
+    const Bytes* bytes = i < images.size() && images[i] ? &*images[i] : nullptr;
+    Bytes fromView;
+    if (!bytes) {
+      const auto bv = im.find("bufferView");
+      if (bv == im.end() || !isInteger(*bv)) return;
+      std::size_t size = 0;
+      const unsigned char* data = viewBytes(static_cast<std::size_t>(asInt64(*bv)), size);
+      if (!data) return;
+      fromView.assign(data, data + std::min<std::size_t>(size, 16));
+      bytes = &fromView;
+    }
+    const std::string found = sniffImage(*bytes);
+    const auto mime = im.find("mimeType");
+    if (found.empty()) {
+      c.warn("IMAGE_UNRECOGNIZED_FORMAT", p, "the image format is not recognised; the image is not drawn");
+    } else if (mime != im.end() && mime->is_string() && *mime != found) {
+      c.refuse("IMAGE_MIME_TYPE_INVALID", p,
+               "the data is " + found + " but mimeType says " + shown(*mime));
+    } else if (found != "image/png" && found != "image/jpeg") {
+      c.refuse("IMAGE_NON_ENABLED_MIME_TYPE", p, found + " images need an extension quatview does not support");
+    }
+  });
+}
+
+}  // namespace quatview

@@ -1,0 +1,27 @@
+#pragma once
+// The loader's pre-pass: the Khronos glTF-Validator's rules for what quatview reads, checked on the JSON
+// document (and then on the bytes of its buffers and images) before tinygltf sees anything. Private to
+// the scene module: everything outside it sees only Issues.
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/issues.h"
+#include "scene/model_source.h"
+
+namespace quatview {
+
+// Checks the structure: JSON types, required properties, ranges, references, versions, extensions,
+// buffer views and accessors against each other, nodes (matrix vs TRS, loops, parents), GLB rules.
+void checkDocument(const nlohmann::json& root, bool binary, bool hasBinChunk, std::vector<Issue>& issues);
+
+// Checks what needs the data: buffer sizes, sparse indices, index ranges, image formats against their
+// MIME types. `buffers[i]`/`images[i]` are the bytes of buffers[i]/images[i] where they could be read.
+void checkData(const nlohmann::json& root, const std::vector<std::optional<Bytes>>& buffers,
+               const std::vector<std::optional<Bytes>>& images, std::vector<Issue>& issues);
+
+// Extensions quatview can draw a file correctly with when a file requires them.
+bool isSupportedRequiredExtension(const std::string& name);
+
+}  // namespace quatview

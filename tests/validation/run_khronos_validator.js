@@ -63,8 +63,9 @@ async function main() {
     }
   }
   const out = files.length === 1 ? reports[files[0]] : reports;
+  // exitCode, not exit(): exit() would cut off output still queued for a pipe.
   process.stdout.write(JSON.stringify(out, null, 2) + '\n');
-  process.exit(failed ? 3 : 0);
+  process.exitCode = failed ? 3 : 0;
 }
 
 main();

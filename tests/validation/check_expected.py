@@ -160,7 +160,8 @@ def main(argv=None):
                 problems.append("    + " + m)
     for p in problems:
         print(p)
-    print("check_expected: %d files, %d differences from the record" % (len(files), len(problems)))
+    differing = len({p.split(":")[0] for p in problems if not p.startswith(" ")})
+    print("check_expected: %d files, %d differ from the record" % (len(files), differing))
     return 1 if problems else 0
 
 

@@ -119,7 +119,8 @@ def check_validate(binary, path, entry, timeout):
             if not any(pointer_matches(p, q) for q in ours):
                 codes = sorted({m["code"] for m in entry["messages"] if m["severity"] == 0 and m["pointer"] == p})
                 problems.append("(b) no quatview error at or around %s (%s); quatview's: %s"
-                                % (p or '""', ", ".join(codes), ", ".join(sorted(set(ours))) or "none"))
+                                % (p or '""', ", ".join(codes),
+                                   ", ".join(sorted({q or '""' for q in ours})) or "none"))
     summary = "exit %s, %dE %dW" % (code, len(errors), len(warnings))
     return problems, summary
 

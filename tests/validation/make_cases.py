@@ -748,26 +748,33 @@ def build_all():
     return out
 
 
-def verdict_text(entry):
-    """'valid' or the error codes (and warnings) of one expected.json entry, for the table."""
+def verdict_text(entry, pointers=False):
+    """'valid' or the error codes (and warnings) of one expected.json entry, for the tables.
+
+    With pointers, each error code is followed by the validator's pointer(s) for it."""
     if entry is None:
         return "(not recorded)"
-    errors = sorted({m["code"] for m in entry["messages"] if m["severity"] == 0})
+    if not pointers:
+        errors = sorted({m["code"] for m in entry["messages"] if m["severity"] == 0})
+    else:
+        where = {}
+        for m in entry["messages"]:
+            if m["severity"] == 0:
+                where.setdefault(m["code"], set()).add(m["pointer"] or '""')
+        errors = ["%s at `%s`" % (code, "`, `".join(sorted(ps))) for code, ps in sorted(where.items())]
     warnings = sorted({m["code"] for m in entry["messages"] if m["severity"] == 1})
-    text = "**error**: " + ", ".join(errors) if errors else "valid"
+    text = "**error**: " + "; ".join(errors) if errors else "valid"
     if warnings:
-        text += "; warning: " + ", ".join(warnings)
+        text += " (warning: " + ", ".join(warnings) + ")"
     return text
 
 
 def case_table(expected):
-    rows = ["| file | the one point it makes | where | validator verdict |",
-            "| ---- | ---------------------- | ----- | ----------------- |"]
-    for name, point, where, _fn in CASES:
+    rows = ["| file | the one point it makes | Khronos validator: errors at their JSON pointers |",
+            "| ---- | ---------------------- | ------------------------------------------------ |"]
+    for name, point, _where, _fn in CASES:
         entry = expected.get(name) if expected else None
-        rows.append("| `%s` | %s | %s | %s |" % (name, point.replace("|", "\\|"),
-                                                  "`%s`" % where if where else "",
-                                                  verdict_text(entry)))
+        rows.append("| `%s` | %s | %s |" % (name, point.replace("|", "\\|"), verdict_text(entry, pointers=True)))
     return "\n".join(rows) + "\n"
 
 

@@ -113,3 +113,11 @@ quatview_sequence_test(keyframes 7 ARGS --keyframes ${CMAKE_CURRENT_SOURCE_DIR}/
                        FIRST_ARGS --orientation 1,0,0,0 LAST_ARGS --axis-angle 0,1,0,120)
 quatview_sequence_test(turntable 12 ARGS --turntable 12 --axis 1,1,0 --axis-angle 0,1,0,30
                        FIRST_ARGS --axis-angle 0,1,0,30)
+
+# glTF validity as the Khronos glTF-Validator sees it (tests/validation/README.md): the committed corpus
+# is what its generator writes, and quatview agrees with the validator's recorded verdicts.
+add_test(NAME validation.corpus_is_generated
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/validation_corpus -P ${CMAKE_CURRENT_SOURCE_DIR}/validation/same_corpus.cmake)
+add_test(NAME validation.agrees_with_khronos
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/validation/compare_quatview.py $<TARGET_FILE:quatview>)

@@ -57,9 +57,12 @@ std::int64_t asInt64(const json& v) {
 
 std::size_t componentSize(std::int64_t type) {
   switch (type) {
-    case 5120: case 5121: return 1;
-    case 5122: case 5123: return 2;
-    case 5125: case 5126: return 4;
+    case 5120:
+    case 5121: return 1;
+    case 5122:
+    case 5123: return 2;
+    case 5125:
+    case 5126: return 4;
     default: return 0;
   }
 }
@@ -308,7 +311,8 @@ void checkExtensions(Checker& c) {
       }
       const std::string name = (*list)[i].get<std::string>();
       if (!used.count(name))
-        c.refuse("UNUSED_EXTENSION_REQUIRED", p, "extension " + shown((*list)[i]) + " is required but not in extensionsUsed");
+        c.refuse("UNUSED_EXTENSION_REQUIRED", p,
+                 "extension " + shown((*list)[i]) + " is required but not in extensionsUsed");
       else if (!isSupportedRequiredExtension(name))
         c.refuse("QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION", p,
                  "the file requires " + shown((*list)[i]) + ", which quatview does not support yet");
@@ -331,7 +335,8 @@ void checkBufferViews(Checker& c) {
     const auto length = c.integer(v, p, "byteLength", 1, std::numeric_limits<std::int64_t>::max(), true);
     if (const auto stride = c.integer(v, p, "byteStride", 4, 252)) {
       if (*stride % 4 != 0)
-        c.refuse("VALUE_MULTIPLE_OF", at(p, "byteStride"), "byteStride " + std::to_string(*stride) + " is not a multiple of 4");
+        c.refuse("VALUE_MULTIPLE_OF", at(p, "byteStride"),
+                 "byteStride " + std::to_string(*stride) + " is not a multiple of 4");
       if (length && *stride > *length)
         c.refuse("BUFFER_VIEW_TOO_BIG_BYTE_STRIDE", at(p, "byteStride"),
                  "byteStride " + std::to_string(*stride) + " is greater than byteLength " + std::to_string(*length));
@@ -372,7 +377,8 @@ void checkAccessors(Checker& c, std::vector<AccessorShape>& shapes) {
     if (ct) {
       componentType = isInteger(*ct) ? asInt64(*ct) : 0;
       if (componentSize(componentType) == 0) {
-        c.refuse("INVALID_GL_VALUE", at(p, "componentType"), "componentType " + shown(*ct) + " is not a glTF component type");
+        c.refuse("INVALID_GL_VALUE", at(p, "componentType"),
+                 "componentType " + shown(*ct) + " is not a glTF component type");
         componentType = 0;
       }
     }
@@ -383,19 +389,22 @@ void checkAccessors(Checker& c, std::vector<AccessorShape>& shapes) {
       c.refuse("VALUE_NOT_IN_LIST", at(p, "type"), shown(*type) + " is not SCALAR, VEC2-4 or MAT2-4");
     if (const json* normalized = c.boolean(a, p, "normalized"))
       if (normalized->get<bool>() && (componentType == 5125 || componentType == 5126))
-        c.refuse("ACCESSOR_NORMALIZED_INVALID", at(p, "normalized"), "only (u)byte and (u)short accessors can be normalized");
+        c.refuse("ACCESSOR_NORMALIZED_INVALID", at(p, "normalized"),
+                 "only (u)byte and (u)short accessors can be normalized");
     for (const char* bound : {"min", "max"})
       if (const json* values = c.array(a, p, bound))
         if (components && values->size() != components)
-          c.tolerate("ARRAY_LENGTH_NOT_IN_LIST", at(p, bound),
-                     "has " + std::to_string(values->size()) + " elements; " + std::to_string(components) + " expected");
+          c.tolerate(
+              "ARRAY_LENGTH_NOT_IN_LIST", at(p, bound),
+              "has " + std::to_string(values->size()) + " elements; " + std::to_string(components) + " expected");
     const std::size_t size = componentSize(componentType);
     if (!count || !components || !size) return;
     shapes[i] = {componentType, components, *count, true};
     const std::size_t elementSize = components * size;
     if (offset && *offset % static_cast<std::int64_t>(size) != 0)
-      c.refuse("ACCESSOR_OFFSET_ALIGNMENT", at(p, "byteOffset"),
-               "byteOffset " + std::to_string(*offset) + " is not a multiple of the component size " + std::to_string(size));
+      c.refuse(
+          "ACCESSOR_OFFSET_ALIGNMENT", at(p, "byteOffset"),
+          "byteOffset " + std::to_string(*offset) + " is not a multiple of the component size " + std::to_string(size));
     if (view) {
       const json* v = c.element("bufferViews", *view);
       if (v) {
@@ -432,8 +441,9 @@ void checkAccessors(Checker& c, std::vector<AccessorShape>& shapes) {
       const std::string sp = at(p, "sparse");
       const auto sparseCount = c.integer(*sparse, sp, "count", 1, std::numeric_limits<std::int64_t>::max(), true);
       if (sparseCount && *sparseCount > *count)
-        c.refuse("ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE", at(sp, "count"),
-                 "sparse count " + std::to_string(*sparseCount) + " is more than the accessor's " + std::to_string(*count));
+        c.refuse(
+            "ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE", at(sp, "count"),
+            "sparse count " + std::to_string(*sparseCount) + " is more than the accessor's " + std::to_string(*count));
       if (const json* indices = c.object(*sparse, sp, "indices", true)) {
         const std::string ip = at(sp, "indices");
         c.index(*indices, ip, "bufferView", "bufferViews", true);
@@ -474,7 +484,8 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
           const auto accessor = c.indexValue(*it, ap, "accessors");
           if (!accessor || !shapes[*accessor].valid) continue;
           const AccessorShape& shape = shapes[*accessor];
-          if (vertexCount < 0) vertexCount = shape.count;
+          if (vertexCount < 0)
+            vertexCount = shape.count;
           else if (shape.count != vertexCount)
             c.refuse("MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", ap,
                      "accessors[" + std::to_string(*accessor) + "] has " + std::to_string(shape.count) +
@@ -493,9 +504,9 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
               const auto vs = v ? v->find("byteStride") : json::const_iterator();
               const std::int64_t stride = v && vs != v->end() && isInteger(*vs) ? asInt64(*vs) : 0;
               if ((accessorOffset + viewOffset) % 4 != 0 || stride % 4 != 0)
-                c.refuse("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap,
-                         "vertex attribute data of accessors[" + std::to_string(*accessor) +
-                             "] is not aligned to 4 bytes");
+                c.refuse(
+                    "MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap,
+                    "vertex attribute data of accessors[" + std::to_string(*accessor) + "] is not aligned to 4 bytes");
             }
           }
         }
@@ -503,13 +514,14 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
       if (const auto indices = c.index(prim, pp, "indices", "accessors")) {
         const AccessorShape& shape = shapes[*indices];
         if (shape.valid && (shape.components != 1 || (shape.componentType != 5121 && shape.componentType != 5123 &&
-                                                       shape.componentType != 5125)))
+                                                      shape.componentType != 5125)))
           c.refuse("MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT", at(pp, "indices"),
                    "indices must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
         if (const json* a = c.element("accessors", *indices)) {
           const auto bv = a->find("bufferView");
           if (bv == a->end())
-            c.refuse("QUATVIEW_INDICES_WITHOUT_BUFFER_VIEW", at(pp, "indices"), "index accessors must have a bufferView");
+            c.refuse("QUATVIEW_INDICES_WITHOUT_BUFFER_VIEW", at(pp, "indices"),
+                     "index accessors must have a bufferView");
           else if (isInteger(*bv)) {
             const auto view = static_cast<std::size_t>(asInt64(*bv));
             indexViews.insert(view);
@@ -569,16 +581,19 @@ void checkNodes(Checker& c) {
     const json* r = c.numbers(n, p, "rotation", 4);
     const json* s = c.numbers(n, p, "scale", 3);
     if (matrix && (n.contains("translation") || n.contains("rotation") || n.contains("scale")))
-      c.refuse("NODE_MATRIX_TRS", at(p, "matrix"), "a node has either a matrix or translation/rotation/scale, not both");
+      c.refuse("NODE_MATRIX_TRS", at(p, "matrix"),
+               "a node has either a matrix or translation/rotation/scale, not both");
     else if (matrix && !isTrsDecomposable(*matrix))
-      c.refuse("NODE_MATRIX_NON_TRS", at(p, "matrix"), "the matrix is not decomposable into translation, rotation and scale");
+      c.refuse("NODE_MATRIX_NON_TRS", at(p, "matrix"),
+               "the matrix is not decomposable into translation, rotation and scale");
     (void)t;
     (void)s;
     if (r) {
       double norm = 0;
       for (const json& v : *r) norm += v.get<double>() * v.get<double>();
       norm = std::sqrt(norm);
-      if (norm == 0) c.refuse("ROTATION_NON_UNIT", at(p, "rotation"), "is a zero quaternion");
+      if (norm == 0)
+        c.refuse("ROTATION_NON_UNIT", at(p, "rotation"), "is a zero quaternion");
       else if (std::abs(norm - 1.0) > 5e-4)
         c.tolerate("ROTATION_NON_UNIT", at(p, "rotation"), "is not a unit quaternion; normalised");
     }
@@ -608,7 +623,8 @@ void checkNodes(Checker& c) {
       n = parent[static_cast<std::size_t>(n)];
     }
     if (n >= 0 && state[static_cast<std::size_t>(n)] == 1)
-      c.refuse("NODE_LOOP", at("/nodes", static_cast<std::size_t>(n)), "node " + std::to_string(n) + " is its own ancestor (a cycle)");
+      c.refuse("NODE_LOOP", at("/nodes", static_cast<std::size_t>(n)),
+               "node " + std::to_string(n) + " is its own ancestor (a cycle)");
     for (std::size_t w : walk) state[w] = 2;
   }
   c.forEach("scenes", [&](const json& s, const std::string& p, std::size_t) {
@@ -616,7 +632,8 @@ void checkNodes(Checker& c) {
       for (std::size_t k = 0; k < nodes->size(); ++k) {
         const auto node = c.indexValue((*nodes)[k], at(at(p, "nodes"), k), "nodes");
         if (node && parent[*node] >= 0)
-          c.refuse("SCENE_NON_ROOT_NODE", at(at(p, "nodes"), k), "node " + std::to_string(*node) + " is not a root node");
+          c.refuse("SCENE_NON_ROOT_NODE", at(at(p, "nodes"), k),
+                   "node " + std::to_string(*node) + " is not a root node");
       }
   });
   c.index(c.root(), "", "scene", "scenes");
@@ -639,7 +656,8 @@ void checkMaterials(Checker& c) {
       if (const json* factor = c.numbers(*pbr, pp, "baseColorFactor", 4))
         for (std::size_t i = 0; i < 4; ++i)
           if (!((*factor)[i].get<double>() >= 0 && (*factor)[i].get<double>() <= 1))
-            c.refuse("VALUE_NOT_IN_RANGE", at(at(pp, "baseColorFactor"), i), "value " + shown((*factor)[i]) + " is out of range");
+            c.refuse("VALUE_NOT_IN_RANGE", at(at(pp, "baseColorFactor"), i),
+                     "value " + shown((*factor)[i]) + " is out of range");
       checkTextureInfo(c, *pbr, pp, "baseColorTexture");
       checkTextureInfo(c, *pbr, pp, "metallicRoughnessTexture");
       c.number(*pbr, pp, "metallicFactor", 0, 1);
@@ -664,7 +682,8 @@ void checkTexturesImagesSamplers(Checker& c) {
     const auto gl = [&](const char* key, std::initializer_list<std::int64_t> allowed) {
       if (const auto v = c.integer(s, p, key, std::numeric_limits<std::int64_t>::min()))
         if (std::find(allowed.begin(), allowed.end(), *v) == allowed.end())
-          c.refuse("INVALID_GL_VALUE", at(p, key), std::string(key) + " " + std::to_string(*v) + " is not a valid value");
+          c.refuse("INVALID_GL_VALUE", at(p, key),
+                   std::string(key) + " " + std::to_string(*v) + " is not a valid value");
     };
     gl("magFilter", {9728, 9729});
     gl("minFilter", {9728, 9729, 9984, 9985, 9986, 9987});
@@ -750,7 +769,8 @@ void checkCamerasSkinsAnimations(Checker& c) {
         if (const json* interpolation = c.string(sampler, sp, "interpolation")) {
           const std::string v = interpolation->get<std::string>();
           if (v != "LINEAR" && v != "STEP" && v != "CUBICSPLINE")
-            c.refuse("VALUE_NOT_IN_LIST", at(sp, "interpolation"), shown(*interpolation) + " is not LINEAR, STEP or CUBICSPLINE");
+            c.refuse("VALUE_NOT_IN_LIST", at(sp, "interpolation"),
+                     shown(*interpolation) + " is not LINEAR, STEP or CUBICSPLINE");
         }
       }
     if (const json* channels = c.array(a, p, "channels", true))
@@ -777,7 +797,8 @@ void checkCamerasSkinsAnimations(Checker& c) {
           if (const json* path = c.string(*target, tp, "path", true)) {
             const std::string v = path->get<std::string>();
             if (v != "translation" && v != "rotation" && v != "scale" && v != "weights" && v != "pointer")
-              c.refuse("VALUE_NOT_IN_LIST", at(tp, "path"), shown(*path) + " is not translation, rotation, scale or weights");
+              c.refuse("VALUE_NOT_IN_LIST", at(tp, "path"),
+                       shown(*path) + " is not translation, rotation, scale or weights");
           }
         }
       }
@@ -852,8 +873,9 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     if (i >= buffers.size() || !buffers[i] || length == b.end() || !isInteger(*length)) return;
     const auto declared = static_cast<std::uint64_t>(asInt64(*length));
     if (buffers[i]->size() < declared)
-      c.refuse("BUFFER_BYTE_LENGTH_MISMATCH", at(p, "byteLength"),
-               "the data has " + std::to_string(buffers[i]->size()) + " bytes, less than the declared " + shown(*length));
+      c.refuse(
+          "BUFFER_BYTE_LENGTH_MISMATCH", at(p, "byteLength"),
+          "the data has " + std::to_string(buffers[i]->size()) + " bytes, less than the declared " + shown(*length));
     else if (buffers[i]->size() > declared + 3 && !b.contains("uri"))
       c.warn("BUFFER_GLB_CHUNK_TOO_BIG", p,
              "the BIN chunk has " + std::to_string(buffers[i]->size() - declared) + " bytes more than byteLength");
@@ -898,14 +920,14 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
       const std::int64_t value = readIndex(data + offset + i * static_cast<std::int64_t>(size), type);
       if (value <= previous) {
         c.refuse("ACCESSOR_SPARSE_INDICES_NON_INCREASING", ip,
-                 "element " + std::to_string(i) + " (" + std::to_string(value) + ") is not greater than the previous (" +
-                     std::to_string(previous) + ")");
+                 "element " + std::to_string(i) + " (" + std::to_string(value) +
+                     ") is not greater than the previous (" + std::to_string(previous) + ")");
         return;
       }
       if (value >= elements) {
         c.refuse("ACCESSOR_SPARSE_INDEX_OOB", ip,
-                 "element " + std::to_string(i) + " (" + std::to_string(value) + ") is not less than the accessor's count " +
-                     std::to_string(elements));
+                 "element " + std::to_string(i) + " (" + std::to_string(value) +
+                     ") is not less than the accessor's count " + std::to_string(elements));
         return;
       }
       previous = value;
@@ -928,8 +950,7 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     if (found.empty()) {
       c.warn("IMAGE_UNRECOGNIZED_FORMAT", p, "the image format is not recognised; the image is not drawn");
     } else if (mime != im.end() && mime->is_string() && *mime != found) {
-      c.refuse("IMAGE_MIME_TYPE_INVALID", p,
-               "the data is " + found + " but mimeType says " + shown(*mime));
+      c.refuse("IMAGE_MIME_TYPE_INVALID", p, "the data is " + found + " but mimeType says " + shown(*mime));
     } else if (found != "image/png" && found != "image/jpeg") {
       c.refuse("IMAGE_NON_ENABLED_MIME_TYPE", p, found + " images need an extension quatview does not support");
     }

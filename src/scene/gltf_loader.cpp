@@ -1,5 +1,6 @@
 #include "scene/gltf_loader.h"
 
+#include <png.h>
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,7 @@
 #include "scene/geometry.h"
 #include "scene/gltf_checks.h"
 #include "scene/model_source.h"
+#include "scene/png_decode.h"
 
 namespace quatview {
 namespace {
@@ -893,6 +895,18 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
                             " (--limit image-bytes=N raises it)",
                         err);
   context.decodedImageBytes += decoded;
+  if (bytesPerChannel == 1 && size >= 8 && png_sig_cmp(bytes, 0, 8) == 0) {
+    int decodedWidth = 0, decodedHeight = 0;
+    const std::string problem =
+        decodePngRgba8(bytes, static_cast<std::size_t>(size), decodedWidth, decodedHeight, image->image);
+    if (!problem.empty()) return context.fail(where, "could not be decoded: " + problem, err);
+    image->width = decodedWidth;
+    image->height = decodedHeight;
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    return true;
+  }
   std::string decodeError;  // no user data: tinygltf's default options (RGBA)
   if (tinygltf::LoadImageData(image, index, &decodeError, warn, width, height, bytes, size, nullptr)) return true;
   return context.fail(where, "could not be decoded: " + oneLine(decodeError), err);

@@ -20,8 +20,10 @@ std::string dottedPointer(const std::string& pointer) {
       }
     }
     const bool number = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
-    if (number && !out.empty()) out += "[" + token + "]";
-    else out += (out.empty() ? "" : ".") + token;
+    if (number && !out.empty())
+      out += "[" + token + "]";
+    else
+      out += (out.empty() ? "" : ".") + token;
     at = end;
   }
   return out;
@@ -38,8 +40,10 @@ std::string pointerFromDotted(const std::string& dotted) {
     token.clear();
   };
   for (char c : dotted) {
-    if (c == '.' || c == '[' || c == ']') flush();
-    else token += c;
+    if (c == '.' || c == '[' || c == ']')
+      flush();
+    else
+      token += c;
   }
   flush();
   return out;

@@ -10,9 +10,9 @@ enum class Severity { Error, Warning, Info };
 
 struct Issue {
   Severity severity = Severity::Error;
-  std::string code;     // e.g. "ACCESSOR_TOTAL_OFFSET_ALIGNMENT" (the validator's), or a QUATVIEW_ one
-  std::string pointer;  // "/meshes/0/primitives/0/attributes/POSITION"; "" for the whole file
-  std::string message;  // one line, numbers as the file wrote them
+  std::string code;      // e.g. "ACCESSOR_TOTAL_OFFSET_ALIGNMENT" (the validator's), or a QUATVIEW_ one
+  std::string pointer;   // "/meshes/0/primitives/0/attributes/POSITION"; "" for the whole file
+  std::string message;   // one line, numbers as the file wrote them
   bool refuses = false;  // the file cannot be drawn as written: render and view refuse it (exit 2)
 };
 

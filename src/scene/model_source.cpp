@@ -50,13 +50,14 @@ void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const Load
   out.binary = true;
   unsigned char header[12];
   if (fileSize < 12 || !readAt(fd, 0, header, 12))
-    throw InputError(path, "glb header", "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 12");
+    throw InputError(path, "glb header",
+                     "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 12");
   const std::uint32_t version = readU32(header + 4), length = readU32(header + 8);
   if (version != 2) throw InputError(path, "glb header", "version " + std::to_string(version) + " is not 2");
   if (length > fileSize)
-    throw InputError(path, "glb header",
-                     "declares " + std::to_string(length) + " bytes but the file has " + std::to_string(fileSize) +
-                         " (truncated)");
+    throw InputError(
+        path, "glb header",
+        "declares " + std::to_string(length) + " bytes but the file has " + std::to_string(fileSize) + " (truncated)");
   if (length < fileSize)
     out.issues.push_back({Severity::Warning, "GLB_EXTRA_DATA", "",
                           std::to_string(fileSize - length) + " bytes after the end of the GLB stream are ignored"});
@@ -93,7 +94,8 @@ void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const Load
       throw InputError(path, where, "a second JSON chunk (GLB_DUPLICATE_CHUNK)");
     } else if (type == kChunkBin) {
       if (sawBin) throw InputError(path, where, "a second BIN chunk (GLB_DUPLICATE_CHUNK)");
-      if (chunk != 1) throw InputError(path, where, "the BIN chunk must be the second chunk (GLB_UNEXPECTED_BIN_CHUNK)");
+      if (chunk != 1)
+        throw InputError(path, where, "the BIN chunk must be the second chunk (GLB_UNEXPECTED_BIN_CHUNK)");
       sawBin = true;
       Bytes bin(chunkLength);
       if (chunkLength > 0 && !readAt(fd, data, bin.data(), chunkLength))
@@ -116,8 +118,8 @@ bool isAbsoluteOrScheme(const std::string& uri, std::string& why) {
   // A scheme: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ) ":" (RFC 3986); a Windows drive letter too.
   std::size_t i = 0;
   if (!uri.empty() && std::isalpha(static_cast<unsigned char>(uri[0]))) {
-    while (i < uri.size() && (std::isalnum(static_cast<unsigned char>(uri[i])) || uri[i] == '+' || uri[i] == '-' ||
-                              uri[i] == '.'))
+    while (i < uri.size() &&
+           (std::isalnum(static_cast<unsigned char>(uri[i])) || uri[i] == '+' || uri[i] == '-' || uri[i] == '.'))
       ++i;
     if (i < uri.size() && uri[i] == ':') {
       why = "has the scheme \"" + shortened(uri.substr(0, i), 20) + ":\"; only relative file paths are read";
@@ -186,9 +188,9 @@ ModelFile readModelFile(const std::string& path, const LoadLimits& limits) {
   ::fstat(file.fd, &status);
   const auto size = static_cast<std::uint64_t>(status.st_size);
   if (size > limits.fileBytes)
-    throw InputError(path, "",
-                     "has " + std::to_string(size) + " bytes, more than the limit of " +
-                         limitText("file-bytes", limits.fileBytes));
+    throw InputError(
+        path, "",
+        "has " + std::to_string(size) + " bytes, more than the limit of " + limitText("file-bytes", limits.fileBytes));
   ModelFile out;
   unsigned char magic[4] = {};
   if (size >= 4 && readAt(file.fd, 0, magic, 4) && readU32(magic) == kGlbMagic) {
@@ -279,11 +281,16 @@ std::optional<Bytes> decodeDataUri(const std::string& uri, std::string& mimeType
   for (std::size_t i = begin; i < uri.size(); ++i) {
     const char c = uri[i];
     int value;
-    if (c >= 'A' && c <= 'Z') value = c - 'A';
-    else if (c >= 'a' && c <= 'z') value = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') value = c - '0' + 52;
-    else if (c == '+' || c == '-') value = 62;
-    else if (c == '/' || c == '_') value = 63;
+    if (c >= 'A' && c <= 'Z')
+      value = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      value = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      value = c - '0' + 52;
+    else if (c == '+' || c == '-')
+      value = 62;
+    else if (c == '/' || c == '_')
+      value = 63;
     else if (c == '=') {
       ++padding;
       continue;

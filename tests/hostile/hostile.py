@@ -2,7 +2,7 @@
 
 A case is a quatview command run in a fresh sandbox folder (the working directory) holding the case's
 files. The run is checked for: the exit code; stderr (one line per error, matching a regex); peak RSS and
-wall time within the budgets (under an address-space limit, so an allocation past it fails instead of
+wall time within the budgets (time only as a hang detector here) (under an address-space limit, so an allocation past it fails instead of
 swapping); that no file of the sandbox was created, changed or removed except those the case names in
 `may_change` (so outputs are never lost or half-written, and no temporary is left behind); and, under
 strace, that no file named in `forbidden` was ever opened or stat'ed (containment).
@@ -26,9 +26,12 @@ HERE = pathlib.Path(__file__).resolve().parent
 DATA = HERE.parent / "data" / "hostile"   # committed files named by their defect
 MIB = 1 << 20
 
-# The budgets every case must stay within with quatview's default limits (issue 8).
+# The budgets every case must stay within with quatview's default limits. Peak RSS is asserted (it does
+# not depend on how busy the machine is); wall time is a goal measured by bench/hostile_corpus.py on an
+# idle machine, and here only a hang detector, HANG_SECONDS, generous enough for a loaded CI runner.
 MAX_RSS_MIB = 1024
 MAX_SECONDS = 10.0
+HANG_SECONDS = 90.0
 ADDRESS_SPACE_LIMIT = 4 << 30   # ulimit -v: llvmpipe maps more than it touches
 
 
@@ -47,7 +50,7 @@ class Case:
     stdout: Optional[str] = None               # regex searched in stdout
     not_in_output: List[str] = dataclasses.field(default_factory=list)  # strings never printed
     max_rss_mib: int = MAX_RSS_MIB
-    max_seconds: float = MAX_SECONDS
+    max_seconds: float = MAX_SECONDS       # the goal bench/hostile_corpus.py measures against
 
 
 def data(name: str) -> pathlib.Path:
@@ -109,8 +112,8 @@ def touched_paths(trace: str, sandbox: pathlib.Path) -> List[str]:
     return paths
 
 
-def run_case(case: Case, quatview: str, sanitized: bool) -> List[str]:
-    """Runs one case; returns the failures (empty when it passed)."""
+def run_case(case: Case, quatview: str, sanitized: bool, measured: Optional[dict] = None) -> List[str]:
+    """Runs one case; returns the failures (empty when it passed). `measured` receives seconds and RSS."""
     problems: List[str] = []
     with tempfile.TemporaryDirectory(prefix="hostile-") as tmp:
         sandbox = pathlib.Path(tmp).resolve() / "sandbox"
@@ -137,8 +140,8 @@ def run_case(case: Case, quatview: str, sanitized: bool) -> List[str]:
         env.pop("DISPLAY", None)
         env.pop("WAYLAND_DISPLAY", None)
         env["HOME"] = str(sandbox)  # nothing may be written to the real home (e.g. a Mesa shader cache)
-        slack = 6.0 if (sanitized or use_strace) else 1.0
-        timeout = case.max_seconds * slack
+        slack = 4.0 if sanitized else 1.0
+        timeout = HANG_SECONDS * slack
         start = time.monotonic()
         try:
             result = subprocess.run(command, cwd=sandbox, input=case.stdin, capture_output=True,
@@ -148,6 +151,8 @@ def run_case(case: Case, quatview: str, sanitized: bool) -> List[str]:
         seconds = time.monotonic() - start
         usage = resource.getrusage(resource.RUSAGE_CHILDREN)
         rss_mib = usage.ru_maxrss / 1024.0
+        if measured is not None:
+            measured.update(seconds=seconds, rss_mib=rss_mib, exit=result.returncode)
         err = result.stderr.decode("utf-8", "replace")
         out = result.stdout.decode("utf-8", "replace")
 
@@ -167,8 +172,6 @@ def run_case(case: Case, quatview: str, sanitized: bool) -> List[str]:
                 problems.append(f"the output contains {secret!r}")
         if not sanitized and rss_mib > case.max_rss_mib:
             problems.append(f"peak RSS {rss_mib:.0f} MiB is over {case.max_rss_mib} MiB")
-        if seconds > timeout:
-            problems.append(f"took {seconds:.1f} s, more than {timeout:.0f} s")
 
         after = snapshot(sandbox)
         for rel in sorted(set(before) | set(after)):
@@ -188,6 +191,7 @@ def run_case(case: Case, quatview: str, sanitized: bool) -> List[str]:
         if problems:
             problems.append(f"command: quatview {' '.join(case.args)}")
             problems.append(f"stderr: {err.strip()[:2000]}")
-        print(f"hostile.{case.name}: exit {result.returncode}, {seconds:.2f} s, peak RSS {rss_mib:.0f} MiB")
-        print(f"stderr: {err.strip()[:2000]}")
+        if measured is None:
+            print(f"hostile.{case.name}: exit {result.returncode}, {seconds:.2f} s, peak RSS {rss_mib:.0f} MiB")
+            print(f"stderr: {err.strip()[:2000]}")
     return problems

@@ -15,7 +15,7 @@ def main() -> int:
     if sys.argv[1:] == ["--list"]:
         print(";".join(cases))
         return 0
-    quatview, names = sys.argv[1], sys.argv[2:]
+    quatview, names = os.path.abspath(sys.argv[1]), sys.argv[2:]
     sanitized = os.environ.get("QUATVIEW_SANITIZED") == "1"
     failed = False
     for name in names:

@@ -34,6 +34,10 @@ check_expected.py; the validator itself is not needed here). A file agrees when:
      or "refused".
  Always: no run may crash (exit other than 0-3, or a signal) or hang (--timeout, default 30 s).
 
+ Exceptions (QUATVIEW_REFUSES below): a file the validator calls valid that quatview refuses on
+ purpose, with the one code it must report instead. `validate` must exit 1 with an error of that
+ code and `info` must exit 2: the specification's own rule outranks the validator's silence there.
+
 The script prints one row per file and exits 1 on any disagreement, 0 when all agree.
 
 --info-only skips `validate` and checks only the loader: (c), no crash or hang, and counts the
@@ -52,6 +56,17 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 DATA = os.path.join(REPO, "tests", "data", "validation")
 EXPECTED = os.path.join(DATA, "expected.json")
+
+
+# Valid to the validator, refused by quatview on purpose (docs/CLI.md, "What quatview refuses").
+QUATVIEW_REFUSES = {
+    # glTF 2.0 section 3.12: a client that does not support a required extension must not load the
+    # asset; the validator only notes that it cannot check the extension (UNSUPPORTED_EXTENSION, info).
+    "extension_required_draco.gltf": "QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION",
+    "extension_required_meshopt.gltf": "QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION",
+    # A .gltf buffer without uri whose bytes a bufferView reads: the data exists nowhere.
+    "buffer_without_uri_read_in_gltf.gltf": "BUFFER_MISSING_GLB_DATA",
+}
 
 
 def pointer_tokens(pointer):
@@ -106,7 +121,12 @@ def check_validate(binary, path, entry, timeout):
                         % (report.get("errors"), report.get("warnings"), len(errors), len(warnings)))
     if any(i["severity"] not in ("error", "warning") for i in issues):
         problems.append("validate: an issue severity is neither error nor warning")
-    if entry["valid"]:
+    if path.rsplit("/", 1)[-1] in QUATVIEW_REFUSES:
+        wanted_code = QUATVIEW_REFUSES[path.rsplit("/", 1)[-1]]
+        if code != 1 or wanted_code not in {i["code"] for i in errors}:
+            problems.append("(exception) quatview must refuse it with %s; validate exits %s with %s"
+                            % (wanted_code, code, ", ".join(sorted({i["code"] for i in errors})) or "no error"))
+    elif entry["valid"]:
         if code != 0 or errors:
             problems.append("(a) the validator calls it valid; validate exits %s with %d error(s): %s"
                             % (code, len(errors), ", ".join(sorted({i["code"] for i in errors}))))
@@ -131,6 +151,10 @@ def check_info(binary, path, entry, timeout):
     if crashed(code):
         return ["info: %s" % code], str(code), None
     problems = []
+    if path.rsplit("/", 1)[-1] in QUATVIEW_REFUSES:
+        if code != 2:
+            problems.append("(exception) quatview must refuse it; info exits %s" % code)
+        return problems, "refused (%s)" % code if code else "loads", code == 0
     if entry["valid"] and code != 0:
         reason = (err.strip().splitlines() or [""])[-1]
         problems.append("(c) the validator calls it valid; info exits %s: %s" % (code, reason[-120:]))

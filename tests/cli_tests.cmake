@@ -62,8 +62,13 @@ quatview_cli_test(nan_orientation EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.pn
   STDERR "--orientation: \"1,nan,0,0\" is not W,X,Y,Z")
 quatview_cli_test(render_needs_output EXIT 2 ONE_LINE ARGS render STDERR "-o: render needs an output file")
 quatview_cli_test(unknown_command EXIT 2 ONE_LINE ARGS rendr STDERR "rendr: no such command \\(did you mean render\\?\\)")
-quatview_cli_test(unwritable_output EXIT 3 ONE_LINE ARGS render -o /nonexistent-dir/out.png
-  STDERR "^quatview: error: /nonexistent-dir/out.png: cannot write")
+# An output folder that does not exist is the flag's fault (2), found before any work; a write that fails
+# is the system's (3): here a name whose temporary is too long to make.
+quatview_cli_test(output_folder_missing EXIT 2 ONE_LINE ARGS render -o /nonexistent-dir/out.png
+  STDERR "^quatview: error: /nonexistent-dir/out.png: -o: cannot write: its folder /nonexistent-dir does not exist\n$")
+string(REPEAT "n" 246 long_name)
+quatview_cli_test(unwritable_output EXIT 3 ONE_LINE ARGS render -o ${OUT}/${long_name}.png
+  STDERR "^quatview: error: [^\n]*/n+\\.png: cannot write: File name too long\n$")
 
 # Help, version, info.
 quatview_cli_test(help EXIT 0 ARGS --help STDOUT "quatview render \\[MODEL\\] -o OUT.png.*Exit codes")

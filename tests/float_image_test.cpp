@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/error.h"
 #include "image/float_image.h"
 #include "image/image.h"
 #include "test_files.h"
@@ -131,6 +132,8 @@ std::string errorOf(Read read) {
     read();
   } catch (const ImageError& e) {
     return e.what();
+  } catch (const InputError& e) {
+    return "InputError: " + e.reason();
   }
   return "(no exception)";
 }
@@ -340,7 +343,7 @@ TEST(PfmTest, AcceptsAnyHeaderWhitespaceAndScaleSpelling) {
 
 TEST(PfmTest, MissingFileOrDirectoryThrowsCannotOpen) {
   EXPECT_EQ(pfmError(outputPath("does_not_exist.pfm")), "cannot open: No such file or directory");
-  EXPECT_EQ(pfmError(std::string(QUATVIEW_TEST_OUTPUT_DIR)), "cannot open: Is a directory");
+  EXPECT_EQ(pfmError(std::string(QUATVIEW_TEST_OUTPUT_DIR)), "cannot open: a directory");
 }
 
 TEST(PfmTest, OtherFilesThrowNotAPfm) {
@@ -363,7 +366,12 @@ TEST(PfmTest, TruncatedFilesThrowUnexpectedEnd) {
       1, 2, 3, 4, 5, 6, header - 2, header - 1, header, header + 7, full.size() / 2, full.size() - 1};
   for (std::size_t cut : cuts) {
     writeFile(outputPath("cut.pfm"), Bytes(full.begin(), full.begin() + static_cast<std::ptrdiff_t>(cut)));
-    EXPECT_EQ(pfmError(outputPath("cut.pfm")), "corrupt PFM: unexpected end of file") << "cut at " << cut;
+    // Cut in the header: nothing more to say; cut in the pixels: how many bytes were claimed and found.
+    const std::string expected = cut < header ? "corrupt PFM: unexpected end of file"
+                                              : "corrupt PFM: unexpected end of file (5x4 with 3 channels needs 240 "
+                                                "bytes of pixels, " +
+                                                    std::to_string(cut - header) + " follow)";
+    EXPECT_EQ(pfmError(outputPath("cut.pfm")), expected) << "cut at " << cut;
   }
 }
 
@@ -453,10 +461,34 @@ TEST(PfmTest, WriteRejectsOtherChannelCountsAndInvalidImages) {
             "invalid image: 0 channels (need 1-4)");
   EXPECT_EQ(
       errorOf([&] { writePfm(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no_such_dir/out.pfm", FloatImage(1, 1, 1)); }),
-      "cannot open: No such file or directory");
+      "InputError: cannot write: No such file or directory (its folder does not exist)");
   EXPECT_FALSE(fileExists(outputPath("channels.pfm")));
   EXPECT_FALSE(fileExists(outputPath("empty.pfm")));
   EXPECT_FALSE(fileExists(outputPath("inconsistent.pfm")));
+}
+
+TEST(PfmTest, ClaimedSizeIsCheckedAgainstTheFileBeforeAllocating) {
+  // 84 bytes claiming 16384x16384 floats (1 GiB): refused from the file's size, nothing allocated.
+  std::string bytes = "Pf\n16384 16384\n-1.0\n";
+  bytes.resize(84, '\0');
+  writeFile(outputPath("claims.pfm"), Bytes(bytes.begin(), bytes.end()));
+  EXPECT_EQ(pfmError(outputPath("claims.pfm")),
+            "corrupt PFM: unexpected end of file (16384x16384 with 1 channel needs 1073741824 bytes of pixels, 64 "
+            "follow)");
+}
+
+TEST(PfmTest, ReadBudgetIsCheckedBeforeAllocating) {
+  writePfm(outputPath("budget.pfm"), makeSpecial(8, 4, 3));
+  EXPECT_EQ(readPfm(outputPath("budget.pfm"), 8 * 4 * 3 * 4).width, 8);  // exactly the budget
+  EXPECT_EQ(errorOf([&] { readPfm(outputPath("budget.pfm"), 8 * 4 * 3 * 4 - 1); }),
+            "image too large: 8x4 decodes to 384 bytes, more than the limit of 383 (--max-image-bytes)");
+}
+
+TEST(PngFloatTest, ReadBudgetIsCheckedBeforeAllocating) {
+  writePng16(outputPath("budget.png"), FloatImage(8, 4, 2));
+  EXPECT_EQ(readPngFloat(outputPath("budget.png"), 8 * 4 * 2 * 4).width, 8);  // two channels of floats
+  EXPECT_EQ(errorOf([&] { readPngFloat(outputPath("budget.png"), 8 * 4 * 2 * 4 - 1); }),
+            "image too large: 8x4 decodes to 256 bytes, more than the limit of 255 (--max-image-bytes)");
 }
 
 TEST(PfmTest, WriteErrorMidFileThrowsAndRemovesThePartialFile) {
@@ -678,7 +710,7 @@ TEST(PngFloatTest, InterlacedFilesReadLikeNonInterlacedOnes) {
 
 TEST(PngFloatTest, MissingFileThrowsCannotOpen) {
   EXPECT_EQ(pngError(outputPath("does_not_exist.png")), "cannot open: No such file or directory");
-  EXPECT_EQ(pngError(std::string(QUATVIEW_TEST_OUTPUT_DIR)), "cannot open: Is a directory");
+  EXPECT_EQ(pngError(std::string(QUATVIEW_TEST_OUTPUT_DIR)), "cannot open: a directory");
 }
 
 TEST(PngFloatTest, NonPngFileThrowsNotAPng) {
@@ -721,7 +753,7 @@ TEST(PngFloatTest, OversizedDimensionsAreRejectedBeforeDecoding) {
 TEST(Png16Test, WriteRejectsBadTargetsAndInvalidImages) {
   EXPECT_EQ(
       errorOf([&] { writePng16(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no_such_dir/out.png", FloatImage(2, 2, 4)); }),
-      "cannot open: No such file or directory");
+      "InputError: cannot write: No such file or directory (its folder does not exist)");
   EXPECT_EQ(errorOf([&] { writePng16(outputPath("empty.png"), FloatImage()); }),
             "invalid image: size 0x0 (PNG needs 1x1 to 16384x16384)");
   EXPECT_EQ(errorOf([&] { writePng16(outputPath("tall.png"), FloatImage(1, 16385, 1)); }),

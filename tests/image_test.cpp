@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <dirent.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "image/compare.h"
 #include "image/image.h"
 #include "test_files.h"
@@ -80,14 +84,16 @@ Image makeUniform(int width, int height, std::uint8_t r, std::uint8_t g, std::ui
   return image;
 }
 
-std::string readError(const std::string& path) {
+std::string readErrorWithBudget(const std::string& path, std::uint64_t maxBytes) {
   try {
-    readPng(path);
+    readPng(path, maxBytes);
   } catch (const ImageError& e) {
     return e.what();
   }
   return "(no exception)";
 }
+
+std::string readError(const std::string& path) { return readErrorWithBudget(path, kDefaultMaxImageBytes); }
 
 Bytes px(const Image& image, int x, int y) { return Bytes(image.pixel(x, y), image.pixel(x, y) + 4); }
 
@@ -235,7 +241,7 @@ TEST(PngTest, Reads16BitByScalingWithoutGammaChange) {
 
 TEST(PngTest, MissingFileThrowsCannotOpen) {
   EXPECT_EQ(readError(outputPath("does_not_exist.png")), "cannot open: No such file or directory");
-  EXPECT_EQ(readError(std::string(QUATVIEW_TEST_OUTPUT_DIR)), "cannot open: Is a directory");
+  EXPECT_EQ(readError(std::string(QUATVIEW_TEST_OUTPUT_DIR)), "cannot open: a directory");
 }
 
 TEST(PngTest, NonPngFileThrowsNotAPng) {
@@ -274,8 +280,8 @@ TEST(PngTest, WriteRejectsBadTargetsAndInvalidImages) {
   try {
     writePng(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no_such_dir/out.png", makePattern(2, 2));
     ADD_FAILURE() << "no exception";
-  } catch (const ImageError& e) {
-    EXPECT_STREQ(e.what(), "cannot open: No such file or directory");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.reason(), "cannot write: No such file or directory (its folder does not exist)");
   }
   try {
     writePng(outputPath("empty.png"), Image());
@@ -288,6 +294,70 @@ TEST(PngTest, WriteRejectsBadTargetsAndInvalidImages) {
   EXPECT_THROW(writePng(outputPath("inconsistent.png"), inconsistent), ImageError);
   EXPECT_FALSE(fileExists(outputPath("empty.png")));
   EXPECT_FALSE(fileExists(outputPath("inconsistent.png")));
+}
+
+// Entries of the test output folder whose names start with `prefix` (temporaries are ".NAME.XXXXXX").
+std::vector<std::string> entriesStartingWith(const std::string& prefix) {
+  std::vector<std::string> names;
+  DIR* dir = opendir(QUATVIEW_TEST_OUTPUT_DIR);
+  if (!dir) return names;
+  while (const dirent* entry = readdir(dir))
+    if (std::string(entry->d_name).rfind(prefix, 0) == 0) names.push_back(entry->d_name);
+  closedir(dir);
+  return names;
+}
+
+TEST(PngTest, ReadBudgetIsCheckedBeforeDecoding) {
+  writePng(outputPath("budget.png"), makePattern(64, 32));
+  EXPECT_EQ(readPng(outputPath("budget.png"), 64 * 32 * 4).width, 64);  // exactly the budget: read
+  EXPECT_EQ(readErrorWithBudget(outputPath("budget.png"), 64 * 32 * 4 - 1),
+            "image too large: 64x32 decodes to 8192 bytes, more than the limit of 8191 (--max-image-bytes)");
+}
+
+TEST(PngTest, NonRegularInputsAreRefusedWithoutBlocking) {
+  const std::string fifo = outputPath("fifo.png");
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(readError(fifo), "cannot open: a FIFO");  // returns: opening a FIFO would block for a writer
+  EXPECT_EQ(readError("/dev/zero"), "cannot open: a character device");
+  ::unlink(fifo.c_str());
+}
+
+TEST(PngTest, NonRegularTargetsAreRefusedAndKept) {
+  const std::string fifo = outputPath("fifo_target.png");
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& target : {fifo, std::string(QUATVIEW_TEST_OUTPUT_DIR), std::string("/dev/full")}) {
+    try {
+      writePng(target, makePattern(2, 2));
+      ADD_FAILURE() << target << ": no exception";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.path(), target);
+      EXPECT_NE(e.reason().find("cannot write: it exists and is a"), std::string::npos) << e.reason();
+    }
+  }
+  struct stat status {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &status), 0);
+  EXPECT_TRUE(S_ISFIFO(status.st_mode));
+  ASSERT_EQ(::lstat("/dev/full", &status), 0);
+  EXPECT_TRUE(S_ISCHR(status.st_mode));
+  ::unlink(fifo.c_str());
+}
+
+TEST(PngTest, FailedWriteKeepsThePreviousFile) {
+  // A 250-byte name is a valid target, but its temporary ".NAME.XXXXXX" is too long to make: a failure
+  // of the system (also as root, whom a read-only folder would not stop); the old file stays.
+  const std::string target = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/" + std::string(246, 'k') + ".png";
+  const Bytes before = {'o', 'l', 'd'};
+  writeFile(target, before);  // not through writePng, which cannot write this name at all
+  try {
+    writePng(target, makePattern(4, 4));
+    ADD_FAILURE() << "no exception";
+  } catch (const SystemError& e) {
+    EXPECT_NE(std::string(e.what()).find(": cannot write: File name too long"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readFile(target), before);
+  ::unlink(target.c_str());
 }
 
 TEST(PngTest, WriteErrorMidFileThrowsAndRemovesThePartialFile) {
@@ -305,10 +375,26 @@ TEST(PngTest, WriteErrorMidFileThrowsAndRemovesThePartialFile) {
   } catch (const ImageError& e) {
     message = e.what();
   }
+  // Again over an existing file: it is kept as it was.
+  setrlimit(RLIMIT_FSIZE, &saved);
+  writePng(outputPath("kept.png"), makePattern(2, 2));
+  const Bytes before = readFile(outputPath("kept.png"));
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string again = "(no exception)";
+  try {
+    writePng(outputPath("kept.png"), noisy);
+  } catch (const ImageError& e) {
+    again = e.what();
+  }
   setrlimit(RLIMIT_FSIZE, &saved);
   std::signal(SIGXFSZ, savedHandler);
   EXPECT_EQ(message, "write failed: File too large");
   EXPECT_FALSE(fileExists(outputPath("big.png")));
+  EXPECT_EQ(again, "write failed: File too large");
+  EXPECT_EQ(readFile(outputPath("kept.png")), before);
+  const std::size_t folder = std::string(QUATVIEW_TEST_OUTPUT_DIR).size() + 1;
+  for (const char* name : {"kept.png", "big.png"})
+    EXPECT_TRUE(entriesStartingWith("." + outputPath(name).substr(folder) + ".").empty()) << "a temporary was left";
 }
 
 // ---- compareImages ----

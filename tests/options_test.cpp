@@ -1,6 +1,11 @@
 // Command-line parsing: defaults, composition order of rotation flags, and errors naming the flag.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fstream>
+
 #include "app/options.h"
 #include "core/error.h"
 #include "core/rotation.h"
@@ -91,7 +96,180 @@ TEST(CompareOptions, TolerancesAndDefaults) {
   EXPECT_EQ(d.compare.diff, "d.png");
   EXPECT_EQ(errorOf({"compare", "a.png"}), "compare: needs two images: quatview compare ACTUAL.png REFERENCE.png");
   EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--tolerance", "300"}),
-            "--tolerance: 300 is out of range (0.000000 to 255.000000)");
+            "--tolerance: \"300\" is not a whole number from 0 to 255");
+  // Levels are whole numbers: 3.5 was silently truncated to 3.
+  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--tolerance", "3.5"}),
+            "--tolerance: \"3.5\" is not a whole number from 0 to 255");
+  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--tolerance", "-1"}),
+            "--tolerance: \"-1\" is not a whole number from 0 to 255");
+  // Bounds as a person writes them, not "0.000000 to 1.000000".
+  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--max-fraction", "2"}),
+            "--max-fraction: 2 is out of range (0 to 1)");
+  EXPECT_EQ(parse({"compare", "a.png", "b.png", "--max-image-bytes", "1000"}).compare.maxImageBytes, 1000u);
+  EXPECT_EQ(parse({"compare", "a.png", "b.png"}).compare.maxImageBytes, kDefaultMaxImageBytes);
+  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--max-image-bytes", "0x10"}),
+            "--max-image-bytes: \"0x10\" is not a whole number from 1 to 9223372036854775807");
+}
+
+TEST(Options, NumbersInMessagesAreQuotedAsWritten) {
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--size", "2147483648x1"}),
+            "--size: \"2147483648x1\" is not WxH with W and H whole numbers from 1 to 16384");
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--turntable", "4294967297"}),
+            "--turntable: \"4294967297\" is not a whole number from 1 to 1000000");
+  EXPECT_EQ(errorOf({"verify", "--axis-angle", "0,1,0,3", "--max-error-deg", "200"}),
+            "--max-error-deg: 200 is out of range (0 to 180)");
+  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "00016384x0008"}).render.width, 16384);
+}
+
+TEST(Options, FrameMemoryIsBudgeted) {
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--size", "12000x12000"}),
+            "--size: 12000x12000 needs 5760000000 bytes of frame memory, more than the limit of 1073741824 "
+            "(--max-frame-bytes)");
+  // The documented maximum: 16384 wide at 4x MSAA, 40 bytes a pixel, is 1638 rows.
+  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1638"}).render.height, 1638);
+  EXPECT_NE(errorOf({"render", "-o", "o.png", "--size", "16384x1639"}).find("more than the limit"), std::string::npos);
+  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1639", "--max-frame-bytes", "2000000000"}).render.height,
+            1639);
+  EXPECT_NE(errorOf({"verify", "--axis-angle", "0,1,0,3", "--size", "8000x8000"}).find("(--max-frame-bytes)"),
+            std::string::npos);
+}
+
+TEST(Options, LoaderFlags) {
+  for (const char* command : {"render", "view", "verify", "info", "validate"}) {
+    std::vector<std::string> args{
+        command, "m.gltf",   "--resource-dir", QUATVIEW_TEST_OUTPUT_DIR, "--resource-dir",
+        ".",     "--strict", "--limit",        "vertices=20000000",      "--limit=image-bytes=5"};
+    if (std::string(command) == "render") args.insert(args.end(), {"-o", "o.png"});
+    if (std::string(command) == "verify") args.insert(args.end(), {"--axis-angle", "0,1,0,3"});
+    const Command c = parse(args);
+    const LoadOptions& load = c.kind == CommandKind::Render   ? c.render.load
+                              : c.kind == CommandKind::View   ? c.viewer.load
+                              : c.kind == CommandKind::Verify ? c.verify.load
+                              : c.kind == CommandKind::Info   ? c.info.load
+                                                              : c.validate.load;
+    EXPECT_EQ(load.resourceDirs, (std::vector<std::string>{QUATVIEW_TEST_OUTPUT_DIR, "."})) << command;
+    EXPECT_TRUE(load.strict) << command;
+    EXPECT_EQ(load.limits.vertices, 20000000u) << command;
+    EXPECT_EQ(load.limits.imageBytes, 5u) << command;
+    EXPECT_EQ(load.limits.triangles, LoadLimits{}.triangles) << command;
+  }
+  EXPECT_EQ(errorOf({"info", "--limit", "verts=3"}),
+            "--limit: \"verts\" is no limit; the limits are file-bytes, json-bytes, extras-bytes, vertices, indices, "
+            "triangles, draw-calls, image-bytes");
+  EXPECT_EQ(errorOf({"info", "--limit", "vertices"}).rfind("--limit: \"vertices\" is not NAME=N (NAME one of ", 0), 0u);
+  EXPECT_EQ(errorOf({"info", "--limit", "vertices=1e6"}),
+            "--limit: \"1e6\" is not vertices=N with N a whole number from 0 to 9223372036854775807");
+  EXPECT_EQ(errorOf({"info", "--resource-dir", "/no/such/dir"}),
+            "--resource-dir: \"/no/such/dir\" does not exist (it must be a directory)");
+  EXPECT_EQ(errorOf({"info", "--resource-dir", "/dev/null"}), "--resource-dir: \"/dev/null\" is not a directory");
+  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--strict"}),
+            "--strict: unknown option for compare; see quatview help compare");
+}
+
+TEST(Options, ValidateCommand) {
+  const Command c = parse({"validate", "m.gltf", "--json"});
+  EXPECT_EQ(c.kind, CommandKind::Validate);
+  EXPECT_EQ(c.validate.model, "m.gltf");
+  EXPECT_TRUE(c.validate.json);
+  EXPECT_EQ(errorOf({"validate"}), "validate: needs a model: quatview validate MODEL");
+  EXPECT_NE(helpText("").find("quatview validate MODEL"), std::string::npos);
+  EXPECT_NE(helpText("validate").find("--limit NAME=N"), std::string::npos);
+}
+
+// A scratch folder of this test's own, with `names` as small regular files.
+std::string scratchFolder(const std::vector<std::string>& names) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string folder = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/options_" + info->name();
+  ::mkdir(folder.c_str(), 0755);
+  for (const std::string& name : names) std::ofstream(folder + "/" + name) << "x";
+  return folder;
+}
+
+TEST(Options, OutputsNeverNameAnInput) {
+  const std::string d = scratchFolder({"m.gltf", "a.png", "b.png", "keys.json", "frame_2.png"});
+  ::unlink((d + "/link.png").c_str());
+  ASSERT_EQ(::symlink("m.gltf", (d + "/link.png").c_str()), 0);
+  EXPECT_EQ(errorOf({"render", d + "/m.gltf", "-o", d + "/link.png"}),
+            "-o: \"" + d + "/link.png\" is the same file as MODEL \"" + d + "/m.gltf\"; refusing to overwrite it");
+  EXPECT_EQ(
+      errorOf({"render", d + "/m.gltf", "-o", d + "/./m.gltf"}).rfind("-o: \"" + d + "/./m.gltf\" is the same", 0), 0u);
+  EXPECT_EQ(
+      errorOf({"compare", d + "/a.png", d + "/b.png", "--diff", d + "/./b.png"}),
+      "--diff: \"" + d + "/./b.png\" is the same file as REFERENCE \"" + d + "/b.png\"; refusing to overwrite it");
+  EXPECT_EQ(errorOf({"render", "-o", d + "/x.pfm", "--shading", "coordinates", "--depth", d + "/x.pfm"}),
+            "--depth: \"" + d + "/x.pfm\" is the same file as -o \"" + d + "/x.pfm\"; refusing to overwrite it");
+  // A sequence: every frame path, existing or not.
+  EXPECT_EQ(errorOf({"render", "--turntable", "4", "-o", d + "/frame_%d.png", "--keyframes", d + "/keys.json"}),
+            "--turntable: cannot be combined with --keyframes");
+  EXPECT_EQ(errorOf({"render", d + "/frame_2.png", "--turntable", "4", "-o", d + "/frame_%d.png"}),
+            "-o: frame \"" + d + "/frame_2.png\" is the same file as MODEL \"" + d +
+                "/frame_2.png\"; refusing to "
+                "overwrite it");
+  EXPECT_EQ(errorOf({"render", "--keyframes", d + "/frame_3.png", "--frames", "4", "-o", d + "/frame_%d.png"})
+                .rfind("-o: frame \"" + d + "/frame_3.png\" is the same file as --keyframes", 0),
+            0u);
+  EXPECT_EQ(errorOf({"render", d + "/frame_2.png", "--turntable", "2", "-o", d + "/frame_%d.png"}), "no error");
+  EXPECT_EQ(errorOf({"view", d + "/m.gltf", "--screenshot", d + "/m.gltf"}).rfind("--screenshot: \"", 0), 0u);
+  EXPECT_EQ(errorOf({"view", "--replay", d + "/keys.json", "--record", d + "/keys.json"}),
+            "--record: \"" + d + "/keys.json\" is the same file as --replay \"" + d +
+                "/keys.json\"; refusing to "
+                "overwrite it");
+  EXPECT_EQ(errorOf({"view", "--keyframes", d + "/keys.json", "--record", d + "/./keys.json"}).rfind("--record: ", 0),
+            0u);
+  EXPECT_EQ(errorOf({"verify", "--axis-angle", "0,1,0,3", "--image", d + "/a.png", "--depth", d + "/a.png"})
+                .rfind("--image and --depth", 0),
+            std::string::npos);
+  EXPECT_EQ(errorOf({"render", d + "/m.gltf", "-o", d + "/new.png"}), "no error");
+}
+
+TEST(Options, OutputsMustBeRegularFilesInExistingFolders) {
+  const std::string d = scratchFolder({});
+  ::unlink((d + "/fifo.png").c_str());
+  ASSERT_EQ(::mkfifo((d + "/fifo.png").c_str(), 0600), 0);
+  EXPECT_EQ(errorOf({"render", "-o", d + "/fifo.png"}),
+            d + "/fifo.png: -o: cannot write: it exists and is a FIFO (only regular files are replaced)");
+  EXPECT_EQ(errorOf({"render", "-o", "/dev/full"}),
+            "/dev/full: -o: cannot write: it exists and is a character device (only regular files are replaced)");
+  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--diff", d}),
+            d + ": --diff: cannot write: it exists and is a directory (only regular files are replaced)");
+  EXPECT_EQ(errorOf({"render", "-o", d + "/missing/o.png"}),
+            d + "/missing/o.png: -o: cannot write: its folder " + d + "/missing does not exist");
+  EXPECT_EQ(errorOf({"render", "--turntable", "2", "-o", d + "/missing_%d/o.png"}),
+            d + "/missing_0/o.png: -o: cannot write: its folder " + d + "/missing_0 does not exist");
+}
+
+TEST(Options, TheFormatFollowsTheExtension) {
+  EXPECT_EQ(errorOf({"render", "-o", "o.jpg"}),
+            "-o: \"o.jpg\" ends in .jpg; the format follows the extension, and this output can be .png (.pfm is for "
+            "--shading coordinates)");
+  EXPECT_EQ(errorOf({"render", "-o", "o"}),
+            "-o: \"o\" has no extension; the format follows the extension, and this output can be .png (.pfm is for "
+            "--shading coordinates)");
+  EXPECT_EQ(errorOf({"render", "-o", "o.pfm", "--shading", "coordinates"}), "no error");
+  EXPECT_EQ(errorOf({"render", "-o", "o.PNG"}), "no error");
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--depth", "d.png"}),
+            "--depth: \"d.png\" ends in .png; the format follows the extension, and this output can be .pfm");
+  EXPECT_EQ(errorOf({"render", "--turntable", "3", "-o", "f_%d.pfm", "--shading", "coordinates"}),
+            "-o: \"f_%d.pfm\" ends in .pfm; the format follows the extension, and this output can be .png (sequences "
+            "write PNG frames)");
+  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--diff", "d.pfm"}).rfind("--diff: \"d.pfm\" ends in .pfm", 0), 0u);
+  EXPECT_EQ(errorOf({"view", "--screenshot", "s.jpeg"}).rfind("--screenshot: \"s.jpeg\" ends in .jpeg", 0), 0u);
+  EXPECT_EQ(errorOf({"verify", "--axis-angle", "0,1,0,3", "--image", "c.tif", "--depth", "d.pfm"})
+                .rfind("--image: \"c.tif\" ends in .tif; the format follows the extension, and this output can be "
+                       ".png or .pfm",
+                       0),
+            0u);
+}
+
+TEST(Options, AFifoBeforeTheCommandWordNeverBlocks) {
+  const std::string d = scratchFolder({});
+  ::unlink((d + "/rendr").c_str());
+  ASSERT_EQ(::mkfifo((d + "/rendr").c_str(), 0600), 0);
+  // An existing path is a model for the viewer, never a mistyped command; it is stat'ed, not opened.
+  const Command c = parse({d + "/rendr"});
+  EXPECT_EQ(c.kind, CommandKind::View);
+  EXPECT_EQ(c.viewer.model, d + "/rendr");
+  EXPECT_EQ(errorOf({"rendr"}), "rendr: no such command (did you mean render?)");
 }
 
 TEST(Help, ListsEveryOption) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <future>
@@ -21,21 +22,36 @@
 #include "image/png_write_queue.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
+#include "verify/horn.h"
 #include "verify/pixel_orientation.h"
 
 namespace quatview {
 namespace {
 
-LoadedScene loadModel(const std::string& model) {
-  return loadModelWithWarnings(model.empty() ? defaultModelPath() : model);
+LoadedScene loadModel(const std::string& model, const LoadOptions& load) {
+  return loadModelWithWarnings(model.empty() ? defaultModelPath() : model, load);
 }
 
-Image readImage(const std::string& path) {
+Image readImage(const std::string& path, std::uint64_t maxBytes) {
   try {
-    return readPng(path);
+    return readPng(path, maxBytes);
   } catch (const ImageError& e) {
     throw InputError(path, "", e.what());
   }
+}
+
+// The size asked for against what the context can draw (known only once it exists): exit 2, naming the
+// maximum, rather than an incomplete framebuffer.
+void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, int width, int height) {
+  const RenderLimits& limits = renderer.limits();
+  // OSMesa reports 0 for a limit it does not know; the framebuffer limits always bind.
+  const int maxWidth = host.maxWidth() > 0 ? std::min(host.maxWidth(), limits.maxWidth) : limits.maxWidth;
+  const int maxHeight = host.maxHeight() > 0 ? std::min(host.maxHeight(), limits.maxHeight) : limits.maxHeight;
+  if (width > maxWidth || height > maxHeight)
+    throw InputError("", "--size",
+                     std::to_string(width) + "x" + std::to_string(height) +
+                         " is larger than this OpenGL implementation draws (at most " + std::to_string(maxWidth) + "x" +
+                         std::to_string(maxHeight) + ")");
 }
 
 std::string vec3Text(const glm::vec3& v) {
@@ -44,8 +60,12 @@ std::string vec3Text(const glm::vec3& v) {
   return text;
 }
 
-bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+// The option parser checked the extensions (any case); the format follows them.
+bool isPfm(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string extension = path.substr(path.size() - 4);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".pfm";
 }
 
 // Float images go to PFM or 16-bit PNG; a failure to write is the system's (exit 3).
@@ -60,7 +80,7 @@ void writeOrThrow(const std::string& path, Write write) {
 
 // The coordinates as an image file: PFM (RGB floats, NaN where empty), 16-bit or 8-bit PNG (RGBA).
 void writeCoordinates(const std::string& path, const FloatImage& coordinates, int bits) {
-  if (endsWith(path, ".pfm")) {
+  if (isPfm(path)) {
     FloatImage rgb(coordinates.width, coordinates.height, 3);
     for (std::size_t i = 0; i < static_cast<std::size_t>(coordinates.width) * coordinates.height; ++i)
       for (int c = 0; c < 3; ++c)
@@ -90,9 +110,9 @@ void writeSingleRender(const RenderOptions& options, Renderer& renderer) {
   writeImageOrThrow(options.output, renderer.readPixels());
 }
 
-FloatImage readFloatImage(const std::string& path) {
+FloatImage readFloatImage(const std::string& path, std::uint64_t maxBytes) {
   try {
-    return endsWith(path, ".pfm") ? readPfm(path) : readPngFloat(path);
+    return isPfm(path) ? readPfm(path, maxBytes) : readPngFloat(path, maxBytes);
   } catch (const ImageError& e) {
     throw InputError(path, "", e.what());
   }
@@ -101,16 +121,25 @@ FloatImage readFloatImage(const std::string& path) {
 }  // namespace
 
 int runVerify(const VerifyOptions& options) {
-  const LoadedScene loaded = loadModel(options.model);
+  const LoadedScene loaded = loadModel(options.model, options.load);
   PixelCamera camera{loaded.scene.bounds, loaded.scene.boundingSphere, options.view.projection, options.view.zoom,
                      options.view.pan};
   FloatImage coordinates, depth;
   if (!options.image.empty()) {
-    coordinates = readFloatImage(options.image);
-    depth = readFloatImage(options.depth);
+    coordinates = readFloatImage(options.image, options.maxImageBytes);
+    depth = readFloatImage(options.depth, options.maxImageBytes);
+    // The measurement keeps a point pair per covered pixel: bounded by the same budget.
+    const std::uint64_t pairBytes = static_cast<std::uint64_t>(coordinates.width) *
+                                    static_cast<std::uint64_t>(coordinates.height) * sizeof(PointPair);
+    if (pairBytes > options.maxImageBytes)
+      throw InputError(options.image, "",
+                       "measuring " + std::to_string(coordinates.width) + "x" + std::to_string(coordinates.height) +
+                           " pixels needs up to " + std::to_string(pairBytes) + " bytes, more than the limit of " +
+                           std::to_string(options.maxImageBytes) + " (--max-image-bytes)");
   } else {
     const auto host = createOsmesaHost();
     Renderer renderer(host->loader());
+    requireSupportedSize(*host, renderer, options.width, options.height);
     renderer.setScene(loaded.scene);
     MeasuredFrame frame = renderer.renderMeasured(options.view, options.width, options.height);
     coordinates = std::move(frame.coordinates);
@@ -166,7 +195,7 @@ int runRender(const RenderOptions& options) {
   const std::vector<glm::quat> orientations = sequenceOrientations(options, track ? &*track : nullptr);
 
   // Load the model on the second core while this one makes the context and compiles the shaders.
-  auto loading = std::async(std::launch::async, loadModel, options.model);
+  auto loading = std::async(std::launch::async, loadModel, options.model, options.load);
   std::unique_ptr<OffscreenHost> host;
   std::unique_ptr<Renderer> renderer;
   try {
@@ -177,6 +206,7 @@ int runRender(const RenderOptions& options) {
     throw;
   }
   const LoadedScene loaded = loading.get();
+  requireSupportedSize(*host, *renderer, options.width, options.height);
   renderer->setScene(loaded.scene);
 
   if (!options.sequence()) {
@@ -207,8 +237,8 @@ int runRender(const RenderOptions& options) {
 }
 
 int runCompare(const CompareCommandOptions& options) {
-  const Image actual = readImage(options.actual);
-  const Image reference = readImage(options.reference);
+  const Image actual = readImage(options.actual, options.maxImageBytes);
+  const Image reference = readImage(options.reference, options.maxImageBytes);
   if (actual.width != reference.width || actual.height != reference.height)
     throw InputError(options.actual, "",
                      "size " + std::to_string(actual.width) + "x" + std::to_string(actual.height) +
@@ -225,7 +255,7 @@ int runCompare(const CompareCommandOptions& options) {
 
 int runInfo(const InfoOptions& options) {
   const std::string path = options.model.empty() ? defaultModelPath() : options.model;
-  const LoadedScene loaded = loadModel(options.model);
+  const LoadedScene loaded = loadModel(options.model, options.load);
   const Scene& s = loaded.scene;
   std::size_t primitives = 0;
   for (const Mesh& m : s.meshes) primitives += m.primitives.size();

@@ -1,5 +1,6 @@
 // quatview's entry point: parse, run, and turn every failure into one line on stderr and an exit code.
 #include <iostream>
+#include <new>
 #include <stdexcept>
 
 #include "app/commands.h"
@@ -27,8 +28,13 @@ int main(int argc, char** argv) {
   } catch (const SystemError& e) {
     std::cerr << "quatview: error: " << e.what() << "\n";
     return kExitSystem;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "quatview: error: out of memory\n";
+    return kExitSystem;
   } catch (const std::exception& e) {
-    std::cerr << "quatview: error: " << e.what() << "\n";
+    // Every bad flag or file is an InputError; anything else escaping is a bug of quatview's, reported as
+    // a failure of the system (3), never as the user's (2).
+    std::cerr << "quatview: error: internal error: " << e.what() << "\n";
     return kExitSystem;
   }
   return kExitSystem;

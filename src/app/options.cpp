@@ -1,15 +1,22 @@
 #include "app/options.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <map>
 #include <sstream>
 
+#include "app/sequence.h"
 #include "app/viewer.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "core/rotation.h"
+#include "verify/horn.h"
 
 namespace quatview {
 namespace {
@@ -27,6 +34,13 @@ struct CommandSpec {
   std::vector<OptionSpec> options;
 };
 
+// The loader's flags, for every command that loads a model.
+#define LOAD_OPTIONS                                                                                 \
+  {"--resource-dir", "DIR", "a folder besides the model's own that its URIs may name (repeatable)"}, \
+      {"--strict", nullptr, "refuse a model with warnings too"}, {                                   \
+    "--limit", "NAME=N", "raise or lower one of the loader's budgets (repeatable; docs/CLI.md)"      \
+  }
+
 const std::vector<CommandSpec>& commandSpecs() {
   static const std::vector<CommandSpec> specs = {
       {"view",
@@ -43,7 +57,8 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--replay", "EVENTS.json", "play recorded events back frame by frame instead of live input"},
         {"--screenshot", "OUT.png", "save the last frame of the replay (or the first frame) without the HUD, and exit"},
         {"--benchmark", nullptr, "with --replay: print mean and 99th percentile frame time, and exit"},
-        {"--keyframes", "KEYS.json", "load a keyframe track at start (Space plays it); Ctrl+S writes it back"}}},
+        {"--keyframes", "KEYS.json", "load a keyframe track at start (Space plays it); Ctrl+S writes it back"},
+        LOAD_OPTIONS}},
       {"render",
        "quatview render [MODEL] -o OUT.png [options]",
        "Render MODEL (default: the bundled model) offscreen with OSMesa to a PNG. No display needed.",
@@ -60,13 +75,16 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--keyframes", "KEYS.json", "render a sequence sampled from this keyframe track (with --frames)"},
         {"--frames", "N", "frames evenly spaced from the first to the last key time, both included"},
         {"--turntable", "N", "render N frames of a full turn (no repeated last frame), after the orientation flags"},
-        {"--axis", "X,Y,Z", "the turntable's axis in view space (default 0,1,0)"}}},
+        {"--axis", "X,Y,Z", "the turntable's axis in view space (default 0,1,0)"},
+        {"--max-frame-bytes", "N", "memory budget of one frame in bytes (default 1073741824; docs/CLI.md)"},
+        LOAD_OPTIONS}},
       {"compare",
        "quatview compare ACTUAL.png REFERENCE.png [options]",
        "Compare two PNGs; exit 0 when they match, 1 when they differ, 2 when unreadable or of different sizes.",
        {{"--diff", "DIFF.png", "write an image that shows the differing pixels in magenta"},
         {"--tolerance", "LEVELS", "per-channel difference (0-255) a pixel may have and still match (default 8)"},
-        {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)"}}},
+        {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)"},
+        {"--max-image-bytes", "N", "largest decoded size of each image in bytes (default 268435456)"}}},
       {"verify",
        "quatview verify [MODEL] --orientation W,X,Y,Z | --axis-angle X,Y,Z,DEG [options]",
        "Render MODEL's coordinates and depth, recover its orientation from the pixels (Horn's method) and "
@@ -77,15 +95,24 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--size", "WxH", "size of the measuring render (default 512x512)"},
         {"--max-error-deg", "DEG", "largest angle allowed between recovered and requested (default 0.05)"},
         {"--image", "C.png|C.pfm", "measure this coordinates image (e.g. a window screenshot) instead of rendering"},
-        {"--depth", "D.pfm", "the linear depth that goes with --image"}}},
+        {"--depth", "D.pfm", "the linear depth that goes with --image"},
+        {"--max-image-bytes", "N", "largest decoded size of --image and --depth in bytes (default 268435456)"},
+        {"--max-frame-bytes", "N", "memory budget of the measuring frame in bytes (default 1073741824)"},
+        LOAD_OPTIONS}},
       {"info",
-       "quatview info [MODEL] [--json]",
+       "quatview info [MODEL] [--json] [options]",
        "Print what MODEL holds: scenes, nodes, meshes, primitives, vertices, triangles, materials, textures, "
        "animations and bounds.",
-       {{"--json", nullptr, "print JSON instead of text"}}},
+       {{"--json", nullptr, "print JSON instead of text"}, LOAD_OPTIONS}},
+      {"validate",
+       "quatview validate MODEL [--json] [options]",
+       "Check MODEL against glTF 2.0 and quatview's limits; print every error and warning with its place; "
+       "exit 1 when it has errors (or warnings, with --strict).",
+       {{"--json", nullptr, "print the report as JSON"}, LOAD_OPTIONS}},
   };
   return specs;
 }
+#undef LOAD_OPTIONS
 
 const CommandSpec* findCommand(const std::string& name) {
   for (const CommandSpec& spec : commandSpecs())
@@ -124,7 +151,9 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 // "rendr": close to a command name and not a file, so a typo rather than a model.
 bool looksLikeMistypedCommand(const std::string& word) {
-  if (word.empty() || word[0] == '-' || std::ifstream(word).good()) return false;
+  struct stat status {};
+  // stat, never open: a FIFO named here must not block (and is a model the view command refuses).
+  if (word.empty() || word[0] == '-' || ::stat(word.c_str(), &status) == 0) return false;
   for (const CommandSpec& s : commandSpecs())
     if (editDistance(word, s.name) <= 2) return true;
   return false;
@@ -185,19 +214,88 @@ std::vector<double> parseNumbers(const std::string& flag, const std::string& tex
   return values;
 }
 
+// A double as a person would write it: the shortest text that reads back as the same value (0.05, 255).
+std::string numberText(double value) {
+  char text[64];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+// A whole number in decimal digits only (no sign, no spaces), from low to high; the message quotes the text
+// as given, so 2147483648 is never shown as -2147483648.
+std::uint64_t parseWhole(const std::string& flag, const std::string& text, std::uint64_t low, std::uint64_t high,
+                         const std::string& what = "") {
+  std::uint64_t value = 0;
+  const bool digits =
+      !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (!digits || result.ptr != text.data() + text.size() || result.ec != std::errc() || value < low || value > high)
+    throw InputError("", flag,
+                     "\"" + text + "\" is not " + (what.empty() ? "" : what + " ") + "a whole number from " +
+                         std::to_string(low) + " to " + std::to_string(high));
+  return value;
+}
+
 int parseDimension(const std::string& flag, const std::string& text, const std::string& item) {
-  char* end = nullptr;
-  const long v = std::strtol(item.c_str(), &end, 10);
-  if (item.empty() || end != item.c_str() + item.size() || v < 1 || v > 16384)
-    throw InputError("", flag, "\"" + text + "\" is not WxH with W and H whole numbers from 1 to 16384");
-  return static_cast<int>(v);
+  const bool digits =
+      !item.empty() && std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const std::size_t first = item.find_first_not_of('0');
+  const std::string significant = first == std::string::npos ? "0" : item.substr(first);
+  if (!digits || significant.size() > 5 || std::stoi(significant) < 1 || std::stoi(significant) > kMaxImageDimension)
+    throw InputError(
+        "", flag,
+        "\"" + text + "\" is not WxH with W and H whole numbers from 1 to " + std::to_string(kMaxImageDimension));
+  return std::stoi(significant);
 }
 
 double parseNumberIn(const std::string& flag, const std::string& text, double low, double high) {
   const double v = parseNumbers(flag, text, 1, "a number")[0];
   if (v < low || v > high)
-    throw InputError("", flag, text + " is out of range (" + std::to_string(low) + " to " + std::to_string(high) + ")");
+    throw InputError("", flag, text + " is out of range (" + numberText(low) + " to " + numberText(high) + ")");
   return v;
+}
+
+// The flags of every command that loads a model; true when `flag` was one of them.
+bool parseLoadFlag(const std::string& flag, const std::string& value, LoadOptions& load) {
+  if (flag == "--resource-dir") {
+    struct stat status {};
+    if (value.empty() || ::stat(value.c_str(), &status) != 0)
+      throw InputError("", flag, "\"" + value + "\" does not exist (it must be a directory)");
+    if (!S_ISDIR(status.st_mode)) throw InputError("", flag, "\"" + value + "\" is not a directory");
+    load.resourceDirs.push_back(value);
+  } else if (flag == "--strict") {
+    load.strict = true;
+  } else if (flag == "--limit") {
+    const auto eq = value.find('=');
+    const std::string name = value.substr(0, eq);
+    std::string names;
+    const LoadLimit* limit = nullptr;
+    for (const LoadLimit& l : loadLimitTable()) {
+      names += std::string(names.empty() ? "" : ", ") + l.name;
+      if (name == l.name) limit = &l;
+    }
+    if (eq == std::string::npos)
+      throw InputError("", flag, "\"" + value + "\" is not NAME=N (NAME one of " + names + ")");
+    if (!limit) throw InputError("", flag, "\"" + name + "\" is no limit; the limits are " + names);
+    load.limits.*(limit->field) =
+        parseWhole(flag, value.substr(eq + 1), 0, std::numeric_limits<std::int64_t>::max(), name + "=N with N");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// A frame over the memory budget is refused before any GL work (llvmpipe would fail or crash allocating it).
+void requireFrameBudget(int width, int height, std::uint64_t bytes, std::uint64_t budget) {
+  if (bytes > budget)
+    throw InputError("", "--size",
+                     std::to_string(width) + "x" + std::to_string(height) + " needs " + std::to_string(bytes) +
+                         " bytes of frame memory, more than the limit of " + std::to_string(budget) +
+                         " (--max-frame-bytes)");
+}
+
+std::uint64_t parseByteBudget(const std::string& flag, const std::string& value) {
+  return parseWhole(flag, value, 1, std::numeric_limits<std::int64_t>::max());
 }
 
 // At most one positional: the model.
@@ -246,11 +344,7 @@ bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSetti
 }
 
 int parseCount(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || v < 1 || v > 1000000)
-    throw InputError("", flag, "\"" + text + "\" is not a whole number from 1 to 1000000");
-  return static_cast<int>(v);
+  return static_cast<int>(parseWhole(flag, text, 1, 1000000));
 }
 
 // A printf pattern with exactly one integer conversion (%d, %4d, %04d) and otherwise only %%.
@@ -280,7 +374,10 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
       rotated = rotated || flag == "--orientation" || flag == "--axis-angle";
       continue;
     }
-    if (flag == "-o") {
+    if (parseLoadFlag(flag, value, o.load)) continue;
+    if (flag == "--max-frame-bytes") {
+      o.maxFrameBytes = parseByteBudget(flag, value);
+    } else if (flag == "-o") {
       o.output = value;
     } else if (flag == "--bits") {
       if (value != "8" && value != "16") throw InputError("", flag, "\"" + value + "\" is not 8 or 16");
@@ -307,6 +404,10 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
   if (o.frames && o.keyframes.empty()) throw InputError("", "--frames", "needs --keyframes KEYS.json");
   if (raw.has("--axis") && !o.turntable) throw InputError("", "--axis", "is the --turntable axis; add --turntable N");
   if (o.sequence() && !o.depth.empty()) throw InputError("", "--depth", "is for single renders, not sequences");
+  const bool measuring = o.view.shading == Shading::Coordinates;
+  requireFrameBudget(o.width, o.height,
+                     frameBytes(o.width, o.height, !measuring, measuring || !o.depth.empty(), kWantedSamples),
+                     o.maxFrameBytes);
   if (o.sequence() && !isFramePattern(o.output))
     throw InputError("", "-o",
                      "\"" + o.output + "\" needs one frame number conversion for a sequence, e.g. frame_%04d.png");
@@ -318,8 +419,13 @@ VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings
   o.model = modelArgument(raw, "verify");
   for (const auto& [flag, value] : raw.options) {
     if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
+    if (parseLoadFlag(flag, value, o.load)) continue;
     if (flag == "--max-error-deg")
       o.maxErrorDegrees = parseNumberIn(flag, value, 0, 180);
+    else if (flag == "--max-image-bytes")
+      o.maxImageBytes = parseByteBudget(flag, value);
+    else if (flag == "--max-frame-bytes")
+      o.maxFrameBytes = parseByteBudget(flag, value);
     else if (flag == "--image")
       o.image = value;
     else if (flag == "--depth")
@@ -328,6 +434,11 @@ VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings
   if (!raw.has("--orientation") && !raw.has("--axis-angle"))
     throw InputError("", "verify", "needs the requested orientation: --orientation W,X,Y,Z or --axis-angle X,Y,Z,DEG");
   if (o.image.empty() != o.depth.empty()) throw InputError("", "--image", "--image and --depth go together");
+  if (o.image.empty()) {  // the measuring frame and a point pair per pixel
+    const std::uint64_t pairs =
+        static_cast<std::uint64_t>(o.width) * static_cast<std::uint64_t>(o.height) * sizeof(PointPair);
+    requireFrameBudget(o.width, o.height, frameBytes(o.width, o.height, false, true) + pairs, o.maxFrameBytes);
+  }
   return o;
 }
 
@@ -336,6 +447,7 @@ ViewOptions parseView(const RawArgs& raw, std::vector<std::string>& warnings) {
   o.model = modelArgument(raw, "view");
   for (const auto& [flag, value] : raw.options) {
     if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
+    if (parseLoadFlag(flag, value, o.load)) continue;
     if (flag == "--no-hud")
       o.hud = false;
     else if (flag == "--record")
@@ -363,11 +475,181 @@ CompareCommandOptions parseCompare(const RawArgs& raw) {
     if (flag == "--diff")
       o.diff = value;
     else if (flag == "--tolerance")
-      o.compare.channelTolerance = static_cast<int>(parseNumberIn(flag, value, 0, 255));
+      o.compare.channelTolerance = static_cast<int>(parseWhole(flag, value, 0, 255));
     else if (flag == "--max-fraction")
       o.compare.maxDifferingFraction = parseNumberIn(flag, value, 0, 1);
+    else if (flag == "--max-image-bytes")
+      o.maxImageBytes = parseByteBudget(flag, value);
   }
   return o;
+}
+
+InfoOptions parseInfo(const RawArgs& raw) {
+  InfoOptions o;
+  o.model = modelArgument(raw, "info");
+  for (const auto& [flag, value] : raw.options) {
+    if (parseLoadFlag(flag, value, o.load)) continue;
+    if (flag == "--json") o.json = true;
+  }
+  return o;
+}
+
+ValidateOptions parseValidate(const RawArgs& raw) {
+  ValidateOptions o;
+  o.model = modelArgument(raw, "validate");
+  if (o.model.empty()) throw InputError("", "validate", "needs a model: quatview validate MODEL");
+  for (const auto& [flag, value] : raw.options) {
+    if (parseLoadFlag(flag, value, o.load)) continue;
+    if (flag == "--json") o.json = true;
+  }
+  return o;
+}
+
+// ---- The files of a command, checked together after parsing and before any work ----
+
+std::string lowerExtension(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string extension = path.substr(dot);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
+// An image output must end in one of `allowed` (".png", ".pfm"): the format follows the extension.
+void requireExtension(const std::string& flag, const std::string& path, const std::vector<std::string>& allowed,
+                      const std::string& why = "") {
+  const std::string extension = lowerExtension(path);
+  if (std::find(allowed.begin(), allowed.end(), extension) != allowed.end()) return;
+  std::string list;
+  for (std::size_t i = 0; i < allowed.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ") + allowed[i];
+  throw InputError("", flag,
+                   "\"" + path + "\" " + (extension.empty() ? "has no extension" : "ends in " + extension) +
+                       "; the format follows the extension, and this output can be " + list + why);
+}
+
+// A file the command names, with the flag (or positional) that names it.
+struct NamedFile {
+  std::string what;  // "-o", "MODEL", ...
+  std::string path;
+};
+
+// The device and inode of an existing file, or the absolute path (existing part resolved) of one to be made.
+struct FileIdentity {
+  bool exists = false;
+  dev_t device = 0;
+  ino_t inode = 0;
+  std::string resolved;
+};
+
+std::string resolvedFolder(const std::string& folder) {
+  char buffer[PATH_MAX];
+  return ::realpath(folder.c_str(), buffer) ? std::string(buffer) : folder;
+}
+
+FileIdentity identify(const std::string& path, std::map<std::string, std::string>& folders) {
+  FileIdentity id;
+  struct stat status {};
+  if (::stat(path.c_str(), &status) == 0) {
+    id.exists = true;
+    id.device = status.st_dev;
+    id.inode = status.st_ino;
+  }
+  char buffer[PATH_MAX];
+  if (::realpath(path.c_str(), buffer)) {
+    id.resolved = buffer;
+    return id;
+  }
+  const auto slash = path.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  auto cached = folders.find(folder);
+  if (cached == folders.end()) cached = folders.emplace(folder, resolvedFolder(folder)).first;
+  id.resolved = cached->second + "/" + (slash == std::string::npos ? path : path.substr(slash + 1));
+  return id;
+}
+
+bool same(const FileIdentity& a, const FileIdentity& b) {
+  if (a.exists && b.exists) return a.device == b.device && a.inode == b.inode;
+  return a.resolved == b.resolved;
+}
+
+// Outputs must be writable (a regular file or a new name in an existing folder) and name no input of the
+// command nor each other. `frames` > 0: outputs[0] is a sequence pattern with that many frames.
+void checkFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs, int frames = 0) {
+  std::map<std::string, std::string> folders;
+  std::vector<std::pair<const NamedFile*, FileIdentity>> known;
+  for (const NamedFile& input : inputs)
+    if (!input.path.empty()) known.emplace_back(&input, identify(input.path, folders));
+  const auto conflict = [](const NamedFile& output, const std::string& path, const NamedFile& other) {
+    const std::string shown = path == output.path ? "\"" + path + "\"" : "frame \"" + path + "\"";
+    return InputError(
+        "", output.what,
+        shown + " is the same file as " + other.what + " \"" + other.path + "\"; refusing to overwrite it");
+  };
+  const auto check = [&](const NamedFile& output, const std::string& path) {
+    try {
+      requireOutputPath(path);
+    } catch (const InputError& e) {
+      throw InputError(e.path(), output.what, e.reason());
+    }
+    const FileIdentity id = identify(path, folders);
+    for (const auto& [other, otherId] : known)
+      if (same(id, otherId)) throw conflict(output, path, *other);
+    return id;
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const NamedFile& output = outputs[i];
+    if (output.path.empty()) continue;
+    if (i == 0 && frames > 0) {
+      for (int k = 0; k < frames; ++k) check(output, framePath(output.path, k));
+      continue;
+    }
+    known.emplace_back(&output, check(output, output.path));
+  }
+}
+
+void checkFiles(Command& command) {
+  switch (command.kind) {
+    case CommandKind::Render: {
+      const RenderOptions& o = command.render;
+      const bool coordinates = o.view.shading == Shading::Coordinates;
+      checkFiles({{"MODEL", o.model}, {"--keyframes", o.keyframes}}, {{"-o", o.output}, {"--depth", o.depth}},
+                 o.sequence() ? sequenceFrameCount(o) : 0);
+      if (o.sequence())
+        requireExtension("-o", o.output, {".png"}, " (sequences write PNG frames)");
+      else
+        requireExtension("-o", o.output,
+                         coordinates ? std::vector<std::string>{".png", ".pfm"} : std::vector<std::string>{".png"},
+                         coordinates ? "" : " (.pfm is for --shading coordinates)");
+      if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"});
+      break;
+    }
+    case CommandKind::Compare: {
+      const CompareCommandOptions& o = command.compare;
+      checkFiles({{"ACTUAL", o.actual}, {"REFERENCE", o.reference}}, {{"--diff", o.diff}});
+      if (!o.diff.empty()) requireExtension("--diff", o.diff, {".png"});
+      break;
+    }
+    case CommandKind::Verify: {
+      const VerifyOptions& o = command.verify;
+      if (!o.image.empty()) requireExtension("--image", o.image, {".png", ".pfm"});
+      if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"});
+      // No outputs; the coordinates and the depth are two different images.
+      std::map<std::string, std::string> folders;
+      if (!o.image.empty() && !o.depth.empty() && same(identify(o.image, folders), identify(o.depth, folders)))
+        throw InputError("", "--depth", "\"" + o.depth + "\" is the same file as --image \"" + o.image + "\"");
+      break;
+    }
+    case CommandKind::View: {
+      const ViewOptions& o = command.viewer;
+      checkFiles({{"MODEL", o.model}, {"--keyframes", o.keyframes}, {"--replay", o.replay}},
+                 {{"--record", o.record}, {"--screenshot", o.screenshot}});
+      if (!o.screenshot.empty()) requireExtension("--screenshot", o.screenshot, {".png"});
+      break;
+    }
+    default: break;
+  }
 }
 
 }  // namespace
@@ -440,11 +722,14 @@ Command parseCommandLine(const std::vector<std::string>& args) {
   } else if (name == "compare") {
     command.kind = CommandKind::Compare;
     command.compare = parseCompare(raw);
+  } else if (name == "validate") {
+    command.kind = CommandKind::Validate;
+    command.validate = parseValidate(raw);
   } else {
     command.kind = CommandKind::Info;
-    command.info.model = modelArgument(raw, "info");
-    command.info.json = raw.has("--json");
+    command.info = parseInfo(raw);
   }
+  checkFiles(command);
   return command;
 }
 

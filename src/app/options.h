@@ -1,6 +1,7 @@
 #pragma once
 // Command-line parsing, apart from the work: argv -> a Command with every value checked. Defaults
 // live in one place (the structs below); the help text is generated from the same option table.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ struct RenderOptions {
   int bits = 8;                      // --bits 8|16: PNG sample depth for the measuring modes
   std::string depth;                 // --depth D.pfm: also write the linear depth (scene units)
   LoadOptions load;                  // --resource-dir, --strict, --limit
+  std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes (render/renderer.h: frameBytes)
   bool sequence() const { return !keyframes.empty() || turntable > 0; }
 };
 
@@ -38,6 +40,8 @@ struct VerifyOptions {
   ViewSettings view;              // the requested orientation and projection
   double maxErrorDegrees = 0.05;  // exit 1 above this
   std::string image, depth;       // --image C.png|.pfm --depth D.pfm: measure these instead of rendering
+  std::uint64_t maxImageBytes = kDefaultMaxImageBytes;  // --max-image-bytes: each of --image, --depth decoded
+  std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes: the measuring frame
   LoadOptions load;
 };
 
@@ -58,6 +62,7 @@ struct CompareCommandOptions {
   std::string actual, reference;
   std::string diff;  // "" for no diff image
   CompareOptions compare;
+  std::uint64_t maxImageBytes = kDefaultMaxImageBytes;  // --max-image-bytes: each image decoded
 };
 
 struct InfoOptions {
@@ -84,7 +89,11 @@ struct Command {
   std::vector<std::string> warnings;  // e.g. a non-unit quaternion that was normalised
 };
 
-// Parses argv (without the program name). Throws InputError (where = the flag) on bad usage.
+// Parses argv (without the program name), then checks the command's files before any work: every image
+// output ends in an extension its mode writes (.png, or .pfm where floats are written), exists as a regular
+// file or is a new name in an existing folder, and names no input of the command nor another output
+// (sameFile: symlinks and ./ resolved; for a sequence every frame path). Throws InputError (where = the
+// flag) on bad usage.
 Command parseCommandLine(const std::vector<std::string>& args);
 
 // The help text: the overview for "", or one command's options.

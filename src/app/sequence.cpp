@@ -34,6 +34,11 @@ std::vector<glm::quat> sequenceOrientations(const RenderOptions& options, const 
   return orientations;
 }
 
+int sequenceFrameCount(const RenderOptions& options) {
+  if (!options.keyframes.empty()) return options.frames;
+  return options.turntable;
+}
+
 std::string framePath(const std::string& pattern, int k) {
   const int size = std::snprintf(nullptr, 0, pattern.c_str(), k);
   std::vector<char> text(static_cast<std::size_t>(size) + 1);

@@ -18,6 +18,9 @@ namespace quatview {
 // otherwise the single orientation of the flags.
 std::vector<glm::quat> sequenceOrientations(const RenderOptions& options, const KeyframeTrack* track);
 
+// How many frames a sequence has: --frames N with --keyframes, --turntable N; 0 for a single render.
+int sequenceFrameCount(const RenderOptions& options);
+
 // The pattern (checked by the option parser: one %d-style conversion) with frame number k.
 std::string framePath(const std::string& pattern, int k);
 

@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <mutex>
 
 #include "core/error.h"
@@ -75,6 +76,26 @@ void unregisterTemporary(int slot) {
   if (slot < 0) return;
   std::lock_guard<std::mutex> lock(gTempMutex);
   gTempSlots[static_cast<std::size_t>(slot)].used.store(false);
+}
+
+// Six characters from [0-9A-Za-z], different for every call in this process and unlikely to repeat across
+// processes (pid, clock, counter).
+std::string uniqueSuffix() {
+  static std::atomic<std::uint64_t> counter{0};
+  timespec now{};
+  ::clock_gettime(CLOCK_REALTIME, &now);
+  std::uint64_t x = (static_cast<std::uint64_t>(::getpid()) << 40) ^ static_cast<std::uint64_t>(now.tv_nsec) ^
+                    (static_cast<std::uint64_t>(now.tv_sec) << 20) ^ (counter.fetch_add(1) * 0x9E3779B97F4A7C15ull);
+  x ^= x >> 33;
+  x *= 0xff51afd7ed558ccdull;
+  x ^= x >> 33;
+  static const char alphabet[] = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz";
+  std::string text(6, '0');
+  for (char& c : text) {
+    c = alphabet[x % 62];
+    x /= 62;
+  }
+  return text;
 }
 
 mode_t currentUmask() {
@@ -170,6 +191,20 @@ bool sameFile(const std::string& a, const std::string& b) {
   return resolvedPath(a) == resolvedPath(b);
 }
 
+void requireOutputPath(const std::string& path) {
+  if (path.empty()) throw InputError("", "", "an output path is empty");
+  struct stat status {};
+  if (::stat(path.c_str(), &status) == 0) {
+    if (!S_ISREG(status.st_mode))
+      throw InputError(
+          path, "", "cannot write: it exists and is " + kindOf(status.st_mode) + " (only regular files are replaced)");
+    return;
+  }
+  const std::string folder = folderOf(path);
+  if (::stat(folder.c_str(), &status) != 0 || !S_ISDIR(status.st_mode))
+    throw InputError(path, "", "cannot write: its folder " + folder + " does not exist");
+}
+
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   if (target_.empty()) throw InputError("", "", "an output path is empty");
   struct stat status {};
@@ -177,17 +212,27 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   if (exists && !S_ISREG(status.st_mode))
     throw InputError(target_, "",
                      "cannot write: it exists and is " + kindOf(status.st_mode) + " (only regular files are replaced)");
-  std::string pattern = folderOf(target_) + "/." + baseName(target_) + ".XXXXXX";
-  const int fd = ::mkostemp(pattern.data(), O_CLOEXEC);
+  // The temporary is in the signal handler's table before it exists (a signal between creating and
+  // registering it would leave it behind), so its name is made here rather than by mkstemp.
+  int fd = -1;
+  int error = 0;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    temp_ = folderOf(target_) + "/." + baseName(target_) + "." + uniqueSuffix();
+    slot_ = registerTemporary(temp_);
+    fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
+    error = errno;
+    if (fd >= 0) break;
+    unregisterTemporary(slot_);
+    slot_ = -1;
+    temp_.clear();
+    if (error != EEXIST) break;
+  }
   if (fd < 0) {
-    const int error = errno;
     const std::string why = std::string("cannot write: ") + std::strerror(error);
     if (error == ENOENT || error == ENOTDIR) throw InputError(target_, "", why + " (its folder does not exist)");
     throw SystemError(target_ + ": " + why);
   }
-  temp_ = pattern;
-  slot_ = registerTemporary(temp_);
-  // mkstemp makes the file 0600; an output gets the target's mode, or what a new file would get.
+  // The temporary is made 0600; an output gets the target's mode, or what a new file would get.
   ::fchmod(fd, exists ? (status.st_mode & 07777) : (0666 & ~currentUmask()));
   stream_ = ::fdopen(fd, "wb");
   if (!stream_) {

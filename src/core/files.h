@@ -25,8 +25,13 @@ std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, con
 // absolute path once the existing part of each is resolved (symlinks followed).
 bool sameFile(const std::string& a, const std::string& b);
 
+// Throws InputError(path, "", reason) unless `path` can be an output: it exists and is a regular file, or
+// it does not exist and its folder does. The check AtomicFile makes, for checking every output of a
+// command before any work.
+void requireOutputPath(const std::string& path);
+
 // An output written whole or not at all. The constructor refuses a target that exists and is not a
-// regular file (InputError: it is never unlinked or written through) and creates `.NAME.XXXXXX` in the
+// regular file (InputError: it is never unlinked or written through) and creates `.NAME.XXXXXX` (O_EXCL) in the
 // target's folder; commit() renames it over the target. Destroyed without commit() (an exception, a
 // failed write), only the temporary is removed. SIGINT, SIGTERM and SIGHUP remove open temporaries too.
 class AtomicFile {

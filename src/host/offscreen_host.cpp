@@ -32,12 +32,17 @@ class OsmesaHost final : public OffscreenHost {
       OSMesaDestroyContext(context_);
       throw SystemError("OSMesa cannot make its context current");
     }
+    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &maxWidth_);
+    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &maxHeight_);
   }
   ~OsmesaHost() override { OSMesaDestroyContext(context_); }
   GlLoader loader() const override { return &osmesaProc; }
+  int maxWidth() const override { return maxWidth_; }
+  int maxHeight() const override { return maxHeight_; }
 
  private:
   OSMesaContext context_ = nullptr;
+  GLint maxWidth_ = 0, maxHeight_ = 0;
   std::vector<unsigned char> buffer_ = std::vector<unsigned char>(4);
 };
 

@@ -11,6 +11,10 @@ class OffscreenHost {
  public:
   virtual ~OffscreenHost() = default;
   virtual GlLoader loader() const = 0;  // the context is current on the creating thread
+  // The largest buffer the host itself can make (pixels; OSMESA_MAX_WIDTH/HEIGHT). The renderer draws into
+  // its own framebuffers, whose limits Renderer::limits() gives; a size must be within both.
+  virtual int maxWidth() const = 0;
+  virtual int maxHeight() const = 0;
 };
 
 // Makes an OSMesa 3.3+ core context with a 24-bit depth buffer, current on this thread. Never needs

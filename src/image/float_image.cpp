@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <sys/stat.h>
+
 #include "image/png_internal.h"
 
 namespace quatview {
@@ -157,34 +159,35 @@ void writePfm(const std::string& path, const FloatImage& image) {
   }
   requireWritableSize(image, "PFM");
 
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) throw ImageError(std::string("cannot open: ") + std::strerror(errno));
+  AtomicFile file(path);
   const std::string header = std::string(image.channels == 1 ? "Pf" : "PF") + "\n" + std::to_string(image.width) + " " +
                              std::to_string(image.height) + "\n-1.0\n";
   const std::size_t rowFloats = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.channels);
   std::vector<unsigned char> row(rowFloats * 4);
-  bool ok = std::fwrite(header.data(), 1, header.size(), file) == header.size();
-  for (int y = image.height - 1; ok && y >= 0; --y) {  // PFM stores the bottom row first
+  errno = 0;
+  if (std::fwrite(header.data(), 1, header.size(), file.stream()) != header.size())
+    throw ImageError(std::string("write failed: ") + std::strerror(errno));
+  for (int y = image.height - 1; y >= 0; --y) {  // PFM stores the bottom row first
     const float* values = image.pixel(0, y);
     for (std::size_t i = 0; i < rowFloats; ++i) {
       const std::uint32_t bits = floatBits(values[i]);
       for (int b = 0; b < 4; ++b)
         row[i * 4 + static_cast<std::size_t>(b)] = static_cast<unsigned char>(bits >> (8 * b));
     }
-    ok = std::fwrite(row.data(), 1, row.size(), file) == row.size();
+    if (std::fwrite(row.data(), 1, row.size(), file.stream()) != row.size())
+      throw ImageError(std::string("write failed: ") + std::strerror(errno));
   }
-  png_internal::closeWrittenFile(file, ok, ok ? std::string() : std::string(std::strerror(errno)), path);
+  png_internal::commitOutput(file);
 }
 
-FloatImage readPfm(const std::string& path) {
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw ImageError(std::string("cannot open: ") + std::strerror(errno));
+FloatImage readPfm(const std::string& path, std::uint64_t maxBytes) {
+  FilePtr file = png_internal::openInput(path);
 
   // "Pf" or "PF", then whitespace. A prefix of that is a truncated PFM, anything else is not one.
   unsigned char magic[3];
   const std::size_t got = std::fread(magic, 1, sizeof magic, file.get());
-  if (got < sizeof magic && std::ferror(file.get())) {  // e.g. the path is a directory
-    throw ImageError(std::string("cannot open: ") + std::strerror(errno));
+  if (got < sizeof magic && std::ferror(file.get())) {
+    throw ImageError(std::string("read failed: ") + std::strerror(errno));
   }
   if (got == 0 || magic[0] != 'P' || (got >= 2 && magic[1] != 'f' && magic[1] != 'F') ||
       (got == 3 && !isHeaderSpace(magic[2]))) {
@@ -219,7 +222,26 @@ FloatImage readPfm(const std::string& path) {
   if (scale == 0) throw ImageError("corrupt PFM: bad scale: " + shown(scaleToken));
   const bool littleEndian = scale < 0;
 
-  FloatImage image(std::stoi(widthDigits), std::stoi(heightDigits), channels);
+  // The claimed pixel data against what the file holds, then against the budget, before allocating: a
+  // header of a few bytes can claim 16384x16384 (1 GiB of floats).
+  const int width = std::stoi(widthDigits), height = std::stoi(heightDigits);
+  const std::uint64_t dataBytes =
+      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) * static_cast<std::uint64_t>(channels) * 4;
+  struct stat status {};
+  const long position = std::ftell(file.get());
+  if (::fstat(fileno(file.get()), &status) != 0 || position < 0)
+    throw ImageError(std::string("read failed: ") + std::strerror(errno));
+  const auto following = static_cast<std::uint64_t>(status.st_size) - static_cast<std::uint64_t>(position);
+  if (following < dataBytes) {
+    throw ImageError("corrupt PFM: unexpected end of file (" + sizeText(width, height) + " with " +
+                     std::to_string(channels) + (channels == 1 ? " channel" : " channels") + " needs " +
+                     std::to_string(dataBytes) + " bytes of pixels, " + std::to_string(following) + " follow)");
+  }
+  if (following > dataBytes) throw ImageError("corrupt PFM: extra bytes after the pixel data");
+  png_internal::requireWithinBudget(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height),
+                                    static_cast<std::uint64_t>(channels) * 4, maxBytes);
+
+  FloatImage image(width, height, channels);
   const std::size_t rowFloats = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(channels);
   std::vector<unsigned char> row(rowFloats * 4);
   for (int y = image.height - 1; y >= 0; --y) {  // bottom row first
@@ -368,7 +390,7 @@ void writePng16(const std::string& path, const FloatImage& image) {
                                     {}});
 }
 
-FloatImage readPngFloat(const std::string& path) {
+FloatImage readPngFloat(const std::string& path, std::uint64_t maxBytes) {
   FilePtr file = png_internal::openPng(path);
   PngReader reader;
   PngReadJob& job = reader.job;
@@ -389,6 +411,9 @@ FloatImage readPngFloat(const std::string& path) {
     throw ImageError("corrupt PNG: unexpected layout: " + std::to_string(channels) + " channels of " +
                      std::to_string(bitDepth) + " bits");
   }
+  // The float result, and for Adam7 the whole decoded image besides, before allocating either.
+  const auto perPixel = static_cast<std::uint64_t>(channels) * (4 + (passes > 1 ? bitDepth / 8 : 0));
+  png_internal::requireWithinBudget(width, height, perPixel, maxBytes);
 
   FloatImage image(static_cast<int>(width), static_cast<int>(height), channels);
   if (passes == 1) {  // one row buffer suffices

@@ -69,13 +69,14 @@ const std::uint8_t* Image::pixel(int x, int y) const {
   return rgba.data() + pixelOffset(width, x, y);
 }
 
-Image readPng(const std::string& path) {
+Image readPng(const std::string& path, std::uint64_t maxBytes) {
   FilePtr file = png_internal::openPng(path);
 
   PngImageGuard guard;
   png_image& png = guard.image;
   if (png_image_begin_read_from_stdio(&png, file.get()) == 0) throw corruptPng(png, file.get());
-  png_internal::requireReadableSize(png.width, png.height);  // before allocating
+  png_internal::requireReadableSize(png.width, png.height);               // before allocating
+  png_internal::requireWithinBudget(png.width, png.height, 4, maxBytes);  // the RGBA8 result
   png.format = PNG_FORMAT_RGBA;
   // Untagged 16-bit files are otherwise assumed linear and gamma-encoded on the way to 8 bits; treat them
   // like 8-bit files (sRGB) so 0x8080 reads as 128, not 188.

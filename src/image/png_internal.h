@@ -13,6 +13,8 @@
 #include <memory>
 #include <string>
 
+#include "core/error.h"
+#include "core/files.h"
 #include "image/image.h"
 
 namespace quatview::png_internal {
@@ -29,16 +31,25 @@ struct FileCloser {
 };
 using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 
-// Opens path for reading, checks the 8-byte PNG signature and rewinds to the start. Checks the signature
-// itself because libpng's messages do not separate "not a PNG" from "truncated PNG". Throws ImageError
-// "cannot open: <strerror>", "not a PNG file" or "corrupt PNG: unexpected end of file".
+// Opens an image input through openRegularFileStream: a regular file only (a FIFO, device or directory
+// is refused before it is opened, so it never blocks). Throws ImageError "cannot open: <reason>".
+inline FilePtr openInput(const std::string& path) {
+  try {
+    return FilePtr(openRegularFileStream(path));
+  } catch (const InputError& e) {
+    throw ImageError(e.reason());
+  }
+}
+
+// Opens path for reading (openInput), checks the 8-byte PNG signature and rewinds to the start. Checks the
+// signature itself because libpng's messages do not separate "not a PNG" from "truncated PNG". Throws
+// ImageError "cannot open: <reason>", "not a PNG file" or "corrupt PNG: unexpected end of file".
 inline FilePtr openPng(const std::string& path) {
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw ImageError(std::string("cannot open: ") + std::strerror(errno));
+  FilePtr file = openInput(path);
   png_byte signature[8];
   const std::size_t got = std::fread(signature, 1, sizeof signature, file.get());
-  if (got < sizeof signature && std::ferror(file.get())) {  // e.g. the path is a directory
-    throw ImageError(std::string("cannot open: ") + std::strerror(errno));
+  if (got < sizeof signature && std::ferror(file.get())) {
+    throw ImageError(std::string("read failed: ") + std::strerror(errno));
   }
   if (got == 0 || png_sig_cmp(signature, 0, got) != 0) throw ImageError("not a PNG file");
   if (got < sizeof signature) throw ImageError("corrupt PNG: unexpected end of file");
@@ -50,10 +61,24 @@ inline FilePtr openPng(const std::string& path) {
 
 // Throws ImageError "image too large: WxH (limit 16384x16384)" if either side (pixels) is over the limit;
 // call it on the header's size, before allocating: a header alone can claim up to 2^31 x 2^31 pixels.
-inline void requireReadableSize(png_uint_32 width, png_uint_32 height) {
-  if (width > static_cast<png_uint_32>(kMaxImageDimension) || height > static_cast<png_uint_32>(kMaxImageDimension)) {
-    throw ImageError("image too large: " + sizeText(width, height) + " (limit " +
+inline void requireReadableSize(std::uint64_t width, std::uint64_t height) {
+  if (width > static_cast<std::uint64_t>(kMaxImageDimension) ||
+      height > static_cast<std::uint64_t>(kMaxImageDimension)) {
+    throw ImageError("image too large: " + std::to_string(width) + "x" + std::to_string(height) + " (limit " +
                      sizeText(kMaxImageDimension, kMaxImageDimension) + ")");
+  }
+}
+
+// Throws ImageError "image too large: WxH decodes to N bytes, more than the limit of M (--max-image-bytes)"
+// when width*height*bytesPerPixel (what the reader will allocate) is over maxBytes; call it before
+// allocating, so a small file declaring a huge image (a zlib bomb) costs at most the budget.
+inline void requireWithinBudget(std::uint64_t width, std::uint64_t height, std::uint64_t bytesPerPixel,
+                                std::uint64_t maxBytes) {
+  const std::uint64_t bytes = width * height * bytesPerPixel;  // each side <= 16384 (checked first): no overflow
+  if (bytes > maxBytes) {
+    throw ImageError("image too large: " + std::to_string(width) + "x" + std::to_string(height) + " decodes to " +
+                     std::to_string(bytes) + " bytes, more than the limit of " + std::to_string(maxBytes) +
+                     " (--max-image-bytes)");
   }
 }
 
@@ -118,28 +143,27 @@ inline bool encodePng(PngWriteJob* job) {
   return true;
 }
 
-// Closes a file written with stdio and throws ImageError("write failed: ...") when writing or closing
-// failed (fclose flushes, so a full disk may only show there), removing the partial file first.
-inline void closeWrittenFile(std::FILE* file, bool ok, std::string failure, const std::string& path) {
-  if (std::fclose(file) != 0 && ok) {
-    ok = false;
-    failure = std::strerror(errno);
+// Flushes an output written into an AtomicFile's stream and renames it over the target. A write that
+// failed (a full disk shows here at the latest) throws ImageError("write failed: <strerror>"), and the
+// AtomicFile's destructor removes the temporary: the previous target is kept as it was.
+inline void commitOutput(AtomicFile& file) {
+  if (std::fflush(file.stream()) != 0 || std::ferror(file.stream()) != 0) {
+    throw ImageError(std::string("write failed: ") + std::strerror(errno != 0 ? errno : EIO));
   }
-  if (!ok) {
-    std::remove(path.c_str());  // never leave a truncated file behind
-    throw ImageError("write failed: " + failure);
-  }
+  file.commit();  // SystemError (with the path) if closing or renaming fails
 }
 
-// Writes job (all fields but file and message set) to path. Throws ImageError "cannot open: <strerror>" or
-// "write failed: <detail>"; a partly written file is removed.
+// Writes job (all fields but file and message set) to path through an AtomicFile: a temporary beside the
+// target, renamed over it only when complete. Throws InputError when the target exists and is not a
+// regular file or its folder does not exist (AtomicFile), ImageError "write failed: <detail>", or
+// SystemError when the temporary cannot be made or renamed; on every failure the target is untouched.
 inline void writePngFile(const std::string& path, PngWriteJob job) {
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) throw ImageError(std::string("cannot open: ") + std::strerror(errno));
-  job.file = file;
+  AtomicFile file(path);
+  job.file = file.stream();
   job.message[0] = '\0';
-  const bool ok = encodePng(&job);
-  closeWrittenFile(file, ok, ok ? std::string() : std::string(job.message), path);
+  errno = 0;
+  if (!encodePng(&job)) throw ImageError(std::string("write failed: ") + job.message);
+  commitOutput(file);
 }
 
 }  // namespace quatview::png_internal

@@ -45,6 +45,8 @@ void PngWriteQueue::run() {
       writePng(path, image);
     } catch (const ImageError& e) {
       failure = std::make_exception_ptr(ImageError(path + ": " + e.what()));
+    } catch (...) {  // InputError (a target that is not a regular file), SystemError, bad_alloc: never terminate
+      failure = std::current_exception();
     }
     lock.lock();
     busy_ = false;

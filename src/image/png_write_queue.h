@@ -21,9 +21,10 @@ class PngWriteQueue {
   PngWriteQueue& operator=(const PngWriteQueue&) = delete;
 
   // Queues `image` for `path`; waits while `depth` images are queued. Rethrows an earlier write's
-  // ImageError, so a failing disk stops the sequence at once.
+  // failure (ImageError "PATH: reason", or writePng's InputError/SystemError as thrown), so a failing disk
+  // stops the sequence at once. Every frame goes through writePng, so through an AtomicFile.
   void push(std::string path, Image image);
-  // Waits for every queued write; rethrows the first ImageError.
+  // Waits for every queued write; rethrows the first failure.
   void finish();
 
  private:

@@ -14,7 +14,9 @@
 namespace quatview {
 namespace {
 
-constexpr GLint kWantedSamples = 4;
+// GL 4.3 names, not in the generated 3.3 core loader.
+constexpr GLenum kMaxFramebufferWidth = 0x9315;   // GL_MAX_FRAMEBUFFER_WIDTH
+constexpr GLenum kMaxFramebufferHeight = 0x9316;  // GL_MAX_FRAMEBUFFER_HEIGHT
 
 // A multisampled colour+depth target and the single-sample colour target it resolves into.
 class Framebuffers {
@@ -121,6 +123,7 @@ struct Renderer::Impl {
   Framebuffers framebuffers;
   MeasureTargets measure;
   GLint samples = 1;
+  RenderLimits limits;
   bool resolved = false;  // the resolve target holds the last frame
 
   void resolve();  // the draw target's samples into the resolve target, once per frame
@@ -137,6 +140,22 @@ Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
   GLint maxSamples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
   impl_->samples = std::clamp<GLint>(maxSamples, 1, kWantedSamples);
+  GLint renderbuffer = 0, texture = 0, viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  GLint width = std::min({renderbuffer, texture, viewport[0]});
+  GLint height = std::min({renderbuffer, texture, viewport[1]});
+  if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) >= 43) {  // framebuffer limits are GL 4.3
+    GLint framebufferWidth = 0, framebufferHeight = 0;
+    glGetIntegerv(kMaxFramebufferWidth, &framebufferWidth);
+    glGetIntegerv(kMaxFramebufferHeight, &framebufferHeight);
+    if (framebufferWidth > 0) width = std::min(width, framebufferWidth);
+    if (framebufferHeight > 0) height = std::min(height, framebufferHeight);
+  }
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  impl_->limits = {width, height, impl_->samples};
 
   impl_->program = std::make_unique<ShaderProgram>(shaders::kMeshVert, shaders::kMeshFrag, "mesh");
   const ShaderProgram& p = *impl_->program;
@@ -278,7 +297,17 @@ void Renderer::Impl::resolve() {
   resolved = true;
 }
 
-Image Renderer::readPixels() const {
+const RenderLimits& Renderer::limits() const { return impl_->limits; }
+
+std::uint64_t frameBytes(int width, int height, bool lit, bool measuring, int samples) {
+  const auto pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+  std::uint64_t perPixel = 0;
+  if (lit) perPixel += 8 * static_cast<std::uint64_t>(samples) + 4 + 4;
+  if (measuring) perPixel += 24 + 20 + 12;
+  return pixels * perPixel;
+}
+
+Image Renderer::readPixels() {
   impl_->resolve();
   const Framebuffers& f = impl_->framebuffers;
   Image image(f.width(), f.height());

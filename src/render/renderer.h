@@ -2,6 +2,7 @@
 // Draws a Scene at an orientation into the renderer's own framebuffer (4x MSAA where available, then
 // resolved). The renderer never creates a context and never includes a windowing header: a host makes
 // its context current and hands over its getProcAddress.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -45,6 +46,28 @@ struct MeasuredFrame {
   FloatImage depth;  // 1 channel: linear depth (distance along the view direction), scene units; +inf where not covered
 };
 
+// Samples per pixel the renderer asks for (fewer if the implementation has fewer).
+inline constexpr int kWantedSamples = 4;
+
+// Budget of one frame's memory (bytes), checked before any framebuffer is allocated; `--max-frame-bytes`
+// raises it. 1 GiB is a 4096x4096 lit render at 4x MSAA (640 MiB) or measuring pass (896 MiB), and
+// 16384x1638 lit at 4x MSAA.
+inline constexpr std::uint64_t kDefaultMaxFrameBytes = std::uint64_t{1} << 30;
+
+// The memory a frame of width x height takes, GL targets and the copies read back together: a lit frame
+// 8 bytes (RGBA8 + 24-bit depth) per sample, 4 for the resolve target and 4 read back; a measuring frame
+// (coordinates, or --depth) 24 on the GL side (RGBA32F, R32F, depth), 20 read back and up to 12 for the
+// file's copy. `lit` and `measuring` may both be set (a lit render with --depth).
+std::uint64_t frameBytes(int width, int height, bool lit, bool measuring, int samples = kWantedSamples);
+
+// The largest framebuffer the context supports: the minimum of GL_MAX_RENDERBUFFER_SIZE,
+// GL_MAX_TEXTURE_SIZE, GL_MAX_VIEWPORT_DIMS and (GL 4.3+) GL_MAX_FRAMEBUFFER_WIDTH/HEIGHT, and the
+// sample count of the MSAA target.
+struct RenderLimits {
+  int maxWidth = 0, maxHeight = 0;  // pixels
+  int samples = 1;                  // of the MSAA draw target
+};
+
 class Renderer {
  public:
   // Loads GL through `load` (the context must be current); throws SystemError below GL 3.3 core.
@@ -59,8 +82,10 @@ class Renderer {
   void render(const ViewSettings& view, int width, int height);
   // Draws the Coordinates mode and the linear depth, single-sampled in float, and reads both back.
   MeasuredFrame renderMeasured(const ViewSettings& view, int width, int height);
-  // The last resolved frame as RGBA8, top row first.
-  Image readPixels() const;
+  // The last frame, resolved first if it was not yet, as RGBA8, top row first.
+  Image readPixels();
+  // What this context can draw (queried once, when the renderer is made).
+  const RenderLimits& limits() const;
   // Copies the last resolved frame onto the context's default framebuffer (a window), scaled to fit
   // framebufferWidth x framebufferHeight pixels.
   void present(int framebufferWidth, int framebufferHeight) const;

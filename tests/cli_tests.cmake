@@ -142,3 +142,20 @@ add_test(NAME cli.same_rotation_same_image
          COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DOUTPUT_DIR=${QUATVIEW_TEST_OUTPUT_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_rotation_test.cmake)
 set_tests_properties(cli.same_rotation_same_image PROPERTIES LABELS cli)
+
+# A sequence killed by a real SIGTERM / SIGINT: no temporary left, the finished frames intact.
+foreach(sig TERM INT)
+  add_test(NAME cli.sequence_killed_by_${sig}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.py $<TARGET_FILE:quatview> ${sig})
+  set_tests_properties(cli.sequence_killed_by_${sig} PROPERTIES LABELS cli)
+endforeach()
+
+# The largest width the GL implementation draws works (llvmpipe: 16384), with a small height.
+quatview_cli_test(render_max_width EXIT 0 ARGS render -o ${OUT}/max_width.png --size 16384x4)
+quatview_cli_test(size_past_frame_budget EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --size 12000x12000
+  STDERR "^quatview: error: --size: 12000x12000 needs 5760000000 bytes of frame memory, more than the limit of 1073741824 \\(--max-frame-bytes\\)\n$")
+quatview_cli_test(tolerance_not_whole EXIT 2 ONE_LINE ARGS compare ${REFS}/axes_identity.png ${REFS}/axes_identity.png
+  --tolerance 3.5 STDERR "^quatview: error: --tolerance: \"3.5\" is not a whole number from 0 to 255\n$")
+quatview_cli_test(diff_is_input EXIT 2 ONE_LINE ARGS compare ${REFS}/axes_identity.png ${REFS}/axes_yaw_90.png
+  --diff ${REFS}/axes_yaw_90.png STDERR "--diff: \"[^\n]*axes_yaw_90.png\" is the same file as REFERENCE")
+quatview_cli_test(validate_help EXIT 0 ARGS help validate STDOUT "quatview validate MODEL \\[--json\\].*--limit NAME=N")

@@ -1,6 +1,7 @@
 // Loader tests: the generated models load into the Scene the spec describes, glTF's x,y,z,w
 // quaternions and T*R*S are applied right, and every invalid file names its defect.
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <fstream>
 #include <string>
@@ -170,8 +171,10 @@ TEST(NodeRotation, NonUnitIsNormalisedWithWarning) {
   const std::string path = writeTinyGltf("non_unit_rotation", kTriangle, {}, 4, R"({"mesh":0,"rotation":[0,0,2,2]})");
   const LoadedScene loaded = loadGltf(path);
   expectNear(transformPoint(loaded.scene.nodes[0].world, {1, 0, 0}), {0, 1, 0});
-  ASSERT_EQ(loaded.warnings.size(), 1u);
-  EXPECT_EQ(loaded.warnings[0], "nodes[0].rotation: is not a unit quaternion; normalised");
+  // (Also warned: the test triangle's POSITION has no min/max, which the validator calls an error.)
+  EXPECT_EQ(std::count(loaded.warnings.begin(), loaded.warnings.end(),
+                       "nodes[0].rotation: is not a unit quaternion; normalised"),
+            1);
 }
 
 TEST(Modes, StripAndFanBecomeTriangleLists) {

@@ -44,7 +44,7 @@ int runValidate(const ValidateOptions& options) {
     std::cout << options.model << ": " << errors << (errors == 1 ? " error, " : " errors, ") << warnings
               << (warnings == 1 ? " warning" : " warnings") << "\n";
   }
-  return errors > 0 ? kExitDiffer : kExitOk;
+  return errors > 0 || (options.load.strict && warnings > 0) ? kExitDiffer : kExitOk;
 }
 
 }  // namespace quatview

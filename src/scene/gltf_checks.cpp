@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <set>
+#include <tuple>
 
 #include <glm/glm.hpp>
 
@@ -34,6 +35,12 @@ const char* kindName(json::value_t t) {
     case json::value_t::null: return "null";
     default: return "number";
   }
+}
+
+// A computed number, shortest: "1", "0.5", "8.828180325246348e-44".
+std::string numberText(double v) {
+  if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  return json(v).dump();
 }
 
 bool isInteger(const json& v) {
@@ -479,6 +486,16 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
       c.index(prim, pp, "material", "materials");
       std::int64_t vertexCount = -1;
       if (const json* attributes = c.object(prim, pp, "attributes", true)) {
+        // Counts are compared with POSITION's (the validator's reference), else with the first attribute's.
+        if (const auto position = attributes->find("POSITION"); position != attributes->end() && isInteger(*position))
+          if (const auto a = static_cast<std::size_t>(asInt64(*position)); a < shapes.size() && shapes[a].valid)
+            vertexCount = shapes[a].count;
+        if (const auto position = attributes->find("POSITION"); position != attributes->end())
+          if (const json* a =
+                  isInteger(*position) ? c.element("accessors", static_cast<std::size_t>(asInt64(*position))) : nullptr)
+            if (!a->contains("min") || !a->contains("max"))
+              c.tolerate("MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS", at(at(pp, "attributes"), "POSITION"),
+                         "the POSITION accessor must define min and max");
         for (auto it = attributes->begin(); it != attributes->end(); ++it) {
           const std::string ap = at(at(pp, "attributes"), it.key());
           const auto accessor = c.indexValue(*it, ap, "accessors");
@@ -526,9 +543,12 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
             const auto view = static_cast<std::size_t>(asInt64(*bv));
             indexViews.insert(view);
             const json* v = c.element("bufferViews", view);
-            if (v && v->contains("byteStride"))
+            if (v && v->contains("byteStride")) {
               c.refuse("MESH_PRIMITIVE_INDICES_ACCESSOR_WITH_BYTESTRIDE", at(pp, "indices"),
                        "bufferViews[" + std::to_string(view) + "] of the indices has a byteStride");
+              c.refuse("BUFFER_VIEW_INVALID_BYTE_STRIDE", at(at("/bufferViews", view), "byteStride"),
+                       "only buffer views of vertex data can have a byteStride (this one holds indices)");
+            }
           }
           if (a->contains("sparse"))
             c.refuse("QUATVIEW_SPARSE_INDICES", at(pp, "indices"), "index accessors cannot be sparse");
@@ -796,6 +816,10 @@ void checkCamerasSkinsAnimations(Checker& c) {
           c.index(*target, tp, "node", "nodes");
           if (const json* path = c.string(*target, tp, "path", true)) {
             const std::string v = path->get<std::string>();
+            if (v == "pointer" && target->contains("node"))
+              c.tolerate("KHR_ANIMATION_POINTER_ANIMATION_CHANNEL_TARGET_NODE",
+                         at(at(tp, "extensions"), "KHR_animation_pointer"),
+                         "a KHR_animation_pointer channel must not define target.node");
             if (v != "translation" && v != "rotation" && v != "scale" && v != "weights" && v != "pointer")
               c.refuse("VALUE_NOT_IN_LIST", at(tp, "path"),
                        shown(*path) + " is not translation, rotation, scale or weights");
@@ -814,14 +838,14 @@ bool isSupportedRequiredExtension(const std::string& name) {
 
 void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<Issue>& issues) {
   Checker c(root, issues);
+  bool supported = true;
+  checkAsset(c, supported);
+  if (!supported) return;  // another format: its other properties mean something else
   if (looksLikeGltf1(root)) {
     c.refuse("UNKNOWN_ASSET_MAJOR_VERSION", "",
              "this is a glTF 1.0 file (its collections are objects, not arrays); quatview reads glTF 2.0 only");
     return;
   }
-  bool supported = true;
-  checkAsset(c, supported);
-  if (!supported) return;  // another format: its other properties mean something else
   for (const char* name : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
                            "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
     const json* a = c.array(root, "", name);
@@ -931,6 +955,100 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
         return;
       }
       previous = value;
+    }
+  });
+  // Visits the float value of every component of a plain (not sparse, not normalized) accessor that
+  // lies inside its data: each(element, component, value). False when it cannot be read.
+  const auto eachComponent = [&](const json& a, const std::function<void(std::int64_t, std::size_t, double)>& each) {
+    const auto bv = a.find("bufferView"), ct = a.find("componentType"), n = a.find("count"), t = a.find("type");
+    if (bv == a.end() || !isInteger(*bv) || ct == a.end() || !isInteger(*ct) || n == a.end() || !isInteger(*n) ||
+        t == a.end() || !t->is_string() || a.contains("sparse") || a.value("normalized", false))
+      return false;
+    const std::int64_t type = asInt64(*ct), count = asInt64(*n);
+    const std::size_t size = componentSize(type), components = componentCount(t->get<std::string>());
+    const json* view = c.element("bufferViews", static_cast<std::size_t>(asInt64(*bv)));
+    if (!size || !components || !view || count < 1) return false;
+    const auto bs = view->find("byteStride");
+    std::int64_t stride = bs != view->end() && isInteger(*bs) ? asInt64(*bs) : 0;
+    if (stride % 4 != 0 || stride > 252) stride = 0;  // an invalid byteStride (refused above) reads as packed
+    const auto bo = a.find("byteOffset");
+    const std::int64_t offset = bo != a.end() && isInteger(*bo) ? asInt64(*bo) : 0;
+    const auto elementSize = static_cast<std::int64_t>(size * components);
+    const std::int64_t step = stride > 0 ? stride : elementSize;
+    std::size_t viewSize = 0;
+    const unsigned char* data = viewBytes(static_cast<std::size_t>(asInt64(*bv)), viewSize);
+    if (!data || offset < 0 || offset + (count - 1) * step + elementSize > static_cast<std::int64_t>(viewSize))
+      return false;
+    for (std::int64_t e = 0; e < count; ++e)
+      for (std::size_t k = 0; k < components; ++k) {
+        const unsigned char* q = data + offset + e * step + static_cast<std::int64_t>(k * size);
+        double v = 0;
+        switch (type) {
+          case 5120: v = static_cast<signed char>(*q); break;
+          case 5121: v = *q; break;
+          case 5122: v = static_cast<std::int16_t>(q[0] | q[1] << 8); break;
+          case 5123: v = q[0] | q[1] << 8; break;
+          case 5125: v = readIndex(q, 5125); break;
+          default: {
+            float f;
+            std::memcpy(&f, q, 4);
+            v = f;
+          }
+        }
+        each(e, k, v);
+      }
+    return true;
+  };
+  c.forEach("accessors", [&](const json& a, const std::string& p, std::size_t) {
+    const auto mn = a.find("min"), mx = a.find("max");
+    if (mn == a.end() && mx == a.end()) return;
+    std::vector<double> low, high;
+    const bool read = eachComponent(a, [&](std::int64_t, std::size_t k, double v) {
+      if (k >= low.size()) low.resize(k + 1, INFINITY), high.resize(k + 1, -INFINITY);
+      low[k] = std::min(low[k], v);
+      high[k] = std::max(high[k], v);
+    });
+    if (!read) return;
+    const bool isFloat = a["componentType"] == 5126;
+    for (const auto& [bound, actual, name] : {std::tuple{mn, &low, "min"}, std::tuple{mx, &high, "max"}}) {
+      if (bound == a.end() || !bound->is_array()) continue;
+      for (std::size_t k = 0; k < bound->size() && k < actual->size(); ++k) {
+        if (!(*bound)[k].is_number()) continue;
+        const double declared = isFloat ? static_cast<float>((*bound)[k].get<double>()) : (*bound)[k].get<double>();
+        const double value = (*actual)[k];
+        const std::string bp = at(at(p, name), k);
+        const bool isMax = std::string(name) == "max";
+        if (isMax ? value > declared : value < declared)
+          c.tolerate(isMax ? "ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND" : "ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND", bp,
+                     "an element is " + std::string(isMax ? "greater" : "less") + " than the declared " + name + " " +
+                         shown((*bound)[k]));
+        if (value != declared)
+          c.tolerate(
+              isMax ? "ACCESSOR_MAX_MISMATCH" : "ACCESSOR_MIN_MISMATCH", bp,
+              "declared " + std::string(name) + " " + shown((*bound)[k]) + " is not the actual " + numberText(value));
+      }
+    }
+  });
+  c.forEach("meshes", [&](const json& m, const std::string& p, std::size_t) {
+    const auto primitives = m.find("primitives");
+    if (primitives == m.end() || !primitives->is_array()) return;
+    for (std::size_t k = 0; k < primitives->size(); ++k) {
+      const json& prim = (*primitives)[k];
+      const auto attributes = prim.is_object() ? prim.find("attributes") : json::const_iterator();
+      if (!prim.is_object() || attributes == prim.end() || !attributes->is_object()) continue;
+      const auto normal = attributes->find("NORMAL");
+      if (normal == attributes->end() || !isInteger(*normal)) continue;
+      const json* a = c.element("accessors", static_cast<std::size_t>(asInt64(*normal)));
+      if (!a || a->value("componentType", 0) != 5126 || a->value("type", "") != "VEC3") continue;
+      double squared = 0;
+      std::int64_t bad = -1;
+      eachComponent(*a, [&](std::int64_t e, std::size_t component, double v) {
+        squared = component == 0 ? v * v : squared + v * v;
+        if (component == 2 && bad < 0 && std::abs(std::sqrt(squared) - 1.0) > 5e-4) bad = e;
+      });
+      if (bad >= 0)
+        c.tolerate("ACCESSOR_VECTOR3_NON_UNIT", at(at(at(at(p, "primitives"), k), "attributes"), "NORMAL"),
+                   "normal " + std::to_string(bad) + " is not of unit length (normalised)");
     }
   });
   c.forEach("images", [&](const json& im, const std::string& p, std::size_t i) {

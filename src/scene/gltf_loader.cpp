@@ -957,7 +957,9 @@ void prepareForTinygltf(nlohmann::json& value) {
 
 class Loader {
  public:
-  Loader(const std::string& path, const LoadOptions& options) : path_(path), options_(options) {}
+  // collectAll: go on to the data checks after a structural error too (validate reports everything).
+  Loader(const std::string& path, const LoadOptions& options, bool collectAll)
+      : path_(path), options_(options), collectAll_(collectAll) {}
 
   // Runs every step while nothing refuses the file; problems go to issues(). Throws InputError when
   // the file cannot be read at all.
@@ -979,6 +981,7 @@ class Loader {
 
   const std::string& path_;
   const LoadOptions& options_;
+  const bool collectAll_;
   std::vector<Issue> issues_;
   ModelFile file_;
   nlohmann::json root_;
@@ -1032,6 +1035,7 @@ void Loader::readResources() {
 std::optional<LoadedScene> Loader::run() {
   file_ = readModelFile(path_, options_.limits);
   issues_ = file_.issues;
+  if (refused()) return std::nullopt;  // a broken GLB container
   checkJsonDepth(path_, file_.json, file_.binary ? "the JSON chunk" : "the file");
   try {
     root_ = nlohmann::json::parse(file_.json);
@@ -1055,7 +1059,7 @@ std::optional<LoadedScene> Loader::run() {
            "the file's \"extras\" reach " + std::to_string(extrasTotal) + " bytes, more than the limit of " +
                std::to_string(options_.limits.extrasBytes) + " (--limit extras-bytes=N)");
   checkDocument(root_, file_.binary, file_.bin.has_value(), issues_);
-  if (refused()) return std::nullopt;
+  if (refused() && !collectAll_) return std::nullopt;
   readResources();
   checkData(root_, buffers_, images_, issues_);
   if (refused()) return std::nullopt;
@@ -1135,7 +1139,7 @@ std::optional<LoadedScene> Loader::run() {
 }  // namespace
 
 LoadedScene loadGltf(const std::string& path, const LoadOptions& options) {
-  Loader loader(path, options);
+  Loader loader(path, options, false);
   std::optional<LoadedScene> loaded = loader.run();
   for (const Issue& i : loader.issues())
     if (i.refuses || (options.strict && i.severity != Severity::Info))
@@ -1146,7 +1150,7 @@ LoadedScene loadGltf(const std::string& path, const LoadOptions& options) {
 }
 
 ValidationReport validateGltf(const std::string& path, const LoadOptions& options) {
-  Loader loader(path, options);
+  Loader loader(path, options, true);
   loader.run();
   ValidationReport report;
   report.issues = std::move(loader.issues());

@@ -46,14 +46,21 @@ std::string limitText(const char* name, std::uint64_t value) {
   return std::to_string(value) + " (--limit " + name + "=N)";
 }
 
+// A GLB container problem: where ("glb header", "glb chunk 1"), why, and the validator's code.
+struct GlbProblem {
+  const char* code;
+  std::string where, reason;
+};
+
 void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const LoadLimits& limits, ModelFile& out) {
   out.binary = true;
   unsigned char header[12];
   if (fileSize < 12 || !readAt(fd, 0, header, 12))
-    throw InputError(path, "glb header",
-                     "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 12");
+    throw GlbProblem{"GLB_UNEXPECTED_END_OF_HEADER", "glb header",
+                     "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 12"};
   const std::uint32_t version = readU32(header + 4), length = readU32(header + 8);
-  if (version != 2) throw InputError(path, "glb header", "version " + std::to_string(version) + " is not 2");
+  if (version != 2)
+    throw GlbProblem{"GLB_INVALID_VERSION", "glb header", "version " + std::to_string(version) + " is not 2"};
   if (length > fileSize)
     throw InputError(
         path, "glb header",
@@ -70,36 +77,35 @@ void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const Load
     const std::string where = "glb chunk " + std::to_string(chunk);
     unsigned char chunkHeader[8];
     if (length - offset < 8 || !readAt(fd, offset, chunkHeader, 8))
-      throw InputError(path, where, "header runs past the end of the file");
+      throw GlbProblem{"GLB_UNEXPECTED_END_OF_CHUNK_HEADER", where, "header runs past the end of the file"};
     const std::uint32_t chunkLength = readU32(chunkHeader), type = readU32(chunkHeader + 4);
     if (chunkLength > length - offset - 8)
-      throw InputError(path, where,
+      throw GlbProblem{"GLB_CHUNK_TOO_BIG", where,
                        std::to_string(chunkLength) + " bytes run past the end of the file (" +
-                           std::to_string(length - offset - 8) + " bytes left)");
+                           std::to_string(length - offset - 8) + " bytes left)"};
     if (chunkLength % 4 != 0)
       out.issues.push_back({Severity::Error, "GLB_CHUNK_LENGTH_UNALIGNED", "",
                             where + ": length " + std::to_string(chunkLength) + " is not a multiple of 4"});
     const std::uint64_t data = offset + 8;
     if (chunk == 0) {
-      if (type != kChunkJson) throw InputError(path, where, "the first chunk must be JSON");
-      if (chunkLength == 0) throw InputError(path, where, "the JSON chunk is empty");
+      if (type != kChunkJson) throw GlbProblem{"GLB_UNEXPECTED_FIRST_CHUNK", where, "the first chunk must be JSON"};
+      if (chunkLength == 0) throw GlbProblem{"GLB_EMPTY_CHUNK", where, "the JSON chunk is empty"};
       if (chunkLength > limits.jsonBytes)
-        throw InputError(path, where,
+        throw GlbProblem{"QUATVIEW_LIMIT", where,
                          "the JSON chunk has " + std::to_string(chunkLength) + " bytes, more than the limit of " +
-                             limitText("json-bytes", limits.jsonBytes));
+                             limitText("json-bytes", limits.jsonBytes)};
       out.json.resize(chunkLength);
-      if (!readAt(fd, data, out.json.data(), chunkLength)) throw InputError(path, where, "cannot be read whole");
+      if (!readAt(fd, data, out.json.data(), chunkLength)) throw GlbProblem{"IO_ERROR", where, "cannot be read whole"};
       sawJson = true;
     } else if (type == kChunkJson) {
-      throw InputError(path, where, "a second JSON chunk (GLB_DUPLICATE_CHUNK)");
+      throw GlbProblem{"GLB_DUPLICATE_CHUNK", where, "a second JSON chunk"};
     } else if (type == kChunkBin) {
-      if (sawBin) throw InputError(path, where, "a second BIN chunk (GLB_DUPLICATE_CHUNK)");
-      if (chunk != 1)
-        throw InputError(path, where, "the BIN chunk must be the second chunk (GLB_UNEXPECTED_BIN_CHUNK)");
+      if (sawBin) throw GlbProblem{"GLB_DUPLICATE_CHUNK", where, "a second BIN chunk"};
+      if (chunk != 1) throw GlbProblem{"GLB_UNEXPECTED_BIN_CHUNK", where, "the BIN chunk must be the second chunk"};
       sawBin = true;
       Bytes bin(chunkLength);
       if (chunkLength > 0 && !readAt(fd, data, bin.data(), chunkLength))
-        throw InputError(path, where, "cannot be read whole");
+        throw GlbProblem{"IO_ERROR", where, "cannot be read whole"};
       out.bin = std::move(bin);
     } else {
       out.issues.push_back({Severity::Warning, "GLB_UNKNOWN_CHUNK_TYPE", "",
@@ -107,7 +113,7 @@ void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const Load
     }
     offset = data + chunkLength;
   }
-  if (!sawJson) throw InputError(path, "glb header", "the GLB has no JSON chunk");
+  if (!sawJson) throw GlbProblem{"GLB_UNEXPECTED_END_OF_CHUNK_HEADER", "glb header", "the GLB has no JSON chunk"};
 }
 
 bool isAbsoluteOrScheme(const std::string& uri, std::string& why) {
@@ -194,7 +200,12 @@ ModelFile readModelFile(const std::string& path, const LoadLimits& limits) {
   ModelFile out;
   unsigned char magic[4] = {};
   if (size >= 4 && readAt(file.fd, 0, magic, 4) && readU32(magic) == kGlbMagic) {
-    readGlb(path, file.fd, size, limits, out);
+    try {
+      readGlb(path, file.fd, size, limits, out);
+    } catch (const GlbProblem& problem) {
+      out.json.clear();
+      out.issues.push_back({Severity::Error, problem.code, "", problem.where + ": " + problem.reason, true});
+    }
     return out;
   }
   if (size > limits.jsonBytes)

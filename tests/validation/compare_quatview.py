@@ -34,6 +34,8 @@ check_expected.py; the validator itself is not needed here). A file agrees when:
      or "refused".
  Always: no run may crash (exit other than 0-3, or a signal) or hang (--timeout, default 30 s).
 
+ Follow-on errors (FOLLOW_ON below): a validator error caused by another error of the file, which
+ quatview does not repeat, is exempt from (b); each is listed with why.
  Exceptions (QUATVIEW_REFUSES below): a file the validator calls valid that quatview refuses on
  purpose, with the one code it must report instead. `validate` must exit 1 with an error of that
  code and `info` must exit 2: the specification's own rule outranks the validator's silence there.
@@ -66,6 +68,13 @@ QUATVIEW_REFUSES = {
     "extension_required_meshopt.gltf": "QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION",
     # A .gltf buffer without uri whose bytes a bufferView reads: the data exists nowhere.
     "buffer_without_uri_read_in_gltf.gltf": "BUFFER_MISSING_GLB_DATA",
+}
+
+# Validator errors that follow from another error of the same file and that quatview does not repeat:
+# the validator reads a count written as a string ("3") as 0 and then finds every index out of range;
+# quatview stops at the type error, which it reports at the same accessor.
+FOLLOW_ON = {
+    "json_string_for_number.gltf": {"/meshes/0/primitives/0/indices"},
 }
 
 
@@ -136,6 +145,8 @@ def check_validate(binary, path, entry, timeout):
         ours = [i.get("pointer", "") for i in errors]
         wanted = sorted({m["pointer"] for m in entry["messages"] if m["severity"] == 0})
         for p in wanted:
+            if p in FOLLOW_ON.get(path.rsplit("/", 1)[-1], set()):
+                continue
             if not any(pointer_matches(p, q) for q in ours):
                 codes = sorted({m["code"] for m in entry["messages"] if m["severity"] == 0 and m["pointer"] == p})
                 problems.append("(b) no quatview error at or around %s (%s); quatview's: %s"

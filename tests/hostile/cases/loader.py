@@ -170,7 +170,7 @@ CASES = [
          stderr=r"glb chunk 0: 4294967280 bytes run past the end of the file"),
     Case("glb_duplicate_json_chunk", ["info", "model/m.glb"], exit=2,
          files={"model/m.glb": glb(gltf(mesh=False), extra_chunks=[(0x4E4F534A, b"{}  ")])},
-         stderr=r"glb chunk 1: a second JSON chunk \(GLB_DUPLICATE_CHUNK\)"),
+         stderr=r"glb chunk 1: a second JSON chunk\n$"),
     # Numbers as the file wrote them, never wrapped or rounded.
     Case("number_past_int32", ["info", "model/m.gltf"], exit=2,
          files={"model/m.gltf": gltf(extra={"scene": 2147483648})},

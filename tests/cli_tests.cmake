@@ -68,7 +68,7 @@ quatview_cli_test(output_folder_missing EXIT 2 ONE_LINE ARGS render -o /nonexist
   STDERR "^quatview: error: /nonexistent-dir/out.png: -o: cannot write: its folder /nonexistent-dir does not exist\n$")
 string(REPEAT "n" 246 long_name)
 quatview_cli_test(unwritable_output EXIT 3 ONE_LINE ARGS render -o ${OUT}/${long_name}.png
-  STDERR "^quatview: error: [^\n]*/n+\\.png: cannot write: File name too long\n$")
+  STDERR "^quatview: error: [^\n]*n+(\\.\\.\\.n+)?\\.png: cannot write: File name too long\n$")
 
 # Help, version, info.
 quatview_cli_test(help EXIT 0 ARGS --help STDOUT "quatview render \\[MODEL\\] -o OUT.png.*Exit codes")

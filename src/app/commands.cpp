@@ -181,7 +181,7 @@ void writeImageOrThrow(const std::string& path, const Image& image) {
 }
 
 void printWarning(const std::string& path, const std::string& text) {
-  std::cerr << "quatview: warning: " << (path.empty() ? "" : path + ": ") << text << "\n";
+  std::cerr << messageLine("quatview: warning: ", (path.empty() ? "" : path + ": ") + text) << "\n";
 }
 
 int runRender(const RenderOptions& options) {

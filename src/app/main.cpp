@@ -23,10 +23,10 @@ int main(int argc, char** argv) {
       case CommandKind::Validate: return runValidate(command.validate);
     }
   } catch (const InputError& e) {
-    std::cerr << "quatview: error: " << e.what() << "\n";
+    std::cerr << messageLine("quatview: error: ", e.what()) << "\n";
     return kExitBadInput;
   } catch (const SystemError& e) {
-    std::cerr << "quatview: error: " << e.what() << "\n";
+    std::cerr << messageLine("quatview: error: ", e.what()) << "\n";
     return kExitSystem;
   } catch (const std::bad_alloc&) {
     std::cerr << "quatview: error: out of memory\n";
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // Every bad flag or file is an InputError; anything else escaping is a bug of quatview's, reported as
     // a failure of the system (3), never as the user's (2).
-    std::cerr << "quatview: error: internal error: " << e.what() << "\n";
+    std::cerr << messageLine("quatview: error: internal error: ", e.what()) << "\n";
     return kExitSystem;
   }
   return kExitSystem;

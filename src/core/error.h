@@ -43,3 +43,21 @@ class SystemError : public std::runtime_error {
 };
 
 }  // namespace quatview
+
+namespace quatview {
+
+// Longest line quatview prints for one error or warning, prefix included.
+inline constexpr std::size_t kMaxMessageLine = 300;
+
+// `prefix + text` as one line of at most kMaxMessageLine characters: control characters (a newline in
+// a library's message, bytes of a hostile file name) become spaces, and an over-long middle is elided
+// so both the file and the reason's end stay readable.
+inline std::string messageLine(const std::string& prefix, const std::string& text) {
+  std::string line = prefix;
+  for (char c : text) line += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
+  if (line.size() <= kMaxMessageLine) return line;
+  const std::size_t keep = kMaxMessageLine - 3, head = keep * 2 / 3;
+  return line.substr(0, head) + "..." + line.substr(line.size() - (keep - head));
+}
+
+}  // namespace quatview

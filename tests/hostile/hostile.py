@@ -163,8 +163,8 @@ def run_case(case: Case, quatview: str, sanitized: bool, measured: Optional[dict
         if case.one_line and err.count("\n") != 1:
             problems.append(f"stderr has {err.count(chr(10))} lines, expected exactly one")
         for line in err.splitlines():
-            if len(line) > 300 + len("quatview: error: ") + 4096:
-                problems.append(f"an error line is {len(line)} characters long")
+            if len(line) > 300:
+                problems.append(f"a line of stderr is {len(line)} characters long (at most 300)")
         if case.stdout is not None and not re.search(case.stdout, out):
             problems.append(f"stdout does not match {case.stdout!r}")
         for secret in case.not_in_output:

@@ -95,7 +95,7 @@ CASES = [
     Case("output_kept_on_bad_model", ["render", "bad.gltf", "-o", "out.png"], exit=2,
          files={"bad.gltf": "not a model", "out.png": OLD}, stderr=r"^quatview: error: bad\.gltf: "),
     Case("output_kept_on_failed_write", ["render", "-o", LONG_NAME], exit=3, files={LONG_NAME: OLD},
-         stderr=r"^quatview: error: n+\.png: cannot write: File name too long\n$"),
+         stderr=r"^quatview: error: n+(\.\.\.n+)?\.png: cannot write: File name too long\n$"),
     Case("diff_kept_on_unreadable_input", ["compare", "a.png", "b.png", "--diff", "d.png"], exit=2,
          files={"a.png": SMALL, "b.png": b"not a png", "d.png": OLD},
          stderr=r"^quatview: error: b\.png: not a PNG file\n$"),

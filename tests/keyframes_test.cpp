@@ -4,6 +4,8 @@
 #include "core/keyframes.h"
 #include "app/keyframe_file.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -23,6 +25,7 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/gtx/quaternion.hpp>  // glm::intermediate, glm::squad: an independent squad reference
 
+#include "app/json_input.h"
 #include "core/error.h"
 #include "core/rotation.h"
 
@@ -427,6 +430,32 @@ TEST(KeyframeTrack, AddAndRemoveLast) {
   EXPECT_THROW(track.sample(0.0), std::logic_error);
 }
 
+// add() and removeLast() update the squad controls in O(1) (only the last two depend on a new key):
+// a track built key by key, with removals in between, samples bit for bit like one constructed whole.
+TEST(KeyframeTrack, IncrementalSquadEqualsConstructed) {
+  Random random(41);
+  KeyframeTrack track({}, Interpolation::Squad);
+  std::vector<Keyframe> keys;
+  double t = 0;
+  for (int step = 0; step < 60; ++step) {
+    if (step % 7 == 6 && !keys.empty()) {
+      track.removeLast();
+      keys.pop_back();
+    } else {
+      t += random.uniform(0.1, 2.0);
+      const glm::quat q = step % 3 ? -random.rotation() : random.rotation();  // signs to align
+      track.add(t, q);
+      keys.push_back({t, q});
+    }
+    if (keys.size() < 2) continue;
+    const KeyframeTrack built(keys, Interpolation::Squad);
+    for (int k = 0; k <= 40; ++k) {
+      const double s = built.startTime() + built.duration() * k / 40.0;
+      expectIdentical(track.sample(s), built.sample(s), "step " + std::to_string(step));
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Squad
 
@@ -795,15 +824,132 @@ TEST(KeyframeFile, RoundTripIsExact) {
 
 TEST(KeyframeFile, WriteFailures) {
   const KeyframeTrack track({{0.0, kIdentity}});
-  EXPECT_THROW(writeKeyframes(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no/such/folder/keys.json", track), SystemError);
+  const std::string missing = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no/such/folder/keys.json";
   try {
-    writeKeyframes(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/no/such/folder/keys.json", track);
-  } catch (const SystemError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              std::string(QUATVIEW_TEST_OUTPUT_DIR) +
-                  "/no/such/folder/keys.json: cannot write the keyframes: No such file or directory");
+    writeKeyframes(missing, track);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), missing + ": cannot write: No such file or directory (its folder does not exist)");
   }
   EXPECT_THROW(writeKeyframes(outputPath("empty"), KeyframeTrack()), std::invalid_argument);
+  // A directory in the way is never written through.
+  const std::string folder = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/keyframes_a_folder";
+  mkdir(folder.c_str(), 0755);
+  EXPECT_THROW(writeKeyframes(folder, track), InputError);
+}
+
+// Ctrl+S over an existing file: a write that fails leaves the previous file as it was. The temporary
+// beside the target (".NAME.XXXXXX", 8 bytes longer) cannot be made when the target's name is 250
+// bytes long (names end at 255), which fails even for root; the target itself can exist.
+TEST(KeyframeFile, AFailedWriteKeepsThePreviousFile) {
+  const std::string target = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/" + std::string(245, 'k') + ".json";
+  const std::string before = R"({"keyframes": [{"time": 0, "orientation": [1, 0, 0, 0]}]})";
+  std::ofstream(target, std::ios::binary) << before;
+  ASSERT_EQ(readText(target), before);
+  EXPECT_THROW(writeKeyframes(target, KeyframeTrack({{0.0, rot({0, 1, 0}, 30)}, {1.0, kIdentity}})), SystemError);
+  EXPECT_EQ(readText(target), before);
+  std::remove(target.c_str());
+  // And a write that succeeds replaces it whole.
+  const std::string path = outputPath("replaced");
+  std::ofstream(path, std::ios::binary) << std::string(100000, 'x');
+  writeKeyframes(path, KeyframeTrack({{0.0, kIdentity}}));
+  std::vector<std::string> warnings;
+  EXPECT_EQ(readKeyframes(path, warnings).size(), 1u);
+}
+
+// A FIFO (or any file that is not regular) is refused before it is opened: reading never blocks.
+TEST(KeyframeFile, AFifoIsRefusedWithoutBlocking) {
+  const std::string path = outputPath("fifo");
+  std::remove(path.c_str());
+  ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+  std::vector<std::string> warnings;
+  try {
+    readKeyframes(path, warnings);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.reason(), "cannot open: a FIFO");
+  }
+  std::remove(path.c_str());
+}
+
+// Many keys read in one pass (nlohmann's callback parser, used before, was quadratic in the keys).
+TEST(KeyframeFile, ManyKeys) {
+  std::string text = R"({"interpolation": "squad", "keyframes": [)";
+  const int n = 50000;
+  for (int i = 0; i < n; ++i)
+    text += std::string(i ? "," : "") + R"({"time": )" + std::to_string(i) + R"(, "axis_angle": [0, 1, 0, )" +
+            std::to_string(i % 360) + "]}";
+  text += "]}";
+  std::vector<std::string> warnings;
+  const KeyframeTrack track = readKeyframes(writeText("many", text), warnings);
+  ASSERT_EQ(track.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(track.endTime(), n - 1.0);
+  expectSameRotation(track.keys()[n - 1].orientation, rot({0, 1, 0}, (n - 1) % 360), 1e-6f);
+}
+
+// Valid JSON of the wrong shape, and the budgets of the JSON reader (app/json_input.h).
+TEST(KeyframeFile, WrongTypesAndDepth) {
+  const auto errorOf = [](const std::string& name, const std::string& json) {
+    std::vector<std::string> warnings;
+    try {
+      readKeyframes(writeText(name, json), warnings);
+    } catch (const InputError& e) {
+      return e.where() + ": " + e.reason();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(errorOf("types_string", R"("keyframes")"), ": a keyframe file is a JSON object with a \"keyframes\" array");
+  EXPECT_EQ(errorOf("types_number_key", R"({"keyframes": [3]})"), "keyframes[0]: must be an object (found number)");
+  EXPECT_EQ(errorOf("types_null_keys", R"({"keyframes": null})"), "keyframes: must be an array (found null)");
+  EXPECT_EQ(errorOf("types_twice", R"({"keyframes": [{"time": 0, "orientation": [1,0,0,0]}], "keyframes": []})"),
+            "keyframes: is given twice");
+  EXPECT_EQ(errorOf("types_time_array", R"({"keyframes": [{"time": [0], "orientation": [1,0,0,0]}]})"),
+            "keyframes[0].time: must be a number (found array)");
+  EXPECT_EQ(
+      errorOf("empty_file", ""),
+      ": invalid JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; "
+      "expected '[', '{', or a literal");
+  const std::string deep = R"({"keyframes": [{"time": 0, "orientation": [1,0,0,0], "x": )" + std::string(100, '[') +
+                           std::string(100, ']') + "}]}";
+  EXPECT_EQ(errorOf("deep", deep),
+            "keyframes[0].x[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]["
+            "0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]: JSON nested "
+            "more than 64 levels deep");
+}
+
+TEST(JsonInput, StreamsOneArrayAndBoundsItsLength) {
+  std::vector<std::string> seen;
+  JsonStream stream;
+  stream.key = "items";
+  stream.maxElements = 3;
+  stream.elementsName = "items";
+  stream.onElement = [&](const Json& element, std::size_t i) { seen.push_back(std::to_string(i) + element.dump()); };
+  const Json j =
+      parseJson(R"({"a": [1, {"items": [5]}], "items": [1, [2, [3]], {"k": {"v": 4}}], "z": 0})", "f.json", &stream);
+  EXPECT_EQ(seen, (std::vector<std::string>{"01", "1[2,[3]]", R"(2{"k":{"v":4}})"}));
+  EXPECT_EQ(j.dump(), R"({"a":[1,{"items":[5]}],"items":[],"z":0})");  // nested "items" is not the stream
+  seen.clear();
+  try {
+    parseJson(R"({"items": [1, 2, 3, 4]})", "f.json", &stream);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "f.json: items: has more than 3 items (the limit)");
+  }
+  EXPECT_EQ(seen.size(), 3u);  // the fourth was refused before it was read
+  // Outside the stream, and in each element, at most kMaxJsonValuesPerPart values (the root and "x" count).
+  std::string many = R"({"x": [0)";
+  for (std::size_t i = 1; i < kMaxJsonValuesPerPart; ++i) many += ",0";
+  try {
+    parseJson(many + "]}", "f.json", &stream);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "f.json: x[65534]: has more than 65536 JSON values (the limit)");
+  }
+  // Each part has its own count: 60000 values outside and in each element are fine.
+  std::string zeros = "0";
+  for (int i = 1; i < 60000; ++i) zeros += ",0";
+  EXPECT_NO_THROW(
+      parseJson(R"({"a": [)" + zeros + R"(], "items": [[)" + zeros + "], [" + zeros + "]]}", "f.json", &stream));
 }
 
 }  // namespace

@@ -2,7 +2,13 @@
 // input both go through ViewerController::handle, so these are also the rules of a replay.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <limits>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -199,6 +205,38 @@ TEST(Recording, RoundTripsEveryEventType) {
   }
 }
 
+// --record writes the length; a replay's frame numbers are bounded by it.
+TEST(Recording, WritesItsLengthAndAFailedWriteKeepsThePreviousFile) {
+  InputRecording r{640, 480, {}};
+  r.events.push_back(scroll(1));
+  r.events.back().frame = 7;
+  const std::string path = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/recording_length.json";
+  writeRecording(path, r, 9);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"frames\": 9"), std::string::npos) << text;
+  EXPECT_EQ(readRecording(path).events.at(0).frame, 7u);
+  // The temporary beside a 250-byte name cannot be made (names end at 255): the write fails, even
+  // for root, and the previous file stays as it was.
+  const std::string target = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/" + std::string(245, 'r') + ".json";
+  std::ofstream(target) << "previous";
+  EXPECT_THROW(writeRecording(target, r), SystemError);
+  std::ifstream back(target);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(back)), std::istreambuf_iterator<char>()), "previous");
+  std::remove(target.c_str());
+  // A FIFO is refused unopened: reading never blocks.
+  const std::string fifo = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/recording_fifo.json";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    readRecording(fifo);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.reason(), "cannot open: a FIFO");
+  }
+  std::remove(fifo.c_str());
+}
+
 TEST(Recording, ErrorsNameTheEventAndField) {
   const std::string path = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/bad_recording.json";
   const auto errorOf = [&](const std::string& json) {
@@ -216,7 +254,36 @@ TEST(Recording, ErrorsNameTheEventAndField) {
   EXPECT_EQ(
       errorOf(
           R"({"window":[10,10],"events":[{"frame":2,"type":"scroll","x":0,"y":1},{"frame":1,"type":"scroll","x":0,"y":1}]})"),
-      "events[1].frame: frames must not decrease");
+      "events[1].frame: is 1, before the previous event's frame 2 (frames must not decrease)");
+  // Frame numbers: integers, not negative, within the recording's length (declared or at most 2^53).
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":-1,"type":"scroll","x":0,"y":1}]})"),
+            "events[0].frame: is -1, negative");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":1.5,"type":"scroll","x":0,"y":1}]})"),
+            "events[0].frame: must be an integer");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":18446744073709551615,"type":"scroll","x":0,"y":1}]})"),
+            "events[0].frame: is 18446744073709551615, more than a recording may have (9007199254740992 frames)");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":1e30,"type":"scroll","x":0,"y":1}]})"),
+            "events[0].frame: must be an integer");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"frames":5,"events":[{"frame":5,"type":"scroll","x":0,"y":1},)"
+                    R"({"frame":6,"type":"scroll","x":0,"y":1}]})"),
+            "events[1].frame: is 6, beyond the recording's length (5 frames)");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"frames":-2,"events":[]})"), "frames: is -2, negative");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"frames":9007199254740993,"events":[]})"),
+            "frames: is 9007199254740993, more than a recording may have (9007199254740992)");
+  // Valid JSON of the wrong types.
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[7]})"), "events[0]: must be an object (found number)");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":5}]})"),
+            "events[0].type: must be a string (found number)");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"drop","paths":"a.glb"}]})"),
+            "events[0].paths: must be an array (found string)");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"drop","paths":["a.glb",3]}]})"),
+            "events[0].paths[1]: must be a string (found number)");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"key","key":4294967296,"action":1,"mods":0}]})"),
+            "events[0].key: is 4294967296, too large");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[],"speed":1})"),
+            "speed: unknown field (expected quatview_events, window, frames or events)");
+  EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":1e999}]})"),
+            "events[0].frame: must be a finite number (number overflow parsing '1e999')");
   EXPECT_EQ(errorOf(R"({"window":[10,10],"events":[{"frame":0,"type":"key","key":"x","action":1,"mods":0}]})"),
             "events[0].key: must be an integer");
   EXPECT_EQ(errorOf(R"({"window":[0,10],"events":[]})"), "window: size must be 1-16384");
@@ -286,4 +353,47 @@ TEST(ViewerKeyframes, BackspaceJumpAndSaveRequest) {
   v.handle(ctrlS);
   EXPECT_TRUE(v.takeSaveKeyframesRequest());
   EXPECT_FALSE(v.takeScreenshotRequest());  // Ctrl+S saves keys, S alone takes a screenshot
+}
+
+// The HUD's typed fields: ImGui reads an overlong number ("1e99999", 50 nines) as infinity. Before, the
+// axis field passed it to rotationFromAxisAngle, whose std::invalid_argument ended the viewer (exit 3);
+// now every value gives a rotation or a message for the HUD.
+TEST(TypedOrientation, BadValuesAreMessagesNotExceptions) {
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  const float axisInf[4] = {inf, 0, 0, 30};
+  TypedOrientation r = typedAxisAngleOrientation(axisInf);
+  EXPECT_FALSE(r.rotation);
+  EXPECT_EQ(r.error, "the axis x is not a finite number (too long, or not a number)");
+  const float angleNan[4] = {0, 1, 0, nan};
+  EXPECT_EQ(typedAxisAngleOrientation(angleNan).error, "the angle is not a finite number (too long, or not a number)");
+  const float zeroAxis[4] = {0, 0, 0, 30};
+  EXPECT_EQ(typedAxisAngleOrientation(zeroAxis).error, "a zero axis has no direction");
+  const float quatInf[4] = {1, 0, -inf, 0};
+  EXPECT_EQ(typedQuaternionOrientation(quatInf).error, "y is not a finite number (too long, or not a number)");
+  const float zero[4] = {0, 0, 0, 0};
+  EXPECT_EQ(typedQuaternionOrientation(zero).error, "a zero quaternion is not a rotation");
+  // Huge but finite values are rotations: the axis is scaled, the angle taken modulo 720 degrees.
+  const float hugeAxis[4] = {3e38f, 3e38f, 0, 90};
+  r = typedAxisAngleOrientation(hugeAxis);
+  ASSERT_TRUE(r.rotation) << r.error;
+  EXPECT_LT(angleBetween(*r.rotation, rotationFromAxisAngle({1, 1, 0}, glm::radians(90.0f))), 1e-6f);
+  const float hugeAngle[4] = {0, 1, 0, 720.0f * 1000.0f + 90.0f};
+  r = typedAxisAngleOrientation(hugeAngle);
+  ASSERT_TRUE(r.rotation);
+  EXPECT_LT(angleBetween(*r.rotation, rotationFromAxisAngle({0, 1, 0}, glm::radians(90.0f))), 1e-5f);
+  const float q[4] = {2, 0, 0, 0};
+  r = typedQuaternionOrientation(q);
+  ASSERT_TRUE(r.rotation);
+  EXPECT_EQ(*r.rotation, glm::quat(1, 0, 0, 0));
+}
+
+// K 4000 times: each add updates the squad controls in O(1) (it rebuilt them all: quadratic).
+TEST(ViewerKeyframes, ManyKPresses) {
+  ViewerController v(ViewSettings{}, 640, 480);
+  for (int i = 0; i < 4000; ++i) {
+    v.handle(key(GLFW_KEY_K, GLFW_PRESS));
+    v.handle(key(GLFW_KEY_K, GLFW_RELEASE));
+  }
+  EXPECT_EQ(v.track().size(), 4000u);
+  EXPECT_EQ(v.track().endTime(), 3999.0);
 }

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
+#include <vector>
 
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -32,7 +35,20 @@ Hud::~Hud() {
 bool Hud::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool Hud::wantsKeyboard() const { return ImGui::GetIO().WantTextInput; }
 
-// The keys as a list and a time line with the play head; a click on either jumps to that key.
+// The key nearest to `time` (the track is not empty): a binary search, O(log n).
+std::size_t nearestKey(const KeyframeTrack& track, double time) {
+  const std::vector<Keyframe>& keys = track.keys();
+  const auto later =
+      std::lower_bound(keys.begin(), keys.end(), time, [](const Keyframe& key, double t) { return key.time < t; });
+  if (later == keys.begin()) return 0;
+  if (later == keys.end()) return keys.size() - 1;
+  const std::size_t i = static_cast<std::size_t>(later - keys.begin());
+  return time - keys[i - 1].time <= keys[i].time - time ? i - 1 : i;
+}
+
+// The keys as a list and a time line with the play head; a click on either jumps to that key. The cost
+// per frame does not grow with the number of keys (only the visible rows of the list are made, and the
+// time line draws one marker per few pixels that holds a key), so adding keys one by one stays linear.
 void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
   const KeyframeTrack& track = *info.track;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
@@ -48,29 +64,47 @@ void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(60, 60, 70, 255), 3.0f);
   const double span = track.duration() > 0 ? track.duration() : 1.0;
-  const auto xOf = [&](double t) {
-    return origin.x + 6 + static_cast<float>((t - track.startTime()) / span) * (width - 12);
+  const float inner = width - 12;
+  const auto xOf = [&](double t) { return origin.x + 6 + static_cast<float>((t - track.startTime()) / span) * inner; };
+  const auto timeOf = [&](float x) {
+    return track.startTime() + static_cast<double>((x - origin.x - 6) / inner) * span;
   };
-  for (std::size_t i = 0; i < track.size(); ++i) {
-    const float x = xOf(track.keys()[i].time);
-    ImGui::SetCursorScreenPos(ImVec2(x - 5, origin.y));
-    ImGui::PushID(static_cast<int>(i));
-    if (ImGui::InvisibleButton("key", ImVec2(10, height))) actions.jumpToKey = i;
-    ImGui::PopID();
-    const bool hovered = ImGui::IsItemHovered();
+  if (ImGui::InvisibleButton("timeline", ImVec2(width, height)))
+    actions.jumpToKey = nearestKey(track, timeOf(ImGui::GetIO().MousePos.x));
+  const std::optional<std::size_t> hovered =
+      ImGui::IsItemHovered() ? std::optional<std::size_t>(nearestKey(track, timeOf(ImGui::GetIO().MousePos.x)))
+                             : std::nullopt;
+  const auto marker = [&](float x, bool highlight) {
     draw->AddRectFilled(ImVec2(x - 3, origin.y + 3), ImVec2(x + 3, origin.y + height - 3),
-                        hovered ? IM_COL32(255, 220, 120, 255) : IM_COL32(230, 180, 60, 255));
+                        highlight ? IM_COL32(255, 220, 120, 255) : IM_COL32(230, 180, 60, 255));
+  };
+  // One marker per 3-pixel slot that holds a key (found by binary search): at most width / 3 markers.
+  constexpr float kSlot = 3.0f;
+  const std::vector<Keyframe>& keys = track.keys();
+  for (float x = 0; x <= inner; x += kSlot) {
+    const auto first = std::lower_bound(keys.begin(), keys.end(), timeOf(origin.x + 6 + x - kSlot / 2),
+                                        [](const Keyframe& key, double t) { return key.time < t; });
+    if (first != keys.end() && xOf(first->time) < origin.x + 6 + x + kSlot / 2) marker(xOf(first->time), false);
   }
+  if (hovered) marker(xOf(keys[*hovered].time), true);
   const float head = xOf(std::clamp(info.playTime, track.startTime(), track.endTime()));
   draw->AddLine(ImVec2(head, origin.y), ImVec2(head, origin.y + height), IM_COL32(120, 200, 255, 255), 2.0f);
-  ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + height + 4));
-  for (std::size_t i = 0; i < track.size(); ++i) {
-    const Keyframe& k = track.keys()[i];
-    char label[128];
-    std::snprintf(label, sizeof label, "%2zu  %6.2f s   %+.4f %+.4f %+.4f %+.4f", i, k.time, k.orientation.w,
-                  k.orientation.x, k.orientation.y, k.orientation.z);
-    if (ImGui::Selectable(label)) actions.jumpToKey = i;
+  // The list: a scrolling child of at most 8 rows; only the rows in view are made (ImGuiListClipper).
+  const float row = ImGui::GetTextLineHeightWithSpacing();
+  const int rows = static_cast<int>(std::min<std::size_t>(track.size(), 8));
+  ImGui::BeginChild("keys", ImVec2(width, static_cast<float>(rows) * row + ImGui::GetStyle().WindowPadding.y), false);
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(std::min<std::size_t>(track.size(), static_cast<std::size_t>(INT32_MAX))), row);
+  while (clipper.Step()) {
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+      const Keyframe& k = keys[static_cast<std::size_t>(i)];
+      char label[128];
+      std::snprintf(label, sizeof label, "%2d  %6.2f s   %+.4f %+.4f %+.4f %+.4f", i, k.time, k.orientation.w,
+                    k.orientation.x, k.orientation.y, k.orientation.z);
+      if (ImGui::Selectable(label)) actions.jumpToKey = static_cast<std::size_t>(i);
+    }
   }
+  ImGui::EndChild();
   ImGui::End();
 }
 
@@ -117,17 +151,19 @@ HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
       std::copy(values, values + 4, typedAxisAngle_);
     }
     if (ImGui::InputFloat4("w x y z", typedQuaternion_, "%.5f", flags)) {
-      if (const auto q = normalizedRotation(
-              glm::quat(typedQuaternion_[0], typedQuaternion_[1], typedQuaternion_[2], typedQuaternion_[3])))
-        typed = *q;
+      const TypedOrientation result = typedQuaternionOrientation(typedQuaternion_);
+      typed = result.rotation;
+      typedError_ = result.error;
     }
     editingQuaternion_ = ImGui::IsItemActive();
     if (ImGui::InputFloat4("axis, deg", typedAxisAngle_, "%.4f", flags)) {
-      const glm::vec3 axis(typedAxisAngle_[0], typedAxisAngle_[1], typedAxisAngle_[2]);
-      if (glm::length(axis) > 0 && std::isfinite(typedAxisAngle_[3]))
-        typed = rotationFromAxisAngle(axis, glm::radians(typedAxisAngle_[3]));
+      const TypedOrientation result = typedAxisAngleOrientation(typedAxisAngle_);
+      typed = result.rotation;
+      typedError_ = result.error;
     }
     editingAxisAngle_ = ImGui::IsItemActive();
+    // A typed value that is no rotation is shown, never applied (and never ends the viewer).
+    if (!typedError_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", typedError_.c_str());
     ImGui::PopItemWidth();
     ImGui::TextDisabled("Enter applies a typed orientation.  H: help");
     ImGui::End();

@@ -52,6 +52,7 @@ class Hud {
   float typedQuaternion_[4] = {1, 0, 0, 0};                    // w, x, y, z
   float typedAxisAngle_[4] = {0, 1, 0, 0};                     // x, y, z, degrees
   bool editingQuaternion_ = false, editingAxisAngle_ = false;  // a field has the keyboard
+  std::string typedError_;                                     // why the last typed value was not applied
   void drawKeyframes(const HudInfo& info, HudActions& actions);
 };
 

@@ -12,68 +12,14 @@
 #include <stdexcept>
 
 #include <glm/gtc/constants.hpp>
-#include <nlohmann/json.hpp>
 
+#include "app/json_input.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "core/rotation.h"
 
 namespace quatview {
 namespace {
-
-using Json = nlohmann::ordered_json;
-
-// Follows the parser's events so that an error nlohmann reports without a place (a number that
-// overflows, such as 1e999) can still be named as "keyframes[1].time".
-class JsonPathTracker {
- public:
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start: frames_.push_back({false, 0, ""}); break;
-      case Json::parse_event_t::array_start: frames_.push_back({true, 0, ""}); break;
-      case Json::parse_event_t::key:
-        if (!frames_.empty()) frames_.back().key = parsed.get<std::string>();
-        break;
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        if (!frames_.empty()) frames_.pop_back();
-        completed();
-        break;
-      case Json::parse_event_t::value: completed(); break;
-    }
-    return true;
-  }
-
-  // The place of the value being parsed now, e.g. "keyframes[1].time".
-  std::string path() const {
-    std::string text;
-    for (const Frame& frame : frames_) {
-      if (frame.array) {
-        text += "[" + std::to_string(frame.count) + "]";
-      } else if (!frame.key.empty()) {
-        text += (text.empty() ? "" : ".") + frame.key;
-      }
-    }
-    return text;
-  }
-
- private:
-  struct Frame {
-    bool array;
-    std::size_t count;  // array: elements completed so far = index of the one being parsed
-    std::string key;    // object: the last key read
-  };
-  void completed() {
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
-  }
-  std::vector<Frame> frames_;
-};
-
-// nlohmann's message without its "[json.exception.xxx.nnn] " prefix.
-std::string messageOf(const nlohmann::json::exception& e) {
-  const std::string text = e.what();
-  const std::size_t end = text.find("] ");
-  return end == std::string::npos ? text : text.substr(end + 2);
-}
 
 // Shortest-round-trip text of a double, as nlohmann writes it (e.g. "2.0").
 std::string numberText(double value) { return Json(value).dump(); }
@@ -151,7 +97,33 @@ Interpolation readInterpolation(const Json& value, const std::string& path) {
   throw InputError(path, "interpolation", value.dump() + " is not \"slerp\" or \"squad\"");
 }
 
-KeyframeTrack readTrack(const Json& j, const std::string& path, std::vector<std::string>& warnings) {
+// One key, keyframes[i]; `previous` is the key before it (nullptr for the first).
+Keyframe readKey(const Json& key, std::size_t i, const Keyframe* previous, const std::string& path,
+                 std::vector<std::string>& warnings) {
+  const std::string where = index("keyframes", i);
+  if (!key.is_object()) throw InputError(path, where, std::string("must be an object (found ") + key.type_name() + ")");
+  rejectUnknownFields(key, {"time", "orientation", "axis_angle"}, path, where,
+                      "expected time, orientation or axis_angle");
+  const auto time = key.find("time");
+  if (time == key.end()) throw InputError(path, where + ".time", "is missing");
+  const double t = finiteNumber(*time, path, where + ".time");
+  if (previous && !(t > previous->time))
+    throw InputError(
+        path, where + ".time",
+        "is " + numberText(t) + ", not greater than the previous key's time " + numberText(previous->time));
+  const auto orientation = key.find("orientation");
+  const auto axisAngle = key.find("axis_angle");
+  if (orientation != key.end() && axisAngle != key.end())
+    throw InputError(path, where, "has both orientation and axis_angle (give one)");
+  if (orientation == key.end() && axisAngle == key.end())
+    throw InputError(path, where, "needs orientation [w, x, y, z] or axis_angle [x, y, z, degrees]");
+  const glm::quat q = orientation != key.end() ? readOrientation(*orientation, path, where + ".orientation", warnings)
+                                               : readAxisAngle(*axisAngle, path, where + ".axis_angle");
+  return {t, q};
+}
+
+// The document with its keys already read (parseJson streamed them into `keyframes`).
+KeyframeTrack readTrack(const Json& j, std::vector<Keyframe> keyframes, const std::string& path) {
   if (!j.is_object()) throw InputError(path, "", "a keyframe file is a JSON object with a \"keyframes\" array");
   rejectUnknownFields(j, {"interpolation", "loop", "keyframes"}, path, "", "expected interpolation, loop or keyframes");
   Interpolation interpolation = Interpolation::Slerp;
@@ -166,34 +138,7 @@ KeyframeTrack readTrack(const Json& j, const std::string& path, std::vector<std:
   if (keys == j.end()) throw InputError(path, "keyframes", "is missing");
   if (!keys->is_array())
     throw InputError(path, "keyframes", std::string("must be an array (found ") + keys->type_name() + ")");
-  if (keys->empty()) throw InputError(path, "keyframes", "has no keys (at least one is needed)");
-
-  std::vector<Keyframe> keyframes;
-  keyframes.reserve(keys->size());
-  for (std::size_t i = 0; i < keys->size(); ++i) {
-    const Json& key = (*keys)[i];
-    const std::string where = index("keyframes", i);
-    if (!key.is_object())
-      throw InputError(path, where, std::string("must be an object (found ") + key.type_name() + ")");
-    rejectUnknownFields(key, {"time", "orientation", "axis_angle"}, path, where,
-                        "expected time, orientation or axis_angle");
-    const auto time = key.find("time");
-    if (time == key.end()) throw InputError(path, where + ".time", "is missing");
-    const double t = finiteNumber(*time, path, where + ".time");
-    if (!keyframes.empty() && !(t > keyframes.back().time))
-      throw InputError(
-          path, where + ".time",
-          "is " + numberText(t) + ", not greater than the previous key's time " + numberText(keyframes.back().time));
-    const auto orientation = key.find("orientation");
-    const auto axisAngle = key.find("axis_angle");
-    if (orientation != key.end() && axisAngle != key.end())
-      throw InputError(path, where, "has both orientation and axis_angle (give one)");
-    if (orientation == key.end() && axisAngle == key.end())
-      throw InputError(path, where, "needs orientation [w, x, y, z] or axis_angle [x, y, z, degrees]");
-    const glm::quat q = orientation != key.end() ? readOrientation(*orientation, path, where + ".orientation", warnings)
-                                                 : readAxisAngle(*axisAngle, path, where + ".axis_angle");
-    keyframes.push_back({t, q});
-  }
+  if (keyframes.empty()) throw InputError(path, "keyframes", "has no keys (at least one is needed)");
   try {
     return KeyframeTrack(std::move(keyframes), interpolation, loop);
   } catch (const std::invalid_argument& e) {  // everything was checked above; kept as a safety net
@@ -214,20 +159,18 @@ double shortestFloat(float value) {
 }  // namespace
 
 KeyframeTrack readKeyframes(const std::string& path, std::vector<std::string>& warnings) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  JsonPathTracker tracker;
-  Json j;
-  try {
-    j = Json::parse(
-        in, [&tracker](int depth, Json::parse_event_t event, Json& parsed) { return tracker(depth, event, parsed); });
-  } catch (const nlohmann::json::out_of_range& e) {  // 406: a number too large for a double, e.g. 1e999
-    throw InputError(path, tracker.path(), "must be a finite number (" + messageOf(e) + ")");
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, "", "invalid JSON: " + messageOf(e));
-  }
+  const std::string text = readRegularFile(path, kMaxKeyframeFileBytes, "the most a keyframe file may have");
+  std::vector<Keyframe> keys;
   std::vector<std::string> found;
-  KeyframeTrack track = readTrack(j, path, found);
+  JsonStream stream;
+  stream.key = "keyframes";
+  stream.maxElements = kMaxKeyframes;
+  stream.elementsName = "keys";
+  stream.onElement = [&](const Json& key, std::size_t i) {
+    keys.push_back(readKey(key, i, keys.empty() ? nullptr : &keys.back(), path, found));
+  };
+  const Json j = parseJson(text, path, &stream);
+  KeyframeTrack track = readTrack(j, std::move(keys), path);
   warnings.insert(warnings.end(), found.begin(), found.end());
   return track;
 }
@@ -246,10 +189,7 @@ void writeKeyframes(const std::string& path, const KeyframeTrack& track) {
     text << "]}" << (i + 1 < keys.size() ? "," : "") << "\n";
   }
   text << "  ]\n}\n";
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (out) out << text.str();
-  if (out) out.close();
-  if (!out) throw SystemError(path + ": cannot write the keyframes: " + std::strerror(errno));
+  writeFileAtomically(path, text.str());
 }
 
 }  // namespace quatview

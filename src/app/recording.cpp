@@ -1,19 +1,16 @@
 #include "app/recording.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
+#include <limits>
+#include <type_traits>
 
-#include <nlohmann/json.hpp>
-
+#include "app/json_input.h"
 #include "core/error.h"
+#include "core/files.h"
 
 namespace quatview {
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 constexpr const char* kTypeNames[] = {"cursor", "button", "key", "scroll", "resize", "drop", "tick"};
 
@@ -49,28 +46,57 @@ Json toJson(const InputEvent& e) {
   return j;
 }
 
-// Reads one field with its type checked; the error names the field.
+// Reads one field with its type checked; the error names the field. Integers must fit the type.
 template <typename T>
 T field(const Json& object, const char* name, const std::string& where, const std::string& path) {
   const auto it = object.find(name);
-  if (it == object.end()) throw InputError(path, where + "." + name, "is missing");
-  try {
-    if constexpr (std::is_same_v<T, double>) {
-      if (!it->is_number() || !std::isfinite(it->get<double>()))
-        throw InputError(path, where + "." + name, "must be a finite number");
-    } else if constexpr (std::is_integral_v<T>) {
-      if (!it->is_number_integer()) throw InputError(path, where + "." + name, "must be an integer");
+  const std::string place = where.empty() ? name : where + "." + name;
+  if (it == object.end()) throw InputError(path, place, "is missing");
+  if constexpr (std::is_same_v<T, double>) {
+    if (!it->is_number() || !std::isfinite(it->get<double>())) throw InputError(path, place, "must be a finite number");
+    return it->get<double>();
+  } else if constexpr (std::is_integral_v<T>) {
+    if (!it->is_number_integer()) throw InputError(path, place, "must be an integer");
+    if (it->is_number_unsigned()) {
+      const std::uint64_t v = it->get<std::uint64_t>();
+      if (v > static_cast<std::uint64_t>(std::numeric_limits<T>::max()))
+        throw InputError(path, place, "is " + std::to_string(v) + ", too large");
+      return static_cast<T>(v);
     }
-    return it->get<T>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, where + "." + name, std::string("has the wrong type (") + e.what() + ")");
+    const std::int64_t v = it->get<std::int64_t>();
+    if (v < 0 && std::is_unsigned_v<T>) throw InputError(path, place, "is " + std::to_string(v) + ", negative");
+    if constexpr (std::is_signed_v<T>) {
+      if (v < std::numeric_limits<T>::min() || v > std::numeric_limits<T>::max())
+        throw InputError(path, place, "is " + std::to_string(v) + ", out of range");
+    }
+    return static_cast<T>(v);
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (!it->is_string())
+      throw InputError(path, place, std::string("must be a string (found ") + it->type_name() + ")");
+    return it->get<std::string>();
+  } else {  // std::vector<std::string>
+    if (!it->is_array()) throw InputError(path, place, std::string("must be an array (found ") + it->type_name() + ")");
+    T values;
+    values.reserve(it->size());
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const Json& v = (*it)[i];
+      if (!v.is_string())
+        throw InputError(path, place + "[" + std::to_string(i) + "]",
+                         std::string("must be a string (found ") + v.type_name() + ")");
+      values.push_back(v.get<std::string>());
+    }
+    return values;
   }
 }
 
 InputEvent fromJson(const Json& j, const std::string& where, const std::string& path) {
-  if (!j.is_object()) throw InputError(path, where, "must be an object");
+  if (!j.is_object()) throw InputError(path, where, std::string("must be an object (found ") + j.type_name() + ")");
   InputEvent e;
   e.frame = field<std::uint64_t>(j, "frame", where, path);
+  if (e.frame > kMaxRecordingFrames)
+    throw InputError(path, where + ".frame",
+                     "is " + std::to_string(e.frame) + ", more than a recording may have (" +
+                         std::to_string(kMaxRecordingFrames) + " frames)");
   const std::string type = field<std::string>(j, "type", where, path);
   const auto known = std::find(std::begin(kTypeNames), std::end(kTypeNames), type);
   if (known == std::end(kTypeNames))
@@ -112,44 +138,63 @@ InputEvent fromJson(const Json& j, const std::string& where, const std::string& 
 
 }  // namespace
 
-void writeRecording(const std::string& path, const InputRecording& recording) {
+void writeRecording(const std::string& path, const InputRecording& recording, std::optional<std::uint64_t> frames) {
+  const std::uint64_t count = frames ? *frames : recording.events.empty() ? 0 : recording.events.back().frame;
   Json j;
   j["quatview_events"] = 1;
   j["window"] = {recording.width, recording.height};
+  j["frames"] = count;
   j["events"] = Json::array();
   for (const InputEvent& e : recording.events) j["events"].push_back(toJson(e));
-  std::ofstream out(path);
-  out << j.dump(1) << "\n";
-  if (!out) throw SystemError(path + ": cannot write the recording");
+  writeFileAtomically(path, j.dump(1) + "\n");
 }
 
 InputRecording readRecording(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch (const nlohmann::json::exception& e) {  // syntax errors, and numbers like 1e999
-    throw InputError(path, "", std::string("invalid JSON: ") + e.what());
-  }
+  const std::string text = readRegularFile(path, kMaxRecordingFileBytes, "the most a recording may have");
+  InputRecording recording;
+  JsonStream stream;
+  stream.key = "events";
+  stream.maxElements = kMaxRecordingEvents;
+  stream.elementsName = "events";
+  stream.onElement = [&](const Json& element, std::size_t i) {
+    const std::string where = "events[" + std::to_string(i) + "]";
+    InputEvent e = fromJson(element, where, path);
+    if (!recording.events.empty() && e.frame < recording.events.back().frame)
+      throw InputError(path, where + ".frame",
+                       "is " + std::to_string(e.frame) + ", before the previous event's frame " +
+                           std::to_string(recording.events.back().frame) + " (frames must not decrease)");
+    recording.events.push_back(std::move(e));
+  };
+  const Json j = parseJson(text, path, &stream);
   if (!j.is_object() || !j.contains("events") || !j["events"].is_array())
     throw InputError(path, "events", "a recording is an object with an \"events\" array");
-  InputRecording recording;
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key() != "quatview_events" && it.key() != "window" && it.key() != "frames" && it.key() != "events")
+      throw InputError(path, it.key(), "unknown field (expected quatview_events, window, frames or events)");
+  if (const auto version = j.find("quatview_events"); version != j.end() && *version != 1)
+    throw InputError(path, "quatview_events", "must be 1 (the only version there is)");
   const auto window = j.find("window");
   if (window == j.end() || !window->is_array() || window->size() != 2 || !(*window)[0].is_number_integer() ||
       !(*window)[1].is_number_integer())
     throw InputError(path, "window", "must be [width, height]");
-  recording.width = (*window)[0].get<int>();
-  recording.height = (*window)[1].get<int>();
-  if (recording.width < 1 || recording.height < 1 || recording.width > 16384 || recording.height > 16384)
+  const std::int64_t width = (*window)[0].get<std::int64_t>(), height = (*window)[1].get<std::int64_t>();
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw InputError(path, "window", "size must be 1-16384");
-  std::uint64_t lastFrame = 0;
-  for (std::size_t i = 0; i < j["events"].size(); ++i) {
-    const std::string where = "events[" + std::to_string(i) + "]";
-    InputEvent e = fromJson(j["events"][i], where, path);
-    if (e.frame < lastFrame) throw InputError(path, where + ".frame", "frames must not decrease");
-    lastFrame = e.frame;
-    recording.events.push_back(std::move(e));
+  recording.width = static_cast<int>(width);
+  recording.height = static_cast<int>(height);
+  // The length: declared, or implied by the last event. No event may lie beyond it.
+  if (const auto frames = j.find("frames"); frames != j.end()) {
+    const Json holder = {{"frames", *frames}};
+    const auto count = field<std::uint64_t>(holder, "frames", "", path);
+    if (count > kMaxRecordingFrames)
+      throw InputError(path, "frames",
+                       "is " + std::to_string(count) + ", more than a recording may have (" +
+                           std::to_string(kMaxRecordingFrames) + ")");
+    for (std::size_t i = 0; i < recording.events.size(); ++i)
+      if (recording.events[i].frame > count)
+        throw InputError(path, "events[" + std::to_string(i) + "].frame",
+                         "is " + std::to_string(recording.events[i].frame) + ", beyond the recording's length (" +
+                             std::to_string(count) + " frames)");
   }
   return recording;
 }

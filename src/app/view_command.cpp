@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <numeric>
 
 #include <chrono>
@@ -81,6 +82,91 @@ void measureOrientation(Renderer& renderer, const Scene& scene, const ViewSettin
   info.measuredFor = view.orientation;
 }
 
+// Where the loop's events come from: the window (live input) or a recording (a replay). The loop is
+// the same for both; only a source knows whether to wait, and when a replay is over.
+class EventSource {
+ public:
+  virtual ~EventSource() = default;
+  // The events to handle before the next frame. `busy`: a frame will be drawn anyway, so live input is
+  // polled instead of waited for.
+  virtual std::vector<InputEvent> next(bool busy) = 0;
+  // Live input: the HUD may take the mouse and keyboard, and any event redraws (the HUD reacts to hover).
+  virtual bool live() const = 0;
+  // A replay whose last event has been handed out.
+  virtual bool ended() const { return false; }
+};
+
+class LiveInput : public EventSource {
+ public:
+  LiveInput(WindowHost& window, const ViewerController& viewer) : window_(window), viewer_(viewer) {}
+  std::vector<InputEvent> next(bool busy) override {
+    // Idle, or minimised (nothing can be drawn): no CPU until something happens.
+    if (busy && !window_.iconified())
+      window_.pollEvents();
+    else
+      window_.waitEvents();
+    std::vector<InputEvent> events = window_.takeEvents();
+    const auto now = Clock::now();
+    if (viewer_.playing()) {
+      // The animation's clock, as an event so that recordings replay it exactly. A stall (a dragged
+      // window, a breakpoint) does not jump the animation by more than 0.1 s.
+      InputEvent tick;
+      tick.type = InputType::Tick;
+      tick.seconds = std::min(std::chrono::duration<double>(now - lastFrameStart_).count(), 0.1);
+      events.push_back(tick);
+    }
+    lastFrameStart_ = now;
+    return events;
+  }
+  bool live() const override { return true; }
+
+ private:
+  WindowHost& window_;
+  const ViewerController& viewer_;
+  Clock::time_point lastFrameStart_ = Clock::now();
+};
+
+// Recorded input replaces live input: each call hands out the events of the next recorded frame that
+// has any (frames in which nothing happened would draw the same picture again, so they are skipped: a
+// replay takes time in proportion to its events, whatever its frame numbers).
+class ReplayInput : public EventSource {
+ public:
+  ReplayInput(WindowHost& window, const InputRecording& recording) : window_(window), recording_(recording) {}
+  std::vector<InputEvent> next(bool /*busy*/) override {
+    window_.pollEvents();
+    window_.takeEvents();  // live input is ignored while the replay runs (closing the window still works)
+    std::vector<InputEvent> events;
+    const std::vector<InputEvent>& all = recording_.events;
+    if (next_ < all.size()) {
+      const std::uint64_t frame = all[next_].frame;
+      while (next_ < all.size() && all[next_].frame == frame) {
+        const InputEvent& e = all[next_++];
+        if (e.type == InputType::Resize) window_.setWindowSize(e.width, e.height);
+        events.push_back(e);
+      }
+    }
+    return events;
+  }
+  bool live() const override { return false; }
+  bool ended() const override { return next_ == recording_.events.size(); }
+
+ private:
+  WindowHost& window_;
+  const InputRecording& recording_;
+  std::size_t next_ = 0;
+};
+
+// Runs `write` (an output the user asked for from the window); a failure is shown, never ends the viewer.
+template <typename Write>
+void writeFromWindow(Write write, std::string& shownError) {
+  try {
+    write();
+  } catch (const std::exception& e) {  // InputError (no such folder), SystemError (a full disk)
+    shownError = e.what();
+    std::cerr << "quatview: error: " << shownError << "\n";
+  }
+}
+
 }  // namespace
 
 int runView(const ViewOptions& options) {
@@ -88,13 +174,13 @@ int runView(const ViewOptions& options) {
   std::optional<InputRecording> replay;
   if (!options.replay.empty()) replay = readRecording(options.replay);
   std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
-  LoadedScene loaded = loadModelWithWarnings(modelPath);
+  LoadedScene loaded = loadModelWithWarnings(modelPath, options.load);
   // Ctrl+S writes the track back where it came from (a new file when --keyframes names none yet).
   const std::string keyframesPath = options.keyframes.empty() ? "quatview_keyframes.json" : options.keyframes;
   std::optional<KeyframeTrack> startTrack;
   if (!options.keyframes.empty() && std::filesystem::exists(options.keyframes)) {
     std::vector<std::string> warnings;
-    startTrack = readKeyframes(options.keyframes, warnings);
+    startTrack = readKeyframes(options.keyframes, warnings);  // a FIFO or a device is refused unopened
     for (const std::string& w : warnings) printWarning(options.keyframes, w);
   }
 
@@ -108,68 +194,42 @@ int runView(const ViewOptions& options) {
   const glm::ivec2 windowSize = window.windowSize();
   ViewerController viewer(options.view, windowSize.x, windowSize.y);
   if (startTrack) viewer.setTrack(std::move(*startTrack));
-  auto lastFrameStart = Clock::now();
+  std::unique_ptr<EventSource> source;
+  if (replay)
+    source = std::make_unique<ReplayInput>(window, *replay);
+  else
+    source = std::make_unique<LiveInput>(window, viewer);
   InputRecording recording{windowSize.x, windowSize.y, {}};
-  std::size_t nextReplayed = 0;
   std::uint64_t frame = 0;
   bool redraw = true;
-  bool replayDone = !replay;
-  std::string loadError;
+  std::string shownError;  // the last failed load or write, in the HUD until the next success
   FrameTimes frameTimes;
   HudInfo info;
   info.showStats = options.hud;
 
   while (!window.shouldClose()) {
-    const bool replaying = replay && nextReplayed < replay->events.size();
-    // Idle, or minimised (nothing can be drawn): no CPU until something happens. A replay goes on.
-    const bool busy = redraw || replaying || viewer.playing();
-    if (busy && (replaying || !window.iconified()))
-      window.pollEvents();
-    else
-      window.waitEvents();
+    std::vector<InputEvent> events = source->next(redraw || viewer.playing());
     if (window.takeRefreshRequest()) redraw = true;
-
-    std::vector<InputEvent> events = window.takeEvents();
-    const auto now = Clock::now();
-    if (viewer.playing() && (!replay || replayDone)) {
-      // The animation's clock, as an event so that recordings replay it exactly. A stall (a dragged
-      // window, a breakpoint) does not jump the animation by more than 0.1 s.
-      InputEvent tick;
-      tick.type = InputType::Tick;
-      tick.seconds = std::min(std::chrono::duration<double>(now - lastFrameStart).count(), 0.1);
-      events.push_back(tick);
-    }
-    lastFrameStart = now;
-    if (replay && !replayDone) {
-      // Recorded input replaces live input until the recording ends.
-      events.clear();
-      while (nextReplayed < replay->events.size() && replay->events[nextReplayed].frame <= frame) {
-        const InputEvent& e = replay->events[nextReplayed++];
-        if (e.type == InputType::Resize) window.setWindowSize(e.width, e.height);
-        events.push_back(e);
-      }
-    }
-    const bool live = !replay || replayDone;
+    const bool live = source->live();
     for (InputEvent& e : events) {
       e.frame = frame;
       if (!options.record.empty()) recording.events.push_back(e);
       const bool changed = viewer.handle(e, live && hud.wantsMouse(), live && hud.wantsKeyboard());
-      // The HUD reacts to any live input (hover, typing), so any live event redraws.
       redraw = redraw || changed || live;
     }
     for (const std::string& path : viewer.takeDroppedPaths()) {
       try {
-        LoadedScene next = loadModelWithWarnings(path);
+        LoadedScene next = loadModelWithWarnings(path, options.load);
         loaded = std::move(next);
         renderer.setScene(loaded.scene);
         modelPath = path;
         viewer.resetFraming();
         info.recovered.reset();  // measure the new model
         window.setTitle("quatview - " + modelName(modelPath));
-        loadError.clear();
-      } catch (const InputError& e) {  // the current model stays
-        loadError = e.what();
-        std::cerr << "quatview: error: " << loadError << "\n";
+        shownError.clear();
+      } catch (const std::exception& e) {  // the current model stays (a FIFO or device is refused unopened)
+        shownError = e.what();
+        std::cerr << "quatview: error: " << shownError << "\n";
       }
       redraw = true;
     }
@@ -177,16 +237,19 @@ int runView(const ViewOptions& options) {
       if (viewer.track().empty()) {
         std::cerr << "quatview: warning: no keyframes to save (K adds one)\n";
       } else {
-        writeKeyframes(keyframesPath, viewer.track());
-        std::cout << "keyframes: " << keyframesPath << std::endl;
+        writeFromWindow(
+            [&] {
+              writeKeyframes(keyframesPath, viewer.track());  // atomic: a failure keeps the previous file
+              std::cout << "keyframes: " << keyframesPath << std::endl;
+            },
+            shownError);
       }
+      redraw = true;
     }
     if (viewer.takeQuitRequest()) break;
 
-    const bool lastReplayedFrame = replay && !replayDone && nextReplayed == replay->events.size();
-    // A replay draws every frame, minimised or not, so that its frame count stays the recording's.
-    const bool replayFrame = replaying || lastReplayedFrame;
-    if ((redraw || replayFrame) && (replayFrame || !window.iconified())) {
+    // A replay draws every frame it replays, minimised or not.
+    if (!live || (redraw && !window.iconified())) {
       const auto start = Clock::now();
       const glm::ivec2 framebuffer = window.framebufferSize();
       renderer.render(viewer.view(), framebuffer.x, framebuffer.y);
@@ -195,7 +258,7 @@ int runView(const ViewOptions& options) {
       info.triangles = loaded.scene.drawnTriangleCount();
       info.frameMilliseconds = frameTimes.recentMean();
       info.constraintAxis = viewer.constraintAxis();
-      info.error = loadError;
+      info.error = shownError;
       if (options.hud && !options.benchmark) measureOrientation(renderer, loaded.scene, viewer.view(), info);
       info.showHelp = viewer.helpVisible();
       info.track = &viewer.track();
@@ -210,13 +273,17 @@ int runView(const ViewOptions& options) {
       ++frame;
     }
     if (viewer.takeScreenshotRequest()) {
-      const std::string path = nextScreenshotPath();
-      writeImageOrThrow(path, renderer.readPixels());
-      std::cout << "screenshot: " << path << std::endl;
+      writeFromWindow(
+          [&] {
+            const std::string path = nextScreenshotPath();
+            writeImageOrThrow(path, renderer.readPixels());
+            std::cout << "screenshot: " << path << std::endl;
+          },
+          shownError);
     }
-    if (lastReplayedFrame) {
-      replayDone = true;
+    if (source->ended()) {  // the frame of the replay's last event is drawn
       if (options.benchmark || !options.screenshot.empty()) break;
+      source = std::make_unique<LiveInput>(window, viewer);
     }
     if (!replay && !options.screenshot.empty() && frame > 0) break;  // one frame, saved below
   }
@@ -226,7 +293,7 @@ int runView(const ViewOptions& options) {
     std::cout << "screenshot: " << options.screenshot << "\n";
   }
   if (options.benchmark) std::cout << frameTimes.summary() << "\n";
-  if (!options.record.empty()) writeRecording(options.record, recording);
+  if (!options.record.empty()) writeRecording(options.record, recording, frame);
   std::cout << "orientation: " << formatWxyz(viewer.view().orientation) << "\n";
   return kExitOk;
 }

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>  // key and button numbers only
 
 #include "core/framing.h"
+#include "core/rotation.h"
 
 namespace quatview {
 
@@ -28,6 +30,39 @@ const char* const kViewerControls =
     "H               this help\n"
     "Esc, Q          quit\n"
     "drop a .gltf/.glb on the window to open it\n";
+
+namespace {
+
+// "" when all four are finite, else which one is not.
+std::string firstNonFinite(const float values[4], const char* const names[4]) {
+  for (int i = 0; i < 4; ++i)
+    if (!std::isfinite(values[i])) return std::string(names[i]) + " is not a finite number (too long, or not a number)";
+  return "";
+}
+
+}  // namespace
+
+TypedOrientation typedQuaternionOrientation(const float wxyz[4]) {
+  static const char* const kNames[4] = {"w", "x", "y", "z"};
+  if (std::string why = firstNonFinite(wxyz, kNames); !why.empty()) return {std::nullopt, why};
+  const std::optional<glm::quat> q = normalizedRotation(glm::quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]));
+  if (!q) return {std::nullopt, "a zero quaternion is not a rotation"};
+  return {q, ""};
+}
+
+TypedOrientation typedAxisAngleOrientation(const float xyzDegrees[4]) {
+  static const char* const kNames[4] = {"the axis x", "the axis y", "the axis z", "the angle"};
+  if (std::string why = firstNonFinite(xyzDegrees, kNames); !why.empty()) return {std::nullopt, why};
+  const glm::vec3 axis(xyzDegrees[0], xyzDegrees[1], xyzDegrees[2]);
+  if (axis == glm::vec3(0.0f)) return {std::nullopt, "a zero axis has no direction"};
+  // Degrees modulo 720 (the quaternion's period) keep a huge angle meaningful in float.
+  const double degrees = std::fmod(static_cast<double>(xyzDegrees[3]), 720.0);
+  try {
+    return {rotationFromAxisAngle(axis, static_cast<float>(glm::radians(degrees))), ""};
+  } catch (const std::invalid_argument& e) {  // everything it refuses was checked above: a safety net
+    return {std::nullopt, e.what()};
+  }
+}
 
 ViewerController::ViewerController(const ViewSettings& initial, int width, int height)
     : initial_(initial), view_(initial), width_(width), height_(height) {

@@ -1,6 +1,7 @@
 #pragma once
 // What the viewer does with input, apart from any window or GL: the arcball drag, zoom, pan, and the
 // keys. Live events and replayed events go through the same handle(), so a replay is exact.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,16 @@ extern const char* const kViewerControls;
 // How far scroll zooms and where it stops.
 inline constexpr float kZoomStep = 1.1f;  // per scroll notch
 inline constexpr float kMinZoom = 0.2f, kMaxZoom = 20.0f;
+
+// An orientation typed into the HUD: the rotation, or (rotation empty) why the numbers are none, for the
+// HUD to show. Never throws: an overlong number (ImGui reads "1e99999" as infinity), a zero quaternion
+// or axis are shown as errors and the viewer goes on.
+struct TypedOrientation {
+  std::optional<glm::quat> rotation;
+  std::string error;
+};
+TypedOrientation typedQuaternionOrientation(const float wxyz[4]);
+TypedOrientation typedAxisAngleOrientation(const float xyzDegrees[4]);
 
 class ViewerController {
  public:

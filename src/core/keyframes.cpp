@@ -112,7 +112,13 @@ void KeyframeTrack::append(double time, const glm::quat& orientation, std::size_
 
 void KeyframeTrack::add(double time, const glm::quat& orientation) {
   append(time, orientation, keys_.size());
-  rebuildSquad();
+  // Only the new key's alignment and the last two control points depend on it: O(1) per key, so
+  // adding n keys one by one (K in the viewer) is linear, not quadratic.
+  const std::size_t n = keys_.size();
+  aligned_.push_back(alignedKey(n - 1));
+  controls_.resize(n);
+  updateControl(n - 1);
+  if (n >= 2) updateControl(n - 2);
 }
 
 void KeyframeTrack::removeLast() {
@@ -120,27 +126,35 @@ void KeyframeTrack::removeLast() {
     throw std::logic_error("KeyframeTrack::removeLast: the track is empty");
   }
   keys_.pop_back();
-  rebuildSquad();
+  aligned_.pop_back();
+  controls_.pop_back();
+  if (!keys_.empty()) updateControl(keys_.size() - 1);
+}
+
+glm::dquat KeyframeTrack::alignedKey(std::size_t i) const {
+  const glm::dquat q = toDouble(keys_[i].orientation);
+  const glm::dquat unit = q / norm4(q);  // stored keys may be off unit by kKeyUnitNormTolerance
+  return (i > 0 && dot4(aligned_[i - 1], unit) < 0.0) ? -unit : unit;
+}
+
+void KeyframeTrack::updateControl(std::size_t i) {
+  const std::size_t n = keys_.size();
+  const glm::dquat& a = aligned_[i];
+  const glm::dquat& prev = aligned_[i == 0 ? 0 : i - 1];
+  const glm::dquat& next = aligned_[i + 1 < n ? i + 1 : i];
+  const glm::dquat inv = glm::conjugate(a);
+  const glm::dvec3 tangent = logUnit(inv * next) + logUnit(inv * prev);
+  const glm::dquat s = a * expPure(tangent * -0.25);
+  controls_[i] = s / norm4(s);
 }
 
 void KeyframeTrack::rebuildSquad() {
   const std::size_t n = keys_.size();
-  aligned_.resize(n);
+  aligned_.clear();
+  aligned_.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) aligned_.push_back(alignedKey(i));
   controls_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::dquat q = toDouble(keys_[i].orientation);
-    const glm::dquat unit = q / norm4(q);  // stored keys may be off unit by kKeyUnitNormTolerance
-    aligned_[i] = (i > 0 && dot4(aligned_[i - 1], unit) < 0.0) ? -unit : unit;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::dquat& a = aligned_[i];
-    const glm::dquat& prev = aligned_[i == 0 ? 0 : i - 1];
-    const glm::dquat& next = aligned_[i + 1 < n ? i + 1 : i];
-    const glm::dquat inv = glm::conjugate(a);
-    const glm::dvec3 tangent = logUnit(inv * next) + logUnit(inv * prev);
-    const glm::dquat s = a * expPure(tangent * -0.25);
-    controls_[i] = s / norm4(s);
-  }
+  for (std::size_t i = 0; i < n; ++i) updateControl(i);
 }
 
 const std::vector<Keyframe>& KeyframeTrack::keys() const { return keys_; }

@@ -109,6 +109,10 @@ class KeyframeTrack {
   void append(double time, const glm::quat& orientation, std::size_t index);
   // Recomputes the sign-aligned keys and squad control points (double) from keys_.
   void rebuildSquad();
+  // Key i sign-aligned to the aligned key before it (aligned_[0..i-1] must be up to date).
+  glm::dquat alignedKey(std::size_t i) const;
+  // Recomputes control point i from aligned_[i-1..i+1].
+  void updateControl(std::size_t i);
 
   std::vector<Keyframe> keys_;
   Interpolation interpolation_ = Interpolation::Slerp;

@@ -11,6 +11,16 @@ namespace {
 
 using DomBuilder = nlohmann::detail::json_sax_dom_parser<Json>;
 
+// One element of the streamed array while it is parsed: its own DOM and value count.
+struct Element {
+  Json value;
+  DomBuilder builder;
+  std::size_t values = 0;
+  Element() : builder(value) {}
+  Element(const Element&) = delete;
+  Element& operator=(const Element&) = delete;
+};
+
 class StreamingReader : public nlohmann::json_sax<Json> {
  public:
   StreamingReader(const std::string& path, const JsonStream* stream) : path_(path), stream_(stream), outer_(root_) {}
@@ -38,14 +48,22 @@ class StreamingReader : public nlohmann::json_sax<Json> {
   bool binary(binary_t& v) override {
     return value([&v](DomBuilder& b) { return b.binary(v); });
   }
-  bool start_object(std::size_t n) override { return start(false, [n](DomBuilder& b) { return b.start_object(n); }); }
-  bool start_array(std::size_t n) override { return start(true, [n](DomBuilder& b) { return b.start_array(n); }); }
+  bool start_object(std::size_t n) override {
+    return start(false, [n](DomBuilder& b) { return b.start_object(n); });
+  }
+  bool start_array(std::size_t n) override {
+    return start(true, [n](DomBuilder& b) { return b.start_array(n); });
+  }
   bool key(string_t& k) override {
     frames_.back().key = k;
     return builder().key(k);
   }
-  bool end_object() override { return end([](DomBuilder& b) { return b.end_object(); }); }
-  bool end_array() override { return end([](DomBuilder& b) { return b.end_array(); }); }
+  bool end_object() override {
+    return end([](DomBuilder& b) { return b.end_object(); });
+  }
+  bool end_array() override {
+    return end([](DomBuilder& b) { return b.end_array(); });
+  }
 
   bool parse_error(std::size_t /*position*/, const std::string& /*token*/,
                    const nlohmann::detail::exception& e) override {
@@ -75,9 +93,7 @@ class StreamingReader : public nlohmann::json_sax<Json> {
   }
 
   // True when the next value is an element of the streamed array.
-  bool atStreamedArray() const {
-    return streaming_ && !element_ && frames_.size() == 2;
-  }
+  bool atStreamedArray() const { return streaming_ && !element_ && frames_.size() == 2; }
 
   DomBuilder& builder() { return element_ ? element_->builder : outer_; }
 
@@ -92,9 +108,9 @@ class StreamingReader : public nlohmann::json_sax<Json> {
   void beginElement() {
     const std::size_t index = frames_.back().count;
     if (index >= stream_->maxElements)
-      throw InputError(path_, stream_->key,
-                       "has more than " + std::to_string(stream_->maxElements) + " " + stream_->elementsName +
-                           " (the limit)");
+      throw InputError(
+          path_, stream_->key,
+          "has more than " + std::to_string(stream_->maxElements) + " " + stream_->elementsName + " (the limit)");
     element_.emplace();
   }
 
@@ -125,8 +141,8 @@ class StreamingReader : public nlohmann::json_sax<Json> {
     if (frames_.size() >= kMaxJsonDepth)
       throw InputError(path_, place(), "JSON nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
     // The streamed array itself: the outer DOM gets it empty, its elements go one by one to the callback.
-    const bool streamStarts = array && stream_ && frames_.size() == 1 && !frames_[0].array &&
-                              frames_[0].key == stream_->key && !element_;
+    const bool streamStarts =
+        array && stream_ && frames_.size() == 1 && !frames_[0].array && frames_[0].key == stream_->key && !element_;
     if (streamStarts) {
       if (streamed_) throw InputError(path_, stream_->key, "is given twice");
       streamed_ = streaming_ = true;
@@ -152,15 +168,6 @@ class StreamingReader : public nlohmann::json_sax<Json> {
     completed();
     return true;
   }
-
-  struct Element {
-    Json value;
-    DomBuilder builder{value};
-    std::size_t values = 0;
-    Element() = default;
-    Element(const Element&) = delete;
-    Element& operator=(const Element&) = delete;
-  };
 
   const std::string& path_;
   const JsonStream* stream_;

@@ -25,9 +25,9 @@ inline constexpr std::size_t kMaxJsonValuesPerPart = std::size_t{1} << 16;
 
 // The top-level array read element by element.
 struct JsonStream {
-  std::string key;                 // a field of the top-level object, e.g. "events"
-  std::size_t maxElements = 0;     // more is an InputError at `key`, before the element is read
-  std::string elementsName;        // for that message, e.g. "events"
+  std::string key;              // a field of the top-level object, e.g. "events"
+  std::size_t maxElements = 0;  // more is an InputError at `key`, before the element is read
+  std::string elementsName;     // for that message, e.g. "events"
   std::function<void(const Json& element, std::size_t index)> onElement;
 };
 

@@ -1,5 +1,7 @@
-# libFuzzer target for quatview::loadGltf (-DQUATVIEW_FUZZ=ON, clang only). Build it in its own
-# directory with the sanitizers on; README.md in this directory has the exact commands.
+# libFuzzer targets (-DQUATVIEW_FUZZ=ON, clang only): fuzz_gltf_loader (quatview::loadGltf),
+# fuzz_keyframes (readKeyframes), fuzz_recording (readRecording), fuzz_png (readPng, readPngFloat) and
+# fuzz_pfm (readPfm). Build them in their own directory with the sanitizers on; README.md in this
+# directory has the exact commands, scripts/fuzz runs them all (scripts/test --sanitize does).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "QUATVIEW_FUZZ needs clang++ (libFuzzer); configure with CC=clang CXX=clang++")
 endif()
@@ -12,7 +14,7 @@ option(QUATVIEW_FUZZ_TINYGLTF_FROM_SOURCE
   ON)
 
 # Coverage feedback from the code under test (the sanitizers come from QUATVIEW_SANITIZE).
-foreach(target quatview_core quatview_scene)
+foreach(target quatview_core quatview_scene quatview_image)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -27,3 +29,21 @@ if(QUATVIEW_FUZZ_TINYGLTF_FROM_SOURCE)
 endif()
 target_compile_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer)
+
+# The app's file readers, compiled here with coverage (quatview_app as a whole would pull in GL, GLFW
+# and ImGui for nothing).
+add_library(fuzz_app_files STATIC ${PROJECT_SOURCE_DIR}/src/app/keyframe_file.cpp
+                                  ${PROJECT_SOURCE_DIR}/src/app/json_input.cpp ${PROJECT_SOURCE_DIR}/src/app/recording.cpp)
+target_include_directories(fuzz_app_files PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fuzz_app_files PUBLIC quatview_core nlohmann_json::nlohmann_json PRIVATE quatview_warnings)
+target_compile_options(fuzz_app_files PRIVATE -fsanitize=fuzzer-no-link)
+
+foreach(harness keyframes recording png pfm)
+  add_executable(fuzz_${harness} fuzz_${harness}.cpp)
+  target_compile_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(fuzz_keyframes PRIVATE fuzz_app_files quatview_warnings)
+target_link_libraries(fuzz_recording PRIVATE fuzz_app_files quatview_warnings)
+target_link_libraries(fuzz_png PRIVATE quatview_image quatview_warnings)
+target_link_libraries(fuzz_pfm PRIVATE quatview_image quatview_warnings)

@@ -71,3 +71,6 @@ quatview_window_test(drop)
 quatview_window_test(quick_drag_press_position SCREEN 1920x1080x24)
 quatview_window_test(restore_redraw NEEDS_WM)
 quatview_window_test(minimised_idle NEEDS_WM)
+# Hostile input in the window (issue 8): replays that run, write failures, drops that fail.
+quatview_window_test(replay_many_keys)
+quatview_window_test(write_failures)

@@ -14,6 +14,7 @@ CASE is one of the names listed by --help. Needs xdotool, python3-xlib (X connec
 images, the drag-and-drop source, syncing) and, for `minimise`, twm. Exit status 0 = pass.
 """
 import argparse
+import json
 import math
 import os
 import queue
@@ -872,6 +873,80 @@ def case_minimised_idle(s):
     log(f"ok: {used:.1%} of a core while minimised")
     restore(v)
     v.quit()
+
+
+def write_recording(path, events, frames, window=(160, 120)):
+    path.write_text(json.dumps({"quatview_events": 1, "window": list(window), "frames": frames, "events": events}))
+
+
+def key_event(frame, key, action=1, mods=0):
+    return {"frame": frame, "type": "key", "key": key, "action": action, "mods": mods}
+
+
+KEY_K, KEY_S, MOD_CONTROL = 75, 83, 2
+
+
+def case_replay_many_keys(s):
+    """4,000 K presses replayed (each adds a keyframe: it rebuilt every squad control and the HUD made a
+    row per key every frame, quadratic: 24 s) and then Ctrl+S: the saved file has all 4,000 keys. The
+    last event is at frame 2^53 (the most a recording may have): frames without events are not drawn
+    again, so the replay ends at once instead of never."""
+    rec = s.workdir / "keys.json"
+    events = []
+    for i in range(4000):
+        events += [key_event(i, KEY_K), key_event(i, KEY_K, 0)]
+    events += [key_event(4000, KEY_S, 1, MOD_CONTROL), {"frame": 2 ** 53, "type": "scroll", "x": 0, "y": 0}]
+    write_recording(rec, events, 2 ** 53)
+    out = s.workdir / "run" / "last.png"
+    r = Viewer(s, s.model("letter_f.glb"), "--replay", rec, "--screenshot", out, cwd=out.parent, wait=False)
+    check_orientation(r.wait_exit(90), IDENTITY, "4,000 K presses")
+    saved = json.loads((out.parent / "quatview_keyframes.json").read_text())
+    if len(saved["keyframes"]) != 4000 or saved["keyframes"][-1]["time"] != 3999:
+        raise Failure(f"Ctrl+S saved {len(saved['keyframes'])} keys, expected 4000 (last at 3999 s)")
+    log("ok: the replay added 4,000 keys and Ctrl+S saved them all")
+
+
+def case_write_failures(s):
+    """Outputs that cannot be written keep the previous file, and only --record (written at exit) ends
+    the viewer: Ctrl+S into a file whose temporary cannot be made (a 250-byte name: the temporary's name
+    would pass 255) prints the error and the viewer goes on; a FIFO and a missing file dropped on the
+    window print their error (the FIFO is never opened, so nothing blocks) and the model stays; at the
+    end --record fails the same way: exit 3, the old recording as it was."""
+    work = s.workdir / "run"
+    work.mkdir()
+    keys = work / ("k" * 245 + ".json")
+    keys_before = '{"keyframes": [{"time": 0, "orientation": [1, 0, 0, 0]}]}'
+    keys.write_text(keys_before)
+    record = work / ("r" * 245 + ".json")
+    record.write_text("previous")
+    os.mkfifo(work / "fifo.gltf")
+    rec = work / "session.json"
+    write_recording(rec, [key_event(0, KEY_K), key_event(1, KEY_S, 1, MOD_CONTROL),
+                          {"frame": 2, "type": "drop", "paths": ["fifo.gltf"]},
+                          {"frame": 3, "type": "drop", "paths": ["missing.glb"]},
+                          key_event(4, KEY_K), key_event(5, KEY_S, 1, MOD_CONTROL)], 6)
+    out = work / "last.png"
+    r = Viewer(s, s.model("letter_f.glb"), "--replay", rec, "--screenshot", out, "--keyframes", keys.name,
+               "--record", record.name, cwd=work, wait=False)
+    try:
+        rc = r.proc.wait(60)
+    except subprocess.TimeoutExpired:
+        raise Failure("quatview did not exit within 60 s (a dropped FIFO blocking?)")
+    r.wait_readers()
+    errors = [l for l in r.stderr if l.startswith("quatview: error: ")]
+    too_long = ": cannot write: File name too long"
+    expected = [keys.name + too_long, "fifo.gltf: cannot open: a FIFO",
+                "missing.glb: cannot open: No such file or directory", keys.name + too_long, record.name + too_long]
+    if rc != 3 or [e[len("quatview: error: "):] for e in errors] != expected:
+        raise Failure(f"exit {rc}, errors {errors}; expected exit 3 and {expected}")
+    if not out.exists():
+        raise Failure("the viewer did not go on to the end of the replay (no --screenshot)")
+    if keys.read_text() != keys_before or record.read_text() != "previous":
+        raise Failure("a failed write changed the previous file")
+    leftovers = [p.name for p in work.iterdir() if p.name.startswith(".")]
+    if leftovers:
+        raise Failure(f"temporaries left behind: {leftovers}")
+    log("ok: every failed write kept the previous file, the viewer went on, --record's failure is exit 3")
 
 
 CASES = {name[5:]: f for name, f in sorted(globals().items()) if name.startswith("case_")}

@@ -74,3 +74,4 @@ quatview_window_test(minimised_idle NEEDS_WM)
 # Hostile input in the window (issue 8): replays that run, write failures, drops that fail.
 quatview_window_test(replay_many_keys)
 quatview_window_test(write_failures)
+quatview_window_test(hud_overlong_number)

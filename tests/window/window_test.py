@@ -949,6 +949,41 @@ def case_write_failures(s):
     log("ok: every failed write kept the previous file, the viewer went on, --record's failure is exit 3")
 
 
+def hud_type(v, x, y, text):
+    """Click the HUD field at (x, y), select all of it and type `text`, then Enter."""
+    v.move(x, y)
+    v.s.xdotool("click", "1")
+    v.wait_idle()
+    v.s.xdotool("key", "--window", v.wid, "ctrl+a")
+    v.s.xdotool("type", "--window", v.wid, text)
+    v.s.xdotool("key", "--window", v.wid, "Return")
+    v.wait_idle()
+
+
+# The HUD's typed fields (ImGui's default style, panel at (10, 10)): the first and last of the four
+# "axis, deg" numbers, below the title, six lines of text and two separators.
+HUD_AXIS_X, HUD_ANGLE, HUD_AXIS_ROW = (52, 181), (269, 181), 181
+
+
+def case_hud_overlong_number(s):
+    """An overlong number typed in the HUD's axis field (ImGui reads it as infinity) used to end the
+    viewer (rotationFromAxisAngle threw; exit 3); now the HUD shows why and the viewer goes on: the
+    angle field then still turns the model (90 degrees about the axis shown, so the clicks did reach
+    the fields)."""
+    v = Viewer(s, s.model("letter_f.glb"), "--size", "512x512")
+    v.move(400, 450)  # the HUD lays its panel out on the frame after the first
+    v.move(420, 460)
+    hud_type(v, *HUD_AXIS_X, "1" + "9" * 60)
+    v.require_alive("after an overlong number in the axis field")
+    hud_type(v, *HUD_ANGLE, "90")
+    v.move(400, 450)
+    q = v.quit()
+    angle = 2 * math.degrees(math.acos(min(1.0, abs(q[0]))))
+    if abs(angle - 90) > 0.01:
+        raise Failure(f"the typed angle did not apply: the orientation {wxyz(q)} is {angle:.3f} degrees")
+    log("ok: the viewer went on, and a typed angle of 90 degrees applied")
+
+
 CASES = {name[5:]: f for name, f in sorted(globals().items()) if name.startswith("case_")}
 
 

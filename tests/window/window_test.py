@@ -893,9 +893,9 @@ def case_replay_many_keys(s):
     again, so the replay ends at once instead of never."""
     rec = s.workdir / "keys.json"
     events = []
-    for i in range(4000):
-        events += [key_event(i, KEY_K), key_event(i, KEY_K, 0)]
-    events += [key_event(4000, KEY_S, 1, MOD_CONTROL), {"frame": 2 ** 53, "type": "scroll", "x": 0, "y": 0}]
+    for i in range(4000):  # two presses a frame: 2,000 frames, each drawn with the keys so far
+        events += [key_event(i // 2, KEY_K), key_event(i // 2, KEY_K, 0)]
+    events += [key_event(2000, KEY_S, 1, MOD_CONTROL), {"frame": 2 ** 53, "type": "scroll", "x": 0, "y": 0}]
     write_recording(rec, events, 2 ** 53)
     out = s.workdir / "run" / "last.png"
     r = Viewer(s, s.model("letter_f.glb"), "--replay", rec, "--screenshot", out, cwd=out.parent, wait=False)

@@ -163,7 +163,7 @@ void writeFromWindow(Write write, std::string& shownError) {
     write();
   } catch (const std::exception& e) {  // InputError (no such folder), SystemError (a full disk)
     shownError = e.what();
-    std::cerr << "quatview: error: " << shownError << "\n";
+    std::cerr << messageLine("quatview: error: ", shownError) << "\n";
   }
 }
 
@@ -229,7 +229,7 @@ int runView(const ViewOptions& options) {
         shownError.clear();
       } catch (const std::exception& e) {  // the current model stays (a FIFO or device is refused unopened)
         shownError = e.what();
-        std::cerr << "quatview: error: " << shownError << "\n";
+        std::cerr << messageLine("quatview: error: ", shownError) << "\n";
       }
       redraw = true;
     }

@@ -4,7 +4,7 @@ namespace quatview {
 
 const std::vector<LoadLimit>& loadLimitTable() {
   static const std::vector<LoadLimit> table = {
-      {"file-bytes", &LoadLimits::fileBytes, "bytes of the model file and of each file it names"},
+      {"file-bytes", &LoadLimits::fileBytes, "bytes of the model file, and of all the files it names together"},
       {"json-bytes", &LoadLimits::jsonBytes, "bytes of the JSON text (a .gltf, or a .glb's JSON chunk)"},
       {"extras-bytes", &LoadLimits::extrasBytes, "bytes of JSON under every \"extras\" together"},
       {"vertices", &LoadLimits::vertices,
@@ -12,7 +12,7 @@ const std::vector<LoadLimit>& loadLimitTable() {
       {"indices", &LoadLimits::indices, "index elements read over all primitives, counted the same way"},
       {"triangles", &LoadLimits::triangles, "triangles drawn (strips and fans expanded), once per drawing node"},
       {"draw-calls", &LoadLimits::drawCalls, "primitives drawn, once per node that draws them"},
-      {"image-bytes", &LoadLimits::imageBytes, "decoded image bytes, every copy made of them counted"},
+      {"image-bytes", &LoadLimits::imageBytes, "decoded image bytes, and every converted copy a texture needs"},
   };
   return table;
 }

@@ -8,7 +8,7 @@
 namespace quatview {
 
 struct LoadLimits {
-  std::uint64_t fileBytes = std::uint64_t{1} << 30;     // the model file and each file it names
+  std::uint64_t fileBytes = std::uint64_t{1} << 30;     // the model file, and all the files it names together
   std::uint64_t jsonBytes = std::uint64_t{64} << 20;    // the JSON text (a .gltf, or a GLB's JSON chunk)
   std::uint64_t extrasBytes = std::uint64_t{1} << 20;   // JSON text under every "extras" together
   std::uint64_t vertices = std::uint64_t{8} << 20;      // vertices read, over all primitives (a shared accessor

@@ -1,4 +1,4 @@
-// Arcball tests: Shoemake's ARCBALL (GI '92) as specified in DESIGN.md section 3. Rotations are compared
+// Arcball tests: Shoemake's ARCBALL (GI '92) (docs/ARCHITECTURE.md). Rotations are compared
 // as rotations (angleBetween / sameRotation, i.e. |dot|), never component by component, except where
 // the quaternion itself is the point (q = -1 for a 360° turn). Random inputs use fixed seeds.
 #include "core/arcball.h"

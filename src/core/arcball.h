@@ -1,5 +1,5 @@
 // Ken Shoemake's ARCBALL (Graphics Interface '92; code in Graphics Gems IV, "Arcball Rotation Control"),
-// GLM only: no GL, no windowing, so it is tested without a display (DESIGN.md section 3).
+// GLM only: no GL, no windowing, so it is tested without a display.
 //
 // The cursor is mapped onto a unit ball drawn in the viewport (centre = viewport centre, radius =
 // min(w, h)/2, y up, z towards the viewer); a drag from p0 to p1 gives q = [p0·p1, p0×p1], which turns

@@ -1,5 +1,5 @@
 #pragma once
-// Camera framing shared by every host (DESIGN.md section 3): the model turns about the centre of its
+// Camera framing shared by every host: the model turns about the centre of its
 // bounding sphere, the camera sits on +Z looking at -Z with +Y up, far enough that the sphere fits at
 // any orientation, so a rotation never changes the framing.
 #include <glm/glm.hpp>

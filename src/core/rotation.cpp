@@ -31,7 +31,7 @@ glm::quat rotationFromAxisAngle(const glm::vec3& axis, float radians) {
   if (!std::isfinite(len) || len == 0.0) {
     throw std::invalid_argument("rotationFromAxisAngle: axis is zero or not finite");
   }
-  // Half angle: the sandwich q p q^-1 turns by twice the angle in q (seed eq. 35-37).
+  // Half angle: the sandwich q p q^-1 turns by twice the angle in q (docs/CONVENTIONS.md).
   const double half = 0.5 * static_cast<double>(radians);
   const double s = std::sin(half) / len;
   return glm::quat(static_cast<float>(std::cos(half)), static_cast<float>(a.x * s), static_cast<float>(a.y * s),

@@ -16,12 +16,12 @@
 
 namespace quatview {
 
-// The pure quaternion [0, v] that carries a point/vector v through products (seed eq. 22).
+// The pure quaternion [0, v] that carries a point/vector v through products.
 glm::quat pureQuaternion(const glm::vec3& v);
 
 // Unit rotation [cos(θ/2), sin(θ/2)·â] turning by `radians` (any finite value, right-handed) about
-// `axis` (any finite non-zero length; normalised here); seed eq. 37. Throws std::invalid_argument
-// for a zero or non-finite axis or a non-finite angle.
+// `axis` (any finite non-zero length; normalised here); the half-angle form of docs/CONVENTIONS.md. Throws
+// std::invalid_argument for a zero or non-finite axis or a non-finite angle.
 glm::quat rotationFromAxisAngle(const glm::vec3& axis, float radians);
 
 // q p q^-1 computed literally with quaternion products; q need not be unit (glm::inverse divides

@@ -71,6 +71,8 @@ quatview_window_test(drop)
 quatview_window_test(quick_drag_press_position SCREEN 1920x1080x24)
 quatview_window_test(restore_redraw NEEDS_WM)
 quatview_window_test(minimised_idle NEEDS_WM)
+# It measures CPU use over a second: alone, or other tests' load counts against it.
+set_tests_properties(window.minimised_idle PROPERTIES RUN_SERIAL TRUE)
 # Hostile input in the window (issue 8): replays that run, write failures, drops that fail.
 quatview_window_test(replay_many_keys)
 quatview_window_test(write_failures)

@@ -906,6 +906,14 @@ def case_replay_many_keys(s):
     log("ok: the replay added 4,000 keys and Ctrl+S saved them all")
 
 
+def message_line(line):
+    """A message as quatview prints it: at most 300 characters, the middle elided (core/error.h)."""
+    if len(line) <= 300:
+        return line
+    head = 297 * 2 // 3
+    return line[:head] + "..." + line[len(line) - (297 - head):]
+
+
 def case_write_failures(s):
     """Outputs that cannot be written keep the previous file, and only --record (written at exit) ends
     the viewer: Ctrl+S into a file whose temporary cannot be made (a 250-byte name: the temporary's name
@@ -937,7 +945,8 @@ def case_write_failures(s):
     too_long = ": cannot write: File name too long"
     expected = [keys.name + too_long, "fifo.gltf: cannot open: a FIFO",
                 "missing.glb: cannot open: No such file or directory", keys.name + too_long, record.name + too_long]
-    if rc != 3 or [e[len("quatview: error: "):] for e in errors] != expected:
+    expected = [message_line("quatview: error: " + e) for e in expected]
+    if rc != 3 or errors != expected:
         raise Failure(f"exit {rc}, errors {errors}; expected exit 3 and {expected}")
     if not out.exists():
         raise Failure("the viewer did not go on to the end of the replay (no --screenshot)")

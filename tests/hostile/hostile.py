@@ -41,7 +41,9 @@ class Case:
     args: List[str]                            # quatview's arguments; paths relative to the sandbox
     exit: int                                  # expected exit code
     stderr: Optional[str] = None               # regex searched in stderr (re.S off: '.' stops at newlines)
-    files: Dict[str, Union[bytes, str, pathlib.Path]] = dataclasses.field(default_factory=dict)
+    # sandbox path -> content; a callable is called when the case runs (large data is not built just to list)
+    files: Dict[str, Union[bytes, str, pathlib.Path, Callable[[], Union[bytes, str]]]] = dataclasses.field(
+        default_factory=dict)
     setup: Optional[Callable[[pathlib.Path], None]] = None   # makes FIFOs, symlinks, ...
     stdin: Optional[bytes] = None
     may_change: List[str] = dataclasses.field(default_factory=list)  # sandbox paths allowed to change
@@ -93,6 +95,8 @@ def snapshot(root: pathlib.Path) -> Dict[str, str]:
 
 def write_files(root: pathlib.Path, files: Dict[str, Union[bytes, str, pathlib.Path]]) -> None:
     for rel, content in files.items():
+        if callable(content):
+            content = content()
         target = root / rel
         target.parent.mkdir(parents=True, exist_ok=True)
         if isinstance(content, pathlib.Path):

@@ -19,7 +19,7 @@ def png(width: int, height: int, rows: int = -1, color_type: int = 6) -> bytes:
     data). The IDAT is a deflate stream of zeros: a few hundred KiB for a 256 MiB image (a zlib bomb)."""
     channels = {0: 1, 2: 3, 6: 4}[color_type]
     stored = height if rows < 0 else rows
-    row = b"\0" * (1 + width * channels)
+    row = b"\0" * (1 + width * channels) if stored else b""  # no rows: never build a 2^31-pixel row
     deflate = zlib.compressobj(9)
     parts = [deflate.compress(row) for _ in range(stored)] + [deflate.flush()]
     ihdr = struct.pack(">IIBBBBB", width, height, 8, color_type, 0, 0, 0)

@@ -21,7 +21,7 @@ namespace {
 // A fresh folder of this test's own.
 std::string folder() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string path = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/files_" + info->name();
+  std::string path = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/files_" + info->name();
   std::system(("rm -rf '" + path + "'").c_str());
   ::mkdir(path.c_str(), 0755);
   return path;
@@ -38,7 +38,7 @@ std::vector<std::string> entries(const std::string& path) {
   std::vector<std::string> names;
   DIR* dir = opendir(path.c_str());
   while (const dirent* e = dir ? readdir(dir) : nullptr)
-    if (std::string(e->d_name) != "." && std::string(e->d_name) != "..") names.push_back(e->d_name);
+    if (std::string(e->d_name) != "." && std::string(e->d_name) != "..") names.emplace_back(e->d_name);
   if (dir) closedir(dir);
   return names;
 }

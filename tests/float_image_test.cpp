@@ -221,9 +221,9 @@ TEST(FloatImageTest, ConstructorZeroFillsAndPixelAddressesRowMajor) {
   ASSERT_EQ(image.data.size(), 5u * 3u * 3u);
   for (float v : image.data) EXPECT_EQ(bitsOf(v), 0u);  // +0.0, not -0.0
   EXPECT_EQ(image.pixel(0, 0), image.data.data());
-  EXPECT_EQ(image.pixel(4, 2), image.data.data() + (2 * 5 + 4) * 3);
+  EXPECT_EQ(image.pixel(4, 2), image.data.data() + std::ptrdiff_t{2 * 5 + 4} * 3);
   const FloatImage& constImage = image;
-  EXPECT_EQ(constImage.pixel(1, 1), image.data.data() + (1 * 5 + 1) * 3);
+  EXPECT_EQ(constImage.pixel(1, 1), image.data.data() + std::ptrdiff_t{1 * 5 + 1} * 3);
 
   FloatImage grey(4, 2, 1);
   EXPECT_EQ(grey.pixel(3, 1), grey.data.data() + 7);
@@ -302,7 +302,7 @@ TEST(PfmTest, WriteIsDeterministic) {
   writePfm(outputPath("a.pfm"), image);
   writePfm(outputPath("b.pfm"), image);
   const Bytes a = readFile(outputPath("a.pfm"));
-  EXPECT_EQ(a.size(), std::string("PF\n31 17\n-1.0\n").size() + 31u * 17u * 3u * 4u);
+  EXPECT_EQ(a.size(), std::string("PF\n31 17\n-1.0\n").size() + std::size_t{31} * 17 * 3 * 4);
   EXPECT_EQ(a, readFile(outputPath("b.pfm")));
 }
 
@@ -421,7 +421,7 @@ TEST(PfmTest, OversizedDimensionsAreRejectedBeforeReadingData) {
     EXPECT_EQ(pfmError(outputPath("large.pfm")), message) << file;
   }
   // The limit itself is fine (a 16384x1 greyscale file, 64 KiB of data).
-  writeFile(outputPath("limit.pfm"), text("Pf\n16384 1\n-1\n") + Bytes(16384 * 4, 0));
+  writeFile(outputPath("limit.pfm"), text("Pf\n16384 1\n-1\n") + Bytes(std::size_t{16384} * 4, 0));
   EXPECT_EQ(readPfm(outputPath("limit.pfm")).width, 16384);
 }
 
@@ -479,15 +479,15 @@ TEST(PfmTest, ClaimedSizeIsCheckedAgainstTheFileBeforeAllocating) {
 
 TEST(PfmTest, ReadBudgetIsCheckedBeforeAllocating) {
   writePfm(outputPath("budget.pfm"), makeSpecial(8, 4, 3));
-  EXPECT_EQ(readPfm(outputPath("budget.pfm"), 8 * 4 * 3 * 4).width, 8);  // exactly the budget
-  EXPECT_EQ(errorOf([&] { readPfm(outputPath("budget.pfm"), 8 * 4 * 3 * 4 - 1); }),
+  EXPECT_EQ(readPfm(outputPath("budget.pfm"), std::uint64_t{8} * 4 * 3 * 4).width, 8);  // exactly the budget
+  EXPECT_EQ(errorOf([&] { readPfm(outputPath("budget.pfm"), std::uint64_t{8} * 4 * 3 * 4 - 1); }),
             "image too large: 8x4 decodes to 384 bytes, more than the limit of 383 (--max-image-bytes)");
 }
 
 TEST(PngFloatTest, ReadBudgetIsCheckedBeforeAllocating) {
   writePng16(outputPath("budget.png"), FloatImage(8, 4, 2));
-  EXPECT_EQ(readPngFloat(outputPath("budget.png"), 8 * 4 * 2 * 4).width, 8);  // two channels of floats
-  EXPECT_EQ(errorOf([&] { readPngFloat(outputPath("budget.png"), 8 * 4 * 2 * 4 - 1); }),
+  EXPECT_EQ(readPngFloat(outputPath("budget.png"), std::uint64_t{8} * 4 * 2 * 4).width, 8);  // two channels of floats
+  EXPECT_EQ(errorOf([&] { readPngFloat(outputPath("budget.png"), std::uint64_t{8} * 4 * 2 * 4 - 1); }),
             "image too large: 8x4 decodes to 256 bytes, more than the limit of 255 (--max-image-bytes)");
 }
 

@@ -210,6 +210,7 @@ struct Case {
 
 std::vector<Case> rotationCases(Random& rnd) {
   std::vector<Case> cases;
+  cases.reserve(80 + 1 + 50 + 50 + 6 + 20);
   for (int i = 0; i < 80; ++i) cases.push_back({"uniform", rnd.rotation()});
   cases.push_back({"identity", glm::dquat(1, 0, 0, 0)});
   for (int i = 0; i < 50; ++i) {
@@ -473,6 +474,7 @@ TEST(HornPlanar, ThinButNotCollinearStillWorks) {
   for (const double width : {1e-2, 1e-3}) {
     const glm::dquat q = rnd.rotation();
     std::vector<glm::dvec3> cloud;
+    cloud.reserve(200);
     for (int k = 0; k < 200; ++k) {
       cloud.push_back(rnd.box(1) * glm::dvec3(1, width, width));
     }
@@ -541,6 +543,7 @@ TEST(HornErrors, CollinearPoints) {
   for (int i = 0; i < 20; ++i) {
     const glm::dvec3 origin = rnd.box(10), direction = rnd.unitVector();
     std::vector<glm::dvec3> line;
+    line.reserve(50);
     for (int k = 0; k < (i == 0 ? 3 : 50); ++k) line.push_back(origin + rnd.uniform(-5, 5) * direction);
     if (i == 1) {
       // Off the line by 1e-6 of its length: conditioning ~1e-13, still degenerate.

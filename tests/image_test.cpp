@@ -106,9 +106,9 @@ TEST(ImageTest, ConstructorZeroFillsAndPixelAddressesRowMajor) {
   ASSERT_EQ(image.rgba.size(), 5u * 3u * 4u);
   for (std::uint8_t b : image.rgba) EXPECT_EQ(b, 0);
   EXPECT_EQ(image.pixel(0, 0), image.rgba.data());
-  EXPECT_EQ(image.pixel(4, 2), image.rgba.data() + (2 * 5 + 4) * 4);
+  EXPECT_EQ(image.pixel(4, 2), image.rgba.data() + std::ptrdiff_t{2 * 5 + 4} * 4);
   const Image& constImage = image;
-  EXPECT_EQ(constImage.pixel(1, 1), image.rgba.data() + (1 * 5 + 1) * 4);
+  EXPECT_EQ(constImage.pixel(1, 1), image.rgba.data() + std::ptrdiff_t{1 * 5 + 1} * 4);
 }
 
 TEST(ImageTest, FlipRowsReversesRowsAndKeepsMiddleRow) {
@@ -302,15 +302,15 @@ std::vector<std::string> entriesStartingWith(const std::string& prefix) {
   DIR* dir = opendir(QUATVIEW_TEST_OUTPUT_DIR);
   if (!dir) return names;
   while (const dirent* entry = readdir(dir))
-    if (std::string(entry->d_name).rfind(prefix, 0) == 0) names.push_back(entry->d_name);
+    if (std::string(entry->d_name).rfind(prefix, 0) == 0) names.emplace_back(entry->d_name);
   closedir(dir);
   return names;
 }
 
 TEST(PngTest, ReadBudgetIsCheckedBeforeDecoding) {
   writePng(outputPath("budget.png"), makePattern(64, 32));
-  EXPECT_EQ(readPng(outputPath("budget.png"), 64 * 32 * 4).width, 64);  // exactly the budget: read
-  EXPECT_EQ(readErrorWithBudget(outputPath("budget.png"), 64 * 32 * 4 - 1),
+  EXPECT_EQ(readPng(outputPath("budget.png"), std::uint64_t{64} * 32 * 4).width, 64);  // exactly the budget: read
+  EXPECT_EQ(readErrorWithBudget(outputPath("budget.png"), std::uint64_t{64} * 32 * 4 - 1),
             "image too large: 64x32 decodes to 8192 bytes, more than the limit of 8191 (--max-image-bytes)");
 }
 

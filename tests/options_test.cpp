@@ -13,9 +13,9 @@
 using namespace quatview;
 
 namespace {
-Command parse(std::vector<std::string> args) { return parseCommandLine(args); }
+Command parse(const std::vector<std::string>& args) { return parseCommandLine(args); }
 
-std::string errorOf(std::vector<std::string> args) {
+std::string errorOf(const std::vector<std::string>& args) {
   try {
     parse(args);
   } catch (const InputError& e) {
@@ -179,7 +179,7 @@ TEST(Options, ValidateCommand) {
 // A scratch folder of this test's own, with `names` as small regular files.
 std::string scratchFolder(const std::vector<std::string>& names) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string folder = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/options_" + info->name();
+  std::string folder = std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/options_" + info->name();
   ::mkdir(folder.c_str(), 0755);
   for (const std::string& name : names) std::ofstream(folder + "/" + name) << "x";
   return folder;

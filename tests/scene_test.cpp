@@ -62,7 +62,7 @@ std::string writeTinyGltf(const std::string& name, const std::vector<float>& pos
                                             R"(,"byteLength":)" + std::to_string(indices.size() * 2) + "}") +
                      R"(],"buffers":[{"byteLength":)" + std::to_string(bytes.size()) +
                      R"(,"uri":"data:application/octet-stream;base64,)" + base64(bytes) + R"("}]})";
-  const std::string path = kOutput + "/" + name + ".gltf";
+  std::string path = kOutput + "/" + name + ".gltf";
   std::ofstream(path) << json;
   return path;
 }

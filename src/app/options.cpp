@@ -593,7 +593,7 @@ void checkFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFil
     } catch (const InputError& e) {
       throw InputError(e.path(), output.what, e.reason());
     }
-    const FileIdentity id = identify(path, folders);
+    FileIdentity id = identify(path, folders);  // not const: returned by move
     for (const auto& [other, otherId] : known)
       if (same(id, otherId)) throw conflict(output, path, *other);
     return id;

@@ -32,7 +32,8 @@ GpuPrimitive upload(const Primitive& p) {
                GL_STATIC_DRAW);
   const auto attribute = [](GLuint location, GLint size, std::size_t offset) {
     glEnableVertexAttribArray(location);
-    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<const void*>(offset));
+    const void* inBuffer = reinterpret_cast<const void*>(offset);  // NOLINT(performance-no-int-to-ptr): GL's API
+    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex), inBuffer);  // an offset, as a pointer
   };
   attribute(0, 3, offsetof(Vertex, position));
   attribute(1, 3, offsetof(Vertex, normal));

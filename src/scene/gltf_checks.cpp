@@ -15,6 +15,8 @@ namespace {
 
 using json = nlohmann::json;
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();  // for number ranges (doubles)
+
 // An index path builder: "/meshes/0" + "primitives" -> "/meshes/0/primitives".
 std::string at(const std::string& pointer, const std::string& key) {
   std::string escaped;
@@ -132,8 +134,8 @@ class Checker {
   const json* boolean(const json& o, const std::string& p, const char* key) {
     return member(o, p, key, json::value_t::boolean);
   }
-  std::optional<double> number(const json& o, const std::string& p, const char* key, double low = -INFINITY,
-                               double high = INFINITY, bool required = false) {
+  std::optional<double> number(const json& o, const std::string& p, const char* key, double low = -kInfinity,
+                               double high = kInfinity, bool required = false) {
     const json* v = member(o, p, key, json::value_t::number_float, required);
     if (!v) return std::nullopt;
     const double d = v->get<double>();
@@ -745,8 +747,8 @@ void checkCamerasSkinsAnimations(Checker& c) {
     if (t == "perspective") {
       if (const json* persp = c.object(cam, p, "perspective", true)) {
         const std::string pp = at(p, "perspective");
-        c.number(*persp, pp, "yfov", std::numeric_limits<double>::min(), INFINITY, true);
-        const auto znear = c.number(*persp, pp, "znear", std::numeric_limits<double>::min(), INFINITY, true);
+        c.number(*persp, pp, "yfov", std::numeric_limits<double>::min(), kInfinity, true);
+        const auto znear = c.number(*persp, pp, "znear", std::numeric_limits<double>::min(), kInfinity, true);
         const auto zfar = c.number(*persp, pp, "zfar", std::numeric_limits<double>::min());
         if (znear && zfar && *zfar <= *znear)
           c.refuse("CAMERA_ZFAR_LEQUAL_ZNEAR", at(pp, "zfar"), "zfar must be greater than znear");
@@ -756,10 +758,10 @@ void checkCamerasSkinsAnimations(Checker& c) {
       if (const json* ortho = c.object(cam, p, "orthographic", true)) {
         const std::string op = at(p, "orthographic");
         for (const char* key : {"xmag", "ymag"})
-          if (const auto v = c.number(*ortho, op, key, -INFINITY, INFINITY, true))
+          if (const auto v = c.number(*ortho, op, key, -kInfinity, kInfinity, true))
             if (*v == 0) c.refuse("CAMERA_XMAG_YMAG_ZERO", at(op, key), "xmag and ymag must not be zero");
-        const auto znear = c.number(*ortho, op, "znear", 0, INFINITY, true);
-        const auto zfar = c.number(*ortho, op, "zfar", std::numeric_limits<double>::min(), INFINITY, true);
+        const auto znear = c.number(*ortho, op, "znear", 0, kInfinity, true);
+        const auto zfar = c.number(*ortho, op, "zfar", std::numeric_limits<double>::min(), kInfinity, true);
         if (znear && zfar && *zfar <= *znear)
           c.refuse("CAMERA_ZFAR_LEQUAL_ZNEAR", at(op, "zfar"), "zfar must be greater than znear");
       }
@@ -1004,7 +1006,7 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     if (mn == a.end() && mx == a.end()) return;
     std::vector<double> low, high;
     const bool read = eachComponent(a, [&](std::int64_t, std::size_t k, double v) {
-      if (k >= low.size()) low.resize(k + 1, INFINITY), high.resize(k + 1, -INFINITY);
+      if (k >= low.size()) low.resize(k + 1, kInfinity), high.resize(k + 1, -kInfinity);
       low[k] = std::min(low[k], v);
       high[k] = std::max(high[k], v);
     });

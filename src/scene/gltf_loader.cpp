@@ -94,19 +94,24 @@ float componentToFloat(const unsigned char* p, int componentType, bool normalize
       std::memcpy(&v, p, 4);
       return v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0f : *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+      const auto v = static_cast<float>(*p);  // every 8- and 16-bit integer is exact in a float
+      return normalized ? v / 255.0f : v;
+    }
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      const auto v = static_cast<signed char>(*p);
+      const auto v = static_cast<float>(static_cast<signed char>(*p));
       return normalized ? std::max(v / 127.0f, -1.0f) : v;
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
+      std::uint16_t u;
+      std::memcpy(&u, p, 2);
+      const auto v = static_cast<float>(u);
       return normalized ? v / 65535.0f : v;
     }
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t v;
-      std::memcpy(&v, p, 2);
+      std::int16_t i;
+      std::memcpy(&i, p, 2);
+      const auto v = static_cast<float>(i);
       return normalized ? std::max(v / 32767.0f, -1.0f) : v;
     }
     default: {  // UNSIGNED_INT: not allowed for float attributes, callers reject it first

@@ -80,10 +80,15 @@ void expectSameRotation(const glm::quat& actual, const glm::quat& expected, floa
 
 // Bit-for-bit equality (the "stored key as it is" rule).
 void expectIdentical(const glm::quat& actual, const glm::quat& expected, const std::string& what = "") {
-  EXPECT_EQ(std::memcmp(&actual.w, &expected.w, sizeof(float)), 0) << what;
-  EXPECT_EQ(std::memcmp(&actual.x, &expected.x, sizeof(float)), 0) << what;
-  EXPECT_EQ(std::memcmp(&actual.y, &expected.y, sizeof(float)), 0) << what;
-  EXPECT_EQ(std::memcmp(&actual.z, &expected.z, sizeof(float)), 0) << what;
+  const auto bits = [](float f) {
+    std::uint32_t b = 0;
+    std::memcpy(&b, &f, sizeof b);
+    return b;
+  };
+  EXPECT_EQ(bits(actual.w), bits(expected.w)) << what;
+  EXPECT_EQ(bits(actual.x), bits(expected.x)) << what;
+  EXPECT_EQ(bits(actual.y), bits(expected.y)) << what;
+  EXPECT_EQ(bits(actual.z), bits(expected.z)) << what;
   EXPECT_EQ(formatWxyz(actual), formatWxyz(expected)) << what;
 }
 
@@ -384,7 +389,7 @@ TEST(KeyframeTrack, RejectsBadKeys) {
   EXPECT_THROW(KeyframeTrack({{0.0, glm::quat(0, 0, 0, 0)}}), std::invalid_argument);
   EXPECT_THROW(KeyframeTrack({{0.0, glm::quat(nan, 0, 0, 0)}}), std::invalid_argument);
   try {
-    KeyframeTrack({{0.0, kIdentity}, {2.0, kIdentity}, {2.0, kIdentity}});
+    const KeyframeTrack track({{0.0, kIdentity}, {2.0, kIdentity}, {2.0, kIdentity}});
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "KeyframeTrack: key 2: time 2 is not greater than the previous key's time 2");
@@ -470,10 +475,10 @@ std::vector<Keyframe> curvyKeys() {
 TEST(Squad, PassesThroughItsKeys) {
   const std::vector<Keyframe> keys = curvyKeys();
   const KeyframeTrack track(keys, Interpolation::Squad);
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    expectIdentical(track.sample(keys[i].time), keys[i].orientation, "at the key");
-    expectSameRotation(track.sample(keys[i].time - 1e-9), keys[i].orientation, 1e-6f, "just before");
-    expectSameRotation(track.sample(keys[i].time + 1e-9), keys[i].orientation, 1e-6f, "just after");
+  for (const Keyframe& key : keys) {
+    expectIdentical(track.sample(key.time), key.orientation, "at the key");
+    expectSameRotation(track.sample(key.time - 1e-9), key.orientation, 1e-6f, "just before");
+    expectSameRotation(track.sample(key.time + 1e-9), key.orientation, 1e-6f, "just after");
   }
   for (int k = 0; k <= 400; ++k) expectUnit(track.sample(4.0 * k / 400));
 }
@@ -536,6 +541,7 @@ TEST(Squad, UniformTurnsAboutOneAxisAreSlerpInside) {
   // Keys a fixed 50° apart about one axis: s_i = q_i for the inner keys, so the inner segment is slerp.
   const glm::vec3 axis(0.2f, -0.5f, 1.0f);
   std::vector<Keyframe> keys;
+  keys.reserve(4);
   for (int i = 0; i < 4; ++i) keys.push_back({static_cast<double>(i), rot(axis, 50.0 * i)});
   const KeyframeTrack squad(keys, Interpolation::Squad), slerp(keys, Interpolation::Slerp);
   for (int k = 1; k < 20; ++k) {
@@ -604,7 +610,7 @@ std::string outputPath(const std::string& name) {
 }
 
 std::string writeText(const std::string& name, const std::string& text) {
-  const std::string path = outputPath(name);
+  std::string path = outputPath(name);
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

@@ -2,6 +2,7 @@
 // Expected: InputError for a bad file. A file that reads must also write and read back to the same
 // track, bit for bit (writeKeyframes' promise), and sample to unit quaternions.
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -23,9 +24,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const KeyframeTrack back = readKeyframes(copy, none);
     if (back.size() != track.size() || back.interpolation() != track.interpolation() || back.loops() != track.loops())
       broken("fuzz_keyframes", "the written track reads back different");
+    const auto sameBits = [](const glm::quat& a, const glm::quat& b) {
+      for (int c = 0; c < 4; ++c) {
+        std::uint32_t x = 0, y = 0;
+        std::memcpy(&x, &a[c], sizeof x);
+        std::memcpy(&y, &b[c], sizeof y);
+        if (x != y) return false;
+      }
+      return true;
+    };
     for (std::size_t i = 0; i < track.size(); ++i)
       if (back.keys()[i].time != track.keys()[i].time ||
-          std::memcmp(&back.keys()[i].orientation, &track.keys()[i].orientation, sizeof(glm::quat)) != 0)
+          !sameBits(back.keys()[i].orientation, track.keys()[i].orientation))
         broken("fuzz_keyframes", "key " + std::to_string(i) + " reads back different");
     for (const double t : {track.startTime(), track.endTime(), 0.5 * (track.startTime() + track.endTime())}) {
       if (!std::isfinite(t)) continue;

@@ -37,7 +37,18 @@ struct TempSlot {
 std::array<TempSlot, 32> gTempSlots;
 std::mutex gTempMutex;
 
+// Another thread may be between registering a temporary and creating it when the signal arrives: the
+// handler marks the process as dying (no new temporary is started after that), waits briefly for the
+// creations under way, then removes every registered temporary.
+std::atomic<bool> gDying{false};
+std::atomic<int> gCreating{0};
+
 extern "C" void removeTemporariesAndReraise(int signal) {
+  gDying.store(true);
+  for (int i = 0; i < 200 && gCreating.load() > 0; ++i) {  // at most 0.2 s (never on the creating thread)
+    const timespec pause{0, 1000000};
+    ::nanosleep(&pause, nullptr);
+  }
   for (TempSlot& slot : gTempSlots)
     if (slot.used.load()) ::unlink(slot.path);
   std::signal(signal, SIG_DFL);
@@ -216,6 +227,8 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   // registering it would leave it behind), so its name is made here rather than by mkstemp.
   int fd = -1;
   int error = 0;
+  gCreating.fetch_add(1);
+  while (gDying.load()) ::pause();  // a signal is removing the temporaries: start no new one
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
     temp_ = folderOf(target_) + "/." + baseName(target_) + "." + uniqueSuffix();
     slot_ = registerTemporary(temp_);
@@ -227,6 +240,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
     temp_.clear();
     if (error != EEXIST) break;
   }
+  gCreating.fetch_sub(1);
   if (fd < 0) {
     const std::string why = std::string("cannot write: ") + std::strerror(error);
     if (error == ENOENT || error == ENOTDIR) throw InputError(target_, "", why + " (its folder does not exist)");

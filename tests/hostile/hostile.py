@@ -143,6 +143,8 @@ def run_case(case: Case, quatview: str, sanitized: bool, measured: Optional[dict
         env = dict(os.environ)
         env.pop("DISPLAY", None)
         env.pop("WAYLAND_DISPLAY", None)
+        if use_strace:  # LeakSanitizer cannot run under ptrace; ASan and UBSan still do
+            env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":detect_leaks=0"
         env["HOME"] = str(sandbox)  # nothing may be written to the real home (e.g. a Mesa shader cache)
         slack = 4.0 if sanitized else 1.0
         timeout = HANG_SECONDS * slack

@@ -964,7 +964,8 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
   const auto eachComponent = [&](const json& a, const std::function<void(std::int64_t, std::size_t, double)>& each) {
     const auto bv = a.find("bufferView"), ct = a.find("componentType"), n = a.find("count"), t = a.find("type");
     if (bv == a.end() || !isInteger(*bv) || ct == a.end() || !isInteger(*ct) || n == a.end() || !isInteger(*n) ||
-        t == a.end() || !t->is_string() || a.contains("sparse") || a.value("normalized", false))
+        t == a.end() || !t->is_string() || a.contains("sparse") ||
+        (a.contains("normalized") && a["normalized"] != false))
       return false;
     const std::int64_t type = asInt64(*ct), count = asInt64(*n);
     const std::size_t size = componentSize(type), components = componentCount(t->get<std::string>());
@@ -1041,7 +1042,9 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
       const auto normal = attributes->find("NORMAL");
       if (normal == attributes->end() || !isInteger(*normal)) continue;
       const json* a = c.element("accessors", static_cast<std::size_t>(asInt64(*normal)));
-      if (!a || a->value("componentType", 0) != 5126 || a->value("type", "") != "VEC3") continue;
+      if (!a || !a->contains("componentType") || (*a)["componentType"] != 5126 || !a->contains("type") ||
+          (*a)["type"] != "VEC3")
+        continue;
       double squared = 0;
       std::int64_t bad = -1;
       eachComponent(*a, [&](std::int64_t e, std::size_t component, double v) {

@@ -972,6 +972,7 @@ class Loader {
   std::vector<Issue>& issues() { return issues_; }
 
  private:
+  std::optional<LoadedScene> runSteps();
   bool refused() const {
     for (const Issue& i : issues_)
       if (i.refuses || (options_.strict && i.severity != Severity::Info)) return true;
@@ -1038,13 +1039,24 @@ void Loader::readResources() {
 }
 
 std::optional<LoadedScene> Loader::run() {
+  try {
+    return runSteps();
+  } catch (const nlohmann::json::exception& e) {
+    // The checks read the document defensively; should one still meet a value of an unexpected type,
+    // the file is refused like any other bad input, never as a failure of quatview.
+    refuse("QUATVIEW_JSON", "", "unexpected JSON: " + shortened(e.what(), 200));
+    return std::nullopt;
+  }
+}
+
+std::optional<LoadedScene> Loader::runSteps() {
   file_ = readModelFile(path_, options_.limits);
   issues_ = file_.issues;
   if (refused()) return std::nullopt;  // a broken GLB container
   checkJsonDepth(path_, file_.json, file_.binary ? "the JSON chunk" : "the file");
   try {
     root_ = nlohmann::json::parse(file_.json);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number past double's range
     std::string what = e.what();
     if (const auto bracket = what.find("] "); what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
       what = what.substr(bracket + 2);

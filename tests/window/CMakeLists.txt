@@ -77,3 +77,5 @@ set_tests_properties(window.minimised_idle PROPERTIES RUN_SERIAL TRUE)
 quatview_window_test(replay_many_keys)
 quatview_window_test(write_failures)
 quatview_window_test(hud_overlong_number)
+# It types into the HUD with xdotool: alone, so no other test's load delays the keystrokes.
+set_tests_properties(window.hud_overlong_number PROPERTIES RUN_SERIAL TRUE)

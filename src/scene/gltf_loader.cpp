@@ -960,6 +960,9 @@ void prepareForTinygltf(nlohmann::json& value) {
   }
 }
 
+// Whether an issue stops a load: what changes the picture, and with --strict every warning too.
+bool blocks(const Issue& issue, bool strict) { return issue.refuses || (strict && issue.severity != Severity::Info); }
+
 class Loader {
  public:
   // collectAll: go on to the data checks after a structural error too (validate reports everything).
@@ -975,7 +978,7 @@ class Loader {
   std::optional<LoadedScene> runSteps();
   bool refused() const {
     for (const Issue& i : issues_)
-      if (i.refuses || (options_.strict && i.severity != Severity::Info)) return true;
+      if (blocks(i, options_.strict)) return true;
     return false;
   }
   void refuse(const std::string& code, const std::string& pointer, const std::string& message) {
@@ -1022,7 +1025,8 @@ std::optional<Bytes> Loader::readUri(const std::string& uri, const std::string& 
 
 void Loader::readResources() {
   for (const char* array : {"buffers", "images"}) {
-    auto& out = std::string(array) == "buffers" ? buffers_ : images_;
+    const bool buffers = std::string(array) == "buffers";
+    auto& out = buffers ? buffers_ : images_;
     const auto items = root_.find(array);
     if (items == root_.end() || !items->is_array()) continue;
     out.resize(items->size());
@@ -1032,7 +1036,7 @@ void Loader::readResources() {
       const auto uri = item.find("uri");
       if (uri != item.end() && uri->is_string())
         out[i] = readUri(uri->get<std::string>(), pointer + "/uri");
-      else if (out.data() == buffers_.data() && i == 0 && file_.bin)
+      else if (buffers && i == 0 && file_.bin)  // a GLB's first buffer is its BIN chunk
         out[i] = std::move(*file_.bin);
     }
   }
@@ -1159,7 +1163,7 @@ LoadedScene loadGltf(const std::string& path, const LoadOptions& options) {
   Loader loader(path, options, false);
   std::optional<LoadedScene> loaded = loader.run();
   for (const Issue& i : loader.issues())
-    if (i.refuses || (options.strict && i.severity != Severity::Info))
+    if (blocks(i, options.strict))
       throw InputError(path, dottedPointer(i.pointer),
                        i.message + (i.refuses ? "" : " (--strict refuses " + i.code + ")"));
   if (!loaded) throw InputError(path, "", "could not be loaded");

@@ -172,6 +172,63 @@ bool isInside(const std::string& file, const std::string& folder) {
   return file.size() > folder.size() && file.compare(0, folder.size(), folder) == 0 && file[folder.size()] == '/';
 }
 
+// How following a relative URI from `base` (a resolved folder) ended.
+enum class Walk { Found, Missing, Outside };
+
+// Resolves `relative` against `base` one component at a time, following symlinks by hand, and never
+// looks at a path (not even with lstat) unless it is an allowed folder, inside one, or on the way down
+// to one: so a file outside them is refused without being examined. `file` is the resolved path.
+Walk walkContained(const std::string& base, const std::string& relative, const std::vector<std::string>& allowed,
+                   std::string& file) {
+  const auto mayExamine = [&](const std::string& path) {
+    for (const std::string& folder : allowed)
+      if (isInside(path, folder) || isInside(folder, path)) return true;  // inside, or an ancestor of it
+    return false;
+  };
+  std::vector<std::string> pending;  // components still to walk, the next one last
+  const auto push = [&](const std::string& path) {
+    std::vector<std::string> parts;
+    for (std::size_t at = 0; at <= path.size();) {
+      const std::size_t end = std::min(path.find('/', at), path.size());
+      if (end > at) parts.push_back(path.substr(at, end - at));
+      at = end + 1;
+    }
+    pending.insert(pending.end(), parts.rbegin(), parts.rend());
+  };
+  std::string current = base;
+  push(relative);
+  for (int links = 0; !pending.empty();) {
+    const std::string part = pending.back();
+    pending.pop_back();
+    if (part == ".") continue;
+    if (part == "..") {
+      const auto slash = current.find_last_of('/');
+      current = slash == 0 || slash == std::string::npos ? "/" : current.substr(0, slash);
+      continue;
+    }
+    const std::string next = (current == "/" ? "" : current) + "/" + part;
+    if (!mayExamine(next)) return Walk::Outside;
+    struct stat status {};
+    if (::lstat(next.c_str(), &status) != 0) return Walk::Missing;
+    if (!S_ISLNK(status.st_mode)) {
+      current = next;
+      continue;
+    }
+    char target[PATH_MAX];
+    const ssize_t length = ::readlink(next.c_str(), target, sizeof target - 1);
+    if (length <= 0 || ++links > 40) return Walk::Missing;  // a loop of links, or unreadable
+    const std::string link(target, static_cast<std::size_t>(length));
+    if (link[0] == '/') current = "/";
+    push(link);
+  }
+  for (const std::string& folder : allowed)
+    if (isInside(current, folder)) {
+      file = current;
+      return Walk::Found;
+    }
+  return Walk::Outside;
+}
+
 std::string folderOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
@@ -235,27 +292,16 @@ ResolvedUri resolveUri(const std::string& modelPath, const std::string& uri,
     return result;
   }
   if (isAbsoluteOrScheme(decoded, result.reason)) return result;
-  std::vector<std::string> allowed;
-  const std::string modelFolder = realPath(folderOf(modelPath));
-  allowed.push_back(modelFolder);
+  std::vector<std::string> allowed = {realPath(folderOf(modelPath))};
   for (const std::string& dir : resourceDirs) allowed.push_back(realPath(dir));
-
-  std::vector<std::string> bases = {folderOf(modelPath)};
-  bases.insert(bases.end(), resourceDirs.begin(), resourceDirs.end());
-  bool existsOutside = false;
-  for (const std::string& base : bases) {
-    const std::string candidate = base + "/" + decoded;
-    const std::string real = realPath(candidate);
-    if (real.empty()) continue;
-    bool inside = false;
-    for (const std::string& folder : allowed) inside = inside || isInside(real, folder);
-    if (!inside) {
-      existsOutside = true;
-      continue;
-    }
-    result.file = real;
-    return result;
+  bool existsOutside = false;  // some base led outside the allowed folders
+  for (const std::string& base : allowed) {
+    if (base.empty()) continue;
+    const Walk walk = walkContained(base, decoded, allowed, result.file);
+    if (walk == Walk::Found) return result;
+    existsOutside = existsOutside || walk == Walk::Outside;
   }
+  result.file.clear();
   result.reason = existsOutside ? "leads outside the model's folder (and every --resource-dir); not read"
                                 : "names no file in the model's folder" +
                                       std::string(resourceDirs.empty() ? "" : " or a --resource-dir");

@@ -110,7 +110,9 @@ def write_files(root: pathlib.Path, files: Dict[str, Union[bytes, str, pathlib.P
 def touched_paths(trace: str, sandbox: pathlib.Path) -> List[str]:
     """Paths in strace's output of file system calls, made absolute against the sandbox."""
     paths = []
-    for match in re.finditer(r'^(?:\[pid\s+\d+\]\s+)?\w+\((?:AT_FDCWD, )?"((?:[^"\\]|\\.)*)"', trace, re.M):
+    # Lines are "PID  call(...)" with -f -o (or "[pid N] call(...)" on a terminal).
+    for match in re.finditer(r'^(?:\d+\s+|\[pid\s+\d+\]\s+)?\w+\((?:AT_FDCWD, |-?\d+, )?"((?:[^"\\]|\\.)*)"', trace,
+                             re.M):
         p = match.group(1)
         paths.append(os.path.normpath(p if p.startswith("/") else str(sandbox / p)))
     return paths

@@ -124,7 +124,7 @@ CASES = [
     uri_case("uri_no_cwd_fallback", "secret.bin", r"\"secret\.bin\" names no file in the model's folder"),
     uri_case("uri_fifo_never_blocks", "fifo.bin", r"cannot read \"fifo\.bin\": cannot open: a FIFO", setup=fifo_buffer),
     uri_case("uri_bad_percent_encoding", "a%zz.bin", r"\"a%zz\.bin\" is not a valid URI"),
-    uri_case("uri_very_long", "../" + "a" * 5000 + ".bin", r"\"\.\./a+\.\.\.a+\.bin\" names no file"),
+    uri_case("uri_very_long", "../" + "a" * 5000 + ".bin", r"\"\.\./a+\.\.\.a+\.bin\" leads outside"),
     # --resource-dir: the named folders are allowed too, and searched, but nothing else is.
     Case("resource_dir_allows_parent", ["info", "model/m.gltf", "--resource-dir", "res"], exit=0, one_line=False,
          files={"model/m.gltf": gltf([{"byteLength": 36, "uri": "../res/tri.bin"}]), "res/tri.bin": TRIANGLE}),

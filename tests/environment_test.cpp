@@ -356,6 +356,7 @@ TEST(EnvironmentBrdfLut, SmoothMirrorReflectsEverything) {
 
 TEST(EnvironmentBrdfLut, BakedIsTheFunction) {
   EXPECT_EQ(bakedBrdfLookupTable(), brdfLookupTable(kBrdfLutSize, kBrdfLutSamples));
+  EXPECT_EQ(bakedDiffuseFresnelTable(), diffuseFresnelTable(kBrdfLutSize, kDiffuseFresnelSamples));
 }
 
 // ---- .hdr files ----

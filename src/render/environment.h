@@ -122,6 +122,9 @@ const std::vector<float>& bakedBrdfLookupTable();
 // Schlick's F over the diffuse lobe is f0 + (1 - f0) G, the weight 1 - F of Appendix B's diffuse term
 // integrated (the renderer's image light without energy compensation). samples^2 stratified directions.
 std::vector<float> diffuseFresnelTable(int size, int samples);
+// The table the renderer uploads: diffuseFresnelTable(kBrdfLutSize, kDiffuseFresnelSamples), baked at build time.
+inline constexpr int kDiffuseFresnelSamples = 64;
+const std::vector<float>& bakedDiffuseFresnelTable();
 
 // ---- Loading ----
 // Budget of a user .hdr: width * height at most this (refused from the header, before decoding):

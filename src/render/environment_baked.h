@@ -1,7 +1,8 @@
 #pragma once
 // What bake_environment.cpp computes at build time (the generated environment_baked.cpp): the studio
 // prefiltered with studioPrefilterSettings() as RGB9E5 texels, level after level in the layout of
-// environment.h, its SH irradiance, and brdfLookupTable(kBrdfLutSize, kBrdfLutSamples).
+// environment.h, its SH irradiance, brdfLookupTable(kBrdfLutSize, kBrdfLutSamples) and
+// diffuseFresnelTable(kBrdfLutSize, kDiffuseFresnelSamples).
 #include <cstddef>
 #include <cstdint>
 
@@ -13,5 +14,6 @@ extern const std::uint32_t kStudioTexels[];
 extern const float kStudioIrradiance[27];
 extern const std::size_t kBrdfLutFloats;
 extern const float kBrdfLut[];
+extern const float kDiffuseFresnel[];  // kBrdfLutSize floats
 
 }  // namespace quatview::baked

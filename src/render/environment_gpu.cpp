@@ -40,10 +40,10 @@ void EnvironmentTextures::upload(const PrefilteredEnvironment& environment) {
   glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
 
   if (table_) return;
-  // R, G: the split-sum scale and bias, baked at build time; B: the diffuse lobe's mean Fresnel by n.v
-  // (a few milliseconds), the same for every roughness row.
+  // R, G: the split-sum scale and bias; B: the diffuse lobe's mean Fresnel by n.v, the same for every
+  // roughness row. Both baked at build time (computing B here was 2.5% of a small snapshot).
   const std::vector<float>& split = bakedBrdfLookupTable();
-  const std::vector<float> diffuse = diffuseFresnelTable(kBrdfLutSize, 64);
+  const std::vector<float>& diffuse = bakedDiffuseFresnelTable();
   std::vector<float> table(static_cast<std::size_t>(kBrdfLutSize) * kBrdfLutSize * 3);
   for (std::size_t t = 0; t < static_cast<std::size_t>(kBrdfLutSize) * kBrdfLutSize; ++t) {
     table[3 * t] = split[2 * t];

@@ -71,6 +71,11 @@ const std::vector<float>& bakedBrdfLookupTable() {
   return table;
 }
 
+const std::vector<float>& bakedDiffuseFresnelTable() {
+  static const std::vector<float> table(baked::kDiffuseFresnel, baked::kDiffuseFresnel + kBrdfLutSize);
+  return table;
+}
+
 std::shared_ptr<const PrefilteredEnvironment> loadEnvironment(const std::string& spec,
                                                               const EnvironmentLoadOptions& options) {
   if (spec.empty()) return studioEnvironment();

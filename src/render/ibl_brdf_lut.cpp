@@ -65,7 +65,7 @@ std::vector<float> diffuseFresnelTable(int size, int samples) {
         const glm::dvec3 l(r * std::cos(phi), r * std::sin(phi), std::sqrt(1.0 - u1));
         const double x = 1.0 - std::clamp(glm::dot(v, glm::normalize(v + l)), 0.0, 1.0);
         const double x2 = x * x;
-        sum += x2 * x2 * x;  // (1 - v.h)^5 without pow: this table is made at every start
+        sum += x2 * x2 * x;  // (1 - v.h)^5
       }
     table[static_cast<std::size_t>(i)] = static_cast<float>(sum / (static_cast<double>(samples) * samples));
   }

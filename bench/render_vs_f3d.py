@@ -10,6 +10,11 @@ quatview, f3d, ... so that machine noise hits both tools alike.
 f3d needs an X server: ONE Xvfb is started before the runs and stopped after them, so its
 start-up is not part of f3d's time. quatview runs without DISPLAY (OSMesa, no display needed).
 
+A third program runs in the same rotation: bench/osmesa_floor.c (compiled here with cc), the least an
+OSMesa renderer does for one snapshot of as many triangles at the same size (context, a two-line
+shader, one indexed draw with 4x MSAA, readback, PNG). Its ratio to f3d is the machine's limit for the
+time goal while quatview draws on Debian's OSMesa; quatview/floor is what quatview adds to it.
+
 Goals (docs/PERFORMANCE.md): quatview's median wall time <= 1/5 of f3d's and its median peak
 RSS <= 1/2 of f3d's. This is a benchmark, not a test: the exit status is 0 whether the goals are
 met or not, nonzero only when a tool fails to run (or its output is missing or blank).
@@ -18,6 +23,7 @@ Python 3 standard library only.
 """
 import argparse
 import datetime
+import json
 import os
 import platform
 import shutil
@@ -173,6 +179,22 @@ def prepare_model(model_arg, work):
     return model
 
 
+def build_floor(work):
+    """Compile bench/osmesa_floor.c into work; return its path."""
+    source = os.path.join(REPO, "bench", "osmesa_floor.c")
+    binary = os.path.join(work, "osmesa_floor")
+    flags = subprocess.run(["pkg-config", "--cflags", "--libs", "osmesa", "libpng"], check=True,
+                           capture_output=True, text=True).stdout.split()
+    subprocess.run(["cc", "-O2", source, "-o", binary] + flags + ["-lm"], check=True)
+    return binary
+
+
+def model_triangles(quatview, model, env):
+    out = subprocess.run([quatview, "info", model, "--json"], env=env, check=True,
+                         capture_output=True, text=True).stdout
+    return int(json.loads(out)["triangles"])
+
+
 def start_xvfb(log_path):
     """Start one Xvfb on a free display; return (Popen, ":N") once it accepts connections."""
     xvfb = shutil.which("Xvfb")
@@ -312,12 +334,17 @@ def main(argv):
 
         q_png = os.path.join(work, "quatview.png")
         f_png = os.path.join(work, "f3d.png")
+        o_png = os.path.join(work, "floor.png")
         size = "%dx%d" % (args.width, args.height)
+        floor_binary = build_floor(work)
+        triangles = model_triangles(quatview, model, base_env)
         tools = [
             ("quatview", [quatview, "render", model, "-o", q_png, "--size", size], base_env, q_png),
             # --dry-run: ignore any user f3d config file, so the defaults are what is measured
             ("f3d", [f3d, "--dry-run", "--output=" + f_png,
                      "--resolution=%d,%d" % (args.width, args.height), model], f3d_env, f_png),
+            ("floor", [floor_binary, o_png, str(args.width), str(args.height), str(triangles)],
+             base_env, o_png),
         ]
 
         def run(tool):
@@ -331,7 +358,7 @@ def main(argv):
                                     " ".join(argv_), tail(log_path)))
             return wall, rss
 
-        floor = measure(["/bin/true"], base_env, log_path)[1] / MIB
+        harness = measure(["/bin/true"], base_env, log_path)[1] / MIB
 
         print("# quatview render vs f3d --output")
         for line in machine_lines():
@@ -359,19 +386,24 @@ def main(argv):
         print()
 
         rows = [summarise("quatview render", samples["quatview"]),
-                summarise("f3d --output (Xvfb)", samples["f3d"])]
+                summarise("f3d --output (Xvfb)", samples["f3d"]),
+                summarise("osmesa_floor (%d triangles)" % triangles, samples["floor"])]
         print_table(rows)
-        q, f = rows
+        q, f, o = rows
         t_ratio, r_ratio = q["median"] / f["median"], q["rss"] / f["rss"]
         print()
         print("quatview/f3d wall time: %.2f (goal <= %.2f: %s)"
               % (t_ratio, TIME_GOAL, "met" if t_ratio <= TIME_GOAL else "NOT met"))
         print("quatview/f3d peak RSS:  %.2f (goal <= %.2f: %s)"
               % (r_ratio, RSS_GOAL, "met" if r_ratio <= RSS_GOAL else "NOT met"))
-        print("(peak RSS floor of this harness, /bin/true: %.1f MiB)" % floor)
+        print("floor/f3d wall time: %.2f, peak RSS: %.2f (the limit of any OSMesa renderer here)"
+              % (o["median"] / f["median"], o["rss"] / f["rss"]))
+        print("quatview/floor wall time: %.2f, peak RSS: %.2f" % (q["median"] / o["median"],
+                                                               q["rss"] / o["rss"]))
+        print("(peak RSS floor of this harness, /bin/true: %.1f MiB)" % harness)
 
         print()
-        for name, path in (("quatview", q_png), ("f3d", f_png)):
+        for name, path in (("quatview", q_png), ("f3d", f_png), ("floor", o_png)):
             w, h, frac = foreground_fraction(path)
             print("image %s: %dx%d, %.1f%% of pixels differ from the background" % (name, w, h,
                                                                                    100 * frac))

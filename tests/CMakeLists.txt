@@ -136,3 +136,18 @@ add_test(NAME cameras.placement_and_verify
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cameras/check_cameras.py $<TARGET_FILE:quatview>
                  ${QUATVIEW_MODELS} ${QUATVIEW_TEST_OUTPUT_DIR}/cameras)
 set_tests_properties(cameras.placement_and_verify PROPERTIES FIXTURES_REQUIRED models LABELS render)
+
+# Installing (tests/packaging/check_packaging.py): the installed tree moved elsewhere still runs, the
+# generated man page and completions work, the desktop entry and MIME types are valid, the thumbnailer
+# draws every sample model; and the synopses in README.md and docs/CLI.md are the option table's.
+foreach(check install completion desktop thumbnailer)
+  add_test(NAME packaging.${check}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_packaging.py ${check}
+                   --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR} --models ${QUATVIEW_MODELS}
+                   --work ${QUATVIEW_TEST_OUTPUT_DIR}/packaging_${check})
+endforeach()
+set_tests_properties(packaging.thumbnailer PROPERTIES FIXTURES_REQUIRED models)
+# install and thumbnailer both install into their own folder; one at a time keeps cmake --install quiet.
+set_tests_properties(packaging.install packaging.thumbnailer PROPERTIES RESOURCE_LOCK install)
+add_test(NAME packaging.synopsis
+         COMMAND quatview_option_docs check ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/CLI.md)

@@ -177,8 +177,6 @@ int runVerify(const VerifyOptions& options) {
   return matches ? kExitOk : kExitDiffer;
 }
 
-std::string defaultModelPath() { return QUATVIEW_DEFAULT_MODEL; }
-
 LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& options) {
   LoadedScene loaded = loadGltf(path, options);
   for (const std::string& w : loaded.warnings) printWarning(path, w);

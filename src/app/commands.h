@@ -1,6 +1,7 @@
 #pragma once
 // The work behind each command; each returns the process exit code.
 #include "app/options.h"
+#include "app/resources.h"
 #include "image/image.h"
 #include "scene/gltf_loader.h"
 
@@ -13,11 +14,9 @@ int runRender(const RenderOptions& options);
 int runCompare(const CompareCommandOptions& options);
 int runInfo(const InfoOptions& options);  // info_command.cpp
 int runVerify(const VerifyOptions& options);
-int runValidate(const ValidateOptions& options);  // validate_command.cpp
-int runAnimate(const AnimateOptions& options);    // animate_command.cpp
-
-// The bundled default model (assets/quatview_axes.gltf).
-std::string defaultModelPath();
+int runValidate(const ValidateOptions& options);    // validate_command.cpp
+int runAnimate(const AnimateOptions& options);      // animate_command.cpp
+int runThumbnail(const ThumbnailOptions& options);  // thumbnail_command.cpp
 
 // Loads a model and prints its warnings; throws InputError.
 LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& options = {});

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       case CommandKind::Verify: return runVerify(command.verify);
       case CommandKind::Validate: return runValidate(command.validate);
       case CommandKind::Animate: return runAnimate(command.animate);
+      case CommandKind::Thumbnail: return runThumbnail(command.thumbnail);
     }
   } catch (const InputError& e) {
     std::cerr << messageLine("quatview: error: ", e.what()) << "\n";

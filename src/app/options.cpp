@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/option_table.h"
 #include "app/sequence.h"
 #include "app/viewer.h"
 #include "core/error.h"
@@ -19,20 +20,6 @@
 #include "verify/horn.h"
 
 namespace quatview {
-namespace {
-
-struct OptionSpec {
-  const char* name;   // "--size"
-  const char* value;  // "WxH", or nullptr for a switch
-  const char* help;
-};
-
-struct CommandSpec {
-  const char* name;
-  const char* usage;
-  const char* summary;
-  std::vector<OptionSpec> options;
-};
 
 // The loader's flags, for every command that loads a model.
 #define LOAD_OPTIONS                                                                                 \
@@ -47,7 +34,8 @@ struct CommandSpec {
   {"--shading", "MODE",                                                                                          \
    "lit (default), unlit, normals, silhouette, coordinates (docs/TESTING.md), or a PBR input: base-color, "      \
    "metallic, roughness, occlusion, emissive, shading-normal, texcoord0, texcoord1, alpha"},                     \
-      {"--background", "R,G,B|environment", "background colour, sRGB 0-1, or the blurred environment"},          \
+      {"--background", "R,G,B|environment|none",                                                                 \
+       "background colour, sRGB 0-1, the blurred environment, or none: RGBA with alpha = coverage"},             \
       {"--environment", "FILE.hdr|none",                                                                         \
        "image-based light: an equirectangular Radiance HDR (default: the "                                       \
        "bundled studio); none for no image light"},                                                              \
@@ -136,6 +124,11 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--frames", "K", "sample at K times evenly spaced over the animation, both ends included"},
         {"--json", nullptr, "print JSON instead of text"},
         LOAD_OPTIONS}},
+      {"thumbnail",
+       "quatview thumbnail MODEL OUT.png SIZE [options]",
+       "Write a SIZE x SIZE PNG of MODEL with a transparent background, for file managers (the freedesktop "
+       "thumbnailer convention); exit 3 without an output when it takes longer than the time limit.",
+       {{"--time-limit", "SECONDS", "give up after this long (default 20)"}, LOAD_OPTIONS}},
       {"validate",
        "quatview validate MODEL [--json] [options]",
        "Check MODEL against glTF 2.0 and quatview's limits; print every error and warning with its place; "
@@ -146,6 +139,15 @@ const std::vector<CommandSpec>& commandSpecs() {
 }
 #undef LOAD_OPTIONS
 #undef LOOK_OPTIONS
+
+const char* const kRotationFlagsText =
+    "Rotation flags may be repeated: each one turns the model further, after the previous ones,\n"
+    "about the camera's axes (x right, y up, z towards the viewer).\n";
+const char* const kExitCodesText =
+    "Exit codes: 0 success; 1 compare found a difference; 2 bad usage or bad input;\n"
+    "3 the system failed (no OpenGL context, cannot write a file).\n";
+
+namespace {
 
 const CommandSpec* findCommand(const std::string& name) {
   for (const CommandSpec& spec : commandSpecs())
@@ -433,6 +435,8 @@ bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSetti
     view.pointSize = static_cast<float>(parseNumberIn(flag, value, 1, 64));
   } else if (flag == "--background" && value == "environment") {
     view.backgroundKind = BackgroundKind::Environment;
+  } else if (flag == "--background" && value == "none") {
+    view.backgroundKind = BackgroundKind::None;
   } else if (flag == "--background") {
     view.backgroundKind = BackgroundKind::Color;
     const auto c = parseNumbers(flag, value, 3, "R,G,B");
@@ -579,6 +583,10 @@ ViewOptions parseView(const RawArgs& raw, std::vector<std::string>& warnings) {
       o.keyframes = value;
   }
   if (o.benchmark && o.replay.empty()) throw InputError("", "--benchmark", "needs --replay EVENTS.json to time");
+  if (o.view.backgroundKind == BackgroundKind::None) {
+    warnings.emplace_back("--background none: a window has no transparency; it shows the background colour");
+    o.view.backgroundKind = BackgroundKind::Color;
+  }
   return o;
 }
 
@@ -646,6 +654,23 @@ ValidateOptions parseValidate(const RawArgs& raw) {
   for (const auto& [flag, value] : raw.options) {
     if (parseLoadFlag(flag, value, o.load)) continue;
     if (flag == "--json") o.json = true;
+  }
+  return o;
+}
+
+ThumbnailOptions parseThumbnail(const RawArgs& raw) {
+  if (raw.positional.size() != 3)
+    throw InputError("", "thumbnail", "needs MODEL OUT.png SIZE: quatview thumbnail MODEL OUT.png SIZE");
+  ThumbnailOptions o;
+  RenderOptions& r = o.render;
+  r.model = raw.positional[0];
+  r.output = raw.positional[1];
+  // Thumbnails are 128 to 1024 pixels (freedesktop); 4096 bounds the frame memory well under its budget.
+  r.width = r.height = static_cast<int>(parseWhole("SIZE", raw.positional[2], 1, 4096, "a size in pixels:"));
+  r.view.backgroundKind = BackgroundKind::None;
+  for (const auto& [flag, value] : raw.options) {
+    if (parseLoadFlag(flag, value, r.load)) continue;
+    if (flag == "--time-limit") o.timeLimitSeconds = parseNumberIn(flag, value, 0.001, 3600);
   }
   return o;
 }
@@ -754,26 +779,25 @@ void checkFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFil
   }
 }
 
+void checkRenderFiles(const RenderOptions& o) {
+  const bool coordinates = o.view.shading == Shading::Coordinates;
+  // With --fps the frame count is known after loading: the first frame's path stands for all.
+  checkFiles(
+      {{"MODEL", o.model}, {"--keyframes", o.keyframes}, {"--environment", o.light.none() ? "" : o.light.environment}},
+      {{"-o", o.output}, {"--depth", o.depth}}, o.sequence() ? (o.motion.fps > 0 ? 1 : sequenceFrameCount(o)) : 0);
+  if (o.sequence())
+    requireExtension("-o", o.output, {".png"}, " (sequences write PNG frames)");
+  else
+    requireExtension("-o", o.output,
+                     coordinates ? std::vector<std::string>{".png", ".pfm"} : std::vector<std::string>{".png"},
+                     coordinates ? "" : " (.pfm is for --shading coordinates)");
+  if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"});
+}
+
 void checkFiles(Command& command) {
   switch (command.kind) {
-    case CommandKind::Render: {
-      const RenderOptions& o = command.render;
-      const bool coordinates = o.view.shading == Shading::Coordinates;
-      // With --fps the frame count is known after loading: the first frame's path stands for all.
-      checkFiles({{"MODEL", o.model},
-                  {"--keyframes", o.keyframes},
-                  {"--environment", o.light.none() ? "" : o.light.environment}},
-                 {{"-o", o.output}, {"--depth", o.depth}},
-                 o.sequence() ? (o.motion.fps > 0 ? 1 : sequenceFrameCount(o)) : 0);
-      if (o.sequence())
-        requireExtension("-o", o.output, {".png"}, " (sequences write PNG frames)");
-      else
-        requireExtension("-o", o.output,
-                         coordinates ? std::vector<std::string>{".png", ".pfm"} : std::vector<std::string>{".png"},
-                         coordinates ? "" : " (.pfm is for --shading coordinates)");
-      if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"});
-      break;
-    }
+    case CommandKind::Render: checkRenderFiles(command.render); break;
+    case CommandKind::Thumbnail: checkRenderFiles(command.thumbnail.render); break;
     case CommandKind::Compare: {
       const CompareCommandOptions& o = command.compare;
       checkFiles({{"ACTUAL", o.actual}, {"REFERENCE", o.reference}}, {{"--diff", o.diff}});
@@ -871,6 +895,9 @@ Command parseCommandLine(const std::vector<std::string>& args) {
   } else if (name == "compare") {
     command.kind = CommandKind::Compare;
     command.compare = parseCompare(raw);
+  } else if (name == "thumbnail") {
+    command.kind = CommandKind::Thumbnail;
+    command.thumbnail = parseThumbnail(raw);
   } else if (name == "validate") {
     command.kind = CommandKind::Validate;
     command.validate = parseValidate(raw);
@@ -905,10 +932,7 @@ std::string helpText(const std::string& topic) {
     describe(spec);
     out << "\n";
   }
-  out << "Rotation flags may be repeated: each one turns the model further, after the previous ones,\n"
-         "about the camera's axes (x right, y up, z towards the viewer).\n\n"
-         "Exit codes: 0 success; 1 compare found a difference; 2 bad usage or bad input;\n"
-         "3 the system failed (no OpenGL context, cannot write a file).\n";
+  out << kRotationFlagsText << "\n" << kExitCodesText;
   return out.str();
 }
 

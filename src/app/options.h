@@ -17,7 +17,7 @@
 
 namespace quatview {
 
-enum class CommandKind { Help, Version, View, Render, Compare, Info, Verify, Validate, Animate };
+enum class CommandKind { Help, Version, View, Render, Compare, Info, Verify, Validate, Animate, Thumbnail };
 
 // The light a lit picture is made with: `--environment FILE.hdr|none` (default: the bundled studio).
 struct LightOptions {
@@ -112,6 +112,13 @@ struct ValidateOptions {
   LoadOptions load;
 };
 
+// thumbnail MODEL OUT.png SIZE: what a file manager calls (packaging/quatview.thumbnailer, the freedesktop
+// thumbnailer convention: %i %o %s).
+struct ThumbnailOptions {
+  RenderOptions render;          // SIZE x SIZE, --background none, the model's default view
+  double timeLimitSeconds = 20;  // --time-limit: past it, exit 3 without an output
+};
+
 struct Command {
   CommandKind kind = CommandKind::Help;
   std::string helpTopic;  // for Help: "" or a command name
@@ -122,6 +129,7 @@ struct Command {
   VerifyOptions verify;
   ValidateOptions validate;
   AnimateOptions animate;
+  ThumbnailOptions thumbnail;
   std::vector<std::string> warnings;  // e.g. a non-unit quaternion that was normalised
 };
 

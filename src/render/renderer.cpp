@@ -75,7 +75,8 @@ struct Renderer::Impl {
   GLint samples = 1;
   RenderLimits limits;
   RenderStats stats;
-  bool resolved = false;  // the resolve target holds the last frame
+  bool resolved = false;     // the resolve target holds the last frame
+  bool transparent = false;  // the last frame was drawn over nothing (BackgroundKind::None)
 
   const Framing& currentFraming() const { return framing ? *framing : scene->framing; }
   bool imageLight(const ViewSettings& view) const { return environment && view.environmentLight; }
@@ -299,7 +300,10 @@ void Renderer::Impl::drawScene(const ViewSettings& view, int width, int height, 
   for (const DrawItem& item : opaque) draw(item, camera, measuring, bound);
   if (blending) {
     glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // keep the target opaque
+    if (transparent)  // coverage accumulates: alpha over alpha (the colour stays premultiplied until read)
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    else
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // keep the target opaque
     glDepthMask(GL_FALSE);
   }
   for (const DrawItem& item : blended) draw(item, camera, measuring, bound);
@@ -315,8 +319,9 @@ void Renderer::render(const ViewSettings& view, int width, int height) {
   Impl& d = *impl_;
   d.framebuffers.ensure(width, height, d.samples);
   glBindFramebuffer(GL_FRAMEBUFFER, d.framebuffers.draw());
-  // Coordinates keep the background transparent, so coverage is the alpha channel.
-  if (view.shading == Shading::Coordinates)
+  // Coordinates keep the background transparent, so coverage is the alpha channel; so does --background none.
+  d.transparent = view.backgroundKind == BackgroundKind::None && !measuringShading(view.shading);
+  if (view.shading == Shading::Coordinates || d.transparent)
     glClearColor(0, 0, 0, 0);
   else
     glClearColor(view.background.r, view.background.g, view.background.b, 1.0f);
@@ -381,6 +386,15 @@ Image Renderer::readPixels() {
   glReadPixels(0, 0, f.width(), f.height(), GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   flipRows(image);  // GL's rows come bottom-up
+  // Over nothing, a resolved edge pixel is colour x coverage (the empty samples are 0,0,0,0): PNG wants
+  // straight alpha.
+  if (impl_->transparent)
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+      const unsigned alpha = image.rgba[i + 3];
+      if (alpha == 0 || alpha == 255) continue;
+      for (std::size_t c = 0; c < 3; ++c)
+        image.rgba[i + c] = static_cast<std::uint8_t>(std::min(255u, (image.rgba[i + c] * 255u + alpha / 2) / alpha));
+    }
   return image;
 }
 

@@ -37,8 +37,9 @@ enum class ToneMap : std::uint8_t {
   None,        // linear clamped to 1
 };
 
-// What is behind the model.
-enum class BackgroundKind : std::uint8_t { Color, Environment };
+// What is behind the model. None: nothing, an image with straight alpha = coverage (a thumbnail, an
+// icon, a picture to composite); a window shows the colour instead.
+enum class BackgroundKind : std::uint8_t { Color, Environment, None };
 
 struct ViewSettings {
   glm::quat orientation{1, 0, 0, 0};  // unit; turns the model about its bounding sphere centre

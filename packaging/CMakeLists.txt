@@ -1,0 +1,55 @@
+# What `cmake --install` puts where, and the .deb (cpack -G DEB). Everything that describes the command
+# line (man page, completions) is generated at build time from the option table by quatview_option_docs.
+include(GNUInstallDirs)
+
+add_executable(quatview_option_docs ${PROJECT_SOURCE_DIR}/src/app/generate_option_docs.cpp
+                                    ${PROJECT_SOURCE_DIR}/src/app/option_docs.cpp)
+target_link_libraries(quatview_option_docs PRIVATE quatview_app quatview_warnings)
+
+set(GENERATED_SHARE ${PROJECT_BINARY_DIR}/share)
+set(MAN_PAGE ${GENERATED_SHARE}/man/man1/quatview.1)
+set(BASH_COMPLETION ${GENERATED_SHARE}/bash-completion/completions/quatview)
+set(ZSH_COMPLETION ${GENERATED_SHARE}/zsh/vendor-completions/_quatview)
+set(FISH_COMPLETION ${GENERATED_SHARE}/fish/vendor_completions.d/quatview.fish)
+set(ICON ${GENERATED_SHARE}/icons/hicolor/256x256/apps/quatview.png)
+add_custom_command(OUTPUT ${MAN_PAGE} ${BASH_COMPLETION} ${ZSH_COMPLETION} ${FISH_COMPLETION}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GENERATED_SHARE}/man/man1 ${GENERATED_SHARE}/bash-completion/completions
+          ${GENERATED_SHARE}/zsh/vendor-completions ${GENERATED_SHARE}/fish/vendor_completions.d
+  COMMAND quatview_option_docs man ${PROJECT_VERSION} ${MAN_PAGE}
+  COMMAND quatview_option_docs bash ${BASH_COMPLETION}
+  COMMAND quatview_option_docs zsh ${ZSH_COMPLETION}
+  COMMAND quatview_option_docs fish ${FISH_COMPLETION}
+  DEPENDS quatview_option_docs
+  COMMENT "Generating the man page and shell completions from the option table")
+# The icon is the bundled model rendered by quatview itself (OSMesa: no display needed at build time).
+add_custom_command(OUTPUT ${ICON}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GENERATED_SHARE}/icons/hicolor/256x256/apps
+  COMMAND quatview render ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf -o ${ICON} --size 256x256
+          --axis-angle 1,0,0,25 --axis-angle 0,1,0,-35 --background none
+  DEPENDS quatview ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf
+  COMMENT "Rendering the icon")
+add_custom_target(quatview_share ALL DEPENDS ${MAN_PAGE} ${BASH_COMPLETION} ${ZSH_COMPLETION} ${FISH_COMPLETION} ${ICON})
+
+install(TARGETS quatview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf DESTINATION ${CMAKE_INSTALL_DATADIR}/quatview)
+install(FILES ${MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${BASH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+install(FILES ${ZSH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+install(FILES ${FISH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+install(FILES quatview.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES quatview-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME quatview.xml)
+install(FILES quatview.thumbnailer DESTINATION ${CMAKE_INSTALL_DATADIR}/thumbnailers)
+install(FILES ${ICON} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
+
+# cpack -G DEB: the dependencies are what dpkg-shlibdeps finds the binary linked against.
+set(CPACK_PACKAGE_NAME quatview)
+set(CPACK_PACKAGE_VENDOR "the quatview developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "glTF 2.0 viewer and offscreen renderer with quaternion rotations done right")
+set(CPACK_PACKAGE_CONTACT "quatview developers <quatview@localhost>")
+set(CPACK_PACKAGE_FILE_NAME "quatview_${PROJECT_VERSION}_amd64")
+set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE amd64)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "shared-mime-info, desktop-file-utils")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

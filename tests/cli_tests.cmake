@@ -1,4 +1,4 @@
-# Command-line tests: exit codes and the exact error text (DESIGN.md section 4). Included from
+# Command-line tests: exit codes and the exact error text (docs/CLI.md, "Errors and exit codes"). Included from
 # tests/CMakeLists.txt.
 #   quatview_cli_test(NAME EXIT code [STDERR regex] [STDOUT regex] [ONE_LINE] ARGS ...)
 function(quatview_cli_test name)

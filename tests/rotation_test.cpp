@@ -1,5 +1,6 @@
-// Rotation core tests: the seed tutorial's worked examples (equation numbers refer to
-// /work/shared/seed/000_63490d70164a2e10.txt) with their exact numbers, then the helpers GLM lacks.
+// Rotation core tests: the worked examples of docs/QUATERNIONS.md sections 2-3 with their exact numbers
+// (the equation numbers in the test names are listed with what each checks in its section 9), then the
+// helpers GLM lacks.
 #include "core/rotation.h"
 
 #include <algorithm>
@@ -166,7 +167,7 @@ TEST(SeedExamples, Eq27To29PerpendicularCase) {
   EXPECT_NEAR(signedAngle(glm::vec3(2, 0, 0), r, glm::vec3(0, 0, 1)), kPi / 4, kTol);
 }
 
-// The seed's non-perpendicular example: v = (√2/2)(i + k), θ = 45°, q = [cos θ, sin θ v], p = [0, 2i].
+// The oblique example of docs/QUATERNIONS.md section 3: v = (√2/2)(i + k), q = [cos 45°, sin 45° v], p = [0, 2i].
 glm::quat seedQ() {
   const float theta = kPi / 4;
   const glm::vec3 v(kHalfSqrt2, 0, kHalfSqrt2);
@@ -226,7 +227,7 @@ TEST(RotationFromAxisAngle, Eq37SeedAxisNinetyDegrees) {
   expectQuatNear(rotationFromAxisAngle(v, kPi / 2), c, s * v.x, s * v.y, s * v.z);
   // The axis need not be unit: (i + k) gives the same quaternion.
   expectQuatNear(rotationFromAxisAngle(glm::vec3(1, 0, 1), kPi / 2), c, s * v.x, 0, s * v.z);
-  // And it is exactly the seed's q (θ = 45° there is the half angle of 90°).
+  // And it is exactly seedQ() (its 45° is the half angle of 90°).
   expectQuatNear(rotationFromAxisAngle(v, kPi / 2), seedQ());
 }
 

@@ -314,7 +314,7 @@ TEST(ViewerKeyframes, KAddsOneSecondApartAndSpacePlaysTheSlerp) {
   EXPECT_TRUE(v.playing());
   EXPECT_LT(angleBetween(v.view().orientation, glm::quat(1, 0, 0, 0)), 1e-7f);
   EXPECT_TRUE(v.handle(tick(0.5)));
-  // Halfway in time is halfway in angle: 45 degrees about z (the seed's half-angle form).
+  // Halfway in time is halfway in angle: 45 degrees about z (the half-angle form, docs/QUATERNIONS.md section 3).
   EXPECT_LT(angleBetween(v.view().orientation, rotationFromAxisAngle({0, 0, 1}, glm::radians(45.0f))), 1e-6f);
   v.handle(tick(0.75));  // past the end: clamped at the last key, and stopped
   EXPECT_FALSE(v.playing());

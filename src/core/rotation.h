@@ -1,4 +1,4 @@
-// Rotation core: the seed tutorial's quaternion algebra on top of GLM's own glm::quat.
+// Rotation core: the quaternion algebra of docs/QUATERNIONS.md on top of GLM's own glm::quat.
 //
 // Only what GLM lacks lives here. Use glm::quat products, glm::conjugate, glm::inverse,
 // glm::length, glm::normalize, glm::dot, glm::angleAxis and glm::mat3_cast/mat4_cast directly.

@@ -22,8 +22,8 @@
 namespace quatview {
 namespace {
 
-constexpr double kTol = 1e-6;          // the page gives 8 decimals; quatview computes in float
-constexpr double kDegreesTol = 1e-4;   // angles in degrees
+constexpr double kTol = 1e-6;         // the page gives 8 decimals; quatview computes in float
+constexpr double kDegreesTol = 1e-4;  // angles in degrees
 constexpr std::uint64_t kMaxDocBytes = 1 << 20;
 
 struct Example {
@@ -207,9 +207,9 @@ TEST(QuaternionDocExamples, ArcballDrag) {
   for (const Example* e : examplesOf("arcball")) {
     SCOPED_TRACE(trace(*e));
     const std::vector<double> viewport = numbers(*e, "viewport", 2);
-    const glm::quat q = arcballDragResult(quatField(*e, "start"), static_cast<int>(viewport[0]),
-                                          static_cast<int>(viewport[1]), pointField(*e, "press"),
-                                          pointField(*e, "release"));
+    const glm::quat q =
+        arcballDragResult(quatField(*e, "start"), static_cast<int>(viewport[0]), static_cast<int>(viewport[1]),
+                          pointField(*e, "press"), pointField(*e, "release"));
     expectQuat(q, *e, "result");
   }
 }

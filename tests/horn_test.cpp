@@ -184,8 +184,9 @@ TEST(HornWorkedExample, NinetyDegreesAboutZFromTheImagesOfIJK) {
   EXPECT_NEAR(u.rmsResidual, std::sqrt(2.0 / 3.0), 1e-14);
 }
 
-// docs/QUATERNIONS.md section 3's oblique example: q = [√2/2, (i + k)/2] (90° about (i + k)/√2) takes 2i to i + √2 j +
-// k. The images of 2i, 2j, 2k (j ⊥ axis: 2j -> √2 (k - i); 2k -> i - √2 j + k) and the origin give back that q.
+// The oblique example of docs/QUATERNIONS.md section 3: q = [√2/2, (i + k)/2] (90° about (i + k)/√2)
+// takes 2i to i + √2 j + k. The images of 2i, 2j, 2k (j ⊥ axis: 2j -> √2 (k - i); 2k -> i - √2 j + k)
+// and the origin give back that q.
 TEST(HornWorkedExample, SeedEquation35) {
   const double r2 = std::sqrt(2.0);
   const std::vector<PointPair> pairs = {{glm::dvec3(0), glm::dvec3(0)},

@@ -13,8 +13,8 @@ Quaternions to 1e-6 (component-wise: the page states the very quaternion, sign i
 1e-4 degrees. Exit 0 when every example holds, 1 otherwise.
 
 With --doctored, the proof that the check can fail: for every numeric field of every example, a copy
-of the page with that one number changed (+0.01; +1 for a viewport) must be reported, for exactly that
-example, by numpy, by the library test DOC_TEST (tests/docs/quaternion_doc_test.cpp, run on the copy
+of the page with that one number changed (the last, or the first when the last is the only non-zero
+one; +0.01, +1 for a viewport) must be reported, for exactly that example, by numpy, by the library test DOC_TEST (tests/docs/quaternion_doc_test.cpp, run on the copy
 through QUATVIEW_QUATERNIONS_DOC) and, for the fields the command line shows, by quatview's CLI.
 """
 import argparse
@@ -244,16 +244,16 @@ def check_all(examples, quatview, outdir):
 
 
 def doctor(text, example_index, field):
-    """The page with the first number of `field` in example `example_index` changed."""
-    blocks = list(re.finditer(r"^```example\n(.*?)^```$", text, flags=re.S | re.M))
-    block = blocks[example_index]
-    body = block.group(1)
-    line = re.search(r"^%s:.*$" % re.escape(field), body, flags=re.M)
-    number = re.search(r"-?\d+(\.\d+)?", line.group(0))
+    """The page with one number of `field` in example `example_index` changed: the last one, or the first
+    when the last is the only non-zero one (a change of scale alone would name the same rotation)."""
+    block = list(re.finditer(r"^```example\n(.*?)^```$", text, flags=re.S | re.M))[example_index]
+    line = re.search(r"^%s:(.*)$" % re.escape(field), block.group(1), flags=re.M)
+    found = list(re.finditer(r"-?\d+(\.\d+)?", line.group(1)))
+    nonzero = [m for m in found if float(m.group(0)) != 0]
+    number = found[0] if nonzero == [found[-1]] and len(found) > 1 else found[-1]
     step = 1 if field == "viewport" else 0.01
-    changed = line.group(0)[:number.start()] + repr(float(number.group(0)) + step) + line.group(0)[number.end():]
-    start = block.start(1) + line.start()
-    return text[:start] + changed + text[start + len(line.group(0)):]
+    start = block.start(1) + line.start(1) + number.start()
+    return text[:start] + repr(float(number.group(0)) + step) + text[start + len(number.group(0)):]
 
 
 def check_doctored(doc, examples, quatview, outdir, doc_test):

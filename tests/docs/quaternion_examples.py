@@ -14,8 +14,9 @@ Quaternions to 1e-6 (component-wise: the page states the very quaternion, sign i
 
 With --doctored, the proof that the check can fail: for every numeric field of every example, a copy
 of the page with that one number changed (the last, or the first when the last is the only non-zero
-one; +0.01, +1 for a viewport) must be reported, for exactly that example, by numpy, by the library test DOC_TEST (tests/docs/quaternion_doc_test.cpp, run on the copy
-through QUATVIEW_QUATERNIONS_DOC) and, for the fields the command line shows, by quatview's CLI.
+one; +0.01, +1 for a viewport) must be reported, for exactly that example, by numpy, by the library
+test DOC_TEST (tests/docs/quaternion_doc_test.cpp, run on the copy through QUATVIEW_QUATERNIONS_DOC)
+and, for the fields the command line shows, by quatview's CLI.
 """
 import argparse
 import json

@@ -51,7 +51,8 @@ std::string shellQuoted(const std::string& text) {
 
 std::string flagList(const CommandSpec& spec) {
   std::string out;
-  for (const OptionSpec& o : spec.options) out += (out.empty() ? "" : " ") + std::string(o.name);
+  for (const OptionSpec& o : spec.options)
+    out += (out.empty() ? "" : " ") + std::string(o.name) + (o.alias ? std::string(" ") + o.alias : "");
   return out + (out.empty() ? "" : " ") + "--help";
 }
 
@@ -105,10 +106,11 @@ std::string manPage(const std::string& version) {
     out << ".SS \"" << roff(spec.usage) << "\"\n" << roffLine(spec.summary) << "\n";
     for (const OptionSpec& o : spec.options) {
       out << ".TP\n";
+      const std::string names = roff(o.name) + (o.alias ? ", " + roff(o.alias) : "");
       if (o.value)
-        out << ".BI \"" << roff(o.name) << " \" \"" << roff(o.value) << "\"\n";
+        out << ".BI \"" << names << " \" \"" << roff(o.value) << "\"\n";
       else
-        out << ".B " << roff(o.name) << "\n";
+        out << ".B " << names << "\n";
       out << roffLine(o.help) << "\n";
     }
   }
@@ -154,7 +156,9 @@ std::string bashCompletion() {
     for (const OptionSpec& o : spec.options) {
       if (!o.value) continue;
       const ValueCompletion c = valueCompletion(o.value);
-      out << "    " << spec.name << ":" << o.name << ") COMPREPLY=(";
+      out << "    " << spec.name << ":" << o.name;
+      if (o.alias) out << "|" << spec.name << ":" << o.alias;
+      out << ") COMPREPLY=(";
       if (!c.words.empty()) {
         std::string words;
         for (const std::string& w : c.words) words += (words.empty() ? "" : " ") + w;
@@ -199,27 +203,29 @@ std::string zshCompletion() {
          "  case $command in\n";
   for (const CommandSpec& spec : commandSpecs()) {
     out << "    " << spec.name << ")\n      _arguments -s";
-    for (const OptionSpec& o : spec.options) {
-      std::string help = o.help;
-      for (char& c : help)
-        if (c == '[' || c == ']' || c == ':') c = c == ':' ? ';' : c == '[' ? '(' : ')';
-      // Repeatable flags (rotations, folders, limits) may come again: '*' before each.
-      std::string argument = "*" + std::string(o.name) + "[" + help + "]";
-      if (o.value) {
-        const ValueCompletion c = valueCompletion(o.value);
-        std::string action = c.directory ? "_files -/" : c.file ? "_files" : "";
-        if (!c.words.empty() && !c.file && !c.directory) {
-          action = "(";
-          for (const std::string& w : c.words) action += (action.size() > 1 ? " " : "") + w;
-          action += ")";
+    for (const OptionSpec& o : spec.options)
+      for (const char* spelling : {o.name, o.alias}) {
+        if (!spelling) continue;
+        std::string help = o.help;
+        for (char& c : help)
+          if (c == '[' || c == ']' || c == ':') c = c == ':' ? ';' : c == '[' ? '(' : ')';
+        // Repeatable flags (rotations, folders, limits) may come again: '*' before each.
+        std::string argument = "*" + std::string(spelling) + "[" + help + "]";
+        if (o.value) {
+          const ValueCompletion c = valueCompletion(o.value);
+          std::string action = c.directory ? "_files -/" : c.file ? "_files" : "";
+          if (!c.words.empty() && !c.file && !c.directory) {
+            action = "(";
+            for (const std::string& w : c.words) action += (action.size() > 1 ? " " : "") + w;
+            action += ")";
+          }
+          std::string value = o.value;
+          for (char& ch : value)
+            if (ch == ':') ch = ';';
+          argument += ":" + value + ":" + action;
         }
-        std::string value = o.value;
-        for (char& ch : value)
-          if (ch == ':') ch = ';';
-        argument += ":" + value + ":" + action;
+        out << " \\\n        " << shellQuoted(argument);
       }
-      out << " \\\n        " << shellQuoted(argument);
-    }
     out << " \\\n        '*:model:_files -g \"*.(gltf|glb)(-.)\"' ;;\n";
   }
   out << "    help) _describe -t commands 'quatview command' commands ;;\n  esac\n}\n\n_quatview \"$@\"\n";
@@ -247,6 +253,7 @@ std::string fishCompletion() {
       const std::string name = o.name;
       out << "complete -c quatview -n " << when << " "
           << (name.rfind("--", 0) == 0 ? "-l " + name.substr(2) : "-s " + name.substr(1));
+      if (o.alias) out << " -l " << std::string(o.alias).substr(2);
       if (o.value) {
         const ValueCompletion c = valueCompletion(o.value);
         out << " -r";

@@ -12,6 +12,7 @@ struct OptionSpec {
   const char* name;   // "--size"
   const char* value;  // "WxH", or nullptr for a switch
   const char* help;
+  const char* alias = nullptr;  // another spelling the parser takes for `name` ("--output" for "-o")
 };
 
 struct CommandSpec {

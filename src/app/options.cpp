@@ -58,6 +58,11 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--orientation", "W,X,Y,Z", "start orientation as a quaternion, scalar first"},
         {"--axis-angle", "X,Y,Z,DEG", "start orientation as a turn of DEG degrees about the axis X,Y,Z"},
         {"--projection", "perspective|ortho", "camera projection (default perspective)"},
+        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)"},
+        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)"},
+        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
+         "the model's up axis, turned to the screen's up before any rotation flag "
+         "(default +Y, as glTF; +Z for Z-up models)"},
         LOOK_OPTIONS,
         {"--animation", "N|NAME", "the file's animation to play on open (default: the first)"},
         {"--no-hud", nullptr, "hide the orientation/statistics panel"},
@@ -70,12 +75,17 @@ const std::vector<CommandSpec>& commandSpecs() {
       {"render",
        "quatview render [MODEL] -o OUT.png [options]",
        "Render MODEL (default: the bundled model) offscreen with OSMesa to a PNG. No display needed.",
-       {{"-o", "OUT.png", "output PNG (required); same input and flags give the same bytes"},
+       {{"-o", "OUT.png", "output PNG (required); same input and flags give the same bytes", "--output"},
         {"--size", "WxH", "image size in pixels (default 512x512)"},
         {"--orientation", "W,X,Y,Z", "model orientation as a quaternion, scalar first (normalised with a warning)"},
         {"--axis-angle", "X,Y,Z,DEG", "model orientation as a turn of DEG degrees about the axis X,Y,Z"},
         {"--projection", "perspective|ortho",
          "camera projection (default perspective, 45 degree vertical field of view)"},
+        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)"},
+        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)"},
+        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
+         "the model's up axis, turned to the screen's up before any rotation flag "
+         "(default +Y, as glTF; +Z for Z-up models)"},
         LOOK_OPTIONS,
         {"--animation", "N|NAME", "pose the model by the file's animation N (or the one named NAME)"},
         {"--time", "T", "with --animation: the time in seconds (default the animation's start)"},
@@ -102,6 +112,11 @@ const std::vector<CommandSpec>& commandSpecs() {
        {{"--orientation", "W,X,Y,Z", "the requested orientation (rotation flags compose as for render)"},
         {"--axis-angle", "X,Y,Z,DEG", "the requested orientation as a turn about an axis"},
         {"--projection", "perspective|ortho", "camera projection (default perspective)"},
+        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)"},
+        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)"},
+        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
+         "the model's up axis, turned to the screen's up before any rotation flag "
+         "(default +Y, as glTF; +Z for Z-up models)"},
         {"--size", "WxH", "size of the measuring render (default 512x512)"},
         {"--camera", "N|NAME", "measure through the file's camera (turns about the sphere centre in its axes)"},
         {"--max-error-deg", "DEG", "largest angle allowed between recovered and requested (default 0.05)"},
@@ -172,12 +187,18 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 // "unknown option --orientaton (did you mean --orientation?)"
 [[noreturn]] void unknownOption(const std::string& arg, const CommandSpec& spec) {
+  // A beginning of flags ("--tone") names them all; else the nearest by spelling, if near at all.
   std::string best;
+  for (const OptionSpec& o : spec.options)
+    for (const char* name : {o.name, o.alias})
+      if (name && arg.size() >= 3 && std::string(name).rfind(arg, 0) == 0)
+        best += (best.empty() ? "" : " or ") + std::string(name);
   std::size_t bestDistance = 4;  // further than this is no suggestion at all
-  for (const OptionSpec& o : spec.options) {
-    const std::size_t d = editDistance(arg, o.name);
-    if (d < bestDistance) bestDistance = d, best = o.name;
-  }
+  std::string nearest;
+  for (const OptionSpec& o : spec.options)
+    for (const char* name : {o.name, o.alias})
+      if (name && editDistance(arg, name) < bestDistance) bestDistance = editDistance(arg, name), nearest = name;
+  if (best.empty()) best = nearest;
   throw InputError(
       "", arg,
       std::string("unknown option for ") + spec.name +
@@ -190,7 +211,7 @@ bool looksLikeMistypedCommand(const std::string& word) {
   // stat, never open: a FIFO named here must not block (and is a model the view command refuses).
   if (word.empty() || word[0] == '-' || ::stat(word.c_str(), &status) == 0) return false;
   for (const CommandSpec& s : commandSpecs())
-    if (editDistance(word, s.name) <= 2) return true;
+    if (editDistance(word, s.name) <= 2 || (word.size() >= 2 && std::string(s.name).rfind(word, 0) == 0)) return true;
   return false;
 }
 
@@ -218,9 +239,10 @@ RawArgs split(const CommandSpec& spec, const std::vector<std::string>& args, std
       arg = arg.substr(0, eq);
       inlineValue = true;
     }
-    const auto option =
-        std::find_if(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) { return arg == o.name; });
+    const auto option = std::find_if(spec.options.begin(), spec.options.end(),
+                                     [&](const OptionSpec& o) { return arg == o.name || (o.alias && arg == o.alias); });
     if (option == spec.options.end()) unknownOption(arg, spec);
+    arg = option->name;  // the parse functions see one spelling
     if (option->value && !inlineValue) {
       if (i + 1 >= args.size()) throw InputError("", arg, std::string("needs a value: ") + option->value);
       value = args[++i];
@@ -343,6 +365,19 @@ std::string modelArgument(const RawArgs& raw, const char* command) {
   return raw.positional.empty() ? "" : raw.positional[0];
 }
 
+// The rotation that turns a model's up axis ("+Z") onto +Y, the screen's up, by the shortest turn (a
+// half turn about the view axis for -Y), keeping a Z-up model's -Y front facing the camera.
+glm::quat upAxisRotation(const std::string& flag, const std::string& value) {
+  const float quarter = static_cast<float>(M_PI / 2);
+  if (value == "+Y" || value == "Y") return glm::quat(1, 0, 0, 0);
+  if (value == "-Y") return glm::angleAxis(2 * quarter, glm::vec3(0, 0, 1));
+  if (value == "+Z" || value == "Z") return glm::angleAxis(-quarter, glm::vec3(1, 0, 0));
+  if (value == "-Z") return glm::angleAxis(quarter, glm::vec3(1, 0, 0));
+  if (value == "+X" || value == "X") return glm::angleAxis(quarter, glm::vec3(0, 0, 1));
+  if (value == "-X") return glm::angleAxis(-quarter, glm::vec3(0, 0, 1));
+  throw InputError("", flag, "\"" + value + "\" is not one of +X, -X, +Y, -Y, +Z, -Z");
+}
+
 // The names of an enum's values on the command line, in one table each (not by position).
 template <typename Enum>
 struct Named {
@@ -415,6 +450,13 @@ bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSetti
     view.orientation = parseOrientation(flag, value, warnings) * view.orientation;
   } else if (flag == "--axis-angle") {
     view.orientation = parseAxisAngle(flag, value) * view.orientation;
+  } else if (flag == "--up") {
+    // Right-multiplied: the up axis is turned first, wherever the flag stands among the rotations.
+    view.orientation = view.orientation * upAxisRotation(flag, value);
+  } else if (flag == "--fov") {
+    view.fovY = static_cast<float>(parseNumberIn(flag, value, 1, 179) * M_PI / 180.0);
+  } else if (flag == "--zoom") {
+    view.zoom = static_cast<float>(parseNumberIn(flag, value, 0.01, 100));
   } else if (flag == "--projection") {
     if (value == "perspective")
       view.projection = Projection::Perspective;
@@ -872,7 +914,8 @@ Command parseCommandLine(const std::vector<std::string>& args) {
   if (!spec) {
     std::string best;
     for (const CommandSpec& s : commandSpecs())
-      if (editDistance(args[0], s.name) <= 2) best = s.name;
+      if (editDistance(args[0], s.name) <= 2 || (args[0].size() >= 2 && std::string(s.name).rfind(args[0], 0) == 0))
+        best = s.name;
     throw InputError("", args[0],
                      "no such command" + (best.empty() ? "; see quatview --help" : " (did you mean " + best + "?)"));
   }
@@ -917,7 +960,8 @@ std::string helpText(const std::string& topic) {
   const auto describe = [&out](const CommandSpec& spec) {
     out << "  " << spec.usage << "\n      " << spec.summary << "\n";
     for (const OptionSpec& o : spec.options) {
-      std::string left = std::string(o.name) + (o.value ? std::string(" ") + o.value : "");
+      std::string left = std::string(o.name) + (o.alias ? std::string(", ") + o.alias : "") +
+                         (o.value ? std::string(" ") + o.value : "");
       out << "      " << left << std::string(left.size() < 34 ? 34 - left.size() : 1, ' ') << o.help << "\n";
     }
   };

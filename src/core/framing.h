@@ -56,8 +56,10 @@ inline constexpr float kFramingMargin = 1.05f;
 // The camera that fits `sphere` in a width x height (pixels, > 0) image at any orientation. `zoom`
 // (> 0, 1 = fitted) dollies the perspective camera to distance/zoom or narrows the orthographic view by
 // 1/zoom; `pan` moves the camera in its own x/y plane, in bounding-sphere radii.
+// `fovY` is the perspective camera's vertical field of view in radians (the fit uses the tighter of it and
+// the horizontal one).
 Camera frameSphere(const BoundingSphere& sphere, int width, int height, Projection projection, float zoom = 1.0f,
-                   glm::vec2 pan = glm::vec2(0.0f));
+                   glm::vec2 pan = glm::vec2(0.0f), float fovY = kPerspectiveFovY);
 
 // Model matrix: move the sphere centre to the origin, then turn by `orientation` (a unit quaternion).
 glm::mat4 orientedModelMatrix(const glm::quat& orientation, const BoundingSphere& sphere);

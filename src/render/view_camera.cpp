@@ -56,7 +56,7 @@ ViewCamera viewCamera(const Scene& scene, const Pose& pose, const Framing& frami
                        ? cameraNode(scene, view.camera)
                        : -1;
   if (node < 0) {
-    const Camera camera = frameSphere(framing.sphere, width, height, view.projection, view.zoom, view.pan);
+    const Camera camera = frameSphere(framing.sphere, width, height, view.projection, view.zoom, view.pan, view.fovY);
     result.beforeTurn = glm::translate(glm::mat4(1.0f), -framing.sphere.center);
     result.afterTurn = camera.view;
     result.modelView = camera.view * orientedModelMatrix(view.orientation, framing.sphere);

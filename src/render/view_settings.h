@@ -48,6 +48,7 @@ struct ViewSettings {
   BackgroundKind backgroundKind = BackgroundKind::Color;  // Environment: the blurred environment
   float zoom = 1.0f;                                      // > 0; 1 fits the bounding sphere (see frameSphere)
   glm::vec2 pan{0.0f};                                    // camera offset in its x/y plane, in bounding-sphere radii
+  float fovY = kPerspectiveFovY;  // radians: the framing camera's vertical field of view in perspective
   Shading shading = Shading::Lit;
   int camera = -1;        // index into Scene::cameras to look through the file's camera; -1 the framing one
   float exposure = 0.0f;  // EV: radiance x 2^exposure before tone mapping

@@ -1,7 +1,8 @@
 # quatview_app: command-line parsing, the viewer's input handling and HUD, and the commands; the
 # quatview executable is main.cpp on top.
 add_library(quatview_app STATIC options.cpp commands.cpp info_command.cpp animate_command.cpp viewer.cpp viewer_control.cpp recording.cpp hud.cpp view_command.cpp
-                         keyframe_file.cpp json_input.cpp sequence.cpp validate_command.cpp)
+                         keyframe_file.cpp json_input.cpp sequence.cpp validate_command.cpp
+                         render_session.cpp scene_cache.cpp batch.cpp)
 target_include_directories(quatview_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quatview_app PUBLIC quatview_hosts quatview_render quatview_verify quatview_scene quatview_image quatview_core
                                    PRIVATE nlohmann_json::nlohmann_json Threads::Threads PkgConfig::IMGUI glfw

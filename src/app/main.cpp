@@ -3,6 +3,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "app/batch.h"
 #include "app/commands.h"
 #include "app/options.h"
 #include "core/error.h"
@@ -16,7 +17,9 @@ int main(int argc, char** argv) {
       case CommandKind::Help: std::cout << helpText(command.helpTopic); return kExitOk;
       case CommandKind::Version: std::cout << "quatview " << QUATVIEW_VERSION << "\n"; return kExitOk;
       case CommandKind::View: return runView(command.viewer);
-      case CommandKind::Render: return runRender(command.render);
+      case CommandKind::Render:
+        return command.render.batch.empty() ? runRender(command.render)
+                                            : runBatch(command.render.batch, command.batchDefaults);
       case CommandKind::Compare: return runCompare(command.compare);
       case CommandKind::Info: return runInfo(command.info);
       case CommandKind::Verify: return runVerify(command.verify);

@@ -99,6 +99,9 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--turntable", "N", "render N frames of a full turn (no repeated last frame), after the orientation flags"},
         {"--axis", "X,Y,Z", "the turntable's axis in view space (default 0,1,0)"},
         {"--max-frame-bytes", "N", "memory budget of one frame in bytes (default 1073741824; docs/CLI.md)"},
+        {"--batch", "JOBS.jsonl|-",
+         "render every job of a JSON Lines file (- for standard input) in one process; the other flags are "
+         "every job's defaults (docs/CLI.md)"},
         LOAD_OPTIONS}},
       {"compare",
        "quatview compare ACTUAL.png REFERENCE.png [options]",
@@ -469,13 +472,15 @@ bool isFramePattern(const std::string& pattern) {
   return conversions == 1;
 }
 
-RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings) {
+bool isRotationFlag(const std::string& flag) { return flag == "--orientation" || flag == "--axis-angle"; }
+
+// Every flag's value, one by one (also the defaults of a batch, checked before the first job).
+RenderOptions parseRenderFlags(const RawArgs& raw, std::vector<std::string>& warnings, bool& rotated) {
   RenderOptions o;
   o.model = modelArgument(raw, "render");
-  bool rotated = false;
   for (const auto& [flag, value] : raw.options) {
     if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) {
-      rotated = rotated || flag == "--orientation" || flag == "--axis-angle";
+      rotated = rotated || isRotationFlag(flag);
       continue;
     }
     if (parseLoadFlag(flag, value, o.load)) continue;
@@ -501,6 +506,12 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
       o.turntableAxis = glm::normalize(glm::vec3(glm::dvec3(v[0], v[1], v[2])));
     }
   }
+  return o;
+}
+
+RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings) {
+  bool rotated = false;
+  RenderOptions o = parseRenderFlags(raw, warnings, rotated);
   if (o.output.empty()) throw InputError("", "-o", "render needs an output file: -o OUT.png");
   if (!o.keyframes.empty() && o.turntable) throw InputError("", "--turntable", "cannot be combined with --keyframes");
   if (!o.keyframes.empty() && rotated)
@@ -525,6 +536,27 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
   if (o.sequence() && !isFramePattern(o.output))
     throw InputError("", "-o",
                      "\"" + o.output + "\" needs one frame number conversion for a sequence, e.g. frame_%04d.png");
+  return o;
+}
+
+// `render --batch JOBS`: the other flags are checked now, one by one, and kept as every job's defaults.
+RenderOptions parseBatchCommand(const RawArgs& raw, BatchDefaults& defaults, std::vector<std::string>& warnings) {
+  RenderOptions o;
+  for (const auto& [flag, value] : raw.options) {
+    if (flag == "--batch") {
+      if (!o.batch.empty()) throw InputError("", flag, "is given more than once");
+      if (value.empty()) throw InputError("", flag, "needs a file of jobs, or - for standard input");
+      o.batch = value;
+    } else if (flag == "-o") {
+      throw InputError("", flag, "is each job's own \"output\" in a batch");
+    } else {
+      defaults.options.emplace_back(flag, value);
+    }
+  }
+  bool rotated = false;
+  RawArgs checked = raw;
+  checked.options = defaults.options;
+  defaults.model = parseRenderFlags(checked, warnings, rotated).model;
   return o;
 }
 
@@ -865,6 +897,10 @@ Command parseCommandLine(const std::vector<std::string>& args) {
   } else if (name == "verify") {
     command.kind = CommandKind::Verify;
     command.verify = parseVerify(raw, command.warnings);
+  } else if (name == "render" && raw.has("--batch")) {
+    command.kind = CommandKind::Render;
+    command.render = parseBatchCommand(raw, command.batchDefaults, command.warnings);
+    return command;  // each job's files are checked when the job is parsed
   } else if (name == "render") {
     command.kind = CommandKind::Render;
     command.render = parseRender(raw, command.warnings);
@@ -882,6 +918,59 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     command.info = parseInfo(raw);
   }
   checkFiles(command);
+  return command;
+}
+
+Command parseBatchJob(const BatchDefaults& defaults, const std::vector<JobOption>& job) {
+  const CommandSpec& spec = *findCommand("render");
+  const auto specOf = [&spec](const std::string& flag) -> const OptionSpec* {
+    for (const OptionSpec& o : spec.options)
+      if (flag == o.name) return &o;
+    return nullptr;
+  };
+  std::string model = defaults.model;
+  std::vector<std::string> named, jobArgs;
+  bool jobRotates = false;
+  for (const JobOption& option : job) {
+    const std::string pointer = "/" + option.name;
+    const bool single = option.kind == JobOption::Kind::Value;
+    if (option.name == "model") {
+      if (!single) throw InputError("", pointer, "needs a file name");
+      model = option.values[0];
+      continue;
+    }
+    if (option.name == "batch") throw InputError("", pointer, "a job cannot name another batch");
+    const std::string flag = option.name == "output" ? "-o" : "--" + option.name;
+    const OptionSpec* found = option.name == "o" ? nullptr : specOf(flag);
+    if (!found) unknownOption(flag, spec);
+    const bool repeatable = isRotationFlag(flag) || flag == "--resource-dir" || flag == "--limit";
+    if (!found->value && (option.kind == JobOption::Kind::Value || option.kind == JobOption::Kind::List))
+      throw InputError("", pointer, "is a switch: true or false");
+    if (found->value && (option.kind == JobOption::Kind::True || option.kind == JobOption::Kind::False))
+      throw InputError("", pointer, std::string("needs a value: ") + found->value);
+    if (option.kind == JobOption::Kind::List && !repeatable)
+      throw InputError("", pointer, "takes one value, not a list (lists are for repeatable options)");
+    if (option.kind == JobOption::Kind::True) jobArgs.push_back(flag);
+    for (const std::string& value : option.values) {
+      jobArgs.push_back(flag);
+      jobArgs.push_back(value);
+    }
+    named.push_back(flag);
+    jobRotates = jobRotates || isRotationFlag(flag);
+  }
+  std::vector<std::string> args{"render"};
+  // A model named "-x" would read as a flag.
+  if (!model.empty()) args.push_back(model[0] == '-' ? "./" + model : model);
+  for (const auto& [flag, value] : defaults.options) {
+    if (std::find(named.begin(), named.end(), flag) != named.end() || (jobRotates && isRotationFlag(flag))) continue;
+    args.push_back(flag);
+    if (specOf(flag)->value) args.push_back(value);
+  }
+  args.insert(args.end(), jobArgs.begin(), jobArgs.end());
+  Command command = parseCommandLine(args);
+  // A value such as "--help" is taken as the flag by the first look at the arguments.
+  if (command.kind != CommandKind::Render || !command.render.batch.empty())
+    throw InputError("", "", "is not a render job (a value reads as --help)");
   return command;
 }
 

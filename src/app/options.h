@@ -49,6 +49,7 @@ struct RenderOptions {
   LightOptions light;
   MotionOptions motion;                                 // --animation with --frames K or --fps F renders the animation
   std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes (render/renderer.h: frameBytes)
+  std::string batch;  // --batch JOBS.jsonl|-: render these jobs instead (Command::batchDefaults: the other flags)
   // A sequence: a keyframe track, a turntable, or the file's animation over --frames K or --fps F.
   bool sequence() const {
     return !keyframes.empty() || turntable > 0 || (!motion.animation.empty() && (frames > 0 || motion.fps > 0));
@@ -112,6 +113,21 @@ struct ValidateOptions {
   LoadOptions load;
 };
 
+// `render --batch`: what the command line gives besides --batch, every job's defaults.
+struct BatchDefaults {
+  std::string model;                                         // "" for none
+  std::vector<std::pair<std::string, std::string>> options;  // (flag, value) in order; "" for a switch
+};
+
+// One option of a batch job as its JSON line gives it: "model", "output", or a render option's long name
+// without the dashes ("size", "axis-angle").
+struct JobOption {
+  enum class Kind { Value, List, True, False };
+  std::string name;
+  Kind kind = Kind::Value;
+  std::vector<std::string> values;  // one for Value, any number for List, none for True and False
+};
+
 struct Command {
   CommandKind kind = CommandKind::Help;
   std::string helpTopic;  // for Help: "" or a command name
@@ -122,6 +138,7 @@ struct Command {
   VerifyOptions verify;
   ValidateOptions validate;
   AnimateOptions animate;
+  BatchDefaults batchDefaults;        // for render --batch
   std::vector<std::string> warnings;  // e.g. a non-unit quaternion that was normalised
 };
 
@@ -131,6 +148,14 @@ struct Command {
 // (sameFile: symlinks and ./ resolved; for a sequence every frame path). Throws InputError (where = the
 // flag) on bad usage.
 Command parseCommandLine(const std::vector<std::string>& args);
+
+// A batch job as the command line it stands for, parsed and checked by parseCommandLine as that command
+// line would be: `render [MODEL] DEFAULTS... JOB...`, where a default is dropped when the job names the
+// same option, and every default rotation flag is dropped when the job has one (the job's rotation flags
+// compose among themselves; they replace the defaults' instead of composing with them). A switch is true
+// (given) or false (not given, and the default's dropped); a list repeats a repeatable option. Throws
+// InputError (where: the flag, or the job's JSON pointer for a value of the wrong type).
+Command parseBatchJob(const BatchDefaults& defaults, const std::vector<JobOption>& job);
 
 // The help text: the overview for "", or one command's options.
 std::string helpText(const std::string& topic);

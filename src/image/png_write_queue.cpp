@@ -1,5 +1,8 @@
 #include "image/png_write_queue.h"
 
+#include <algorithm>
+#include <utility>
+
 namespace quatview {
 
 PngWriteQueue::PngWriteQueue(std::size_t depth) : depth_(depth ? depth : 1), worker_([this] { run(); }) {}
@@ -13,22 +16,24 @@ PngWriteQueue::~PngWriteQueue() {
   worker_.join();
 }
 
-void PngWriteQueue::rethrowIfFailed() {
-  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-}
-
-void PngWriteQueue::push(std::string path, Image image) {
+void PngWriteQueue::push(std::string path, Image image, std::string line, std::size_t tag) {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [this] { return queue_.size() < depth_ || error_; });
-  rethrowIfFailed();
-  queue_.emplace_back(std::move(path), std::move(image));
+  changed_.wait(lock, [this] { return queue_.size() < depth_; });
+  queue_.push_back({std::move(path), std::move(image), std::move(line), tag});
   changed_.notify_all();
 }
 
-void PngWriteQueue::finish() {
+std::vector<PngWriteQueue::Written> PngWriteQueue::takeWritten(bool all) {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [this] { return (queue_.empty() && !busy_) || error_; });
-  rethrowIfFailed();
+  if (all) changed_.wait(lock, [this] { return queue_.empty() && !busy_; });
+  return std::exchange(written_, {});
+}
+
+void PngWriteQueue::cancel(std::size_t tag) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  queue_.erase(std::remove_if(queue_.begin(), queue_.end(), [tag](const Job& job) { return job.tag == tag; }),
+               queue_.end());
+  changed_.notify_all();
 }
 
 void PngWriteQueue::run() {
@@ -36,24 +41,20 @@ void PngWriteQueue::run() {
   for (;;) {
     changed_.wait(lock, [this] { return !queue_.empty() || stopping_; });
     if (queue_.empty()) return;  // stopping, nothing left
-    auto [path, image] = std::move(queue_.front());
+    Job job = std::move(queue_.front());
     queue_.pop_front();
     busy_ = true;
     lock.unlock();
     std::exception_ptr failure;
     try {
-      writePng(path, image);
-    } catch (const ImageError& e) {
-      failure = std::make_exception_ptr(ImageError(path + ": " + e.what()));
-    } catch (...) {  // InputError (a target that is not a regular file), SystemError, bad_alloc: never terminate
+      writePng(job.path, job.image);
+    } catch (...) {  // ImageError, InputError (a target that is not a regular file), SystemError, bad_alloc
       failure = std::current_exception();
     }
+    job.image = Image();  // the pixels are freed before the lock is taken again
     lock.lock();
     busy_ = false;
-    if (failure && !error_) {
-      error_ = failure;
-      queue_.clear();  // the sequence stops; later frames are not written
-    }
+    written_.push_back({std::move(job.path), std::move(job.line), job.tag, failure});
     changed_.notify_all();
   }
 }

@@ -1,13 +1,16 @@
 #pragma once
-// PNG encoding on a worker thread, so a sequence renders frame k+1 while frame k is encoded: the
-// two slow steps of a snapshot run on both cores. Bounded: at most `depth` images wait.
+// PNG encoding on a worker thread, so frame k+1 draws while frame k is encoded: the two slow steps of a
+// snapshot run on both cores. Bounded: at most `depth` images wait. Every image's outcome comes back in
+// the order it was queued (takeWritten), so the caller decides what a failure stops: a sequence stops,
+// a batch fails one job and goes on.
 #include <condition_variable>
+#include <cstddef>
 #include <deque>
 #include <exception>
 #include <mutex>
 #include <string>
 #include <thread>
-#include <utility>
+#include <vector>
 
 #include "image/image.h"
 
@@ -15,28 +18,42 @@ namespace quatview {
 
 class PngWriteQueue {
  public:
+  // One image's outcome: the caller's tag and line as pushed, and writePng's failure as thrown (ImageError,
+  // InputError for a target that is not a regular file, SystemError), or nullptr when the file was written.
+  struct Written {
+    std::string path, line;
+    std::size_t tag = 0;
+    std::exception_ptr error;
+  };
+
   explicit PngWriteQueue(std::size_t depth = 2);
-  ~PngWriteQueue();  // finishes the queued writes (errors are dropped: call finish() to see them)
+  ~PngWriteQueue();  // finishes the queued writes (outcomes not taken are dropped)
   PngWriteQueue(const PngWriteQueue&) = delete;
   PngWriteQueue& operator=(const PngWriteQueue&) = delete;
 
-  // Queues `image` for `path`; waits while `depth` images are queued. Rethrows an earlier write's
-  // failure (ImageError "PATH: reason", or writePng's InputError/SystemError as thrown), so a failing disk
-  // stops the sequence at once. Every frame goes through writePng, so through an AtomicFile.
-  void push(std::string path, Image image);
-  // Waits for every queued write; rethrows the first failure.
-  void finish();
+  // Queues `image` for `path` (written through writePng, so through an AtomicFile); waits while `depth`
+  // images are queued. `line` and `tag` come back with the outcome.
+  void push(std::string path, Image image, std::string line = "", std::size_t tag = 0);
+  // The outcomes finished since the last call, in push order; with `all`, waits for every queued image.
+  std::vector<Written> takeWritten(bool all = false);
+  // Drops the queued images of `tag` not yet started (a failed sequence writes no more frames).
+  void cancel(std::size_t tag);
 
  private:
+  struct Job {
+    std::string path;
+    Image image;
+    std::string line;
+    std::size_t tag;
+  };
   void run();
-  void rethrowIfFailed();
 
   const std::size_t depth_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::pair<std::string, Image>> queue_;
+  std::deque<Job> queue_;
+  std::vector<Written> written_;
   bool busy_ = false, stopping_ = false;
-  std::exception_ptr error_;
   std::thread worker_;
 };
 

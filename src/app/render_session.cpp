@@ -1,0 +1,239 @@
+#include "app/render_session.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <future>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/keyframe_file.h"
+#include "app/selector.h"
+#include "app/sequence.h"
+#include "core/error.h"
+#include "core/rotation.h"
+#include "image/float_image.h"
+#include "scene/animation.h"
+#include "scene/pose.h"
+
+namespace quatview {
+namespace {
+
+// Float images go to PFM or 16-bit PNG; a failure to write is the system's (exit 3).
+template <typename Write>
+void writeOrThrow(const std::string& path, Write write) {
+  try {
+    write();
+  } catch (const ImageError& e) {
+    throw SystemError(path + ": cannot write: " + e.what());
+  }
+}
+
+// The coordinates as an image file: PFM (RGB floats, NaN where empty), 16-bit or 8-bit PNG (RGBA).
+void writeCoordinates(const std::string& path, const FloatImage& coordinates, int bits) {
+  if (isPfmPath(path)) {
+    FloatImage rgb(coordinates.width, coordinates.height, 3);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(coordinates.width) * coordinates.height; ++i)
+      for (int c = 0; c < 3; ++c)
+        rgb.data[i * 3 + c] =
+            coordinates.data[i * 4 + 3] > 0 ? coordinates.data[i * 4 + c] : std::numeric_limits<float>::quiet_NaN();
+    writeOrThrow(path, [&] { writePfm(path, rgb); });
+  } else if (bits == 16) {
+    writeOrThrow(path, [&] { writePng16(path, coordinates); });
+  } else {
+    Image image(coordinates.width, coordinates.height);
+    for (std::size_t i = 0; i < coordinates.data.size(); ++i)
+      image.rgba[i] = static_cast<std::uint8_t>(std::lround(std::clamp(coordinates.data[i], 0.0f, 1.0f) * 255.0f));
+    writeImageOrThrow(path, image);
+  }
+}
+
+// "PATH W,X,Y,Z[ t=T]": what a sequence prints for each frame written.
+std::string frameLine(const std::string& path, const glm::quat& orientation, const double* time) {
+  std::ostringstream line;
+  line << path << " " << formatWxyz(orientation);
+  if (time) line << " t=" << *time;
+  return line.str();
+}
+
+}  // namespace
+
+bool isPfmPath(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string extension = path.substr(path.size() - 4);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".pfm";
+}
+
+std::unique_ptr<OffscreenHost> createRenderHost() { return createOsmesaHost(); }
+
+void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, int width, int height) {
+  const RenderLimits& limits = renderer.limits();
+  // OSMesa reports 0 for a limit it does not know; the framebuffer limits always bind.
+  const int maxWidth = host.maxWidth() > 0 ? std::min(host.maxWidth(), limits.maxWidth) : limits.maxWidth;
+  const int maxHeight = host.maxHeight() > 0 ? std::min(host.maxHeight(), limits.maxHeight) : limits.maxHeight;
+  if (width > maxWidth || height > maxHeight)
+    throw InputError("", "--size",
+                     std::to_string(width) + "x" + std::to_string(height) +
+                         " is larger than this OpenGL implementation draws (at most " + std::to_string(maxWidth) + "x" +
+                         std::to_string(maxHeight) + ")");
+}
+
+std::exception_ptr writeFailure(const PngWriteQueue::Written& written) {
+  try {
+    std::rethrow_exception(written.error);
+  } catch (const ImageError& e) {
+    return std::make_exception_ptr(SystemError(written.path + ": cannot write: " + e.what()));
+  } catch (...) {
+    return std::current_exception();
+  }
+}
+
+// The context and what the renderer holds now: a job drawing the same scene and light as the last one
+// uploads nothing again.
+struct RenderSession::Gl {
+  std::unique_ptr<OffscreenHost> host = createRenderHost();
+  Renderer renderer{host->loader()};
+  std::shared_ptr<const LoadedScene> scene;  // kept alive while the renderer draws it
+  bool posed = false;                        // a pose or an animation's framing was set since setScene
+  std::shared_ptr<const PrefilteredEnvironment> light;
+  bool lightSet = false;
+};
+
+RenderSession::RenderSession(bool announceSingles) : announceSingles_(announceSingles) {}
+
+RenderSession::~RenderSession() = default;
+
+void RenderSession::prepare(const RenderOptions& options) {
+  const std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
+  std::shared_ptr<const LoadedScene> loaded;
+  std::shared_ptr<const PrefilteredEnvironment> light;
+  if (!gl_) {
+    // The first job loads the model and the environment on the second core while this one makes the
+    // context and compiles the shaders (the two caches are separate, so the threads share nothing).
+    auto loading = std::async(std::launch::async, [&] { return models_.load(modelPath, options.load); });
+    auto lighting = std::async(std::launch::async, [&] { return environments_.load(options.light.environment); });
+    try {
+      gl_ = std::make_unique<Gl>();
+    } catch (const SystemError&) {
+      loading.get();  // a bad file is reported before a missing GL
+      lighting.get();
+      throw;
+    }
+    loaded = loading.get();
+    light = lighting.get();
+  } else {
+    loaded = models_.load(modelPath, options.load);
+    light = environments_.load(options.light.environment);
+  }
+  if (!gl_->lightSet || light != gl_->light) {
+    gl_->renderer.setEnvironment(light);
+    gl_->light = light;
+    gl_->lightSet = true;
+  }
+  requireSupportedSize(*gl_->host, gl_->renderer, options.width, options.height);
+  if (loaded != gl_->scene || gl_->posed) {
+    gl_->renderer.setScene(loaded->scene);  // at its rest pose and framing
+    gl_->scene = loaded;
+    gl_->posed = false;
+  }
+}
+
+void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
+  // Bad input is reported before any GL work: the track first, the model while the context is made.
+  std::optional<KeyframeTrack> track;
+  if (!options.keyframes.empty()) {
+    std::vector<std::string> warnings;
+    track = readKeyframes(options.keyframes, warnings);
+    for (const std::string& w : warnings) printWarning(options.keyframes, w);
+  }
+  prepare(options);
+  Renderer& renderer = gl_->renderer;
+  const Scene& scene = gl_->scene->scene;
+  const std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
+  ViewSettings view = options.view;
+  if (!options.motion.camera.empty())
+    view.camera = resolveSelector(modelPath, "--camera", options.motion.camera, namesOf(scene.cameras), "camera");
+  const int animation =
+      options.motion.animation.empty()
+          ? -1
+          : resolveSelector(modelPath, "--animation", options.motion.animation, namesOf(scene.animations), "animation");
+  const Animation* played = animation >= 0 ? &scene.animations[static_cast<std::size_t>(animation)] : nullptr;
+  if (played) {
+    renderer.setFraming(animationFraming(scene, animation));
+    gl_->posed = true;
+  }
+  if (!options.sequence()) {
+    if (played)
+      renderer.setPose(poseAt(scene, animation, options.motion.timeGiven ? options.motion.time : played->start));
+    writeSingle(options, view, tag);
+    return;
+  }
+  const int count = sequenceFrameCount(options, played ? played->duration() : 0.0);
+  const std::vector<glm::quat> orientations = sequenceOrientations(options, track ? &*track : nullptr, count);
+  const std::vector<double> times = played ? sequenceTimes(options, *played, count) : std::vector<double>{};
+  // Frame k+1 draws while frame k is encoded on the other core; the first failed frame stops the sequence.
+  const bool progress = isatty(STDERR_FILENO);
+  for (int k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    view.orientation = orientations[i];
+    if (played) renderer.setPose(poseAt(scene, animation, times[i]));
+    renderer.render(view, options.width, options.height);
+    const std::string path = framePath(options.output, k);
+    queue_.push(path, renderer.readPixels(), frameLine(path, orientations[i], played ? &times[i] : nullptr), tag);
+    collectInto(false);
+    const auto failed =
+        std::find_if(failures_.begin(), failures_.end(), [tag](const Failure& f) { return f.tag == tag; });
+    if (failed != failures_.end()) {
+      queue_.cancel(tag);
+      const std::exception_ptr error = failed->error;
+      failures_.erase(failed);
+      if (progress) std::cerr << "\n";
+      std::rethrow_exception(error);
+    }
+    if (progress) std::cerr << "\rquatview: frame " << (k + 1) << "/" << count << std::flush;
+  }
+  if (progress) std::cerr << "\n";
+}
+
+void RenderSession::writeSingle(const RenderOptions& options, const ViewSettings& view, std::size_t tag) {
+  Renderer& renderer = gl_->renderer;
+  const bool measuring = options.view.shading == Shading::Coordinates;
+  if (measuring || !options.depth.empty()) {
+    collectInto(true);  // the images queued before are reported first: stdout stays in job order
+    const MeasuredFrame frame = renderer.renderMeasured(view, options.width, options.height);
+    if (measuring) writeCoordinates(options.output, frame.coordinates, options.bits);
+    if (!options.depth.empty()) writeOrThrow(options.depth, [&] { writePfm(options.depth, frame.depth); });
+    if (measuring) {
+      if (announceSingles_) std::cout << options.output << std::endl;
+      return;
+    }
+  }
+  renderer.render(view, options.width, options.height);
+  queue_.push(options.output, renderer.readPixels(), announceSingles_ ? options.output : "", tag);
+}
+
+void RenderSession::collectInto(bool all) {
+  bool printed = false;
+  for (const PngWriteQueue::Written& written : queue_.takeWritten(all)) {
+    if (written.error) {
+      failures_.push_back({written.tag, writeFailure(written)});
+    } else if (!written.line.empty()) {
+      std::cout << written.line << "\n";
+      printed = true;
+    }
+  }
+  if (printed) std::cout.flush();  // a reader of a batch's stdout sees each job as it is written
+}
+
+std::vector<RenderSession::Failure> RenderSession::collect(bool all) {
+  collectInto(all);
+  return std::exchange(failures_, {});
+}
+
+}  // namespace quatview

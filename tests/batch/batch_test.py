@@ -147,6 +147,7 @@ def case_defaults():
     jobs = [{"output": f"{d}/inherits.png"},
             {"output": f"{d}/own_size.png", "size": "64x48"},
             {"output": f"{d}/own_turn.png", "axis-angle": "1,0,0,40"},
+            {"output": f"{d}/own_quaternion.png", "orientation": "0.9238795,0.3826834,0,0"},
             {"output": f"{d}/lenient.png", "strict": False}]
     result = run(["render", letter, "--batch", write_jobs(d, jobs), "--size", "100x80", "--axis-angle", "0,1,0,60",
                   "--shading", "normals"])
@@ -154,6 +155,7 @@ def case_defaults():
     expected = {"inherits": ["--size", "100x80", "--axis-angle", "0,1,0,60"],
                 "own_size": ["--size", "64x48", "--axis-angle", "0,1,0,60"],
                 "own_turn": ["--size", "100x80", "--axis-angle", "1,0,0,40"],
+                "own_quaternion": ["--size", "100x80", "--orientation", "0.9238795,0.3826834,0,0"],
                 "lenient": ["--size", "100x80", "--axis-angle", "0,1,0,60"]}
     for name, flags in expected.items():
         single = f"{d}/{name}.single.png"
@@ -163,6 +165,10 @@ def case_defaults():
     run(["render", letter, "--shading", "normals", "--size", "100x80", "--axis-angle", "0,1,0,60", "--axis-angle",
          "1,0,0,40", "-o", composed])
     check(not same_bytes(f"{d}/own_turn.png", composed), "defaults twin: the job's turn composed with the default's")
+    composed = f"{d}/composed_quaternion.png"
+    run(["render", letter, "--shading", "normals", "--size", "100x80", "--axis-angle", "0,1,0,60", "--orientation",
+         "0.9238795,0.3826834,0,0", "-o", composed])
+    check(not same_bytes(f"{d}/own_quaternion.png", composed), "defaults twin: the job's quaternion composed")
 
 
 def case_bad_jobs():

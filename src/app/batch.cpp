@@ -160,7 +160,8 @@ std::vector<JobOption> parseJobLine(const std::string& line) {
   } catch (const Json::parse_error& e) {
     throw InputError("", "", "not JSON (at byte " + std::to_string(e.byte) + ")");
   }
-  if (!job.is_object()) throw InputError("", "", "a job is a JSON object, e.g. {\"model\": \"m.glb\", \"output\": \"a.png\"}");
+  if (!job.is_object())
+    throw InputError("", "", "a job is a JSON object, e.g. {\"model\": \"m.glb\", \"output\": \"a.png\"}");
   if (!duplicate.empty()) throw InputError("", "/" + duplicate, "is given twice");
   std::vector<JobOption> options;
   for (const auto& [name, value] : job.items()) {

@@ -40,8 +40,7 @@ class ModelCache {
 
 class EnvironmentCache {
  public:
-  EnvironmentCache(std::size_t maxEntries = kMaxCachedEnvironments,
-                   std::uint64_t maxBytes = kMaxCachedEnvironmentBytes)
+  EnvironmentCache(std::size_t maxEntries = kMaxCachedEnvironments, std::uint64_t maxBytes = kMaxCachedEnvironmentBytes)
       : cache_(maxEntries, maxBytes) {}
   // loadEnvironment(spec) (render/environment.h), a user .hdr kept while the file is unchanged.
   std::shared_ptr<const PrefilteredEnvironment> load(const std::string& spec);

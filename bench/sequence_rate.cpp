@@ -4,13 +4,13 @@
 // core by the PngWriteQueue). Prints wall and process CPU per frame (ms) as a Markdown table.
 // usage: sequence_rate_bench MODEL FRAMES SIZE OUT_DIR [ROUNDS]
 #include <glad/gl.h>
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 # render --batch (tests/batch/batch_test.py): each case a test, every job compared with its single render.
-foreach(case identical defaults bad_jobs refused_outputs stdin model_edited usage)
+foreach(case identical defaults bad_jobs refused_outputs stdin model_edited write_failure usage)
   add_test(NAME batch.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.py $<TARGET_FILE:quatview>
                    ${QUATVIEW_MODELS} ${QUATVIEW_TEST_OUTPUT_DIR}/batch ${case})

@@ -283,6 +283,20 @@ def case_model_edited():
     check(not same_bytes(f"{d}/before.png", f"{d}/after.png"), "edited twin: the old and new models look the same")
 
 
+def case_write_failure():
+    """A write that fails (a name too long for its temporary) fails its job only; exit 3 at the end."""
+    d = fresh("write_failure")
+    lines = [{"output": f"{d}/ok.png"}, {"output": f"{d}/{'n' * 250}.png"},
+             {"output": f"{d}/turn_%02d.png", "turntable": 3}]
+    result = run(["render", "--batch", write_jobs(d, lines), "--size", "32x32"])
+    check(result.returncode == 3, f"write failure: exit {result.returncode}, expected 3")
+    check(result.stderr.startswith(f"quatview: error: {d}/jobs.jsonl:2: ") and "cannot write: File name too long"
+          in result.stderr and len(result.stderr.splitlines()) == 1, f"write failure: stderr {result.stderr!r}")
+    printed = [line.split()[0] for line in result.stdout.splitlines()]
+    check(printed == [f"{d}/ok.png"] + [f"{d}/turn_{k:02d}.png" for k in range(3)], f"write failure: stdout {printed}")
+    check(all(os.path.exists(p) for p in printed), "write failure: the other jobs were not written")
+
+
 def case_usage():
     """--batch takes no -o; a default that is bad fails before any job."""
     d = fresh("usage")

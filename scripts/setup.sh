@@ -7,6 +7,7 @@ QUATVIEW_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # What building and testing need (Debian 12 package names).
 QUATVIEW_PACKAGES=(cmake g++ make pkg-config python3 python3-glad libglfw3-dev libglm-dev libtinygltf-dev
   libosmesa6-dev nlohmann-json3-dev libpng-dev libgtest-dev libimgui-dev libstb-dev libeigen3-dev
+  libegl-dev libegl-mesa0 libgl1-mesa-dri  # --backend egl: libglvnd's libEGL, Mesa's EGL vendor, llvmpipe's DRI driver
   clang-format clang-tidy  # scripts/check-style, scripts/check-tidy
   xvfb xauth xdotool python3-xlib twm xfonts-base  # the window tests (twm needs X core fonts)
   strace  # the hostile-input tests prove that nothing outside a model's folder is opened

@@ -107,6 +107,7 @@ add_subdirectory(window)
 add_subdirectory(hostile)
 add_subdirectory(animation)  # sampling, poses, animate, skins and morphs (tests/animation/README.md)
 add_subdirectory(pbr)  # the PBR proofs (tests/pbr/CMakeLists.txt)
+add_subdirectory(backends)  # OSMesa and EGL draw the same pixels (tests/backends/CMakeLists.txt)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions.cmake)  # every fuzz regression input, replayed
 
 # Sequences: frame k equals a single render at its orientation; the first and last are the keys.

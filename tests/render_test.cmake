@@ -4,10 +4,15 @@
 #   EXPECT (match | differ: the negative twin, rendered off by a small extra rotation).
 # A missing reference writes a candidate and fails; QUATVIEW_UPDATE_REFERENCES=1 in the environment
 # writes the reference instead (scripts/update-references).
+# QUATVIEW_TEST_BACKEND=osmesa|egl|auto in the environment runs the test on that backend (docs/TESTING.md).
+set(backend)
+if(DEFINED ENV{QUATVIEW_TEST_BACKEND})
+  set(backend --backend $ENV{QUATVIEW_TEST_BACKEND})
+endif()
 set(actual ${OUTPUT_DIR}/${NAME}.png)
 set(diff ${OUTPUT_DIR}/${NAME}.diff.png)
 file(REMOVE ${actual} ${diff})
-execute_process(COMMAND ${QUATVIEW} render ${MODEL} -o ${actual} ${ARGS}
+execute_process(COMMAND ${QUATVIEW} render ${MODEL} -o ${actual} ${ARGS} ${backend}
                 RESULT_VARIABLE rendered ERROR_VARIABLE render_errors)
 if(NOT rendered EQUAL 0)
   message(FATAL_ERROR "quatview render failed (${rendered}): ${render_errors}")

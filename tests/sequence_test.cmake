@@ -2,10 +2,15 @@
 # frame k must be byte-identical to a single `quatview render` at the orientation it reports.
 # Variables: QUATVIEW, OUTPUT_DIR, NAME, ARGS (;-list of the sequence flags), FRAMES (expected count),
 # FIRST_ARGS / LAST_ARGS (optional: flags that render the first / last frame directly, e.g. the keys).
+# QUATVIEW_TEST_BACKEND=osmesa|egl|auto in the environment: both the sequence and the singles on it.
+set(backend)
+if(DEFINED ENV{QUATVIEW_TEST_BACKEND})
+  set(backend --backend $ENV{QUATVIEW_TEST_BACKEND})
+endif()
 set(dir ${OUTPUT_DIR}/${NAME})
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
-execute_process(COMMAND ${QUATVIEW} render --size 256x256 ${ARGS} -o ${dir}/frame_%03d.png
+execute_process(COMMAND ${QUATVIEW} render ${backend} --size 256x256 ${ARGS} -o ${dir}/frame_%03d.png
                 RESULT_VARIABLE code OUTPUT_VARIABLE manifest ERROR_VARIABLE errors)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "sequence failed (${code}): ${errors}")
@@ -22,7 +27,7 @@ foreach(line IN LISTS lines)
   string(REPLACE " " ";" parts "${line}")
   list(GET parts 0 path)
   list(GET parts 1 orientation)
-  execute_process(COMMAND ${QUATVIEW} render --size 256x256 --orientation ${orientation} -o ${path}.single.png
+  execute_process(COMMAND ${QUATVIEW} render ${backend} --size 256x256 --orientation ${orientation} -o ${path}.single.png
                   RESULT_VARIABLE code)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${path} ${path}.single.png RESULT_VARIABLE same)
   if(NOT code EQUAL 0 OR NOT same EQUAL 0)
@@ -43,7 +48,7 @@ foreach(end FIRST LAST)
   list(GET lines ${k} line)  # "PATH ORIENTATION"
   string(REPLACE " " ";" parts "${line}")
   list(GET parts 0 frame)
-  execute_process(COMMAND ${QUATVIEW} render --size 256x256 ${${end}_ARGS} -o ${dir}/${end}_key.png RESULT_VARIABLE code)
+  execute_process(COMMAND ${QUATVIEW} render ${backend} --size 256x256 ${${end}_ARGS} -o ${dir}/${end}_key.png RESULT_VARIABLE code)
   execute_process(COMMAND ${QUATVIEW} compare ${frame} ${dir}/${end}_key.png RESULT_VARIABLE same OUTPUT_VARIABLE metrics)
   if(NOT code EQUAL 0 OR NOT same EQUAL 0)
     message(FATAL_ERROR "${frame} does not match the ${end} key's render:\n${metrics}")

@@ -47,7 +47,7 @@ Image readImage(const std::string& path, std::uint64_t maxBytes) {
 // maximum, rather than an incomplete framebuffer.
 void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, int width, int height) {
   const RenderLimits& limits = renderer.limits();
-  // OSMesa reports 0 for a limit it does not know; the framebuffer limits always bind.
+  // A host reports 0 for a limit it does not know or set (EGL); the framebuffer limits always bind.
   const int maxWidth = host.maxWidth() > 0 ? std::min(host.maxWidth(), limits.maxWidth) : limits.maxWidth;
   const int maxHeight = host.maxHeight() > 0 ? std::min(host.maxHeight(), limits.maxHeight) : limits.maxHeight;
   if (width > maxWidth || height > maxHeight)
@@ -125,6 +125,7 @@ int runVerify(const VerifyOptions& options) {
     view.camera = resolveSelector(options.model.empty() ? defaultModelPath() : options.model, "--camera",
                                   options.camera, namesOf(scene.cameras), "camera");
   FloatImage coordinates, depth;
+  std::string drawnBy;  // the host's description, when verify renders
   if (!options.image.empty()) {
     coordinates = readFloatImage(options.image, options.maxImageBytes);
     depth = readFloatImage(options.depth, options.maxImageBytes);
@@ -137,7 +138,8 @@ int runVerify(const VerifyOptions& options) {
                            " pixels needs up to " + std::to_string(pairBytes) + " bytes, more than the limit of " +
                            std::to_string(options.maxImageBytes) + " (--max-image-bytes)");
   } else {
-    const auto host = createOsmesaHost();
+    const auto host = createOffscreenHost(options.backend);
+    drawnBy = host->description();
     Renderer renderer(host->loader());
     requireSupportedSize(*host, renderer, options.width, options.height);
     renderer.setScene(scene);
@@ -165,6 +167,7 @@ int runVerify(const VerifyOptions& options) {
   const double error = glm::degrees(static_cast<double>(angleBetween(recovered, options.view.orientation)));
   const bool matches = error <= options.maxErrorDegrees;
   char line[256];
+  if (!drawnBy.empty()) std::printf("backend: %s\n", drawnBy.c_str());
   std::printf("requested: %s\n", formatWxyz(options.view.orientation).c_str());
   std::printf("recovered: %s\n", formatWxyz(recovered).c_str());
   std::snprintf(line, sizeof line, "recovered axis-angle: %.6f,%.6f,%.6f,%.6f deg", axisAngle.axis.x, axisAngle.axis.y,
@@ -209,7 +212,7 @@ int runRender(const RenderOptions& options) {
   std::unique_ptr<OffscreenHost> host;
   std::unique_ptr<Renderer> renderer;
   try {
-    host = createOsmesaHost();
+    host = createOffscreenHost(options.backend);
     renderer = std::make_unique<Renderer>(host->loader());
   } catch (const SystemError&) {
     loading.get();  // a bad file is reported before a missing GL

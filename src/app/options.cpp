@@ -81,7 +81,7 @@ const std::vector<CommandSpec>& commandSpecs() {
         LOAD_OPTIONS}},
       {"render",
        "quatview render [MODEL] -o OUT.png [options]",
-       "Render MODEL (default: the bundled model) offscreen with OSMesa to a PNG. No display needed.",
+       "Render MODEL (default: the bundled model) offscreen (OSMesa or EGL) to a PNG. No display needed.",
        {{"-o", "OUT.png", "output PNG (required); same input and flags give the same bytes"},
         {"--size", "WxH", "image size in pixels (default 512x512)"},
         {"--orientation", "W,X,Y,Z", "model orientation as a quaternion, scalar first (normalised with a warning)"},
@@ -99,6 +99,7 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--turntable", "N", "render N frames of a full turn (no repeated last frame), after the orientation flags"},
         {"--axis", "X,Y,Z", "the turntable's axis in view space (default 0,1,0)"},
         {"--max-frame-bytes", "N", "memory budget of one frame in bytes (default 1073741824; docs/CLI.md)"},
+        {"--backend", "osmesa|egl|auto", "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)"},
         LOAD_OPTIONS}},
       {"compare",
        "quatview compare ACTUAL.png REFERENCE.png [options]",
@@ -121,6 +122,7 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--depth", "D.pfm", "the linear depth that goes with --image"},
         {"--max-image-bytes", "N", "largest decoded size of --image and --depth in bytes (default 268435456)"},
         {"--max-frame-bytes", "N", "memory budget of the measuring frame in bytes (default 1073741824)"},
+        {"--backend", "osmesa|egl|auto", "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)"},
         LOAD_OPTIONS}},
       {"info",
        "quatview info [MODEL] [--json] [options]",
@@ -447,6 +449,12 @@ bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSetti
   return true;
 }
 
+Backend parseBackend(const std::string& flag, const std::string& text) {
+  for (Backend backend : {Backend::Auto, Backend::Osmesa, Backend::Egl})
+    if (text == backendName(backend)) return backend;
+  throw InputError("", flag, "\"" + text + "\" is not osmesa, egl or auto");
+}
+
 int parseCount(const std::string& flag, const std::string& text) {
   return static_cast<int>(parseWhole(flag, text, 1, 1000000));
 }
@@ -482,6 +490,8 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
     if (parseMotionFlag(flag, value, o.motion, &o.light)) continue;
     if (flag == "--max-frame-bytes") {
       o.maxFrameBytes = parseByteBudget(flag, value);
+    } else if (flag == "--backend") {
+      o.backend = parseBackend(flag, value);
     } else if (flag == "-o") {
       o.output = value;
     } else if (flag == "--bits") {
@@ -540,6 +550,8 @@ VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings
       o.maxImageBytes = parseByteBudget(flag, value);
     else if (flag == "--max-frame-bytes")
       o.maxFrameBytes = parseByteBudget(flag, value);
+    else if (flag == "--backend")
+      o.backend = parseBackend(flag, value);
     else if (flag == "--camera")
       o.camera = value;
     else if (flag == "--image")

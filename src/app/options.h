@@ -10,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/framing.h"
+#include "host/offscreen_host.h"
 #include "image/compare.h"
 #include "render/renderer.h"
 #include "render/view_settings.h"
@@ -49,6 +50,7 @@ struct RenderOptions {
   LightOptions light;
   MotionOptions motion;                                 // --animation with --frames K or --fps F renders the animation
   std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes (render/renderer.h: frameBytes)
+  Backend backend = Backend::Auto;                      // --backend osmesa|egl|auto
   // A sequence: a keyframe track, a turntable, or the file's animation over --frames K or --fps F.
   bool sequence() const {
     return !keyframes.empty() || turntable > 0 || (!motion.animation.empty() && (frames > 0 || motion.fps > 0));
@@ -64,6 +66,7 @@ struct VerifyOptions {
   std::uint64_t maxImageBytes = kDefaultMaxImageBytes;  // --max-image-bytes: each of --image, --depth decoded
   std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes: the measuring frame
   std::string camera;                                   // --camera N|NAME: measured through the file's camera
+  Backend backend = Backend::Auto;                      // --backend osmesa|egl|auto
   LoadOptions load;
 };
 

@@ -1,53 +1,58 @@
 #include "host/offscreen_host.h"
 
-#include <vector>
-
-#include <GL/osmesa.h>
+#include <mutex>
+#include <string>
 
 #include "core/error.h"
+#include "host/backend_claim.h"
+#include "host/egl_host.h"
 
 namespace quatview {
 namespace {
 
-GlFunction osmesaProc(const char* name) { return reinterpret_cast<GlFunction>(OSMesaGetProcAddress(name)); }
-
-class OsmesaHost final : public OffscreenHost {
- public:
-  OsmesaHost() {
-    const int attributes[] = {OSMESA_FORMAT,
-                              OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,
-                              24,
-                              OSMESA_PROFILE,
-                              OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION,
-                              3,
-                              OSMESA_CONTEXT_MINOR_VERSION,
-                              3,
-                              0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
-    if (!context_) throw SystemError("OSMesa cannot create an OpenGL 3.3 core context");
-    // The renderer draws into its own framebuffer objects, so the context's own buffer can be tiny.
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-      OSMesaDestroyContext(context_);
-      throw SystemError("OSMesa cannot make its context current");
-    }
-    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &maxWidth_);
-    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &maxHeight_);
-  }
-  ~OsmesaHost() override { OSMesaDestroyContext(context_); }
-  GlLoader loader() const override { return &osmesaProc; }
-  int maxWidth() const override { return maxWidth_; }
-  int maxHeight() const override { return maxHeight_; }
-
- private:
-  OSMesaContext context_ = nullptr;
-  GLint maxWidth_ = 0, maxHeight_ = 0;
-  std::vector<unsigned char> buffer_ = std::vector<unsigned char>(4);
-};
+std::mutex claimMutex;
+Backend claimedBackend = Backend::Auto;  // meaningful while claimCount > 0
+int claimCount = 0;
 
 }  // namespace
 
-std::unique_ptr<OffscreenHost> createOsmesaHost() { return std::make_unique<OsmesaHost>(); }
+BackendClaim::BackendClaim(Backend backend) : backend_(backend) {
+  const std::lock_guard<std::mutex> lock(claimMutex);
+  if (claimCount > 0 && claimedBackend != backend)
+    throw SystemError(std::string("cannot make an ") + backendName(backend) + " context while an " +
+                      backendName(claimedBackend) + " context exists: one process uses one OpenGL backend at a time");
+  claimedBackend = backend;
+  ++claimCount;
+}
+
+BackendClaim::~BackendClaim() {
+  const std::lock_guard<std::mutex> lock(claimMutex);
+  --claimCount;
+}
+
+const char* backendName(Backend backend) {
+  switch (backend) {
+    case Backend::Osmesa:
+      return "osmesa";
+    case Backend::Egl:
+      return "egl";
+    case Backend::Auto:
+      break;
+  }
+  return "auto";
+}
+
+std::unique_ptr<OffscreenHost> createOffscreenHost(Backend backend) {
+  switch (backend) {
+    case Backend::Osmesa:
+      return createOsmesaHost();
+    case Backend::Egl:
+      return createEglHost();
+    case Backend::Auto:
+      break;
+  }
+  // A GPU when there is one; on llvmpipe both backends draw the same pixels and OSMesa starts faster.
+  return eglHardwareDeviceExists() ? createEglHost() : createOsmesaHost();
+}
 
 }  // namespace quatview

@@ -44,6 +44,8 @@ class Quatview:
         if orientation is not None:
             args += ["--orientation", ",".join(f"{c:.9f}" for c in orientation)]
         args += list(extra)
+        if os.environ.get("QUATVIEW_TEST_BACKEND"):  # docs/TESTING.md: the proofs on one backend
+            args += ["--backend", os.environ["QUATVIEW_TEST_BACKEND"]]
         result = subprocess.run(args, capture_output=True, text=True)
         if result.returncode != 0:
             raise RenderError(f"{' '.join(args)}: exit {result.returncode}: {result.stderr.strip()}")

@@ -1,5 +1,8 @@
 #include "host/egl_host.h"
 
+#include <dirent.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -179,9 +182,23 @@ std::unique_ptr<OffscreenHost> tryDisplay(EGLenum platform, void* nativeDisplay,
   return host;
 }
 
+// A GPU's EGL device needs a kernel device node: one in /dev/dri (Mesa's drivers, NVIDIA's open one) or
+// NVIDIA's control node. Looked for first, so that without one `auto` loads no EGL vendor (the vendor and
+// DRM libraries cost a snapshot more than they would save on llvmpipe).
+bool gpuDeviceNodeExists() {
+  if (access("/dev/nvidiactl", F_OK) == 0) return true;
+  DIR* dri = opendir("/dev/dri");
+  if (!dri) return false;
+  bool found = false;
+  while (const dirent* entry = readdir(dri)) found = found || entry->d_name[0] != '.';
+  closedir(dri);
+  return found;
+}
+
 }  // namespace
 
 bool eglHardwareDeviceExists() {
+  if (!gpuDeviceNodeExists()) return false;
   for (const Device& device : listDevices())
     if (device.hardware) return true;
   return false;
@@ -204,7 +221,8 @@ std::unique_ptr<OffscreenHost> createEglHost() {
   }
   std::string why;
   for (const std::string& reason : reasons) why += (why.empty() ? "" : "; ") + reason;
-  if (clientExtensions() == nullptr) why = "libEGL found no EGL driver (no vendor library)";
+  const char* client = clientExtensions();
+  if (client == nullptr || *client == '\0') why = "libEGL found no EGL vendor library (Debian: libegl-mesa0)";
   throw SystemError("EGL cannot make an OpenGL 3.3 core context: " + why);
 }
 

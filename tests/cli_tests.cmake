@@ -67,6 +67,8 @@ quatview_cli_test(bad_axis_angle EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png
   STDERR "--axis-angle: \"0,0,0,30\" has a zero axis")
 quatview_cli_test(nan_orientation EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --orientation 1,nan,0,0
   STDERR "--orientation: \"1,nan,0,0\" is not W,X,Y,Z")
+quatview_cli_test(render_bad_backend EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --backend vulkan
+  STDERR "^quatview: error: --backend: \"vulkan\" is not osmesa, egl or auto\n$")
 quatview_cli_test(render_needs_output EXIT 2 ONE_LINE ARGS render STDERR "-o: render needs an output file")
 quatview_cli_test(unknown_command EXIT 2 ONE_LINE ARGS rendr STDERR "rendr: no such command \\(did you mean render\\?\\)")
 # An output folder that does not exist is the flag's fault (2), found before any work; a write that fails

@@ -10,6 +10,7 @@
 #include <glad/gl.h>
 
 #include "host/offscreen_host.h"
+#include "test_backend.h"
 #include "render/gpu_blocks.h"
 #include "render/renderer.h"
 #include "render/shader_interface.h"
@@ -25,7 +26,7 @@ struct Context {
     static Context instance;
     return instance;
   }
-  std::unique_ptr<OffscreenHost> host = createOsmesaHost();
+  std::unique_ptr<OffscreenHost> host = test::createTestHost();
   std::unique_ptr<Renderer> renderer = std::make_unique<Renderer>(host->loader());
 };
 

@@ -16,6 +16,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "host/offscreen_host.h"
+#include "test_backend.h"
 #include "image/image.h"
 #include "render/renderer.h"
 #include "render/view_camera.h"
@@ -31,7 +32,7 @@ struct Offscreen {
     static Offscreen instance;
     return instance;
   }
-  std::unique_ptr<OffscreenHost> host = createOsmesaHost();
+  std::unique_ptr<OffscreenHost> host = test::createTestHost();
   std::unique_ptr<Renderer> renderer = std::make_unique<Renderer>(host->loader());
 };
 

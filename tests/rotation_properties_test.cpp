@@ -11,6 +11,7 @@
 
 #include "core/rotation.h"
 #include "host/offscreen_host.h"
+#include "test_backend.h"
 #include "image/compare.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
@@ -45,7 +46,7 @@ class Offscreen {
   MeasuredFrame measure(const ViewSettings& view, int size) { return renderer_->renderMeasured(view, size, size); }
 
  private:
-  Offscreen() : host_(createOsmesaHost()), renderer_(std::make_unique<Renderer>(host_->loader())) {}
+  Offscreen() : host_(test::createTestHost()), renderer_(std::make_unique<Renderer>(host_->loader())) {}
   std::unique_ptr<OffscreenHost> host_;
   std::unique_ptr<Renderer> renderer_;
   Scene scene_;

@@ -141,13 +141,9 @@ std::unique_ptr<OffscreenHost> makeHost(EGLDisplay display, const std::string& k
     if (!eglChooseConfig(display, wanted, &config, 1, &found) || found < 1)
       return fail("no OpenGL config (eglChooseConfig " + eglErrorText() + ")");
   }
-  const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
-                               3,
-                               EGL_CONTEXT_MINOR_VERSION,
-                               3,
-                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                               EGL_NONE};
+  const EGLint attributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) return fail("no OpenGL 3.3 core context (eglCreateContext " + eglErrorText() + ")");
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
@@ -210,12 +206,11 @@ std::unique_ptr<OffscreenHost> createEglHost() {
   const std::vector<Device> devices = listDevices();
   if (devices.empty()) reasons.push_back("no EGL device");
   for (const Device& device : devices)
-    if (auto host = tryDisplay(EGL_PLATFORM_DEVICE_EXT, device.handle,
-                               device.hardware ? "device" : "software device", reasons))
+    if (auto host =
+            tryDisplay(EGL_PLATFORM_DEVICE_EXT, device.handle, device.hardware ? "device" : "software device", reasons))
       return host;
   if (hasExtension(clientExtensions(), "EGL_MESA_platform_surfaceless")) {
-    if (auto host = tryDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, "surfaceless", reasons))
-      return host;
+    if (auto host = tryDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, "surfaceless", reasons)) return host;
   } else {
     reasons.push_back("no EGL_MESA_platform_surfaceless");
   }

@@ -32,24 +32,18 @@ BackendClaim::~BackendClaim() {
 
 const char* backendName(Backend backend) {
   switch (backend) {
-    case Backend::Osmesa:
-      return "osmesa";
-    case Backend::Egl:
-      return "egl";
-    case Backend::Auto:
-      break;
+    case Backend::Osmesa: return "osmesa";
+    case Backend::Egl: return "egl";
+    case Backend::Auto: break;
   }
   return "auto";
 }
 
 std::unique_ptr<OffscreenHost> createOffscreenHost(Backend backend) {
   switch (backend) {
-    case Backend::Osmesa:
-      return createOsmesaHost();
-    case Backend::Egl:
-      return createEglHost();
-    case Backend::Auto:
-      break;
+    case Backend::Osmesa: return createOsmesaHost();
+    case Backend::Egl: return createEglHost();
+    case Backend::Auto: break;
   }
   // A GPU when there is one; on llvmpipe both backends draw the same pixels and OSMesa starts faster.
   return eglHardwareDeviceExists() ? createEglHost() : createOsmesaHost();

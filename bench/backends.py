@@ -8,8 +8,8 @@ load than the wall) and peak RSS (ru_maxrss). Every run must write an image that
 images of all backends are compared byte for byte (on llvmpipe they are the same pixels).
 
 --f3d adds Debian's f3d (under one Xvfb, as bench/render_vs_f3d.py). --callgrind also counts the
-instructions of one run per backend and case under valgrind (load-independent; slow: use it with a small
-case). bench/gpu.sh runs this on a machine with a GPU. A benchmark, not a test: exit 0 unless a tool fails.
+instructions of one run per backend and case under valgrind (load-independent; the second of two runs,
+as the timed runs find Mesa's shader cache warm; slow: use it with small cases). bench/gpu.sh runs this on a machine with a GPU. A benchmark, not a test: exit 0 unless a tool fails.
 
 Python 3 standard library only. Reuses the helpers of bench/render_vs_f3d.py.
 """
@@ -82,12 +82,17 @@ def timed(argv, env, log_path, out):
 
 
 def instructions(argv, env, work, log_path):
-    """Instructions of the whole process (every thread, libraries, llvmpipe's JIT code) under callgrind."""
+    """Instructions of the whole process (every thread, libraries, llvmpipe's JIT code) under callgrind.
+
+    Counted on the second run: valgrind's CPU reports other features than the real one, which changes
+    the key of Mesa's shader disk cache, so the first run under valgrind compiles every shader again
+    while the timed runs found them cached."""
     valgrind = shutil.which("valgrind")
     if not valgrind:
         raise BenchError("--callgrind needs valgrind (Debian package valgrind)")
     out = os.path.join(work, "callgrind.out")
-    rvf.run_child([valgrind, "--tool=callgrind", "--callgrind-out-file=" + out] + argv, env, log_path)
+    for _ in range(2):
+        rvf.run_child([valgrind, "--tool=callgrind", "--callgrind-out-file=" + out] + argv, env, log_path)
     with open(out) as f:
         for line in f:
             if line.startswith("summary:") or line.startswith("totals:"):

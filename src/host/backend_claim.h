@@ -13,9 +13,6 @@ class BackendClaim {
   ~BackendClaim();
   BackendClaim(const BackendClaim&) = delete;
   BackendClaim& operator=(const BackendClaim&) = delete;
-
- private:
-  Backend backend_;
 };
 
 }  // namespace quatview

@@ -204,7 +204,7 @@ std::unique_ptr<OffscreenHost> createEglHost() {
   const BackendClaim creating(Backend::Egl);  // refused before any context is made; the host takes its own
   std::vector<std::string> reasons;
   const std::vector<Device> devices = listDevices();
-  if (devices.empty()) reasons.push_back("no EGL device");
+  if (devices.empty()) reasons.emplace_back("no EGL device");
   for (const Device& device : devices)
     if (auto host =
             tryDisplay(EGL_PLATFORM_DEVICE_EXT, device.handle, device.hardware ? "device" : "software device", reasons))
@@ -212,7 +212,7 @@ std::unique_ptr<OffscreenHost> createEglHost() {
   if (hasExtension(clientExtensions(), "EGL_MESA_platform_surfaceless")) {
     if (auto host = tryDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, "surfaceless", reasons)) return host;
   } else {
-    reasons.push_back("no EGL_MESA_platform_surfaceless");
+    reasons.emplace_back("no EGL_MESA_platform_surfaceless");
   }
   std::string why;
   for (const std::string& reason : reasons) why += (why.empty() ? "" : "; ") + reason;

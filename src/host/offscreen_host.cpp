@@ -16,7 +16,7 @@ int claimCount = 0;
 
 }  // namespace
 
-BackendClaim::BackendClaim(Backend backend) : backend_(backend) {
+BackendClaim::BackendClaim(Backend backend) {
   const std::lock_guard<std::mutex> lock(claimMutex);
   if (claimCount > 0 && claimedBackend != backend)
     throw SystemError(std::string("cannot make an ") + backendName(backend) + " context while an " +
@@ -45,7 +45,8 @@ std::unique_ptr<OffscreenHost> createOffscreenHost(Backend backend) {
     case Backend::Egl: return createEglHost();
     case Backend::Auto: break;
   }
-  // A GPU when there is one; on llvmpipe both backends draw the same pixels and OSMesa starts faster.
+  // A GPU when there is one. On llvmpipe both backends draw the same pixels, and OSMesa costs less (no EGL
+  // vendor, DRM or device enumeration to load: docs/PERFORMANCE.md, "Backends").
   return eglHardwareDeviceExists() ? createEglHost() : createOsmesaHost();
 }
 

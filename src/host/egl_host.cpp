@@ -5,8 +5,6 @@
 
 #include <cstdio>
 #include <cstring>
-#include <map>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -76,31 +74,16 @@ std::vector<Device> listDevices() {
   return hardware;
 }
 
-// eglTerminate ends every context of a display, and a device's display is the same handle each time it
-// is asked for: counted, so that one host's end leaves another host's context alive.
-std::mutex displayMutex;
-std::map<EGLDisplay, int> displayUsers;
-
-void retainDisplay(EGLDisplay display) {
-  const std::lock_guard<std::mutex> lock(displayMutex);
-  ++displayUsers[display];
-}
-
-void releaseDisplay(EGLDisplay display) {
-  const std::lock_guard<std::mutex> lock(displayMutex);
-  if (--displayUsers[display] > 0) return;
-  displayUsers.erase(display);
-  eglTerminate(display);
-}
-
 class EglHost final : public OffscreenHost {
  public:
   EglHost(EGLDisplay display, EGLContext context, std::string description)
       : display_(display), context_(context), description_(std::move(description)) {}
+  // The display stays initialised for the life of the process: EGL hands out the same display for a
+  // device every time, so eglTerminate would end other hosts' contexts on it (and Mesa 22.3's driver
+  // loses 112 bytes when it is unloaded, which LeakSanitizer reports; kept, valgrind finds no leak).
   ~EglHost() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
-    releaseDisplay(display_);
   }
   EglHost(const EglHost&) = delete;
   EglHost& operator=(const EglHost&) = delete;
@@ -117,9 +100,8 @@ class EglHost final : public OffscreenHost {
 };
 
 // A 3.3 core context on an initialised display, current without a surface (the renderer draws into its
-// own framebuffers). Returns nullptr and says why in `reason`; the display is terminated then.
+// own framebuffers). Returns nullptr and says why in `reason`.
 std::unique_ptr<OffscreenHost> makeHost(EGLDisplay display, const std::string& kind, std::string& reason) {
-  retainDisplay(display);
   const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
   EGLContext context = EGL_NO_CONTEXT;
   auto fail = [&](const std::string& why) -> std::unique_ptr<OffscreenHost> {
@@ -128,7 +110,6 @@ std::unique_ptr<OffscreenHost> makeHost(EGLDisplay display, const std::string& k
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display, context);
     }
-    releaseDisplay(display);
     return nullptr;
   };
   if (!hasExtension(extensions, "EGL_KHR_surfaceless_context")) return fail("no EGL_KHR_surfaceless_context");

@@ -10,11 +10,11 @@
 #include <glad/gl.h>
 
 #include "host/offscreen_host.h"
-#include "test_backend.h"
 #include "render/gpu_blocks.h"
 #include "render/renderer.h"
 #include "render/shader_interface.h"
 #include "render/shader_variants.h"
+#include "test_backend.h"
 
 using namespace quatview;
 

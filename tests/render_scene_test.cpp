@@ -16,10 +16,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "host/offscreen_host.h"
-#include "test_backend.h"
 #include "image/image.h"
 #include "render/renderer.h"
 #include "render/view_camera.h"
+#include "test_backend.h"
 
 using namespace quatview;
 

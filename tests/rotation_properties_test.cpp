@@ -11,10 +11,10 @@
 
 #include "core/rotation.h"
 #include "host/offscreen_host.h"
-#include "test_backend.h"
 #include "image/compare.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
+#include "test_backend.h"
 #include "verify/pixel_orientation.h"
 
 using namespace quatview;

@@ -14,6 +14,7 @@
 #include "render/renderer.h"
 #include "render/shader_interface.h"
 #include "render/shader_variants.h"
+#include "test_backend.h"
 
 using namespace quatview;
 
@@ -25,7 +26,7 @@ struct Context {
     static Context instance;
     return instance;
   }
-  std::unique_ptr<OffscreenHost> host = createOsmesaHost();
+  std::unique_ptr<OffscreenHost> host = test::createTestHost();
   std::unique_ptr<Renderer> renderer = std::make_unique<Renderer>(host->loader());
 };
 

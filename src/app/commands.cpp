@@ -51,6 +51,7 @@ int runVerify(const VerifyOptions& options) {
     view.camera = resolveSelector(options.model.empty() ? defaultModelPath() : options.model, "--camera",
                                   options.camera, namesOf(scene.cameras), "camera");
   FloatImage coordinates, depth;
+  std::string drawnBy;  // the host's description, when verify renders
   if (!options.image.empty()) {
     coordinates = readFloatImage(options.image, options.maxImageBytes);
     depth = readFloatImage(options.depth, options.maxImageBytes);
@@ -63,7 +64,8 @@ int runVerify(const VerifyOptions& options) {
                            " pixels needs up to " + std::to_string(pairBytes) + " bytes, more than the limit of " +
                            std::to_string(options.maxImageBytes) + " (--max-image-bytes)");
   } else {
-    const auto host = createRenderHost();
+    const auto host = createRenderHost(options.backend);
+    drawnBy = host->description();
     Renderer renderer(host->loader());
     requireSupportedSize(*host, renderer, options.width, options.height);
     renderer.setScene(scene);
@@ -91,6 +93,7 @@ int runVerify(const VerifyOptions& options) {
   const double error = glm::degrees(static_cast<double>(angleBetween(recovered, options.view.orientation)));
   const bool matches = error <= options.maxErrorDegrees;
   char line[256];
+  if (!drawnBy.empty()) std::printf("backend: %s\n", drawnBy.c_str());
   std::printf("requested: %s\n", formatWxyz(options.view.orientation).c_str());
   std::printf("recovered: %s\n", formatWxyz(recovered).c_str());
   std::snprintf(line, sizeof line, "recovered axis-angle: %.6f,%.6f,%.6f,%.6f deg", axisAngle.axis.x, axisAngle.axis.y,

@@ -70,11 +70,11 @@ bool isPfmPath(const std::string& path) {
   return extension == ".pfm";
 }
 
-std::unique_ptr<OffscreenHost> createRenderHost() { return createOsmesaHost(); }
+std::unique_ptr<OffscreenHost> createRenderHost(Backend backend) { return createOffscreenHost(backend); }
 
 void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, int width, int height) {
   const RenderLimits& limits = renderer.limits();
-  // OSMesa reports 0 for a limit it does not know; the framebuffer limits always bind.
+  // A host reports 0 for a limit it does not know or set (EGL); the framebuffer limits always bind.
   const int maxWidth = host.maxWidth() > 0 ? std::min(host.maxWidth(), limits.maxWidth) : limits.maxWidth;
   const int maxHeight = host.maxHeight() > 0 ? std::min(host.maxHeight(), limits.maxHeight) : limits.maxHeight;
   if (width > maxWidth || height > maxHeight)
@@ -97,7 +97,9 @@ std::exception_ptr writeFailure(const PngWriteQueue::Written& written) {
 // The context and what the renderer holds now: a job drawing the same scene and light as the last one
 // uploads nothing again.
 struct RenderSession::Gl {
-  std::unique_ptr<OffscreenHost> host = createRenderHost();
+  explicit Gl(Backend chosen) : backend(chosen) {}
+  Backend backend;  // what --backend asked for: every job of the session draws with the one host
+  std::unique_ptr<OffscreenHost> host = createRenderHost(backend);
   Renderer renderer{host->loader()};
   std::shared_ptr<const LoadedScene> scene;  // kept alive while the renderer draws it
   bool posed = false;                        // a pose or an animation's framing was set since setScene
@@ -119,7 +121,7 @@ void RenderSession::prepare(const RenderOptions& options) {
     auto loading = std::async(std::launch::async, [&] { return models_.load(modelPath, options.load); });
     auto lighting = std::async(std::launch::async, [&] { return environments_.load(options.light.environment); });
     try {
-      gl_ = std::make_unique<Gl>();
+      gl_ = std::make_unique<Gl>(options.backend);
     } catch (const SystemError&) {
       loading.get();  // a bad file is reported before a missing GL
       lighting.get();
@@ -128,6 +130,8 @@ void RenderSession::prepare(const RenderOptions& options) {
     loaded = loading.get();
     light = lighting.get();
   } else {
+    if (options.backend != gl_->backend)
+      throw InputError("", "--backend", "a batch draws every job in one context: give --backend once, for all jobs");
     loaded = models_.load(modelPath, options.load);
     light = environments_.load(options.light.environment);
   }

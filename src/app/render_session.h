@@ -17,8 +17,9 @@
 
 namespace quatview {
 
-// The one place that makes the offscreen context (render, sequences, batch, verify).
-std::unique_ptr<OffscreenHost> createRenderHost();
+// The one place that makes the offscreen context (render, sequences, batch, verify): the host factory's
+// choice for `--backend`.
+std::unique_ptr<OffscreenHost> createRenderHost(Backend backend);
 
 // Whether the output is a PFM (the option parser checked the extension, in any case).
 bool isPfmPath(const std::string& path);

@@ -44,6 +44,7 @@ add_subdirectory(src/render)
 add_subdirectory(src/host)
 add_subdirectory(src/verify)
 add_subdirectory(src/app)
+add_subdirectory(bench)
 
 if(QUATVIEW_TESTS)
   enable_testing()

@@ -173,14 +173,14 @@ def prepare_model(model_arg, work):
     return model
 
 
-def start_xvfb(log_path):
+def start_xvfb(log_path, screen="1280x1024x24"):
     """Start one Xvfb on a free display; return (Popen, ":N") once it accepts connections."""
     xvfb = shutil.which("Xvfb")
     if not xvfb:
         raise BenchError("Xvfb not found (Debian package xvfb)")
     read_fd, write_fd = os.pipe()
     log = open(log_path, "ab")
-    proc = subprocess.Popen([xvfb, "-displayfd", str(write_fd), "-screen", "0", "1280x1024x24",
+    proc = subprocess.Popen([xvfb, "-displayfd", str(write_fd), "-screen", "0", screen,
                              "-nolisten", "tcp"], pass_fds=(write_fd,), stdin=subprocess.DEVNULL,
                             stdout=log, stderr=log)
     os.close(write_fd)

@@ -165,11 +165,18 @@ std::vector<float> AccessorReader::readFloats(int accessorIndex, const std::vect
     const ElementSpan span =
         checkedSpan(accessor.bufferView, accessor.byteOffset, count, components * componentSize, true, name, where);
     out.resize(count * components);
-    for (std::size_t i = 0; i < count; ++i) {
-      const unsigned char* element = span.data + i * span.stride;
-      for (std::size_t c = 0; c < components; ++c)
-        out[i * components + c] =
-            componentToFloat(element + c * componentSize, accessor.componentType, accessor.normalized);
+    const std::size_t elementSize = components * componentSize;
+    if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && span.stride == elementSize) {
+      if (count > 0) std::memcpy(out.data(), span.data, count * elementSize);  // the file's layout is ours
+    } else if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+      for (std::size_t i = 0; i < count; ++i) std::memcpy(&out[i * components], span.data + i * span.stride, elementSize);
+    } else {
+      for (std::size_t i = 0; i < count; ++i) {
+        const unsigned char* element = span.data + i * span.stride;
+        for (std::size_t c = 0; c < components; ++c)
+          out[i * components + c] =
+              componentToFloat(element + c * componentSize, accessor.componentType, accessor.normalized);
+      }
     }
   }
   if (accessor.sparse.isSparse) applySparse(accessor, accessorIndex, components, out, where);
@@ -224,7 +231,17 @@ std::vector<std::uint32_t> AccessorReader::readIndices(int accessorIndex, const 
   const ElementSpan span =
       checkedSpan(accessor.bufferView, accessor.byteOffset, accessor.count, size, false, name, where);
   std::vector<std::uint32_t> out(accessor.count);
-  for (std::size_t i = 0; i < accessor.count; ++i) out[i] = componentToIndex(span.data + i * span.stride, type);
+  if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+    if (!out.empty()) std::memcpy(out.data(), span.data, out.size() * sizeof(std::uint32_t));
+  } else if (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      std::uint16_t v;
+      std::memcpy(&v, span.data + 2 * i, 2);
+      out[i] = v;
+    }
+  } else {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = span.data[i];
+  }
   return out;
 }
 

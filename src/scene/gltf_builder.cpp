@@ -417,9 +417,10 @@ void SceneBuilder::computeFraming(Scene& scene) {
       const glm::mat4& m = world[static_cast<std::size_t>(n)];
       for (const Primitive& p :
            scene.meshes[static_cast<std::size_t>(scene.nodes[static_cast<std::size_t>(n)].mesh)].primitives) {
-        const VertexStream& positions = p.positions();
-        for (std::size_t i = 0; i < positions.vertexCount(); ++i)
-          visit(glm::vec3(m * glm::vec4(glm::vec3(positions.at(i)), 1.0f)));
+        // POSITION is always VEC3 (checked when read): read the floats directly, this visits every vertex.
+        const std::vector<float>& xyz = p.positions().values;
+        for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
+          visit(glm::vec3(m * glm::vec4(xyz[i], xyz[i + 1], xyz[i + 2], 1.0f)));
       }
     }
   };

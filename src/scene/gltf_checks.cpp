@@ -893,6 +893,32 @@ std::uint32_t readIndex(const unsigned char* p, std::int64_t type) {
   }
 }
 
+// Calls each(element, component, value) for every component of `count` elements `step` bytes apart;
+// the component type is chosen once, outside the loop, so each call inlines (this walks every vertex).
+template <typename Each>
+void visitComponents(const unsigned char* data, std::int64_t count, std::int64_t step, std::size_t components,
+                     std::int64_t type, Each&& each) {
+  const auto loop = [&](std::size_t size, auto read) {
+    for (std::int64_t e = 0; e < count; ++e) {
+      const unsigned char* element = data + e * step;
+      for (std::size_t k = 0; k < components; ++k) each(e, k, static_cast<double>(read(element + k * size)));
+    }
+  };
+  switch (type) {
+    case 5120: loop(1, [](const unsigned char* q) { return static_cast<signed char>(*q); }); break;
+    case 5121: loop(1, [](const unsigned char* q) { return *q; }); break;
+    case 5122: loop(2, [](const unsigned char* q) { return static_cast<std::int16_t>(q[0] | q[1] << 8); }); break;
+    case 5123: loop(2, [](const unsigned char* q) { return q[0] | q[1] << 8; }); break;
+    case 5125: loop(4, [](const unsigned char* q) { return readIndex(q, 5125); }); break;
+    default:
+      loop(4, [](const unsigned char* q) {
+        float f;
+        std::memcpy(&f, q, 4);
+        return f;
+      });
+  }
+}
+
 }  // namespace
 
 void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffers,
@@ -965,7 +991,7 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
   });
   // Visits the float value of every component of a plain (not sparse, not normalized) accessor that
   // lies inside its data: each(element, component, value). False when it cannot be read.
-  const auto eachComponent = [&](const json& a, const std::function<void(std::int64_t, std::size_t, double)>& each) {
+  const auto eachComponent = [&](const json& a, auto&& each) {
     const auto bv = a.find("bufferView"), ct = a.find("componentType"), n = a.find("count"), t = a.find("type");
     if (bv == a.end() || !isInteger(*bv) || ct == a.end() || !isInteger(*ct) || n == a.end() || !isInteger(*n) ||
         t == a.end() || !t->is_string() || a.contains("sparse") ||
@@ -986,32 +1012,17 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     const unsigned char* data = viewBytes(static_cast<std::size_t>(asInt64(*bv)), viewSize);
     if (!data || offset < 0 || offset + (count - 1) * step + elementSize > static_cast<std::int64_t>(viewSize))
       return false;
-    for (std::int64_t e = 0; e < count; ++e)
-      for (std::size_t k = 0; k < components; ++k) {
-        const unsigned char* q = data + offset + e * step + static_cast<std::int64_t>(k * size);
-        double v = 0;
-        switch (type) {
-          case 5120: v = static_cast<signed char>(*q); break;
-          case 5121: v = *q; break;
-          case 5122: v = static_cast<std::int16_t>(q[0] | q[1] << 8); break;
-          case 5123: v = q[0] | q[1] << 8; break;
-          case 5125: v = readIndex(q, 5125); break;
-          default: {
-            float f;
-            std::memcpy(&f, q, 4);
-            v = f;
-          }
-        }
-        each(e, k, v);
-      }
+    visitComponents(data + offset, count, step, components, type, each);
     return true;
   };
   c.forEach("accessors", [&](const json& a, const std::string& p, std::size_t) {
     const auto mn = a.find("min"), mx = a.find("max");
     if (mn == a.end() && mx == a.end()) return;
-    std::vector<double> low, high;
+    // Sized before the walk (eachComponent visits exactly the type's components), so it stays a tight loop.
+    const auto t = a.find("type");
+    const std::size_t components = t != a.end() && t->is_string() ? componentCount(t->get<std::string>()) : 0;
+    std::vector<double> low(components, kInfinity), high(components, -kInfinity);
     const bool read = eachComponent(a, [&](std::int64_t, std::size_t k, double v) {
-      if (k >= low.size()) low.resize(k + 1, kInfinity), high.resize(k + 1, -kInfinity);
       low[k] = std::min(low[k], v);
       high[k] = std::max(high[k], v);
     });

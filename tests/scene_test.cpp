@@ -253,3 +253,89 @@ INSTANTIATE_TEST_SUITE_P(
                     "accessors[0] has componentType UNSIGNED_BYTE"},
         InvalidCase{"node_cycle.gltf", "nodes[0]", "node 0 is its own ancestor"},
         InvalidCase{"does_not_exist.gltf", "", "cannot open: No such file or directory"}));
+
+namespace {
+
+// A quad with positions, unit normals and texture coordinates, written as glTF in one of two layouts:
+// each attribute in its own tightly packed bufferView with 32-bit indices (read by one bulk copy), or
+// all three interleaved in one bufferView of stride 32 with 16-bit indices (read element by element).
+const std::vector<float> kQuadPositions = {-1, -1, 0, 1, -1, 0.5f, 1, 1, 0, -1, 1, -0.25f};
+const std::vector<float> kQuadNormals = {0, 0, 1, 0, 1, 0, 1, 0, 0, 0, 0, -1};
+const std::vector<float> kQuadUvs = {0.1f, 0.2f, 0.9f, 0.125f, 0.75f, 1, 0, 0.5f};
+const std::vector<std::uint32_t> kQuadIndices = {0, 1, 2, 0, 2, 3};
+
+std::string writeQuad(const std::string& name, bool interleaved) {
+  std::string bytes, views, accessors;
+  const auto append = [&bytes](const void* data, std::size_t size) {
+    bytes.append(static_cast<const char*>(data), size);
+  };
+  const auto view = [&](std::size_t offset, std::size_t length, int stride) {
+    views += std::string(views.empty() ? "" : ",") + R"({"buffer":0,"byteOffset":)" + std::to_string(offset) +
+             R"(,"byteLength":)" + std::to_string(length) +
+             (stride ? R"(,"byteStride":)" + std::to_string(stride) : "") + "}";
+  };
+  const auto accessor = [&](int viewIndex, std::size_t offset, const char* type, int componentType, std::size_t count,
+                            const std::string& bounds) {
+    accessors += std::string(accessors.empty() ? "" : ",") + R"({"bufferView":)" + std::to_string(viewIndex) +
+                 R"(,"byteOffset":)" + std::to_string(offset) + R"(,"componentType":)" + std::to_string(componentType) +
+                 R"(,"count":)" + std::to_string(count) + R"(,"type":")" + type + "\"" + bounds + "}";
+  };
+  const std::string positionBounds = R"(,"min":[-1,-1,-0.25],"max":[1,1,0.5])";
+  if (interleaved) {
+    for (std::size_t v = 0; v < 4; ++v) {
+      append(&kQuadPositions[3 * v], 12);
+      append(&kQuadNormals[3 * v], 12);
+      append(&kQuadUvs[2 * v], 8);
+    }
+    view(0, 128, 32);
+    accessor(0, 0, "VEC3", 5126, 4, positionBounds);
+    accessor(0, 12, "VEC3", 5126, 4, "");
+    accessor(0, 24, "VEC2", 5126, 4, "");
+    const std::vector<std::uint16_t> indices(kQuadIndices.begin(), kQuadIndices.end());
+    append(indices.data(), 12);
+    view(128, 12, 0);
+    accessor(1, 0, "SCALAR", 5123, 6, "");
+  } else {
+    append(kQuadPositions.data(), 48);
+    append(kQuadNormals.data(), 48);
+    append(kQuadUvs.data(), 32);
+    append(kQuadIndices.data(), 24);
+    view(0, 48, 0);
+    view(48, 48, 0);
+    view(96, 32, 0);
+    view(128, 24, 0);
+    accessor(0, 0, "VEC3", 5126, 4, positionBounds);
+    accessor(1, 0, "VEC3", 5126, 4, "");
+    accessor(2, 0, "VEC2", 5126, 4, "");
+    accessor(3, 0, "SCALAR", 5125, 6, "");
+  }
+  const std::string json =
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2},"indices":3}]}],)"
+      R"("accessors":[)" +
+      accessors + R"(],"bufferViews":[)" + views + R"(],"buffers":[{"byteLength":)" + std::to_string(bytes.size()) +
+      R"(,"uri":"data:application/octet-stream;base64,)" + base64(bytes) + R"("}]})";
+  const std::string path = kOutput + "/" + name + ".gltf";
+  std::ofstream(path) << json;
+  return path;
+}
+
+}  // namespace
+
+// Both layouts must give exactly the values written: the bulk copy of packed floats and 32-bit
+// indices, and the strided reads of interleaved floats and 16-bit indices.
+TEST(Layouts, PackedAndInterleavedReadTheValuesWritten) {
+  for (const bool interleaved : {false, true}) {
+    SCOPED_TRACE(interleaved ? "interleaved" : "packed");
+    const LoadedScene loaded = loadGltf(writeQuad(interleaved ? "quad_interleaved" : "quad_packed", interleaved), {});
+    ASSERT_EQ(loaded.scene.meshes.size(), 1u);
+    ASSERT_EQ(loaded.scene.meshes[0].primitives.size(), 1u);
+    const Primitive& p = loaded.scene.meshes[0].primitives[0];
+    EXPECT_EQ(p.positions().values, kQuadPositions);
+    ASSERT_NE(p.find(Attribute::Normal), nullptr);
+    EXPECT_EQ(p.find(Attribute::Normal)->values, kQuadNormals);
+    ASSERT_NE(p.find(Attribute::Texcoord, 0), nullptr);
+    EXPECT_EQ(p.find(Attribute::Texcoord, 0)->values, kQuadUvs);
+    EXPECT_EQ(p.indices, kQuadIndices);
+  }
+}

@@ -169,7 +169,8 @@ std::vector<float> AccessorReader::readFloats(int accessorIndex, const std::vect
     if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && span.stride == elementSize) {
       if (count > 0) std::memcpy(out.data(), span.data, count * elementSize);  // the file's layout is ours
     } else if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-      for (std::size_t i = 0; i < count; ++i) std::memcpy(&out[i * components], span.data + i * span.stride, elementSize);
+      for (std::size_t i = 0; i < count; ++i)
+        std::memcpy(&out[i * components], span.data + i * span.stride, elementSize);
     } else {
       for (std::size_t i = 0; i < count; ++i) {
         const unsigned char* element = span.data + i * span.stride;

@@ -225,22 +225,21 @@ def main(argv):
         bench.f3d_env = dict(bench.env, DISPLAY=display)
         wanted = args.sweeps.split(",")
         sweeps = {}
-        if "triangles" in wanted:
-            sweeps["triangles"] = triangles_sweep(bench, series)
-            names = list(sweeps["triangles"][0][1])
-            table("Time and peak RSS against triangles (512x512)", "triangles", sweeps["triangles"], names)
         middle = series.get(100_000) or next(iter(series.values()))
-        if "size" in wanted:
-            sweeps["size"] = size_sweep(bench, middle)
-            table("Against image size (100k triangles)", "pixels a side", sweeps["size"], ["quatview", "f3d"])
-        if "frames" in wanted:
-            sweeps["frames"] = frames_sweep(bench, middle)
-            table("Against frame count (100k triangles, 512x512; f3d: N processes)", "frames", sweeps["frames"],
-                  ["quatview", "f3d"])
+        titles = {"triangles": ("Time and peak RSS against triangles (512x512)", "triangles"),
+                  "size": ("Against image size (100k triangles)", "pixels a side"),
+                  "frames": ("Against frame count (100k triangles, 512x512; f3d: N processes)", "frames")}
+        runs = {"triangles": lambda: triangles_sweep(bench, series), "size": lambda: size_sweep(bench, middle),
+                "frames": lambda: frames_sweep(bench, middle)}
+        for sweep in ("triangles", "size", "frames"):
+            if sweep not in wanted:
+                continue
+            sweeps[sweep] = runs[sweep]()
+            table(*titles[sweep], sweeps[sweep], list(sweeps[sweep][0][1]))
+            sys.stdout.flush()
+            plot(args.plot, sweeps)  # after every sweep: an interrupted run keeps what it measured
         print("\n- load average at the end: %s" % " ".join("%.2f" % x for x in os.getloadavg()))
-        if sweeps:
-            plot(args.plot, sweeps)
-            print("- plot: %s" % args.plot)
+        print("- plot: %s" % args.plot)
     finally:
         rvf.stop(xvfb)
         shutil.rmtree(work, ignore_errors=True)

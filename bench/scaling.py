@@ -6,7 +6,7 @@ Three sweeps, each point timed side by side (quatview, f3d, quatview, f3d, ... i
              rendered at 512x512; beside it `quatview info` and a bare tinygltf parse of the same file
              (bench/tinygltf_parse.cpp, the loader's reference);
   size       the 100k model at 256, 512, 1024, 2048 and 4096 pixels square;
-  frames     the 100k model as a turntable of 1, 10 and 100 frames at 512x512: one quatview process
+  frames     the 100k model as a turntable of 1, 10 and 100 frames (--frame-counts) at 512x512: one quatview process
              (`--turntable N`) against N f3d processes (f3d has no turntable), their times summed.
 Per point: the median wall time (fork to reap) and the median peak RSS (ru_maxrss from wait4) of
 --runs runs after one warm-up. f3d runs under one Xvfb started before the sweeps, as in
@@ -31,7 +31,6 @@ from render_vs_f3d import BenchError, MIB  # noqa: E402
 REPO = rvf.REPO
 MAKE_MODELS = os.path.join(REPO, "bench", "make_models.py")
 SIZES = [256, 512, 1024, 2048, 4096]
-FRAMES = [1, 10, 100]
 
 
 def parse_args(argv):
@@ -43,6 +42,7 @@ def parse_args(argv):
     p.add_argument("--f3d", default=shutil.which("f3d") or "f3d")
     p.add_argument("--models", help="folder for the generated models (kept; reused when present)")
     p.add_argument("--sweeps", default="triangles,size,frames", help="comma-separated: triangles,size,frames")
+    p.add_argument("--frame-counts", default="1,10,100", help="turntable lengths of the frames sweep")
     p.add_argument("--max-triangles", type=int, default=4_000_000, help="leave out bigger series models")
     p.add_argument("--plot", default=os.path.join(REPO, "docs", "images", "scaling.png"))
     p.add_argument("--keep-images", help="copy each point's last images here")
@@ -149,7 +149,7 @@ def size_sweep(bench, model):
 
 def frames_sweep(bench, model):
     rows = []
-    for frames in FRAMES:
+    for frames in [int(n) for n in bench.args.frame_counts.split(",")]:
         result = bench.points({"quatview": lambda n=frames: bench.quatview_render(model, 512, n),
                                "f3d": lambda n=frames: bench.f3d_render(model, 512, n)})
         bench.check_image(os.path.join(bench.work, "q_%03d.png" % (frames - 1)), "quatview_%dframes" % frames)

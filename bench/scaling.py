@@ -203,7 +203,7 @@ def plot(path, sweeps):
             ax.set_ylabel(unit)
             ax.grid(True, which="both", alpha=0.3)
             ax.legend(fontsize=8)
-    fig.suptitle("quatview and f3d, median of runs, side by side on one machine")
+    fig.suptitle("quatview and f3d side by side (medians)", fontsize=10)
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     fig.savefig(path + ".part.png", dpi=80)

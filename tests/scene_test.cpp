@@ -315,7 +315,7 @@ std::string writeQuad(const std::string& name, bool interleaved) {
       R"("accessors":[)" +
       accessors + R"(],"bufferViews":[)" + views + R"(],"buffers":[{"byteLength":)" + std::to_string(bytes.size()) +
       R"(,"uri":"data:application/octet-stream;base64,)" + base64(bytes) + R"("}]})";
-  const std::string path = kOutput + "/" + name + ".gltf";
+  std::string path = kOutput + "/" + name + ".gltf";
   std::ofstream(path) << json;
   return path;
 }

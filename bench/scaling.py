@@ -24,13 +24,16 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import make_models  # noqa: E402
 import render_vs_f3d as rvf  # noqa: E402  (measure, start_xvfb, stop, machine_lines, foreground_fraction)
 from render_vs_f3d import BenchError, MIB  # noqa: E402
 
 REPO = rvf.REPO
 MAKE_MODELS = os.path.join(REPO, "bench", "make_models.py")
 SIZES = [256, 512, 1024, 2048, 4096]
+# The series bench/make_models.py writes (not imported: numpy would raise this process's RSS, which
+# every child's ru_maxrss includes until its exec).
+SERIES = [("10k", 10_000), ("30k", 30_000), ("100k", 100_000), ("300k", 300_000), ("1m", 1_000_000),
+          ("4m", 4_000_000)]
 
 
 def parse_args(argv):
@@ -104,7 +107,7 @@ def models(args, folder):
     """{triangles: path} of the series, generated into folder unless already there."""
     os.makedirs(folder, exist_ok=True)
     out = {}
-    for name, triangles in make_models.SERIES:
+    for name, triangles in SERIES:
         if triangles > args.max_triangles:
             continue
         path = os.path.join(folder, "series_%s.glb" % name)
@@ -182,6 +185,17 @@ def table(title, first, rows, names):
 
 
 def plot(path, sweeps):
+    """Draws in a forked child: matplotlib in this process would raise the RSS the next children report."""
+    pid = os.fork()
+    if pid == 0:
+        try:
+            draw(path, sweeps)
+        finally:
+            os._exit(0)
+    os.waitpid(pid, 0)
+
+
+def draw(path, sweeps):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -221,6 +235,8 @@ def main(argv):
         bench = Bench(args, work)
         series = models(args, args.models or os.path.join(work, "models"))
         print("\n".join("- " + line for line in rvf.machine_lines()))
+        print("- harness floor (peak RSS `/bin/true` reports, inherited from this process): %.1f MiB"
+              % (bench.time(["/bin/true"])[1] / MIB))
         xvfb, display = rvf.start_xvfb(bench.log, screen="4160x4160x24")
         bench.f3d_env = dict(bench.env, DISPLAY=display)
         wanted = args.sweeps.split(",")

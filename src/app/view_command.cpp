@@ -30,6 +30,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The window while the pointer moves the view (a drag, a pan, a scroll zoom): each frame is a draft,
+// FrameQuality::Draft at 1/kDraftDivisor of the window's width and height, scaled up onto it (bilinear),
+// without the HUD's pixel self-check. The full frame (`render`'s pixels) follows once no input has come
+// for kSettleDelay after a draft (and at once on any input that does not move the view: a release, a
+// key, a screenshot): with a draft's and the full frame's own time, within 100 ms of the pointer
+// stopping on a machine that draws the full frame in 40 ms.
+constexpr int kDraftDivisor = 2;
+constexpr auto kSettleDelay = std::chrono::milliseconds(50);
+
 std::string modelName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 // The first free quatview_screenshot_NNNN.png in the working folder.
@@ -41,10 +50,13 @@ std::string nextScreenshotPath() {
   }
 }
 
-// Frame times of the frames drawn, in milliseconds.
+// Frame times of the frames drawn, in milliseconds, and how many of them were drafts.
 class FrameTimes {
  public:
-  void add(double ms) { all_.push_back(ms); }
+  void add(double ms, bool draft) {
+    all_.push_back(ms);
+    if (draft) drafts_.push_back(ms);
+  }
   double recentMean() const {  // over the last 60 frames, for the HUD
     const std::size_t n = std::min<std::size_t>(all_.size(), 60);
     return n ? std::accumulate(all_.end() - static_cast<std::ptrdiff_t>(n), all_.end(), 0.0) / static_cast<double>(n)
@@ -54,17 +66,26 @@ class FrameTimes {
     if (all_.empty()) return "frames: 0";
     std::vector<double> sorted = all_;
     std::sort(sorted.begin(), sorted.end());
-    const double mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(sorted.size());
     const std::size_t p99 =
         std::min(sorted.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size())));
     char text[160];
     std::snprintf(text, sizeof text, "frames: %zu, mean frame time: %.3f ms, 99th percentile: %.3f ms, max: %.3f ms",
-                  sorted.size(), mean, sorted[p99], sorted.back());
+                  sorted.size(), mean(sorted), sorted[p99], sorted.back());
+    return text;
+  }
+  // "draft frames: 240 (1/2 size, 1 sample), mean 12.300 ms": the drafts among all frames.
+  std::string draftSummary() const {
+    char text[160];
+    std::snprintf(text, sizeof text, "draft frames: %zu (1/%d size, 1 sample), mean %.3f ms", drafts_.size(),
+                  kDraftDivisor, mean(drafts_));
     return text;
   }
 
  private:
-  std::vector<double> all_;
+  static double mean(const std::vector<double>& ms) {
+    return ms.empty() ? 0 : std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+  }
+  std::vector<double> all_, drafts_;
 };
 
 // The HUD's self-check: a small coordinates pass, and Horn's method on its pixels, whenever the
@@ -127,14 +148,21 @@ int startAnimation(const std::string& path, const Scene& scene, const std::strin
   return scene.animations.empty() ? -1 : 0;
 }
 
+// What the window shows, which tells an event source whether (and how long) to wait for input.
+enum class Shown {
+  Current,  // the picture is up to date: wait for input
+  Stale,    // a frame is due (a change, a refresh, an animation): gather input without waiting
+  Draft,    // a draft (the pointer was moving the view): the full frame is due once the pointer stops
+};
+
 // Where the loop's events come from: the window (live input) or a recording (a replay). The loop is
-// the same for both; only a source knows whether to wait, and when a replay is over.
+// the same for both; only a source knows whether to wait, when the pointer stopped, and when a replay
+// is over.
 class EventSource {
  public:
   virtual ~EventSource() = default;
-  // The events to handle before the next frame. `busy`: a frame will be drawn anyway, so live input is
-  // polled instead of waited for.
-  virtual std::vector<InputEvent> next(bool busy) = 0;
+  // The events to handle before the next frame; none after a draft means the pointer stopped.
+  virtual std::vector<InputEvent> next(Shown shown) = 0;
   // Live input: the HUD may take the mouse and keyboard, and any event redraws (the HUD reacts to hover).
   virtual bool live() const = 0;
   // A replay whose last event has been handed out.
@@ -144,12 +172,13 @@ class EventSource {
 class LiveInput : public EventSource {
  public:
   LiveInput(WindowHost& window, const ViewerController& viewer) : window_(window), viewer_(viewer) {}
-  std::vector<InputEvent> next(bool busy) override {
-    // Idle, or minimised (nothing can be drawn): no CPU until something happens.
-    if (busy && !window_.iconified())
-      window_.pollEvents();
+  std::vector<InputEvent> next(Shown shown) override {
+    if (window_.iconified() || shown == Shown::Current)
+      window_.waitEvents();  // idle, or minimised (nothing can be drawn): no CPU until something happens
+    else if (shown == Shown::Draft)
+      window_.waitEvents(std::chrono::duration<double>(kSettleDelay).count());  // no event: the pointer stopped
     else
-      window_.waitEvents();
+      window_.pollEvents();
     std::vector<InputEvent> events = window_.takeEvents();
     const auto now = Clock::now();
     if (viewer_.animating() && lastFrameStart_) {
@@ -174,18 +203,20 @@ class LiveInput : public EventSource {
 
 // Recorded input replaces live input: each call hands out the events of the next recorded frame that
 // has any (frames in which nothing happened would draw the same picture again, so they are skipped: a
-// replay takes time in proportion to its events, whatever its frame numbers).
+// replay takes time in proportion to its events, whatever its frame numbers). After a draft, a frame
+// without events is not skipped: there the session drew the full frame, and so does the replay.
 class ReplayInput : public EventSource {
  public:
   ReplayInput(WindowHost& window, const InputRecording& recording) : window_(window), recording_(recording) {}
-  std::vector<InputEvent> next(bool /*busy*/) override {
+  std::vector<InputEvent> next(Shown shown) override {
     window_.pollEvents();
     window_.takeEvents();  // live input is ignored while the replay runs (closing the window still works)
     std::vector<InputEvent> events;
     const std::vector<InputEvent>& all = recording_.events;
+    if (shown == Shown::Draft && (ended() || all[next_].frame > lastFrame_ + 1)) return events;
     if (next_ < all.size()) {
-      const std::uint64_t frame = all[next_].frame;
-      while (next_ < all.size() && all[next_].frame == frame) {
+      lastFrame_ = all[next_].frame;
+      while (next_ < all.size() && all[next_].frame == lastFrame_) {
         const InputEvent& e = all[next_++];
         if (e.type == InputType::Resize) window_.setWindowSize(e.width, e.height);
         events.push_back(e);
@@ -200,6 +231,7 @@ class ReplayInput : public EventSource {
   WindowHost& window_;
   const InputRecording& recording_;
   std::size_t next_ = 0;
+  std::uint64_t lastFrame_ = 0;  // of the events handed out last
 };
 
 // Runs `write` (an output the user asked for from the window); a failure is shown, never ends the viewer.
@@ -213,6 +245,173 @@ void writeFromWindow(Write write, std::string& shownError) {
   }
 }
 
+// One `view` session: the model, the window, the renderer and the viewer, and what the loop does with
+// them each frame.
+class ViewSession {
+ public:
+  ViewSession(const ViewOptions& options, LoadedScene loaded, std::string modelPath,
+              std::shared_ptr<const PrefilteredEnvironment> environment, int width, int height)
+      : options_(options),
+        loaded_(std::move(loaded)),
+        modelPath_(std::move(modelPath)),
+        window_(width, height, "quatview - " + modelName(modelPath_), /*vsync=*/!options.benchmark),
+        renderer_(window_.loader()),
+        hud_(window_.handle()),
+        viewer_(options.view, window_.windowSize().x, window_.windowSize().y),
+        recording_{window_.windowSize().x, window_.windowSize().y, {}} {
+    renderer_.setEnvironment(environment);
+    renderer_.setScene(loaded_.scene);
+    info_.showStats = options.hud;
+    info_.environmentLoaded = environment != nullptr;
+  }
+
+  WindowHost& window() { return window_; }
+  ViewerController& viewer() { return viewer_; }
+  const Scene& scene() const { return loaded_.scene; }
+  std::uint64_t frames() const { return frame_; }
+  const InputRecording& recording() const { return recording_; }
+  const FrameTimes& frameTimes() const { return frameTimes_; }
+  Renderer& renderer() { return renderer_; }
+
+  // Hands the events to the viewer (after what the HUD did last frame, when live) and records them;
+  // true when one of them moved the view by the pointer. `shown` becomes Stale when one changed it.
+  bool handle(std::vector<InputEvent> events, bool live, Shown& shown) {
+    // A replay has the HUD's events in its recording: live ones (the pointer over a replay) are dropped.
+    if (live) events.insert(events.begin(), hudEvents_.begin(), hudEvents_.end());
+    hudEvents_.clear();
+    bool moved = false;
+    for (InputEvent& e : events) {
+      e.frame = frame_;
+      if (!options_.record.empty()) recording_.events.push_back(e);
+      const bool hudInput = live && e.type != InputType::Control && e.type != InputType::Tick;
+      if (viewer_.handle(e, hudInput && hud_.wantsMouse(), hudInput && hud_.wantsKeyboard()) || live)
+        shown = Shown::Stale;
+      moved = moved || viewer_.movedByPointer();
+    }
+    return moved;
+  }
+
+  // What the viewer asked for beyond the picture: dropped files, another scene, saving the keyframes
+  // (each sets `shown` to Stale). False when it asked to quit.
+  bool serveRequests(Shown& shown) {
+    for (const std::string& path : viewer_.takeDroppedPaths()) {
+      LoadOptions load = options_.load;
+      load.scene.clear();  // --scene names a scene of the model given, not of a dropped file
+      reload(path, load, 0);
+      shown = Shown::Stale;
+    }
+    if (const std::optional<int> scene = viewer_.takeSceneRequest()) {
+      LoadOptions load = options_.load;
+      load.scene = std::to_string(*scene);
+      reload(modelPath_, load, viewer_.animation().index);
+      shown = Shown::Stale;
+    }
+    if (viewer_.takeSaveKeyframesRequest()) {
+      saveKeyframes();
+      shown = Shown::Stale;
+    }
+    return !viewer_.takeQuitRequest();
+  }
+
+  // Draws, presents and times one frame; what is then shown.
+  Shown draw(FrameQuality quality) {
+    const auto start = Clock::now();
+    const glm::ivec2 framebuffer = window_.framebufferSize();
+    const bool draft = quality == FrameQuality::Draft;
+    poseSync_.apply(renderer_, loaded_.scene, viewer_.animation());
+    if (draft)
+      renderer_.render(viewer_.view(), std::max(1, framebuffer.x / kDraftDivisor),
+                       std::max(1, framebuffer.y / kDraftDivisor), quality);
+    else
+      renderer_.render(viewer_.view(), framebuffer.x, framebuffer.y);
+    renderer_.present(framebuffer.x, framebuffer.y);
+    info_.modelName = modelName(modelPath_);
+    info_.triangles = loaded_.scene.drawnTriangleCount();
+    info_.frameMilliseconds = frameTimes_.recentMean();
+    info_.constraintAxis = viewer_.constraintAxis();
+    info_.error = shownError_;
+    // Horn's check assumes the model is rigid, as at the rest pose; a posed model is not measured.
+    info_.selfCheckPaused = viewer_.animation().index >= 0;
+    if (options_.hud && !options_.benchmark && !info_.selfCheckPaused && !draft)
+      measureOrientation(renderer_, loaded_.scene, viewer_.view(), info_);
+    info_.showHelp = viewer_.helpVisible();
+    info_.track = &viewer_.track();
+    info_.playTime = viewer_.playTime();
+    info_.playing = viewer_.playing();
+    info_.scene = &loaded_.scene;
+    info_.animation = &viewer_.animation();
+    info_.view = &viewer_.view();
+    hudEvents_ = hud_.draw(info_, viewer_.view().orientation).events;
+    window_.swapBuffers();
+    frameTimes_.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), draft);
+    ++frame_;
+    if (!hudEvents_.empty()) return Shown::Stale;
+    return draft ? Shown::Draft : Shown::Current;
+  }
+
+  void writeScreenshot() {  // S: the last frame, always a full one
+    writeFromWindow(
+        [&] {
+          const std::string path = nextScreenshotPath();
+          writeImageOrThrow(path, renderer_.readPixels());
+          std::cout << "screenshot: " << path << std::endl;
+        },
+        shownError_);
+  }
+
+ private:
+  // Opens `path` in place of the current model (a dropped file, another scene); a failure is shown and
+  // the current model stays (a FIFO or device is refused unopened).
+  void reload(const std::string& path, const LoadOptions& load, int startWith) {
+    try {
+      LoadedScene next = loadModelWithWarnings(path, load);
+      loaded_ = std::move(next);
+      renderer_.setScene(loaded_.scene);
+      poseSync_.reset();
+      modelPath_ = path;
+      // The framing camera: a file camera's node may not be in the scene now shown.
+      viewer_.openModel(loaded_.scene, startWith < static_cast<int>(loaded_.scene.animations.size()) ? startWith : -1);
+      viewer_.resetFraming();
+      info_.recovered.reset();  // measure the new model
+      window_.setTitle("quatview - " + modelName(modelPath_));
+      shownError_.clear();
+    } catch (const std::exception& e) {
+      shownError_ = e.what();
+      std::cerr << messageLine("quatview: error: ", shownError_) << "\n";
+    }
+  }
+
+  // Ctrl+S writes the track back where it came from (a new file when --keyframes names none yet).
+  void saveKeyframes() {
+    if (viewer_.track().empty()) {
+      std::cerr << "quatview: warning: no keyframes to save (K adds one)\n";
+      return;
+    }
+    const std::string path = options_.keyframes.empty() ? "quatview_keyframes.json" : options_.keyframes;
+    writeFromWindow(
+        [&] {
+          writeKeyframes(path, viewer_.track());  // atomic: a failure keeps the previous file
+          std::cout << "keyframes: " << path << std::endl;
+        },
+        shownError_);
+  }
+
+  const ViewOptions& options_;
+  LoadedScene loaded_;
+  std::string modelPath_;
+  WindowHost window_;
+  Renderer renderer_;
+  Hud hud_;
+  ViewerController viewer_;
+  PoseSync poseSync_;
+  InputRecording recording_;
+  std::uint64_t frame_ = 0;
+  std::string shownError_;  // the last failed load or write, in the HUD until the next success
+  FrameTimes frameTimes_;
+  HudInfo info_;
+  std::vector<InputEvent> hudEvents_;  // what the HUD did last frame: handled (and recorded) before new input
+};
+
 }  // namespace
 
 int runView(const ViewOptions& options) {
@@ -225,9 +424,7 @@ int runView(const ViewOptions& options) {
   const int camera = options.motion.camera.empty() ? -1
                                                    : resolveSelector(modelPath, "--camera", options.motion.camera,
                                                                      namesOf(loaded.scene.cameras), "camera");
-  const std::shared_ptr<const PrefilteredEnvironment> environment = loadEnvironment(options.light.environment);
-  // Ctrl+S writes the track back where it came from (a new file when --keyframes names none yet).
-  const std::string keyframesPath = options.keyframes.empty() ? "quatview_keyframes.json" : options.keyframes;
+  std::shared_ptr<const PrefilteredEnvironment> environment = loadEnvironment(options.light.environment);
   std::optional<KeyframeTrack> startTrack;
   if (!options.keyframes.empty() && std::filesystem::exists(options.keyframes)) {
     std::vector<std::string> warnings;
@@ -235,153 +432,49 @@ int runView(const ViewOptions& options) {
     for (const std::string& w : warnings) printWarning(options.keyframes, w);
   }
 
-  const int width = replay ? replay->width : options.width;
-  const int height = replay ? replay->height : options.height;
-  WindowHost window(width, height, "quatview - " + modelName(modelPath), /*vsync=*/!options.benchmark);
-  Renderer renderer(window.loader());
-  renderer.setEnvironment(environment);
-  renderer.setScene(loaded.scene);
-  PoseSync poseSync;
-  Hud hud(window.handle());
-
-  const glm::ivec2 windowSize = window.windowSize();
-  ViewerController viewer(options.view, windowSize.x, windowSize.y);
-  viewer.openModel(loaded.scene, animation, camera);
+  ViewSession session(options, std::move(loaded), modelPath, std::move(environment),
+                      replay ? replay->width : options.width, replay ? replay->height : options.height);
+  WindowHost& window = session.window();
+  ViewerController& viewer = session.viewer();
+  viewer.openModel(session.scene(), animation, camera);
   if (startTrack) viewer.setTrack(std::move(*startTrack));
   std::unique_ptr<EventSource> source;
   if (replay)
     source = std::make_unique<ReplayInput>(window, *replay);
   else
     source = std::make_unique<LiveInput>(window, viewer);
-  InputRecording recording{windowSize.x, windowSize.y, {}};
-  std::uint64_t frame = 0;
-  bool redraw = true;
-  std::string shownError;  // the last failed load or write, in the HUD until the next success
-  FrameTimes frameTimes;
-  HudInfo info;
-  info.showStats = options.hud;
-  info.environmentLoaded = environment != nullptr;
-  std::vector<InputEvent> hudEvents;  // what the HUD did last frame: handled (and recorded) before new input
 
-  // Opens `path` in place of the current model (a dropped file, another scene); a failure is shown and
-  // the current model stays (a FIFO or device is refused unopened).
-  const auto reload = [&](const std::string& path, const LoadOptions& load, int startWith) {
-    try {
-      LoadedScene next = loadModelWithWarnings(path, load);
-      loaded = std::move(next);
-      renderer.setScene(loaded.scene);
-      poseSync.reset();
-      modelPath = path;
-      // The framing camera: a file camera's node may not be in the scene now shown.
-      viewer.openModel(loaded.scene, startWith < static_cast<int>(loaded.scene.animations.size()) ? startWith : -1);
-      viewer.resetFraming();
-      info.recovered.reset();  // measure the new model
-      window.setTitle("quatview - " + modelName(modelPath));
-      shownError.clear();
-    } catch (const std::exception& e) {
-      shownError = e.what();
-      std::cerr << messageLine("quatview: error: ", shownError) << "\n";
-    }
-    redraw = true;
-  };
-
+  Shown shown = Shown::Stale;  // the first frame is due
   while (!window.shouldClose()) {
-    std::vector<InputEvent> events = source->next(redraw || viewer.animating());
-    if (window.takeRefreshRequest()) redraw = true;
-    const bool live = source->live();
-    // A replay has the HUD's events in its recording: live ones (the pointer over a replay) are dropped.
-    if (live) events.insert(events.begin(), hudEvents.begin(), hudEvents.end());
-    hudEvents.clear();
-    for (InputEvent& e : events) {
-      e.frame = frame;
-      if (!options.record.empty()) recording.events.push_back(e);
-      const bool hudInput = e.type != InputType::Control && e.type != InputType::Tick;
-      const bool changed =
-          viewer.handle(e, live && hudInput && hud.wantsMouse(), live && hudInput && hud.wantsKeyboard());
-      redraw = redraw || changed || live;
-    }
-    for (const std::string& path : viewer.takeDroppedPaths()) {
-      LoadOptions load = options.load;
-      load.scene.clear();  // --scene names a scene of the model given, not of a dropped file
-      reload(path, load, 0);
-    }
-    if (const std::optional<int> scene = viewer.takeSceneRequest()) {
-      LoadOptions load = options.load;
-      load.scene = std::to_string(*scene);
-      reload(modelPath, load, viewer.animation().index);
-    }
-    if (viewer.takeSaveKeyframesRequest()) {
-      if (viewer.track().empty()) {
-        std::cerr << "quatview: warning: no keyframes to save (K adds one)\n";
-      } else {
-        writeFromWindow(
-            [&] {
-              writeKeyframes(keyframesPath, viewer.track());  // atomic: a failure keeps the previous file
-              std::cout << "keyframes: " << keyframesPath << std::endl;
-            },
-            shownError);
-      }
-      redraw = true;
-    }
-    if (viewer.takeQuitRequest()) break;
-
-    // A replay draws every frame it replays, minimised or not.
-    if (!live || (redraw && !window.iconified())) {
-      const auto start = Clock::now();
-      const glm::ivec2 framebuffer = window.framebufferSize();
-      poseSync.apply(renderer, loaded.scene, viewer.animation());
-      renderer.render(viewer.view(), framebuffer.x, framebuffer.y);
-      renderer.present(framebuffer.x, framebuffer.y);
-      info.modelName = modelName(modelPath);
-      info.triangles = loaded.scene.drawnTriangleCount();
-      info.frameMilliseconds = frameTimes.recentMean();
-      info.constraintAxis = viewer.constraintAxis();
-      info.error = shownError;
-      // Horn's check assumes the model is rigid, as at the rest pose; a posed model is not measured.
-      info.selfCheckPaused = viewer.animation().index >= 0;
-      if (options.hud && !options.benchmark && !info.selfCheckPaused)
-        measureOrientation(renderer, loaded.scene, viewer.view(), info);
-      info.showHelp = viewer.helpVisible();
-      info.track = &viewer.track();
-      info.playTime = viewer.playTime();
-      info.playing = viewer.playing();
-      info.scene = &loaded.scene;
-      info.animation = &viewer.animation();
-      info.view = &viewer.view();
-      hudEvents = hud.draw(info, viewer.view().orientation).events;
-      redraw = !hudEvents.empty();
-      window.swapBuffers();
-      frameTimes.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-      ++frame;
-    }
-    if (viewer.takeScreenshotRequest()) {
-      writeFromWindow(
-          [&] {
-            const std::string path = nextScreenshotPath();
-            writeImageOrThrow(path, renderer.readPixels());
-            std::cout << "screenshot: " << path << std::endl;
-          },
-          shownError);
-    }
-    if (source->ended()) {  // the frame of the replay's last event is drawn
+    const std::vector<InputEvent> events = source->next(viewer.animating() ? Shown::Stale : shown);
+    if (window.takeRefreshRequest() && shown == Shown::Current) shown = Shown::Stale;
+    const bool moved = session.handle(events, source->live(), shown);
+    if (!session.serveRequests(shown)) break;
+    // A replay draws every frame it replays, minimised or not; a screenshot is always of a full frame.
+    if (!source->live() || (shown != Shown::Current && !window.iconified()))
+      shown = session.draw(moved && !viewer.screenshotRequested() ? FrameQuality::Draft : FrameQuality::Full);
+    if (viewer.takeScreenshotRequest()) session.writeScreenshot();
+    if (source->ended() && shown != Shown::Draft) {  // the replay's last frame is drawn, and full
       if (options.benchmark || !options.screenshot.empty()) break;
       source = std::make_unique<LiveInput>(window, viewer);
     }
-    if (!replay && !options.screenshot.empty() && frame > 0) break;  // one frame, saved below
+    if (!replay && !options.screenshot.empty() && session.frames() > 0) break;  // one frame, saved below
   }
 
   if (!options.screenshot.empty()) {
-    writeImageOrThrow(options.screenshot, renderer.readPixels());
+    writeImageOrThrow(options.screenshot, session.renderer().readPixels());
     std::cout << "screenshot: " << options.screenshot << "\n";
   }
-  if (options.benchmark) std::cout << frameTimes.summary() << "\n";
-  if (!options.record.empty()) writeRecording(options.record, recording, frame);
+  if (options.benchmark)
+    std::cout << session.frameTimes().summary() << "\n" << session.frameTimes().draftSummary() << "\n";
+  if (!options.record.empty()) writeRecording(options.record, session.recording(), session.frames());
   std::cout << "orientation: " << formatWxyz(viewer.view().orientation) << "\n";
-  if (viewer.animation().index >= 0) {
+  const FileAnimation& played = viewer.animation();
+  if (played.index >= 0) {
     // The time in full (17 digits: `quatview render --animation N --time T` poses the same).
     char line[96];
-    std::snprintf(line, sizeof line, "animation: %d, time: %.17g s, %s", viewer.animation().index,
-                  viewer.animation().time, viewer.animation().playing ? "playing" : "paused");
+    std::snprintf(line, sizeof line, "animation: %d, time: %.17g s, %s", played.index, played.time,
+                  played.playing ? "playing" : "paused");
     std::cout << line << "\n";
   }
   return kExitOk;

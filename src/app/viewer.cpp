@@ -199,11 +199,13 @@ void ViewerController::restartDragIfConstraintChanged() {
 }
 
 bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudWantsKeyboard) {
+  movedByPointer_ = false;
   switch (e.type) {
     case InputType::CursorMove: {
       cursor_ = {e.x, e.y};
       if (arcball_.dragging()) {
         view_.orientation = arcball_.dragTo(glm::vec2(cursor_));
+        movedByPointer_ = true;
         return true;
       }
       if (panning_) {
@@ -211,6 +213,7 @@ bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudW
         const double scale = 2.0 * kFramingMargin / std::min(width_, height_) / view_.zoom;
         const glm::dvec2 delta = cursor_ - panStart_;
         view_.pan = panAtStart_ + glm::vec2(static_cast<float>(-delta.x * scale), static_cast<float>(delta.y * scale));
+        movedByPointer_ = true;
         return true;
       }
       return false;
@@ -259,6 +262,7 @@ bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudW
     case InputType::Scroll: {
       if (hudWantsMouse || e.y == 0) return false;
       view_.zoom = std::clamp(view_.zoom * std::pow(kZoomStep, static_cast<float>(e.y)), kMinZoom, kMaxZoom);
+      movedByPointer_ = true;
       return true;
     }
     case InputType::Resize: {

@@ -84,6 +84,9 @@ class ViewerController {
   void setOrientation(const glm::quat& orientation);  // unit; e.g. a --keyframes track's first key
   void resetFraming();                                // zoom 1, no pan (F, and after loading a model)
   bool dragging() const { return arcball_.dragging(); }
+  // The last handle() moved the view by the pointer: a step of a drag, a pan or a scroll zoom (the
+  // window draws such frames as drafts while the pointer keeps moving).
+  bool movedByPointer() const { return movedByPointer_; }
   glm::vec3 constraintAxis() const { return arcball_.constraintAxis(); }
   bool helpVisible() const { return helpVisible_; }
 
@@ -97,6 +100,7 @@ class ViewerController {
 
   // One-shot requests the loop acts on.
   bool takeQuitRequest() { return std::exchange(quit_, false); }
+  bool screenshotRequested() const { return screenshot_; }
   bool takeScreenshotRequest() { return std::exchange(screenshot_, false); }
   std::vector<std::string> takeDroppedPaths() { return std::exchange(dropped_, {}); }
   std::optional<int> takeSceneRequest() { return std::exchange(sceneRequest_, std::nullopt); }  // G, the HUD
@@ -120,6 +124,7 @@ class ViewerController {
   int width_, height_;
   glm::dvec2 cursor_{0.0};
   bool panning_ = false;
+  bool movedByPointer_ = false;
   glm::dvec2 panStart_{0.0};
   glm::vec2 panAtStart_{0.0f};
   bool keyX_ = false, keyY_ = false, keyZ_ = false, shift_ = false;

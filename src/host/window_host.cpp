@@ -130,6 +130,7 @@ WindowHost::~WindowHost() {
 
 GlLoader WindowHost::loader() const { return &glfwProc; }
 void WindowHost::waitEvents() { glfwWaitEvents(); }
+void WindowHost::waitEvents(double timeoutSeconds) { glfwWaitEventsTimeout(timeoutSeconds); }
 void WindowHost::pollEvents() { glfwPollEvents(); }
 
 std::vector<InputEvent> WindowHost::takeEvents() {

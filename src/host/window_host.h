@@ -24,11 +24,12 @@ class WindowHost {
   WindowHost(const WindowHost&) = delete;
   WindowHost& operator=(const WindowHost&) = delete;
 
-  GlLoader loader() const;               // glfwGetProcAddress
-  void waitEvents();                     // sleeps until an event arrives (no CPU while idle)
-  void pollEvents();                     // gathers pending events without waiting
-  std::vector<InputEvent> takeEvents();  // what the callbacks gathered since the last call, in order
-  bool takeRefreshRequest();             // the window was exposed or restored: draw it again
+  GlLoader loader() const;                 // glfwGetProcAddress
+  void waitEvents();                       // sleeps until an event arrives (no CPU while idle)
+  void waitEvents(double timeoutSeconds);  // ... or until the timeout passes
+  void pollEvents();                       // gathers pending events without waiting
+  std::vector<InputEvent> takeEvents();    // what the callbacks gathered since the last call, in order
+  bool takeRefreshRequest();               // the window was exposed or restored: draw it again
   bool shouldClose() const;
   void requestClose();
   void swapBuffers();

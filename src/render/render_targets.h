@@ -14,7 +14,7 @@ class Framebuffers {
  public:
   ~Framebuffers() { release(); }
   void ensure(int width, int height, GLint samples) {
-    if (width == width_ && height == height_) return;
+    if (width == width_ && height == height_ && samples == samples_) return;
     release();
     width_ = width;
     height_ = height;
@@ -41,6 +41,7 @@ class Framebuffers {
   GLuint resolved() const { return framebuffers_[1]; }
   int width() const { return width_; }
   int height() const { return height_; }
+  GLint samples() const { return samples_; }  // as asked: 0 single-sampled
 
  private:
   static void check(const char* which) {

@@ -70,7 +70,9 @@ struct Renderer::Impl {
   std::optional<Framing> framing;  // replaces the scene's rest framing
   std::shared_ptr<const PrefilteredEnvironment> environment;
   EnvironmentTextures environmentTextures;
-  Framebuffers framebuffers;
+  Framebuffers framebuffers;                  // FrameQuality::Full
+  Framebuffers draft;                         // FrameQuality::Draft: single-sampled
+  const Framebuffers* shown = &framebuffers;  // the last frame drawn
   MeasureTargets measure;
   GLint samples = 1;
   RenderLimits limits;
@@ -311,10 +313,13 @@ void Renderer::Impl::drawScene(const ViewSettings& view, int width, int height, 
   stats.compileMilliseconds = variants.stats().milliseconds;
 }
 
-void Renderer::render(const ViewSettings& view, int width, int height) {
+void Renderer::render(const ViewSettings& view, int width, int height, FrameQuality quality) {
   Impl& d = *impl_;
-  d.framebuffers.ensure(width, height, d.samples);
-  glBindFramebuffer(GL_FRAMEBUFFER, d.framebuffers.draw());
+  // Samples 0, not 1: Mesa takes a request for 1 sample as multisampled (the smallest count it has, 4).
+  Framebuffers& target = quality == FrameQuality::Full ? d.framebuffers : d.draft;
+  target.ensure(width, height, quality == FrameQuality::Full ? d.samples : 0);
+  d.shown = &target;
+  glBindFramebuffer(GL_FRAMEBUFFER, target.draw());
   // Coordinates keep the background transparent, so coverage is the alpha channel.
   if (view.shading == Shading::Coordinates)
     glClearColor(0, 0, 0, 0);
@@ -354,10 +359,10 @@ MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int 
 
 void Renderer::Impl::resolve() {
   if (resolved) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers.draw());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers.resolved());
-  glBlitFramebuffer(0, 0, framebuffers.width(), framebuffers.height(), 0, 0, framebuffers.width(),
-                    framebuffers.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, shown->draw());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, shown->resolved());
+  glBlitFramebuffer(0, 0, shown->width(), shown->height(), 0, 0, shown->width(), shown->height(), GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   resolved = true;
 }
@@ -374,7 +379,7 @@ std::uint64_t frameBytes(int width, int height, bool lit, bool measuring, int sa
 
 Image Renderer::readPixels() {
   impl_->resolve();
-  const Framebuffers& f = impl_->framebuffers;
+  const Framebuffers& f = *impl_->shown;
   Image image(f.width(), f.height());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -386,13 +391,15 @@ Image Renderer::readPixels() {
 
 void Renderer::present(int framebufferWidth, int framebufferHeight) const {
   Impl& d = *impl_;
-  const Framebuffers& f = d.framebuffers;
+  const Framebuffers& f = *d.shown;
   const bool sameSize = f.width() == framebufferWidth && f.height() == framebufferHeight;
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  if (sameSize && !d.resolved) {
-    // One full-screen pass instead of two: resolve the samples straight onto the window.
+  if (!d.resolved && (sameSize || f.samples() <= 1)) {
+    // One full-screen pass instead of two: resolve the samples straight onto the window, or scale a
+    // single-sampled frame (a draft) straight up onto it.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, f.draw());
-    glBlitFramebuffer(0, 0, f.width(), f.height(), 0, 0, f.width(), f.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, f.width(), f.height(), 0, 0, framebufferWidth, framebufferHeight, GL_COLOR_BUFFER_BIT,
+                      sameSize ? GL_NEAREST : GL_LINEAR);
     if (glGetError() == GL_NO_ERROR) {
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       return;

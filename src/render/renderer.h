@@ -29,6 +29,11 @@ struct MeasuredFrame {
 // Samples per pixel the renderer asks for (fewer if the implementation has fewer).
 inline constexpr int kWantedSamples = 4;
 
+// What a frame costs. Full is what `render` draws: kWantedSamples per pixel. Draft is one sample per
+// pixel, for a window while the pointer moves the view (the window draws it smaller and scales it up);
+// it has its own framebuffers, so going back and forth between the two allocates nothing.
+enum class FrameQuality { Full, Draft };
+
 // Budget of one frame's memory (bytes), checked before any framebuffer is allocated; `--max-frame-bytes`
 // raises it. 1 GiB is a 4096x4096 lit render at 4x MSAA (640 MiB) or measuring pass (896 MiB), and
 // 16384x1638 lit at 4x MSAA.
@@ -75,15 +80,15 @@ class Renderer {
   // no lights of its own). Uploaded once; kept alive by the renderer.
   void setEnvironment(std::shared_ptr<const PrefilteredEnvironment> environment);
   // Draws the scene into the offscreen framebuffer of width x height pixels (> 0) and resolves it.
-  void render(const ViewSettings& view, int width, int height);
+  void render(const ViewSettings& view, int width, int height, FrameQuality quality = FrameQuality::Full);
   // Draws the Coordinates mode and the linear depth, single-sampled in float, and reads both back.
   MeasuredFrame renderMeasured(const ViewSettings& view, int width, int height);
   // The last frame, resolved first if it was not yet, as RGBA8, top row first.
   Image readPixels();
   // What this context can draw (queried once, when the renderer is made).
   const RenderLimits& limits() const;
-  // Copies the last resolved frame onto the context's default framebuffer (a window), scaled to fit
-  // framebufferWidth x framebufferHeight pixels.
+  // Copies the last frame onto the context's default framebuffer (a window), scaled to fit
+  // framebufferWidth x framebufferHeight pixels (bilinear when the sizes differ).
   void present(int framebufferWidth, int framebufferHeight) const;
   // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits), 4x MSAA"
   std::string description() const;

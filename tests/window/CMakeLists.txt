@@ -84,3 +84,5 @@ quatview_window_test(hud_animation)
 set_tests_properties(window.hud_animation PROPERTIES RUN_SERIAL TRUE)  # clicks the HUD: alone, as above
 # It types into the HUD with xdotool: alone, so no other test's load delays the keystrokes.
 set_tests_properties(window.hud_overlong_number PROPERTIES RUN_SERIAL TRUE)
+# The window while the pointer moves the view (issue 11): drafts, then the full frame.
+quatview_window_test(drag_draft)

@@ -908,6 +908,108 @@ def case_replay_many_keys(s):
     log("ok: the replay added 4,000 keys and Ctrl+S saved them all")
 
 
+def waiting_for_input(pid):
+    """How quatview's main thread waits for input (x86-64 /proc/PID/syscall): "forever" in poll() with
+    no timeout (glfwWaitEvents), "timed" in ppoll() (glfwWaitEventsTimeout: a draft is shown), or None
+    (drawing, or a wait stopped and continued, which shows as restart_syscall)."""
+    try:
+        fields = Path(f"/proc/{pid}/syscall").read_text().split()
+    except OSError:
+        return None
+    if len(fields) < 4 or int(fields[2], 16) < 2:
+        return None
+    if fields[0] == "7" and int(fields[3], 16) & 0xFFFFFFFF == 0xFFFFFFFF:
+        return "forever"
+    return "timed" if fields[0] == "271" else None
+
+
+BENCHMARK_LINE = re.compile(r"frames: (\d+), mean frame time: [\d.]+ ms, 99th percentile: [\d.]+ ms, max: [\d.]+ ms")
+DRAFT_LINE = re.compile(r"draft frames: (\d+) \(1/2 size, 1 sample\), mean [\d.]+ ms")
+
+
+def drag_recording(path, moves, pause_after=None):
+    """A left drag at 512x512 from (320, 170) towards (200, 360): press at frame 0, one move a frame,
+    no release (the button is still held at the end). `pause_after=i`: no event in the frame after
+    move i (the live session drew the full frame there: the pointer had stopped)."""
+    events = [{"frame": 0, "type": "cursor", "x": 320, "y": 170},
+              {"frame": 0, "type": "button", "x": 320, "y": 170, "button": 0, "action": 1, "mods": 0}]
+    frame = 0
+    for i, (x, y) in enumerate(line((320, 170), (200, 360), moves)[1:], start=1):
+        frame += 2 if pause_after is not None and i == pause_after + 1 else 1
+        events.append({"frame": frame, "type": "cursor", "x": x, "y": y})
+    write_recording(path, events, frame + 1, SIZE)
+
+
+def case_drag_draft(s):
+    """While the pointer moves the view the window draws drafts (half size, one sample, scaled up), and
+    the full frame, `render`'s own pixels, once the pointer stops (view_command.cpp: kSettleDelay).
+    Live: quatview stopped (SIGSTOP) while it waits out the delay after a move (ppoll() with a timeout)
+    shows a picture that differs from the render at its orientation; let go (SIGCONT) it draws the full
+    frame with the button still held, which matches. S then is `render`'s PNG byte for byte (and not a
+    render 1 degree off). Replayed: a drag that ends with the button held gives a --screenshot that is
+    the same bytes as the render; --benchmark prints today's frame-time line and then how many frames
+    were drafts: the 4 moves of the drag, in 6 frames (the press, 4 drafts, the full frame after); with
+    a pause in the drag, 7 frames (the replay draws the full frame where the session did)."""
+    model = s.model("letter_f.glb")
+    v = Viewer(s, model, "--size", "512x512", "--no-hud")
+    v.move(320, 170)
+    s.xdotool("mousedown", "1")
+    v.wait_idle()
+    caught = None
+    for attempt, (x, y) in enumerate(line((320, 170), (200, 360), 40)[1:]):
+        s.xdotool("mousemove", "--window", v.wid, x, y)
+        deadline = time.monotonic() + 2
+        while waiting_for_input(v.proc.pid) != "timed" and time.monotonic() < deadline and v.alive():
+            time.sleep(0.001)
+        os.kill(v.proc.pid, signal.SIGSTOP)
+        try:
+            if waiting_for_input(v.proc.pid) == "timed":  # stopped before the full frame: a draft is shown
+                time.sleep(0.2)  # Xvfb finishes the swap it was sent
+                caught = v.save_capture("draft_on_screen")
+        finally:
+            os.kill(v.proc.pid, signal.SIGCONT)
+        if caught:
+            log(f"ok: stopped quatview on a draft after move {attempt + 1}")
+            break
+        # Missed (the full frame came first): the next move. (No wait_idle here: a poll() stopped and
+        # continued shows as restart_syscall until it returns.)
+    if not caught:
+        raise Failure("quatview never waited with a timeout after a move (no draft was ever shown)")
+    v.wait_idle()  # the full frame, the button still held
+    full = v.save_capture("full_on_screen")
+    shot = v.screenshot("settled")
+    s.xdotool("mouseup", "1")
+    v.wait_idle()
+    q = v.quit()
+    ref = s.render(model, q, SIZE, "render_at_printed")
+    s.compare(caught, ref, False, "the draft on screen vs render")
+    s.compare(full, ref, True, "the window's pixels after the pointer stopped vs render")
+    require_same(shot, ref, "S after the pointer stopped vs render")
+    off = s.render(model, q, SIZE, "render_off", ["--axis-angle", OFF_TURN])
+    require_different(s, shot, off, "S vs render 1 degree off")
+
+    rec = s.workdir / "held_drag.json"
+    drag_recording(rec, 4)
+    out = s.workdir / "replay" / "held.png"
+    r = Viewer(s, model, "--replay", rec, "--screenshot", out, cwd=out.parent, wait=False)
+    q = r.wait_exit(60)
+    s.images.append(out)
+    require_same(out, s.render(model, q, SIZE, "render_replayed"),
+                 "--screenshot of a drag replayed with the button held vs render")
+    for rec_name, pause, frames in (("held_drag.json", None, 6), ("paused_drag.json", 2, 7)):
+        rec = s.workdir / rec_name
+        drag_recording(rec, 4, pause)
+        r = Viewer(s, model, "--replay", rec, "--benchmark", "--no-hud", wait=False)
+        r.wait_exit(60)
+        out_lines = [l for l in r.stdout if not l.startswith("orientation:")]
+        if len(out_lines) != 2 or not BENCHMARK_LINE.fullmatch(out_lines[0]) or not DRAFT_LINE.fullmatch(out_lines[1]):
+            raise Failure(f"--benchmark of {rec_name} printed {out_lines}")
+        got = (int(BENCHMARK_LINE.fullmatch(out_lines[0]).group(1)), int(DRAFT_LINE.fullmatch(out_lines[1]).group(1)))
+        if got != (frames, 4):
+            raise Failure(f"--benchmark of {rec_name}: {got[0]} frames, {got[1]} drafts; expected {frames} and 4")
+        log(f"ok: {rec_name} replayed in {frames} frames, 4 of them drafts: {out_lines}")
+
+
 def message_line(line):
     """A message as quatview prints it: at most 300 characters, the middle elided (core/error.h)."""
     if len(line) <= 300:

@@ -8,7 +8,7 @@ namespace quatview {
 
 enum ExitCode : int { kExitOk = 0, kExitDiffer = 1, kExitBadInput = 2, kExitSystem = 3 };
 
-int runView(const ViewOptions& options);
+int runView(const ViewOptions& options);  // in quatview-window.so (app/window_module.h runs it)
 int runRender(const RenderOptions& options);
 int runCompare(const CompareCommandOptions& options);
 int runInfo(const InfoOptions& options);  // info_command.cpp

@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "app/options.h"
+#include "app/window_module.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
     switch (command.kind) {
       case CommandKind::Help: std::cout << helpText(command.helpTopic); return kExitOk;
       case CommandKind::Version: std::cout << "quatview " << QUATVIEW_VERSION << "\n"; return kExitOk;
-      case CommandKind::View: return runView(command.viewer);
+      case CommandKind::View: return runViewModule(command.viewer);  // GLFW, ImGui, X11 for `view` only
       case CommandKind::Render: return runRender(command.render);
       case CommandKind::Compare: return runCompare(command.compare);
       case CommandKind::Info: return runInfo(command.info);

@@ -16,6 +16,7 @@
 #include "app/recording.h"
 #include "app/selector.h"
 #include "app/viewer.h"
+#include "app/window_module.h"
 #include "core/error.h"
 #include "core/rotation.h"
 #include "host/window_host.h"
@@ -481,3 +482,8 @@ int runView(const ViewOptions& options) {
 }
 
 }  // namespace quatview
+
+// The module's entry point (app/window_module.h): C linkage, so the executable finds it by name.
+extern "C" __attribute__((visibility("default"))) int quatview_run_view(const quatview::ViewOptions* options) {
+  return quatview::runView(*options);
+}

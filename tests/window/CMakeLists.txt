@@ -86,3 +86,8 @@ set_tests_properties(window.hud_animation PROPERTIES RUN_SERIAL TRUE)  # clicks 
 set_tests_properties(window.hud_overlong_number PROPERTIES RUN_SERIAL TRUE)
 # The window while the pointer moves the view (issue 11): drafts, then the full frame.
 quatview_window_test(drag_draft)
+# No Xvfb needed: the executable's libraries, and `view` without its module.
+find_program(QUATVIEW_READELF readelf REQUIRED)
+add_test(NAME window.module_split
+         COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DREADELF=${QUATVIEW_READELF}
+                 -DWORKDIR=${QUATVIEW_TEST_OUTPUT_DIR}/window.module_split/bin -P ${CMAKE_CURRENT_SOURCE_DIR}/module_test.cmake)

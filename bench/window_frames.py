@@ -24,11 +24,14 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+DRAFTS = re.compile(r"draft frames: (\d+) \(([^)]*)\), mean ([\d.]+) ms")
 SUMMARY = re.compile(r"frames: (\d+), mean frame time: ([\d.]+) ms, 99th percentile: ([\d.]+) ms, max: ([\d.]+) ms")
 
 
-def wait_idle(pid, timeout=30):
-    """Until quatview's main thread sits in glfwWaitEvents' poll() (x86-64 Linux; else a pause)."""
+def wait_idle(pid, timeout=30, timed=False):
+    """Until quatview's main thread sits in glfwWaitEvents' poll() (x86-64 Linux; else a pause).
+    `timed`: or in glfwWaitEventsTimeout's ppoll(), where it waits out the settle delay after a draft,
+    so that the next move of a drag comes before the full frame, as it does from a moving hand."""
     deadline = time.monotonic() + timeout
     seen = 0
     while time.monotonic() < deadline:
@@ -40,6 +43,7 @@ def wait_idle(pid, timeout=30):
             time.sleep(0.25)
             return
         idle = len(f) >= 4 and f[0] == "7" and int(f[2], 16) >= 2 and int(f[3], 16) & 0xFFFFFFFF == 0xFFFFFFFF
+        idle = idle or (timed and len(f) >= 3 and f[0] == "271" and int(f[2], 16) >= 2)
         seen = seen + 1 if idle else 0
         if seen >= 2:
             return
@@ -58,15 +62,15 @@ def record(args):
         time.sleep(0.5)
         wait_idle(proc.pid)
 
-        def xdo(*a):
+        def xdo(*a, timed=False):
             subprocess.run(["xdotool", *map(str, a)], check=True)
-            wait_idle(proc.pid)
+            wait_idle(proc.pid, timed=timed)
         cx, cy, r = w / 2, h / 2, 0.3 * min(w, h)
         xdo("mousemove", "--window", wid, round(cx + r), round(cy))
         xdo("mousedown", "1")
         for i in range(1, args.moves + 1):  # once and a half around the circle: the model tumbles
             a = 3 * math.pi * i / args.moves
-            xdo("mousemove", "--window", wid, round(cx + r * math.cos(a)), round(cy - r * math.sin(a)))
+            xdo("mousemove", "--window", wid, round(cx + r * math.cos(a)), round(cy - r * math.sin(a)), timed=True)
         xdo("mouseup", "1")
         subprocess.run(["xdotool", "keydown", "--window", wid, "q"], check=True)
         out, err = proc.communicate(timeout=30)
@@ -122,17 +126,20 @@ def main():
                 m = SUMMARY.search(out.stdout)
                 if out.returncode != 0 or not m:
                     raise SystemExit(f"window_frames: the replay failed ({out.returncode}):\n{out.stdout}{out.stderr}")
-                rows.append((int(m.group(1)), float(m.group(2)), float(m.group(3)), float(m.group(4))))
-                print(f"  {label:9} run {run + 1}: {m.group(0)}")
+                d = DRAFTS.search(out.stdout)  # absent before drafts existed (a baseline binary)
+                rows.append((int(m.group(1)), float(m.group(2)), float(m.group(3)), float(m.group(4)),
+                             int(d.group(1)) if d else 0, float(d.group(3)) if d else float("nan")))
+                print(f"  {label:9} run {run + 1}: {m.group(0)}" + (f"; {d.group(0)}" if d else ""))
             results[label] = rows
         print()
         print("| replay | frames | mean frame time (median of runs) | 99th percentile (median) | "
-              "99th percentile (worst run) |")
-        print("| --- | --- | --- | --- | --- |")
+              "99th percentile (worst run) | drafts | mean draft frame (median) |")
+        print("| --- | --- | --- | --- | --- | --- | --- |")
         for label, rows in results.items():
             print(f"| {label} | {rows[0][0]} | {statistics.median(r[1] for r in rows):.2f} ms "
                   f"(runs {min(r[1] for r in rows):.2f}-{max(r[1] for r in rows):.2f}) | "
-                  f"{statistics.median(r[2] for r in rows):.2f} ms | {max(r[2] for r in rows):.2f} ms |")
+                  f"{statistics.median(r[2] for r in rows):.2f} ms | {max(r[2] for r in rows):.2f} ms | "
+                  f"{rows[0][4]} | {statistics.median(r[5] for r in rows):.2f} ms |")
     return 0
 
 

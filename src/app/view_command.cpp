@@ -251,7 +251,7 @@ void writeFromWindow(Write write, std::string& shownError) {
 class ViewSession {
  public:
   ViewSession(const ViewOptions& options, LoadedScene loaded, std::string modelPath,
-              std::shared_ptr<const PrefilteredEnvironment> environment, int width, int height)
+              const std::shared_ptr<const PrefilteredEnvironment>& environment, int width, int height)
       : options_(options),
         loaded_(std::move(loaded)),
         modelPath_(std::move(modelPath)),
@@ -425,7 +425,7 @@ int runView(const ViewOptions& options) {
   const int camera = options.motion.camera.empty() ? -1
                                                    : resolveSelector(modelPath, "--camera", options.motion.camera,
                                                                      namesOf(loaded.scene.cameras), "camera");
-  std::shared_ptr<const PrefilteredEnvironment> environment = loadEnvironment(options.light.environment);
+  const std::shared_ptr<const PrefilteredEnvironment> environment = loadEnvironment(options.light.environment);
   std::optional<KeyframeTrack> startTrack;
   if (!options.keyframes.empty() && std::filesystem::exists(options.keyframes)) {
     std::vector<std::string> warnings;
@@ -433,8 +433,8 @@ int runView(const ViewOptions& options) {
     for (const std::string& w : warnings) printWarning(options.keyframes, w);
   }
 
-  ViewSession session(options, std::move(loaded), modelPath, std::move(environment),
-                      replay ? replay->width : options.width, replay ? replay->height : options.height);
+  ViewSession session(options, std::move(loaded), modelPath, environment, replay ? replay->width : options.width,
+                      replay ? replay->height : options.height);
   WindowHost& window = session.window();
   ViewerController& viewer = session.viewer();
   viewer.openModel(session.scene(), animation, camera);

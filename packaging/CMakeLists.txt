@@ -31,6 +31,9 @@ add_custom_command(OUTPUT ${ICON}
 add_custom_target(quatview_share ALL DEPENDS ${MAN_PAGE} ${BASH_COMPLETION} ${ZSH_COMPLETION} ${FISH_COMPLETION} ${ICON})
 
 install(TARGETS quatview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The window side, loaded by `view` from ../lib/quatview/ beside bin/ (app/window_module.cpp): not the
+# multiarch libdir, since the executable finds it relative to itself.
+install(TARGETS quatview-window LIBRARY DESTINATION lib/quatview)
 install(FILES ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf DESTINATION ${CMAKE_INSTALL_DATADIR}/quatview)
 install(FILES ${MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${BASH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)

@@ -51,7 +51,7 @@ struct RenderOptions {
   MotionOptions motion;                                 // --animation with --frames K or --fps F renders the animation
   std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes (render/renderer.h: frameBytes)
   std::string batch;  // --batch JOBS.jsonl|-: render these jobs instead (Command::batchDefaults: the other flags)
-  Backend backend = Backend::Auto;                      // --backend osmesa|egl|auto
+  Backend backend = Backend::Auto;  // --backend osmesa|egl|auto
   // A sequence: a keyframe track, a turntable, or the file's animation over --frames K or --fps F.
   bool sequence() const {
     return !keyframes.empty() || turntable > 0 || (!motion.animation.empty() && (frames > 0 || motion.fps > 0));

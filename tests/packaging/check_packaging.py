@@ -89,7 +89,7 @@ def read_png(path):
 def check_install(args):
     prefix = install(args.build, args.work)
     binary = os.path.join(prefix, "bin", "quatview")
-    expected = ["bin/quatview", "share/quatview/quatview_axes.gltf", "share/man/man1/quatview.1",
+    expected = ["bin/quatview", "lib/quatview/quatview-window.so", "share/quatview/quatview_axes.gltf", "share/man/man1/quatview.1",
                 "share/bash-completion/completions/quatview", "share/zsh/vendor-completions/_quatview",
                 "share/fish/vendor_completions.d/quatview.fish", "share/applications/quatview.desktop",
                 "share/mime/packages/quatview.xml", "share/thumbnailers/quatview.thumbnailer",
@@ -110,12 +110,18 @@ def check_install(args):
                                                                    if k != "DISPLAY"})
     if r.returncode != 0 or not os.path.isfile(out):
         raise CheckFailed("installed render failed: " + r.stderr)
+    # `view` finds its window module in the moved tree: without a display it fails on the display, not on
+    # a missing module (exit 3 naming where it looked).
+    r = run([binary, "view"], env={k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")})
+    if "quatview-window" in r.stderr or "display" not in r.stderr.lower():
+        raise CheckFailed("installed view did not reach its window: exit %d, %s" % (r.returncode, r.stderr))
     r = run(["man", "-l", os.path.join(prefix, "share/man/man1/quatview.1")], env=dict(os.environ, MANPAGER="cat",
                                                                                     PAGER="cat", COLUMNS="100"))
     for word in ("SYNOPSIS", "thumbnail", "--time-limit", "EXIT STATUS", "left drag"):
         if word not in r.stdout.replace("\u2010", "-"):
             raise CheckFailed("man -l quatview.1 does not show %r:\n%s" % (word, r.stdout[:500] + r.stderr))
-    print("installed and moved: %d files present, --help, info, render and man -l work" % len(expected))
+    print("installed and moved: %d files present, --help, info, render, view's module and man -l work"
+          % len(expected))
 
 
 def bash_complete(script, words):

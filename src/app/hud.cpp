@@ -222,6 +222,10 @@ HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   HudActions actions;
+  const ImGuiIO& io = ImGui::GetIO();
+  for (int b = 0; b < IM_ARRAYSIZE(io.MouseDown); ++b) actions.settle |= io.MouseClicked[b] || io.MouseReleased[b];
+  for (const float held : io.KeysDownDuration) actions.settle |= held == 0.0f;  // pressed this frame
+  actions.settle |= !io.InputQueueCharacters.empty();
   std::optional<glm::quat> typed;
 
   if (info.showStats) {

@@ -45,6 +45,9 @@ struct HudInfo {
 // What the user did in the HUD this frame: Control events (viewer.h), for the loop to handle.
 struct HudActions {
   std::vector<InputEvent> events;
+  // Draw one more frame: ImGui saw a click or a key this frame, and what it captures (wantsKeyboard,
+  // wantsMouse: a click outside a field releases the keyboard) is only updated at the next frame's start.
+  bool settle = false;
 };
 
 class Hud {

@@ -342,11 +342,12 @@ class ViewSession {
     info_.scene = &loaded_.scene;
     info_.animation = &viewer_.animation();
     info_.view = &viewer_.view();
-    hudEvents_ = hud_.draw(info_, viewer_.view().orientation).events;
+    HudActions actions = hud_.draw(info_, viewer_.view().orientation);
+    hudEvents_ = std::move(actions.events);
     window_.swapBuffers();
     frameTimes_.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), draft);
     ++frame_;
-    if (!hudEvents_.empty()) return Shown::Stale;
+    if (!hudEvents_.empty() || actions.settle) return Shown::Stale;
     return draft ? Shown::Draft : Shown::Current;
   }
 

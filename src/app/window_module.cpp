@@ -7,16 +7,17 @@
 #include <system_error>
 #include <vector>
 
+#include "app/resources.h"
 #include "core/error.h"
 
 namespace quatview {
 
 int runViewModule(const ViewOptions& options) {
   constexpr const char* kName = "quatview-window.so";
+  const std::string directory = executableDirectory();
+  if (directory.empty()) throw SystemError("cannot find the quatview executable (/proc/self/exe)");
+  const std::filesystem::path folder = directory;
   std::error_code error;
-  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (error) throw SystemError("cannot find the quatview executable (/proc/self/exe): " + error.message());
-  const std::filesystem::path folder = executable.parent_path();
   const std::vector<std::filesystem::path> candidates = {folder / kName,
                                                          folder.parent_path() / "lib" / "quatview" / kName};
   for (const std::filesystem::path& path : candidates) {

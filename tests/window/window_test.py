@@ -1067,10 +1067,18 @@ def hud_type(v, x, y, text):
     v.move(x, y)
     v.s.xdotool("click", "1")
     v.wait_idle()
-    v.s.xdotool("key", "--window", v.wid, "ctrl+a")
+    # ImGui 1.86 (Debian's) reads a key as held or not at each frame's start: a press and release that
+    # both arrive before the next frame are lost. A person's key stays down for a frame or more; so
+    # here: down, a drawn frame, up. (Text characters are queued and need no such care.)
+    def press(keys):
+        v.s.xdotool("keydown", "--window", v.wid, keys)
+        v.wait_idle()
+        v.s.xdotool("keyup", "--window", v.wid, keys)
+        v.wait_idle()
+    press("ctrl+a")
     v.s.xdotool("type", "--window", v.wid, text)
-    v.s.xdotool("key", "--window", v.wid, "Return")
     v.wait_idle()
+    press("Return")
 
 
 # The HUD's typed fields (ImGui's default style, panel at (10, 10)): the first and last of the four

@@ -19,7 +19,7 @@ std::string executableDirectory() {
 std::string resourcePath(const std::string& name) {
   const std::string directory = executableDirectory();
   if (!directory.empty()) {
-    const std::string installed = directory + "/../share/quatview/" + name;
+    std::string installed = directory + "/../share/quatview/" + name;
     struct stat status {};
     if (stat(installed.c_str(), &status) == 0 && S_ISREG(status.st_mode)) return installed;
   }

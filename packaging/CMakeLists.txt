@@ -24,7 +24,9 @@ add_custom_command(OUTPUT ${MAN_PAGE} ${BASH_COMPLETION} ${ZSH_COMPLETION} ${FIS
 # The icon is the bundled model rendered by quatview itself (OSMesa: no display needed at build time).
 add_custom_command(OUTPUT ${ICON}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${GENERATED_SHARE}/icons/hicolor/256x256/apps
-  COMMAND quatview render ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf -o ${ICON} --size 256x256
+  # (In a sanitizer build, LeakSanitizer would fail the step on what Mesa keeps until exit: tests/lsan.supp.)
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+          $<TARGET_FILE:quatview> render ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf -o ${ICON} --size 256x256
           --axis-angle 1,0,0,25 --axis-angle 0,1,0,-35 --background none
   DEPENDS quatview ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf
   COMMENT "Rendering the icon")

@@ -1,5 +1,6 @@
 #include "app/option_docs.h"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 #include <stdexcept>
@@ -49,6 +50,18 @@ std::string shellQuoted(const std::string& text) {
   return out + "'";
 }
 
+std::string joined(const std::vector<std::string>& words, const char* separator) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : separator) + w;
+  return out;
+}
+
+// `text` with every `from` replaced by `to` (a character the completion syntax reserves).
+std::string replaced(std::string text, char from, char to) {
+  std::replace(text.begin(), text.end(), from, to);
+  return text;
+}
+
 std::string flagList(const CommandSpec& spec) {
   std::string out;
   for (const OptionSpec& o : spec.options)
@@ -68,11 +81,15 @@ bool mentions(const std::string& usage, const std::string& flag) {
   return false;
 }
 
-std::string commandNames() {
-  std::string out;
-  for (const CommandSpec& spec : commandSpecs()) out += std::string(spec.name) + " ";
-  return out + "help";
+// Every command name, and "help".
+std::vector<std::string> commandWords() {
+  std::vector<std::string> words;
+  for (const CommandSpec& spec : commandSpecs()) words.emplace_back(spec.name);
+  words.emplace_back("help");
+  return words;
 }
+
+std::string commandNames() { return joined(commandWords(), " "); }
 
 }  // namespace
 
@@ -137,12 +154,7 @@ std::string bashCompletion() {
          "  for ((i = 1; i < COMP_CWORD; i++)); do\n"
          "    word=${COMP_WORDS[i]}\n"
          "    case $word in "
-      <<
-      [] {
-        std::string names;
-        for (const CommandSpec& spec : commandSpecs()) names += (names.empty() ? "" : "|") + std::string(spec.name);
-        return names + "|help";
-      }()
+      << joined(commandWords(), "|")
       << ") command=$word; break ;; esac\n"
          "  done\n"
          "  if [ \"$COMP_CWORD\" -eq 1 ] && [[ $cur != -* ]]; then\n"
@@ -159,11 +171,7 @@ std::string bashCompletion() {
       out << "    " << spec.name << ":" << o.name;
       if (o.alias) out << "|" << spec.name << ":" << o.alias;
       out << ") COMPREPLY=(";
-      if (!c.words.empty()) {
-        std::string words;
-        for (const std::string& w : c.words) words += (words.empty() ? "" : " ") + w;
-        out << "$(compgen -W " << shellQuoted(words) << " -- \"$cur\") ";
-      }
+      if (!c.words.empty()) out << "$(compgen -W " << shellQuoted(joined(c.words, " ")) << " -- \"$cur\") ";
       if (c.file) out << "$(compgen -f -- \"$cur\") ";
       if (c.directory) out << "$(compgen -d -- \"$cur\") ";
       out << "); return ;;\n";
@@ -186,12 +194,8 @@ std::string zshCompletion() {
   std::ostringstream out;
   out << "#compdef quatview\n# zsh completion for quatview. Generated from its option table "
          "(src/app/option_docs.cpp).\n\n_quatview() {\n  local -a commands\n  commands=(\n";
-  for (const CommandSpec& spec : commandSpecs()) {
-    std::string summary = spec.summary;
-    for (char& c : summary)
-      if (c == ':') c = ';';
-    out << "    " << shellQuoted(std::string(spec.name) + ":" + summary) << "\n";
-  }
+  for (const CommandSpec& spec : commandSpecs())
+    out << "    " << shellQuoted(std::string(spec.name) + ":" + replaced(spec.summary, ':', ';')) << "\n";
   out << "    'help:print the help of a command'\n  )\n"
          "  if (( CURRENT == 2 )) && [[ $words[2] != -* ]]; then\n"
          "    _describe -t commands 'quatview command' commands\n"
@@ -206,23 +210,14 @@ std::string zshCompletion() {
     for (const OptionSpec& o : spec.options)
       for (const char* spelling : {o.name, o.alias}) {
         if (!spelling) continue;
-        std::string help = o.help;
-        for (char& c : help)
-          if (c == '[' || c == ']' || c == ':') c = c == ':' ? ';' : c == '[' ? '(' : ')';
+        const std::string help = replaced(replaced(replaced(o.help, ':', ';'), '[', '('), ']', ')');
         // Repeatable flags (rotations, folders, limits) may come again: '*' before each.
         std::string argument = "*" + std::string(spelling) + "[" + help + "]";
         if (o.value) {
           const ValueCompletion c = valueCompletion(o.value);
           std::string action = c.directory ? "_files -/" : c.file ? "_files" : "";
-          if (!c.words.empty() && !c.file && !c.directory) {
-            action = "(";
-            for (const std::string& w : c.words) action += (action.size() > 1 ? " " : "") + w;
-            action += ")";
-          }
-          std::string value = o.value;
-          for (char& ch : value)
-            if (ch == ':') ch = ';';
-          argument += ":" + value + ":" + action;
+          if (!c.words.empty() && !c.file && !c.directory) action = "(" + joined(c.words, " ") + ")";
+          argument += ":" + replaced(o.value, ':', ';') + ":" + action;
         }
         out << " \\\n        " << shellQuoted(argument);
       }
@@ -238,8 +233,7 @@ std::string fishCompletion() {
          "complete -c quatview -f\n";
   const std::string none = "__fish_use_subcommand";
   for (const CommandSpec& spec : commandSpecs()) {
-    std::string summary = spec.summary;
-    out << "complete -c quatview -n " << none << " -a " << spec.name << " -d " << shellQuoted(summary) << "\n";
+    out << "complete -c quatview -n " << none << " -a " << spec.name << " -d " << shellQuoted(spec.summary) << "\n";
   }
   out << "complete -c quatview -n " << none << " -a help -d 'print the help of a command'\n"
       << "complete -c quatview -n " << none << " -l help -d 'print the help'\n"
@@ -258,11 +252,7 @@ std::string fishCompletion() {
         const ValueCompletion c = valueCompletion(o.value);
         out << " -r";
         if (c.file || c.directory) out << " -F";
-        if (!c.words.empty()) {
-          std::string words;
-          for (const std::string& w : c.words) words += (words.empty() ? "" : " ") + w;
-          out << " -a " << shellQuoted(words);
-        }
+        if (!c.words.empty()) out << " -a " << shellQuoted(joined(c.words, " "));
       }
       out << " -d " << shellQuoted(o.help) << "\n";
     }

@@ -46,7 +46,9 @@ install(FILES quatview-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packag
 install(FILES quatview.thumbnailer DESTINATION ${CMAKE_INSTALL_DATADIR}/thumbnailers)
 install(FILES ${ICON} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
 
-# cpack -G DEB: the dependencies are what dpkg-shlibdeps finds the binary linked against.
+# cpack -G DEB: the dependencies are what dpkg-shlibdeps finds the binary and the window module linked
+# against, and the two GL libraries the hosts open on first use (src/host/shared_library.h), which no
+# DT_NEEDED names; Mesa's EGL vendor library is what libEGL needs to make a context.
 set(CPACK_PACKAGE_NAME quatview)
 set(CPACK_PACKAGE_VENDOR "the quatview developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "glTF 2.0 viewer and offscreen renderer with quaternion rotations done right")
@@ -55,6 +57,7 @@ set(CPACK_PACKAGE_FILE_NAME "quatview_${PROJECT_VERSION}_amd64")
 set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE amd64)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6 (>= 22.3), libegl1, libegl-mesa0")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "shared-mime-info, desktop-file-utils")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

@@ -8,22 +8,44 @@
 #include <string>
 #include <vector>
 
+// Only the types and constants: libEGL is opened on first use (shared_library.h).
+#define EGL_EGL_PROTOTYPES 0
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
 #include "core/error.h"
 #include "host/backend_claim.h"
+#include "host/shared_library.h"
 
 namespace quatview {
 namespace {
 
+// libEGL's (glvnd's) core entry points; the extensions' come from eglGetProcAddress.
+struct EglApi {
+  SharedLibrary library{"libEGL.so.1", "libegl1"};
+  PFNEGLGETPROCADDRESSPROC getProcAddress = library.get<PFNEGLGETPROCADDRESSPROC>("eglGetProcAddress");
+  PFNEGLGETERRORPROC getError = library.get<PFNEGLGETERRORPROC>("eglGetError");
+  PFNEGLQUERYSTRINGPROC queryString = library.get<PFNEGLQUERYSTRINGPROC>("eglQueryString");
+  PFNEGLINITIALIZEPROC initialize = library.get<PFNEGLINITIALIZEPROC>("eglInitialize");
+  PFNEGLBINDAPIPROC bindApi = library.get<PFNEGLBINDAPIPROC>("eglBindAPI");
+  PFNEGLCHOOSECONFIGPROC chooseConfig = library.get<PFNEGLCHOOSECONFIGPROC>("eglChooseConfig");
+  PFNEGLCREATECONTEXTPROC createContext = library.get<PFNEGLCREATECONTEXTPROC>("eglCreateContext");
+  PFNEGLMAKECURRENTPROC makeCurrent = library.get<PFNEGLMAKECURRENTPROC>("eglMakeCurrent");
+  PFNEGLDESTROYCONTEXTPROC destroyContext = library.get<PFNEGLDESTROYCONTEXTPROC>("eglDestroyContext");
+};
+
+const EglApi& egl() {
+  static const EglApi api;
+  return api;
+}
+
 constexpr unsigned kGlRenderer = 0x1F01;  // GL_RENDERER: the host includes no GL header (glad is the renderer's)
 
-GlFunction eglProc(const char* name) { return reinterpret_cast<GlFunction>(eglGetProcAddress(name)); }
+GlFunction eglProc(const char* name) { return reinterpret_cast<GlFunction>(egl().getProcAddress(name)); }
 
 template <typename Function>
 Function eglFunction(const char* name) {
-  return reinterpret_cast<Function>(eglGetProcAddress(name));
+  return reinterpret_cast<Function>(egl().getProcAddress(name));
 }
 
 // An extension list is space-separated names; a name must match a whole word.
@@ -37,11 +59,11 @@ bool hasExtension(const char* list, const char* name) {
 
 std::string eglErrorText() {
   char text[16];
-  std::snprintf(text, sizeof text, "0x%04X", static_cast<unsigned>(eglGetError()));
+  std::snprintf(text, sizeof text, "0x%04X", static_cast<unsigned>(egl().getError()));
   return text;
 }
 
-const char* clientExtensions() { return eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS); }
+const char* clientExtensions() { return egl().queryString(EGL_NO_DISPLAY, EGL_EXTENSIONS); }
 
 struct Device {
   EGLDeviceEXT handle;
@@ -82,8 +104,8 @@ class EglHost final : public OffscreenHost {
   // device every time, so eglTerminate would end other hosts' contexts on it (and Mesa 22.3's driver
   // loses 112 bytes when it is unloaded, which LeakSanitizer reports; kept, valgrind finds no leak).
   ~EglHost() override {
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(display_, context_);
+    egl().makeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    egl().destroyContext(display_, context_);
   }
   EglHost(const EglHost&) = delete;
   EglHost& operator=(const EglHost&) = delete;
@@ -102,32 +124,32 @@ class EglHost final : public OffscreenHost {
 // A 3.3 core context on an initialised display, current without a surface (the renderer draws into its
 // own framebuffers). Returns nullptr and says why in `reason`.
 std::unique_ptr<OffscreenHost> makeHost(EGLDisplay display, const std::string& kind, std::string& reason) {
-  const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
+  const char* extensions = egl().queryString(display, EGL_EXTENSIONS);
   EGLContext context = EGL_NO_CONTEXT;
   auto fail = [&](const std::string& why) -> std::unique_ptr<OffscreenHost> {
     reason = kind + ": " + why;
     if (context != EGL_NO_CONTEXT) {
-      eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-      eglDestroyContext(display, context);
+      egl().makeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      egl().destroyContext(display, context);
     }
     return nullptr;
   };
   if (!hasExtension(extensions, "EGL_KHR_surfaceless_context")) return fail("no EGL_KHR_surfaceless_context");
-  if (!eglBindAPI(EGL_OPENGL_API)) return fail("no desktop OpenGL (eglBindAPI " + eglErrorText() + ")");
+  if (!egl().bindApi(EGL_OPENGL_API)) return fail("no desktop OpenGL (eglBindAPI " + eglErrorText() + ")");
   // No surface is ever made, so any config that renders OpenGL will do (or none, where EGL allows it).
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
     const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
     EGLint found = 0;
-    if (!eglChooseConfig(display, wanted, &config, 1, &found) || found < 1)
+    if (!egl().chooseConfig(display, wanted, &config, 1, &found) || found < 1)
       return fail("no OpenGL config (eglChooseConfig " + eglErrorText() + ")");
   }
   const EGLint attributes[] = {
       EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-  context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes);
+  context = egl().createContext(display, config, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) return fail("no OpenGL 3.3 core context (eglCreateContext " + eglErrorText() + ")");
-  if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+  if (!egl().makeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
     return fail("cannot make the context current (eglMakeCurrent " + eglErrorText() + ")");
   using GetString = const unsigned char* (*)(unsigned);
   const auto getString = reinterpret_cast<GetString>(eglProc("glGetString"));
@@ -149,7 +171,7 @@ std::unique_ptr<OffscreenHost> tryDisplay(EGLenum platform, void* nativeDisplay,
     return nullptr;
   }
   EGLint major = 0, minor = 0;
-  if (!eglInitialize(display, &major, &minor)) {
+  if (!egl().initialize(display, &major, &minor)) {
     reasons.push_back(kind + ": eglInitialize failed (" + eglErrorText() + ")");
     return nullptr;
   }

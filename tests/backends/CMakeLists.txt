@@ -6,7 +6,7 @@ if(NOT backends_numpy EQUAL 0 AND EXISTS /usr/bin/python3)
   set(BACKENDS_PYTHON /usr/bin/python3)
 endif()
 foreach(check same-pixels-default same-pixels-pbr same-pixels-coordinates twin-differs verify-egl egl-unavailable
-              auto-without-egl)
+              auto-without-egl libraries-on-demand)
   string(REPLACE "-" "_" name ${check})
   add_test(NAME backends.${name}
            COMMAND ${BACKENDS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_backends.py ${check}

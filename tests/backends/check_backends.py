@@ -4,9 +4,10 @@ bytes, a view 1 degree off is told apart, verify works on EGL, and a missing EGL
     check_backends.py CHECK --quatview BINARY --work DIR [--models DIR]
 
 CHECK is one of: same-pixels-default, same-pixels-pbr, same-pixels-coordinates, twin-differs, verify-egl,
-egl-unavailable, auto-without-egl. Exit 0 when the check holds, 1 when it does not."""
+egl-unavailable, auto-without-egl, libraries-on-demand. Exit 0 when the check holds, 1 when it does not."""
 import argparse
 import os
+import re
 import subprocess
 import sys
 
@@ -58,6 +59,37 @@ def same_pixels(quatview, work, name, model, extra):
     print(f"{name}: osmesa and egl wrote the same {os.path.getsize(osmesa)} bytes")
 
 
+GL_LIBRARIES = re.compile(r"^lib(OSMesa|EGL|EGL_mesa|LLVM-[0-9.]+)\.so")
+
+
+def loaded_gl_libraries(args):
+    """The OpenGL libraries a run of quatview maps, from the dynamic loader's own trace (LD_DEBUG=files)."""
+    result = run(args, {"LD_DEBUG": "files"})
+    if result.returncode != 0:
+        raise Failed(f"{' '.join(args)}: exit {result.returncode}")
+    names = set(re.findall(r"\bfile=(\S+) \[", result.stderr))
+    return sorted(n for n in names if GL_LIBRARIES.match(os.path.basename(n)))
+
+
+def libraries_on_demand(quatview, work):
+    """libOSMesa (and its LLVM) and libEGL are opened when a context is made: not in the executable's
+    DT_NEEDED, not mapped by the commands that draw nothing; mapped by render (so the check can fail)."""
+    needed = subprocess.run(["readelf", "-d", quatview], capture_output=True, text=True, check=True).stdout
+    needed = re.findall(r"\(NEEDED\).*\[(.+)\]", needed)
+    if not needed or any(GL_LIBRARIES.match(n) for n in needed):
+        raise Failed(f"the executable's DT_NEEDED: {needed}")
+    model = pbr_model(work)
+    for args in (["--version"], ["info", model], ["validate", model]):
+        if loaded := loaded_gl_libraries([quatview] + args):
+            raise Failed(f"quatview {' '.join(args)} loaded {loaded}")
+    for backend, library in (("osmesa", "libOSMesa"), ("egl", "libEGL")):
+        out = os.path.join(work, f"on-demand.{backend}.png")
+        loaded = loaded_gl_libraries([quatview, "render", "--backend", backend, "--size", "16x16", "-o", out])
+        if not any(os.path.basename(n).startswith(library + ".so") for n in loaded):
+            raise Failed(f"render --backend {backend} did not load {library} (the trace cannot be read?): {loaded}")
+    print(f"the executable needs {needed}; info, validate and --version load no GL library; render does")
+
+
 def pbr_model(work):
     path = os.path.join(work, "textured_lit_sphere.gltf")
     models.textured_lit_sphere(path)
@@ -103,6 +135,8 @@ def check(name, quatview, work, models_dir):
         if result.returncode != 0 or not result.stdout.startswith("backend: osmesa "):
             raise Failed(f"verify without EGL: exit {result.returncode}: {result.stdout}{result.stderr}")
         print("auto without EGL: " + result.stdout.splitlines()[0])
+    elif name == "libraries-on-demand":
+        libraries_on_demand(quatview, work)
     else:
         raise SystemExit(__doc__)
 

@@ -19,11 +19,9 @@ struct OsmesaApi {
   decltype(&OSMesaCreateContextAttribs) createContextAttribs =
       library.get<decltype(&OSMesaCreateContextAttribs)>("OSMesaCreateContextAttribs");
   decltype(&OSMesaMakeCurrent) makeCurrent = library.get<decltype(&OSMesaMakeCurrent)>("OSMesaMakeCurrent");
-  decltype(&OSMesaDestroyContext) destroyContext =
-      library.get<decltype(&OSMesaDestroyContext)>("OSMesaDestroyContext");
+  decltype(&OSMesaDestroyContext) destroyContext = library.get<decltype(&OSMesaDestroyContext)>("OSMesaDestroyContext");
   decltype(&OSMesaGetIntegerv) getIntegerv = library.get<decltype(&OSMesaGetIntegerv)>("OSMesaGetIntegerv");
-  decltype(&OSMesaGetProcAddress) getProcAddress =
-      library.get<decltype(&OSMesaGetProcAddress)>("OSMesaGetProcAddress");
+  decltype(&OSMesaGetProcAddress) getProcAddress = library.get<decltype(&OSMesaGetProcAddress)>("OSMesaGetProcAddress");
 };
 
 const OsmesaApi& osmesa() {

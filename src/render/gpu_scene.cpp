@@ -38,20 +38,21 @@ GpuPrimitive upload(const Primitive& p) {
   GpuPrimitive gpu;
   gpu.material = p.material;
   gpu.mode = static_cast<GLenum>(p.mode);  // the glTF mode numbers are GL's
-  // Every drawn stream one after the other in one buffer, each at its fixed location.
-  std::vector<float> values;
+  // Every drawn stream one after the other in one buffer, each at its fixed location, copied straight
+  // from the Scene's stream (no concatenated copy: a 1M-triangle model would hold 16 MB more).
   struct Placed {
     AttributeLocation location;
-    GLint components;
+    const VertexStream* stream;
     std::size_t offset;
   };
   std::vector<Placed> placed;
+  std::size_t bytes = 0;
   for (const VertexStream& s : p.streams) {
     const std::optional<AttributeLocation> location = attributeLocation(s.attribute, s.set);
     if (!location || (gpu.presentLocations & (1u << static_cast<unsigned>(*location)))) continue;
     gpu.presentLocations |= 1u << static_cast<unsigned>(*location);
-    placed.push_back({*location, s.components, values.size() * sizeof(float)});
-    values.insert(values.end(), s.values.begin(), s.values.end());
+    placed.push_back({*location, &s, bytes});
+    bytes += s.values.size() * sizeof(float);
   }
   const auto has = [&](AttributeLocation l) { return (gpu.presentLocations & (1u << static_cast<unsigned>(l))) != 0; };
   gpu.hasNormals = has(AttributeLocation::Normal);
@@ -67,11 +68,14 @@ GpuPrimitive upload(const Primitive& p) {
   glBindVertexArray(gpu.vertexArray);
   glGenBuffers(1, &gpu.vertexBuffer);
   glBindBuffer(GL_ARRAY_BUFFER, gpu.vertexBuffer);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(values.size() * sizeof(float)), values.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_STATIC_DRAW);
   for (const Placed& s : placed) {
+    const std::vector<float>& values = s.stream->values;
+    glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(s.offset),
+                    static_cast<GLsizeiptr>(values.size() * sizeof(float)), values.data());
     const auto location = static_cast<GLuint>(s.location);
     glEnableVertexAttribArray(location);
-    glVertexAttribPointer(location, s.components, GL_FLOAT, GL_FALSE, 0, bufferOffset(s.offset));
+    glVertexAttribPointer(location, s.stream->components, GL_FLOAT, GL_FALSE, 0, bufferOffset(s.offset));
   }
   if (!p.indices.empty()) {
     glGenBuffers(1, &gpu.indexBuffer);

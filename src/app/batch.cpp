@@ -193,7 +193,7 @@ int runBatch(const std::string& jobs, const BatchDefaults& defaults) {
     }
   } closer{fd};
 
-  RenderSession session(true);
+  RenderSession session(RenderSession::Jobs::Many);
   BatchFiles files(jobs);
   LineReader reader(fd);
   const bool progress = isatty(STDERR_FILENO);

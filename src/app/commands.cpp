@@ -125,7 +125,7 @@ void printWarning(const std::string& path, const std::string& text) {
 }
 
 int runRender(const RenderOptions& options) {
-  RenderSession session(false);
+  RenderSession session(RenderSession::Jobs::One);
   session.renderJob(options);
   for (const RenderSession::Failure& failure : session.collect(true)) std::rethrow_exception(failure.error);
   return kExitOk;

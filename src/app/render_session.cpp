@@ -107,7 +107,7 @@ struct RenderSession::Gl {
   bool lightSet = false;
 };
 
-RenderSession::RenderSession(bool announceSingles) : announceSingles_(announceSingles) {}
+RenderSession::RenderSession(Jobs jobs) : jobs_(jobs) {}
 
 RenderSession::~RenderSession() = default;
 
@@ -118,7 +118,11 @@ void RenderSession::prepare(const RenderOptions& options) {
   if (!gl_) {
     // The first job loads the model and the environment on the second core while this one makes the
     // context and compiles the shaders (the two caches are separate, so the threads share nothing).
-    auto loading = std::async(std::launch::async, [&] { return models_.load(modelPath, options.load); });
+    auto loading = std::async(std::launch::async, [&]() -> std::shared_ptr<const LoadedScene> {
+      if (jobs_ == Jobs::Many) return models_.load(modelPath, options.load);
+      drawnOnce_ = std::make_shared<LoadedScene>(loadModelWithWarnings(modelPath, options.load));
+      return drawnOnce_;
+    });
     auto lighting = std::async(std::launch::async, [&] { return environments_.load(options.light.environment); });
     try {
       gl_ = std::make_unique<Gl>(options.backend);
@@ -172,6 +176,8 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
     renderer.setFraming(animationFraming(scene, animation));
     gl_->posed = true;
   }
+  // The framing was the last reader of the vertex data: a lone render draws from the GL copy alone.
+  if (drawnOnce_) releaseUploadedData(drawnOnce_->scene);
   if (!options.sequence()) {
     if (played)
       renderer.setPose(poseAt(scene, animation, options.motion.timeGiven ? options.motion.time : played->start));
@@ -214,12 +220,12 @@ void RenderSession::writeSingle(const RenderOptions& options, const ViewSettings
     if (measuring) writeCoordinates(options.output, frame.coordinates, options.bits);
     if (!options.depth.empty()) writeOrThrow(options.depth, [&] { writePfm(options.depth, frame.depth); });
     if (measuring) {
-      if (announceSingles_) std::cout << options.output << std::endl;
+      if (jobs_ == Jobs::Many) std::cout << options.output << std::endl;
       return;
     }
   }
   renderer.render(view, options.width, options.height);
-  queue_.push(options.output, renderer.readPixels(), announceSingles_ ? options.output : "", tag);
+  queue_.push(options.output, renderer.readPixels(), jobs_ == Jobs::Many ? options.output : "", tag);
 }
 
 void RenderSession::collectInto(bool all) {

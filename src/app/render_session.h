@@ -36,9 +36,12 @@ class RenderSession {
     std::exception_ptr error;
   };
 
-  // `announceSingles`: print a single render's path on stdout when it is written (a batch does; a lone
-  // `render` prints nothing). A sequence prints `PATH W,X,Y,Z [t=T]` for every frame written.
-  explicit RenderSession(bool announceSingles);
+  // What the session renders. One: a lone `render` (one job: a single image or a sequence); its model is
+  // not cached, and its vertex data and texels are freed once uploaded (scene.h, releaseUploadedData).
+  // Many: a batch; models are cached, and a single image's path is printed on stdout when it is written.
+  // A sequence prints `PATH W,X,Y,Z [t=T]` for every frame written, in both.
+  enum class Jobs { One, Many };
+  explicit RenderSession(Jobs jobs);
   ~RenderSession();
   RenderSession(const RenderSession&) = delete;
   RenderSession& operator=(const RenderSession&) = delete;
@@ -62,9 +65,10 @@ class RenderSession {
   void writeSingle(const RenderOptions& options, const ViewSettings& view, std::size_t tag);
   void collectInto(bool all);
 
-  const bool announceSingles_;
+  const Jobs jobs_;
   ModelCache models_;
   EnvironmentCache environments_;
+  std::shared_ptr<LoadedScene> drawnOnce_;  // Jobs::One: the model, uncached (its arrays are freed)
   std::unique_ptr<Gl> gl_;
   PngWriteQueue queue_;
   std::vector<Failure> failures_;

@@ -22,6 +22,16 @@ glm::vec4 VertexStream::at(std::size_t vertex) const {
   return v;
 }
 
+void releaseUploadedData(Scene& scene) {
+  for (Mesh& mesh : scene.meshes)
+    for (Primitive& primitive : mesh.primitives) {
+      for (VertexStream& stream : primitive.streams) std::vector<float>().swap(stream.values);
+      std::vector<std::uint32_t>().swap(primitive.indices);
+      for (MorphTarget& target : primitive.targets) target = MorphTarget();
+    }
+  for (Texture& texture : scene.textures) std::vector<std::uint8_t>().swap(texture.rgba);
+}
+
 const VertexStream* Primitive::find(Attribute attribute, int set) const {
   for (const VertexStream& s : streams)
     if (s.attribute == attribute && s.set == set) return &s;

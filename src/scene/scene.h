@@ -273,4 +273,10 @@ struct Scene {
   std::size_t drawnTriangleCount() const;
 };
 
+// Frees what only the upload reads, for a scene that is drawn and will not be uploaded again (a lone
+// `render`): the vertex streams' values, the indices, the morph targets' deltas (their count stays: a
+// pose reads it) and the decoded texels. Nodes, materials, skins, animations and the framing stay. A
+// 1M-triangle model then draws without its 28 MB of vertex data alive beside the GL copy.
+void releaseUploadedData(Scene& scene);
+
 }  // namespace quatview

@@ -12,7 +12,7 @@ target_compile_definitions(quatview_app PRIVATE QUATVIEW_SOURCE_ASSETS="${PROJEC
 # The window side: `view`'s loop, the HUD and the GLFW window, with GLFW and ImGui (and through them
 # X11 and GLX). The executable loads it as the module quatview-window.so for `view` only; what it uses
 # of the other layers it takes from the executable (ENABLE_EXPORTS), so there is one copy of each.
-add_library(quatview_window OBJECT view_command.cpp hud.cpp ${PROJECT_SOURCE_DIR}/src/host/window_host.cpp)
+add_library(quatview_window OBJECT view_command.cpp hud.cpp hud_layout.cpp model_folder.cpp file_watch.cpp ${PROJECT_SOURCE_DIR}/src/host/window_host.cpp)
 set_target_properties(quatview_window PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(quatview_window PUBLIC quatview_app PRIVATE nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw
                                       quatview_warnings)

@@ -21,7 +21,6 @@ Hud::Hud(GLFWwindow* window) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // no imgui.ini litter in the working folder
-  ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 }
@@ -30,6 +29,63 @@ Hud::~Hud() {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+}
+
+void Hud::setScale(float scale) {
+  if (scale == scale_) return;
+  const bool rebuild = scale_ != 0;  // the first font is uploaded with the backend's other objects
+  scale_ = scale;
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  ImFontConfig font;  // ImGui's own font, rasterised at the scaled size (sharp, unlike FontGlobalScale)
+  font.SizePixels = std::round(13.0f * scale);
+  io.Fonts->AddFontDefault(&font);
+  ImGuiStyle style;
+  ImGui::StyleColorsDark(&style);
+  style.ScaleAllSizes(scale);
+  ImGui::GetStyle() = style;
+  if (rebuild) {
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
+}
+
+// A panel in its corner (top left or top right), inside the window. Beside the framed disc it is as wide
+// as the strip there; where there is no room it opens collapsed, once (a click opens it over the model).
+bool Hud::beginPanel(const char* name, PanelPlace place) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float margin = 10 * scale_;
+  const bool right = place == PanelPlace::TopRight;
+  const float width = stripPanelWidth(display.x, display.y, margin, 16 * ImGui::GetFontSize());
+  // Room for the gizmo below a panel on the right.
+  const float below = right ? 2 * gizmoPlace(display.x, display.y, scale_).radius + margin : 0.0f;
+  const float maxHeight = std::max(ImGui::GetFrameHeight(), display.y - 2 * margin - below);
+  ImGui::SetNextWindowPos(ImVec2(right ? display.x - margin : margin, margin), ImGuiCond_Always,
+                          ImVec2(right ? 1.0f : 0.0f, 0.0f));
+  panelWidth_ = width;
+  if (width > 0) {
+    ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, maxHeight));
+  } else {
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_Once);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin), maxHeight));
+  }
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  return ImGui::Begin(name, nullptr,
+                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoMove);
+}
+
+// A field's width: `fonts` font sizes, within a panel of fixed width less `labelFonts` for its label. (A
+// panel that sizes itself to its content keeps fixed widths: widths from its own size would shrink it.)
+float Hud::fieldWidth(float fonts, float labelFonts) const {
+  const float font = ImGui::GetFontSize();
+  if (panelWidth_ <= 0) return fonts * font;
+  return std::max(4 * font, std::min(fonts * font, ImGui::GetContentRegionAvail().x - labelFonts * font));
+}
+
+void Hud::endPanel(const char* name) {
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  layout_.panels.push_back({name, {pos.x, pos.y, size.x, size.y}, ImGui::IsWindowCollapsed()});
+  ImGui::End();
 }
 
 bool Hud::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
@@ -51,15 +107,16 @@ std::size_t nearestKey(const KeyframeTrack& track, double time) {
 // time line draws one marker per few pixels that holds a key), so adding keys one by one stays linear.
 void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
   const KeyframeTrack& track = *info.track;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(10, display.y - 10), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
-  ImGui::SetNextWindowBgAlpha(0.75f);
-  ImGui::Begin("keyframes", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+  if (!beginPanel("keyframes", PanelPlace::TopRight)) {
+    endPanel("keyframes");
+    return;
+  }
   ImGui::Text("%zu keys, %.2f s, %s%s   t = %.2f s %s", track.size(), track.duration(),
               track.interpolation() == Interpolation::Squad ? "squad" : "slerp", track.loops() ? ", loop" : "",
               info.playTime, info.playing ? "(playing)" : "");
   // Time line: markers at the keys, the play head as a line.
-  const float width = ImGui::GetFontSize() * 24, height = ImGui::GetFontSize() * 1.4f;
+  const float width = std::min(ImGui::GetFontSize() * 24, ImGui::GetContentRegionAvail().x),
+              height = ImGui::GetFontSize() * 1.4f;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImDrawList* draw = ImGui::GetWindowDrawList();
   draw->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(60, 60, 70, 255), 3.0f);
@@ -90,23 +147,28 @@ void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
   if (hovered) marker(xOf(keys[*hovered].time), true);
   const float head = xOf(std::clamp(info.playTime, track.startTime(), track.endTime()));
   draw->AddLine(ImVec2(head, origin.y), ImVec2(head, origin.y + height), IM_COL32(120, 200, 255, 255), 2.0f);
-  // The list: a scrolling child of at most 8 rows; only the rows in view are made (ImGuiListClipper).
+  // The list: a scrolling child of at most 8 rows (fewer when the window is short); only the rows in view
+  // are made (ImGuiListClipper).
   const float row = ImGui::GetTextLineHeightWithSpacing();
-  const int rows = static_cast<int>(std::min<std::size_t>(track.size(), 8));
-  ImGui::BeginChild("keys", ImVec2(width, static_cast<float>(rows) * row + ImGui::GetStyle().WindowPadding.y), false);
+  const float room = ImGui::GetIO().DisplaySize.y - ImGui::GetCursorScreenPos().y -
+                     2 * gizmoPlace(0, 0, scale_).radius - 4 * ImGui::GetStyle().WindowPadding.y;
+  const int rows = std::max(1, std::min(static_cast<int>(std::min<std::size_t>(track.size(), 8)),
+                                        static_cast<int>(room / row)));
+  ImGui::BeginChild("keys", ImVec2(width, static_cast<float>(rows) * row + ImGui::GetStyle().WindowPadding.y), false,
+                    ImGuiWindowFlags_HorizontalScrollbar);
   ImGuiListClipper clipper;
   clipper.Begin(static_cast<int>(std::min<std::size_t>(track.size(), static_cast<std::size_t>(INT32_MAX))), row);
   while (clipper.Step()) {
     for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
       const Keyframe& k = keys[static_cast<std::size_t>(i)];
       char label[128];
-      std::snprintf(label, sizeof label, "%2d  %6.2f s   %+.4f %+.4f %+.4f %+.4f", i, k.time, k.orientation.w,
+      std::snprintf(label, sizeof label, "%2d %6.2f s  %+.4f %+.4f %+.4f %+.4f", i, k.time, k.orientation.w,
                     k.orientation.x, k.orientation.y, k.orientation.z);
       if (ImGui::Selectable(label)) actions.events.push_back(controlEvent(ViewerControl::JumpToKey, i));
     }
   }
   ImGui::EndChild();
-  ImGui::End();
+  endPanel("keyframes");
 }
 
 namespace {
@@ -139,7 +201,7 @@ void Hud::drawAnimation(const HudInfo& info, HudActions& actions) {
   if (scene.animations.empty()) return;
   if (!ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) return;
   const FileAnimation& a = *info.animation;
-  ImGui::PushItemWidth(ImGui::GetFontSize() * 16);
+  ImGui::PushItemWidth(fieldWidth(16, 9.5f));
   const auto name = [&](int i) { return itemLabel(i, scene.animations[static_cast<std::size_t>(i)].name); };
   indexCombo("animation (N)", a.index, static_cast<int>(scene.animations.size()), "none (rest pose)", name,
              ViewerControl::Animation, actions);
@@ -169,7 +231,7 @@ void Hud::drawCamerasAndScenes(const HudInfo& info, HudActions& actions) {
   const Scene& scene = *info.scene;
   if (scene.cameras.empty() && scene.scenes.size() < 2) return;
   if (!ImGui::CollapsingHeader("Cameras and scenes")) return;
-  ImGui::PushItemWidth(ImGui::GetFontSize() * 16);
+  ImGui::PushItemWidth(fieldWidth(16, 9.5f));
   if (!scene.cameras.empty()) {
     const auto name = [&](int i) { return itemLabel(i, scene.cameras[static_cast<std::size_t>(i)].name); };
     indexCombo("camera (C)", info.view->camera, static_cast<int>(scene.cameras.size()), "framing camera", name,
@@ -187,7 +249,7 @@ void Hud::drawCamerasAndScenes(const HudInfo& info, HudActions& actions) {
 void Hud::drawLight(const HudInfo& info, HudActions& actions) {
   if (!ImGui::CollapsingHeader("Light")) return;
   const ViewSettings& view = *info.view;
-  ImGui::PushItemWidth(ImGui::GetFontSize() * 16);
+  ImGui::PushItemWidth(fieldWidth(16, 9.5f));
   bool environment = view.environmentLight;
   if (!info.environmentLoaded) {
     ImGui::TextDisabled("no image light (--environment none)");
@@ -217,93 +279,156 @@ void Hud::drawLight(const HudInfo& info, HudActions& actions) {
   ImGui::PopItemWidth();
 }
 
+// The main panel's content: the model, the orientation, the self-check, typed orientations, the sections.
+void Hud::drawStats(const HudInfo& info, const glm::quat& orientation, HudActions& actions) {
+  std::optional<glm::quat> typed;
+  ImGui::Text("%s", info.modelName.c_str());
+  ImGui::Text("%zu triangles   %.2f ms/frame", info.triangles, info.frameMilliseconds);
+  ImGui::Separator();
+  const AxisAngle aa = toAxisAngle(orientation);
+  // Lines short enough for a panel beside the disc (34 characters); longer ones wrap at its edge.
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::Text("q  %+.4f %+.4f %+.4f %+.4f", orientation.w, orientation.x, orientation.y, orientation.z);
+  ImGui::Text("axis  %+.4f %+.4f %+.4f", aa.axis.x, aa.axis.y, aa.axis.z);
+  ImGui::Text("angle %.3f deg", glm::degrees(aa.radians));
+  if (info.selfCheckPaused) {
+    ImGui::TextDisabled("from pixels: measured at the rest pose only (N to none)");
+  } else if (info.recovered) {
+    // The live self-check: what the pixels say, against what the arcball holds.
+    const glm::quat& r = *info.recovered;
+    ImGui::TextDisabled("from the pixels (Horn's method):");
+    ImGui::Text("q  %+.4f %+.4f %+.4f %+.4f", r.w, r.x, r.y, r.z);
+    const bool good = info.recoveredErrorDegrees <= 0.05;
+    ImGui::TextColored(good ? ImVec4(0.5f, 0.9f, 0.5f, 1.0f) : ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "difference %.5f deg",
+                       info.recoveredErrorDegrees);
+  }
+  if (info.constraintAxis != glm::vec3(0.0f))
+    ImGui::Text("constrained to view axis %+.0f %+.0f %+.0f", info.constraintAxis.x, info.constraintAxis.y,
+                info.constraintAxis.z);
+  ImGui::Separator();
+  // The fields follow the model until the user edits one; Enter applies it.
+  const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue;
+  ImGui::PushItemWidth(fieldWidth(22, 5.5f));
+  // Not being edited: show the current orientation (set before drawing, so it is this frame's).
+  if (!editingQuaternion_) {
+    const float current[4] = {orientation.w, orientation.x, orientation.y, orientation.z};
+    std::copy(current, current + 4, typedQuaternion_);
+  }
+  if (!editingAxisAngle_) {
+    const AxisAngle current = toAxisAngle(orientation);
+    const float values[4] = {current.axis.x, current.axis.y, current.axis.z, glm::degrees(current.radians)};
+    std::copy(values, values + 4, typedAxisAngle_);
+  }
+  if (ImGui::InputFloat4("w x y z", typedQuaternion_, "%.5f", flags)) {
+    const TypedOrientation result = typedQuaternionOrientation(typedQuaternion_);
+    typed = result.rotation;
+    typedError_ = result.error;
+  }
+  editingQuaternion_ = ImGui::IsItemActive();
+  if (ImGui::InputFloat4("axis, deg", typedAxisAngle_, "%.4f", flags)) {
+    const TypedOrientation result = typedAxisAngleOrientation(typedAxisAngle_);
+    typed = result.rotation;
+    typedError_ = result.error;
+  }
+  editingAxisAngle_ = ImGui::IsItemActive();
+  // A typed value that is no rotation is shown, never applied (and never ends the viewer).
+  if (!typedError_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", typedError_.c_str());
+  ImGui::PopItemWidth();
+  ImGui::TextDisabled("Enter applies a typed orientation.  H: help");
+  ImGui::PopTextWrapPos();
+  if (typed) actions.events.push_back(orientationEvent(*typed));
+  if (info.scene && info.animation && info.view) {
+    drawAnimation(info, actions);
+    drawCamerasAndScenes(info, actions);
+    drawLight(info, actions);
+  }
+}
+
+// The axes gizmo in the bottom-right corner: the model's x (red), y (green) and z (blue) axes turned by
+// its orientation, back to front, on a dark disc.
+void Hud::drawGizmo(const glm::quat& orientation) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const GizmoPlace place = gizmoPlace(display.x, display.y, scale_);
+  layout_.gizmoShown = true;
+  layout_.gizmo = place;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const ImVec2 centre(place.centreX, place.centreY);
+  draw->AddCircleFilled(centre, place.radius * 1.2f, IM_COL32(20, 20, 24, 190), 32);
+  static constexpr ImU32 kColours[3] = {IM_COL32(235, 60, 60, 255), IM_COL32(60, 205, 60, 255),
+                                        IM_COL32(70, 120, 255, 255)};
+  static constexpr const char* kNames[3] = {"X", "Y", "Z"};
+  for (const GizmoAxis& axis : gizmoAxes(orientation, place)) {
+    const ImU32 colour = kColours[axis.axis];
+    const ImVec2 tip(axis.endX, axis.endY);
+    draw->AddLine(centre, tip, colour, 3 * scale_);
+    draw->AddCircleFilled(tip, 3 * scale_, colour);
+    // The label just beyond the tip, outward from the centre.
+    const float dx = tip.x - centre.x, dy = tip.y - centre.y, length = std::max(1.0f, std::hypot(dx, dy));
+    const ImVec2 text = ImGui::CalcTextSize(kNames[axis.axis]);
+    const float out = 0.6f * ImGui::GetFontSize();
+    draw->AddText(ImVec2(tip.x + dx / length * out - text.x / 2, tip.y + dy / length * out - text.y / 2), colour,
+                  kNames[axis.axis]);
+  }
+}
+
+// One ImGui frame's panels (between NewFrame and Render or EndFrame).
+void Hud::build(const HudInfo& info, const glm::quat& orientation, HudActions& actions) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  layout_ = HudLayout{};
+  layout_.displayWidth = display.x;
+  layout_.displayHeight = display.y;
+  if (info.showStats) {
+    if (beginPanel("quatview", PanelPlace::TopLeft)) drawStats(info, orientation, actions);
+    endPanel("quatview");
+    drawGizmo(orientation);
+  }
+  if (!info.error.empty()) {
+    const float margin = 10 * scale_;
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y - margin), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin), display.y));
+    ImGui::Begin("error", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoTitleBar);
+    ImGui::PushTextWrapPos(std::max(1.0f, display.x - 4 * margin));
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", info.error.c_str());
+    ImGui::PopTextWrapPos();
+    endPanel("error");
+  }
+  if (info.showHelp) {
+    const float margin = 10 * scale_;
+    ImGui::SetNextWindowPos(ImVec2(display.x - margin, margin), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin),
+                                                             std::max(1.0f, display.y - 2 * margin)));
+    ImGui::Begin("controls", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_HorizontalScrollbar);
+    ImGui::TextUnformatted(kViewerControls);
+    endPanel("controls");
+  }
+  if (info.showStats && info.track && !info.track->empty()) drawKeyframes(info, actions);
+}
+
 HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
+  setScale(info.scale);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
   HudActions actions;
+  // ImGui sizes a window from what it held the frame before, and hides a new one for a frame: when the
+  // panels shown or the display change, a layout pass first (built, not drawn), so that the frame shown
+  // (the very first one too) has every panel at its size.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  char panels[96];
+  std::snprintf(panels, sizeof panels, "%d%d%d%d %.0fx%.0f %g", info.showStats, !info.error.empty(), info.showHelp,
+                info.track && !info.track->empty(), static_cast<double>(display.x), static_cast<double>(display.y),
+                static_cast<double>(scale_));
+  if (panels != shownPanels_) {
+    shownPanels_ = panels;
+    ImGui::NewFrame();
+    build(info, orientation, actions);
+    ImGui::EndFrame();
+  }
+  ImGui::NewFrame();
   const ImGuiIO& io = ImGui::GetIO();
   for (int b = 0; b < IM_ARRAYSIZE(io.MouseDown); ++b) actions.settle |= io.MouseClicked[b] || io.MouseReleased[b];
   for (const float held : io.KeysDownDuration) actions.settle |= held == 0.0f;  // pressed this frame
   actions.settle |= !io.InputQueueCharacters.empty();
-  std::optional<glm::quat> typed;
-
-  if (info.showStats) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(0.75f);
-    ImGui::Begin("quatview", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
-    ImGui::Text("%s", info.modelName.c_str());
-    ImGui::Text("%zu triangles   %.2f ms/frame", info.triangles, info.frameMilliseconds);
-    ImGui::Separator();
-    const AxisAngle aa = toAxisAngle(orientation);
-    ImGui::Text("q (w, x, y, z)  %+.5f %+.5f %+.5f %+.5f", orientation.w, orientation.x, orientation.y, orientation.z);
-    ImGui::Text("axis %+.4f %+.4f %+.4f   angle %.3f deg", aa.axis.x, aa.axis.y, aa.axis.z, glm::degrees(aa.radians));
-    if (info.selfCheckPaused) {
-      ImGui::TextDisabled("from pixels: measured at the rest pose only (N to none)");
-    } else if (info.recovered) {
-      // The live self-check: what the pixels say, against what the arcball holds.
-      const glm::quat& r = *info.recovered;
-      ImGui::Text("from pixels    %+.5f %+.5f %+.5f %+.5f", r.w, r.x, r.y, r.z);
-      const bool good = info.recoveredErrorDegrees <= 0.05;
-      ImGui::TextColored(good ? ImVec4(0.5f, 0.9f, 0.5f, 1.0f) : ImVec4(1.0f, 0.45f, 0.4f, 1.0f),
-                         "difference %.5f deg (Horn, from a coordinates pass)", info.recoveredErrorDegrees);
-    }
-    if (info.constraintAxis != glm::vec3(0.0f))
-      ImGui::Text("constrained to view axis %+.0f %+.0f %+.0f", info.constraintAxis.x, info.constraintAxis.y,
-                  info.constraintAxis.z);
-    ImGui::Separator();
-    // The fields follow the model until the user edits one; Enter applies it.
-    const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue;
-    ImGui::PushItemWidth(ImGui::GetFontSize() * 22);
-    // Not being edited: show the current orientation (set before drawing, so it is this frame's).
-    if (!editingQuaternion_) {
-      const float current[4] = {orientation.w, orientation.x, orientation.y, orientation.z};
-      std::copy(current, current + 4, typedQuaternion_);
-    }
-    if (!editingAxisAngle_) {
-      const AxisAngle current = toAxisAngle(orientation);
-      const float values[4] = {current.axis.x, current.axis.y, current.axis.z, glm::degrees(current.radians)};
-      std::copy(values, values + 4, typedAxisAngle_);
-    }
-    if (ImGui::InputFloat4("w x y z", typedQuaternion_, "%.5f", flags)) {
-      const TypedOrientation result = typedQuaternionOrientation(typedQuaternion_);
-      typed = result.rotation;
-      typedError_ = result.error;
-    }
-    editingQuaternion_ = ImGui::IsItemActive();
-    if (ImGui::InputFloat4("axis, deg", typedAxisAngle_, "%.4f", flags)) {
-      const TypedOrientation result = typedAxisAngleOrientation(typedAxisAngle_);
-      typed = result.rotation;
-      typedError_ = result.error;
-    }
-    editingAxisAngle_ = ImGui::IsItemActive();
-    // A typed value that is no rotation is shown, never applied (and never ends the viewer).
-    if (!typedError_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", typedError_.c_str());
-    ImGui::PopItemWidth();
-    ImGui::TextDisabled("Enter applies a typed orientation.  H: help");
-    if (typed) actions.events.push_back(orientationEvent(*typed));
-    if (info.scene && info.animation && info.view) {
-      drawAnimation(info, actions);
-      drawCamerasAndScenes(info, actions);
-      drawLight(info, actions);
-    }
-    ImGui::End();
-  }
-  if (!info.error.empty()) {
-    const ImVec2 size = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(size.x * 0.5f, size.y - 10), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
-    ImGui::Begin("error", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoTitleBar);
-    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", info.error.c_str());
-    ImGui::End();
-  }
-  if (info.showHelp) {
-    const ImVec2 size = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(size.x - 10, 10), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
-    ImGui::Begin("controls", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::TextUnformatted(kViewerControls);
-    ImGui::End();
-  }
-  if (info.showStats && info.track && !info.track->empty()) drawKeyframes(info, actions);
+  build(info, orientation, actions);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return actions;

@@ -2,9 +2,13 @@
 // The heads-up display (Dear ImGui over the window): the orientation as a quaternion and as axis and
 // angle, the model, triangles and frame time, fields to type an orientation, the file's animation
 // (list, play/pause, time, speed, loop), its cameras and scenes, the light (image light, tone mapper,
-// exposure, shading, background), the help overlay and the last load error. Drawn after the scene, so
-// screenshots of the scene never contain it. What the user does in it comes back as Control events,
-// which the loop handles (and records) like keys.
+// exposure, shading, background), the help overlay, the last load error and the axes gizmo. Drawn after
+// the scene, so screenshots of the scene never contain it. What the user does in it comes back as
+// Control events, which the loop handles (and records) like keys.
+//
+// Layout (hud_layout.h): every panel stays inside the window and off the disc the model is framed in;
+// a panel that has no room beside that disc opens collapsed (its title bar, in a corner). Text and
+// spacing follow the monitor's content scale (or --hud-scale).
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +16,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "app/hud_layout.h"
 #include "app/viewer.h"
 #include "core/keyframes.h"
 #include "host/input_event.h"
@@ -40,6 +45,7 @@ struct HudInfo {
   const ViewSettings* view = nullptr;        // the light, shading, background and camera shown
   bool environmentLoaded = false;            // an image light exists (not --environment none)
   bool selfCheckPaused = false;              // the pixels' orientation is not measured (a posed model)
+  float scale = 1;                           // the content scale: font size and spacing (1 = 13 px text)
 };
 
 // What the user did in the HUD this frame: Control events (viewer.h), for the loop to handle.
@@ -49,6 +55,8 @@ struct HudActions {
   // wantsMouse: a click outside a field releases the keyboard) is only updated at the next frame's start.
   bool settle = false;
 };
+
+enum class PanelPlace { TopLeft, TopRight };
 
 class Hud {
  public:
@@ -61,8 +69,21 @@ class Hud {
   bool wantsKeyboard() const;  // a HUD text field is being edited
   // Draws over the default framebuffer.
   HudActions draw(const HudInfo& info, const glm::quat& orientation);
+  // Where the last frame put each panel and the gizmo, in window pixels (for --hud-layout).
+  const HudLayout& layout() const { return layout_; }
 
  private:
+  void setScale(float scale);  // rebuilds the font at 13 * scale pixels and scales the style
+  void build(const HudInfo& info, const glm::quat& orientation, HudActions& actions);
+  bool beginPanel(const char* name, PanelPlace place);  // ImGui::Begin at its place; endPanel always
+  void endPanel(const char* name);  // records where the panel is (layout()), then ImGui::End
+  float fieldWidth(float fonts, float labelFonts) const;
+  float panelWidth_ = 0;  // of the panel being built: its strip's width, 0 when it sizes itself
+  void drawGizmo(const glm::quat& orientation);
+  void drawStats(const HudInfo& info, const glm::quat& orientation, HudActions& actions);
+  float scale_ = 0;  // of the font built; 0 before the first
+  std::string shownPanels_;  // which panels the last frame had, and the display: a change is laid out first
+  HudLayout layout_;
   float typedQuaternion_[4] = {1, 0, 0, 0};                    // w, x, y, z
   float typedAxisAngle_[4] = {0, 1, 0, 0};                     // x, y, z, degrees
   bool editingQuaternion_ = false, editingAxisAngle_ = false;  // a field has the keyboard

@@ -65,7 +65,16 @@ const std::vector<CommandSpec>& commandSpecs() {
          "(default +Y, as glTF; +Z for Z-up models)"},
         LOOK_OPTIONS,
         {"--animation", "N|NAME", "the file's animation to play on open (default: the first)"},
-        {"--no-hud", nullptr, "hide the orientation/statistics panel"},
+        {"--no-hud", nullptr, "hide the orientation/statistics panel and the axes gizmo"},
+        {"--hud-scale", "F",
+         "scale the HUD's text and spacing by F, 0.5-4 (default: the monitor's content scale, as the desktop "
+         "sets it)"},
+        {"--hud-layout", nullptr,
+         "print where the HUD put its panels and the gizmo (`hud-layout: display WxH; NAME X Y W H open|collapsed; "
+         "...`) whenever that changes"},
+        {"--watch", nullptr,
+         "reload the model when its file changes on disk (polled 4 times a second), keeping the orientation; a "
+         "file that fails to load (still being written) shows its error and the model before stays"},
         {"--record", "EVENTS.json", "write every input event, with its frame number, on exit"},
         {"--replay", "EVENTS.json", "play recorded events back frame by frame instead of live input"},
         {"--screenshot", "OUT.png", "save the last frame of the replay (or the first frame) without the HUD, and exit"},
@@ -659,6 +668,12 @@ ViewOptions parseView(const RawArgs& raw, std::vector<std::string>& warnings) {
     if (parseMotionFlag(flag, value, o.motion, &o.light)) continue;
     if (flag == "--no-hud")
       o.hud = false;
+    else if (flag == "--hud-scale")
+      o.hudScale = static_cast<float>(parseNumberIn(flag, value, 0.5, 4));
+    else if (flag == "--hud-layout")
+      o.hudLayout = true;
+    else if (flag == "--watch")
+      o.watch = true;
     else if (flag == "--record")
       o.record = value;
     else if (flag == "--replay")

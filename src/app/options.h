@@ -75,7 +75,10 @@ struct ViewOptions {
   std::string model;               // "" for the bundled default model
   int width = 1280, height = 720;  // window size in screen coordinates, 1-16384
   ViewSettings view;               // the start orientation, projection and background (R returns here)
-  bool hud = true;                 // --no-hud hides the stats panel
+  bool hud = true;                 // --no-hud hides the stats panel and the gizmo
+  float hudScale = 0;              // --hud-scale F; 0: the monitor's content scale
+  bool hudLayout = false;          // --hud-layout: print the HUD's layout when it changes
+  bool watch = false;              // --watch: reload the model when its file changes
   std::string record;              // --record EVENTS.json: write every input event on exit
   std::string replay;              // --replay EVENTS.json: play events back instead of live input
   std::string screenshot;          // --screenshot OUT.png: save the last frame (no HUD) and exit

@@ -11,8 +11,10 @@
 #include <chrono>
 
 #include "app/commands.h"
+#include "app/file_watch.h"
 #include "app/hud.h"
 #include "app/keyframe_file.h"
+#include "app/model_folder.h"
 #include "app/recording.h"
 #include "app/selector.h"
 #include "app/viewer.h"
@@ -172,9 +174,13 @@ class EventSource {
 
 class LiveInput : public EventSource {
  public:
-  LiveInput(WindowHost& window, const ViewerController& viewer) : window_(window), viewer_(viewer) {}
+  // `watching`: idle waits end after FileWatch::kWatchInterval, for --watch to look at the file.
+  LiveInput(WindowHost& window, const ViewerController& viewer, bool watching)
+      : window_(window), viewer_(viewer), watching_(watching) {}
   std::vector<InputEvent> next(Shown shown) override {
-    if (window_.iconified() || shown == Shown::Current)
+    if ((window_.iconified() || shown == Shown::Current) && watching_)
+      window_.waitEvents(std::chrono::duration<double>(FileWatch::kWatchInterval).count());
+    else if (window_.iconified() || shown == Shown::Current)
       window_.waitEvents();  // idle, or minimised (nothing can be drawn): no CPU until something happens
     else if (shown == Shown::Draft)
       window_.waitEvents(std::chrono::duration<double>(kSettleDelay).count());  // no event: the pointer stopped
@@ -199,6 +205,7 @@ class LiveInput : public EventSource {
  private:
   WindowHost& window_;
   const ViewerController& viewer_;
+  bool watching_;
   std::optional<Clock::time_point> lastFrameStart_;
 };
 
@@ -259,7 +266,9 @@ class ViewSession {
         renderer_(window_.loader()),
         hud_(window_.handle()),
         viewer_(options.view, window_.windowSize().x, window_.windowSize().y),
-        recording_{window_.windowSize().x, window_.windowSize().y, {}} {
+        recording_{window_.windowSize().x, window_.windowSize().y, {}},
+        browsed_(modelPath_) {
+    if (options.watch) watch_.emplace(modelPath_);
     renderer_.setEnvironment(environment);
     renderer_.setScene(loaded_.scene);
     info_.showStats = options.hud;
@@ -307,6 +316,21 @@ class ViewSession {
       reload(modelPath_, load, viewer_.animation().index);
       shown = Shown::Stale;
     }
+    if (const std::optional<int> step = viewer_.takeFolderStep()) {
+      if (const std::optional<std::string> next = neighbourModel(browsed_, *step)) {
+        LoadOptions load = options_.load;
+        load.scene.clear();  // as for a dropped file
+        browsed_ = *next;    // a model that fails is stepped over by the next press, not tried again
+        reload(*next, load, 0);
+      } else {
+        shownError_ = "no other .gltf or .glb file in the folder of " + modelPath_;
+      }
+      shown = Shown::Stale;
+    }
+    if (watch_ && watch_->changed()) {  // the file changed on disk: the same model again, as it is now
+      reload(modelPath_, options_.load, viewer_.animation().index);
+      shown = Shown::Stale;
+    }
     if (viewer_.takeSaveKeyframesRequest()) {
       saveKeyframes();
       shown = Shown::Stale;
@@ -342,7 +366,9 @@ class ViewSession {
     info_.scene = &loaded_.scene;
     info_.animation = &viewer_.animation();
     info_.view = &viewer_.view();
+    info_.scale = options_.hudScale > 0 ? options_.hudScale : window_.contentScale();
     HudActions actions = hud_.draw(info_, viewer_.view().orientation);
+    if (options_.hudLayout) printLayoutIfChanged();
     hudEvents_ = std::move(actions.events);
     window_.swapBuffers();
     frameTimes_.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), draft);
@@ -362,6 +388,13 @@ class ViewSession {
   }
 
  private:
+  void printLayoutIfChanged() {
+    std::string layout = hud_.layout().describe();
+    if (layout == printedLayout_) return;
+    std::cout << "hud-layout: " << layout << std::endl;
+    printedLayout_ = std::move(layout);
+  }
+
   // Opens `path` in place of the current model (a dropped file, another scene); a failure is shown and
   // the current model stays (a FIFO or device is refused unopened).
   void reload(const std::string& path, const LoadOptions& load, int startWith) {
@@ -376,6 +409,8 @@ class ViewSession {
       viewer_.resetFraming();
       info_.recovered.reset();  // measure the new model
       window_.setTitle("quatview - " + modelName(modelPath_));
+      browsed_ = path;  // Page Down goes on from a dropped file
+      if (watch_ && watch_->path() != modelPath_) watch_->watch(modelPath_);  // --watch follows the model shown
       shownError_.clear();
     } catch (const std::exception& e) {
       shownError_ = e.what();
@@ -411,6 +446,9 @@ class ViewSession {
   std::string shownError_;  // the last failed load or write, in the HUD until the next success
   FrameTimes frameTimes_;
   HudInfo info_;
+  std::string printedLayout_;          // --hud-layout: the last layout printed
+  std::optional<FileWatch> watch_;     // --watch: the model's file
+  std::string browsed_;                // Page Down/Up: the model last tried (a failed one too)
   std::vector<InputEvent> hudEvents_;  // what the HUD did last frame: handled (and recorded) before new input
 };
 
@@ -444,7 +482,7 @@ int runView(const ViewOptions& options) {
   if (replay)
     source = std::make_unique<ReplayInput>(window, *replay);
   else
-    source = std::make_unique<LiveInput>(window, viewer);
+    source = std::make_unique<LiveInput>(window, viewer, options.watch);
 
   Shown shown = Shown::Stale;  // the first frame is due
   while (!window.shouldClose()) {
@@ -458,7 +496,7 @@ int runView(const ViewOptions& options) {
     if (viewer.takeScreenshotRequest()) session.writeScreenshot();
     if (source->ended() && shown != Shown::Draft) {  // the replay's last frame is drawn, and full
       if (options.benchmark || !options.screenshot.empty()) break;
-      source = std::make_unique<LiveInput>(window, viewer);
+      source = std::make_unique<LiveInput>(window, viewer, options.watch);
     }
     if (!replay && !options.screenshot.empty() && session.frames() > 0) break;  // one frame, saved below
   }

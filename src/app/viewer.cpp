@@ -39,9 +39,11 @@ const char* const kViewerControls =
     "T               next tone mapper (pbr-neutral, aces, none)\n"
     "[ / ]           exposure -/+ 0.5 EV\n"
     "M               next shading: lit, then the debug views (base-color ... alpha)\n"
+    "Page Down / Up  next / previous .gltf or .glb of the model's folder (name order)\n"
     "H               this help\n"
     "Esc, Q          quit\n"
-    "drop a .gltf/.glb on the window to open it\n";
+    "drop a .gltf/.glb on the window to open it\n"
+    "(a model that fails to load is shown as an error; the one before stays)\n";
 
 namespace {
 
@@ -346,6 +348,8 @@ bool ViewerController::handleKey(const InputEvent& e) {
       view_.shading = last ? kShadingCycle[0] : *(current + 1);
       return true;
     }
+    case GLFW_KEY_PAGE_DOWN:
+    case GLFW_KEY_PAGE_UP: folderStep_ = e.key == GLFW_KEY_PAGE_DOWN ? 1 : -1; return false;
     case GLFW_KEY_H: helpVisible_ = !helpVisible_; return true;
     case GLFW_KEY_ESCAPE:
     case GLFW_KEY_Q: quit_ = true; return false;

@@ -104,6 +104,8 @@ class ViewerController {
   bool takeScreenshotRequest() { return std::exchange(screenshot_, false); }
   std::vector<std::string> takeDroppedPaths() { return std::exchange(dropped_, {}); }
   std::optional<int> takeSceneRequest() { return std::exchange(sceneRequest_, std::nullopt); }  // G, the HUD
+  // Page Down (+1) / Page Up (-1): the next or previous model of the folder.
+  std::optional<int> takeFolderStep() { return std::exchange(folderStep_, std::nullopt); }
 
  private:
   ArcballConstraint heldConstraint() const;
@@ -140,6 +142,7 @@ class ViewerController {
   int cameras_ = 0, scenes_ = 0, scene_ = -1;
   FileAnimation animation_;
   std::optional<int> sceneRequest_;
+  std::optional<int> folderStep_;
 };
 
 }  // namespace quatview

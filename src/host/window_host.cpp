@@ -79,6 +79,8 @@ struct WindowCallbacks {
   // Not an input event: it changes nothing a recording has to replay.
   static void refresh(GLFWwindow* w) { host(w).refreshNeeded_ = true; }
   static void iconify(GLFWwindow* w, int /*iconified*/) { host(w).refreshNeeded_ = true; }
+  // Moved to a monitor of another scale (or the desktop's setting changed): the HUD is drawn again at it.
+  static void contentScale(GLFWwindow* w, float /*x*/, float /*y*/) { host(w).refreshNeeded_ = true; }
   static void drop(GLFWwindow* w, int count, const char** paths) {
     InputEvent e;
     e.type = InputType::Drop;
@@ -121,6 +123,7 @@ WindowHost::WindowHost(int width, int height, const std::string& title, bool vsy
   glfwSetDropCallback(window_, WindowCallbacks::drop);
   glfwSetWindowRefreshCallback(window_, WindowCallbacks::refresh);
   glfwSetWindowIconifyCallback(window_, WindowCallbacks::iconify);
+  glfwSetWindowContentScaleCallback(window_, WindowCallbacks::contentScale);
 }
 
 WindowHost::~WindowHost() {
@@ -158,6 +161,12 @@ glm::ivec2 WindowHost::framebufferSize() const {
 }
 
 bool WindowHost::iconified() const { return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE; }
+float WindowHost::contentScale() const {
+  float x = 1, y = 1;
+  glfwGetWindowContentScale(window_, &x, &y);
+  return x > 0 ? x : 1.0f;
+}
+
 void WindowHost::setWindowSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 void WindowHost::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 

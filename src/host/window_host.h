@@ -36,6 +36,7 @@ class WindowHost {
   glm::ivec2 windowSize() const;       // screen coordinates (cursor positions use these)
   glm::ivec2 framebufferSize() const;  // pixels (larger than windowSize on HiDPI screens)
   bool iconified() const;
+  float contentScale() const;  // the monitor's content scale (HiDPI: 2); a change asks for a redraw
   void setWindowSize(int width, int height);
   void setTitle(const std::string& title);
   GLFWwindow* handle() const { return window_; }  // for the HUD's platform backend

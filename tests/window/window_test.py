@@ -263,8 +263,9 @@ class Session:
 class Viewer:
     """One `quatview view` process and its window."""
 
-    def __init__(self, s, model, *flags, cwd=None, wait=True):
+    def __init__(self, s, model, *flags, cwd=None, wait=True, watching=False):
         self.s = s
+        self.watching = watching  # --watch: idle waits end every 250 ms (poll with a timeout)
         self.cwd = Path(cwd or s.workdir)
         self.cwd.mkdir(parents=True, exist_ok=True)
         self.cmd = [s.quatview, "view", str(model), *map(str, flags)]
@@ -379,8 +380,10 @@ class Viewer:
             if os.uname().machine != "x86_64" or not fields or not (fields[0] == "running" or fields[0].isdigit()):
                 time.sleep(0.25)
                 return
-            waiting = (len(fields) >= 4 and fields[0] == "7"  # poll(fds, nfds, timeout)
-                       and int(fields[2], 16) >= 2 and int(fields[3], 16) & 0xFFFFFFFF == 0xFFFFFFFF)
+            # poll(fds, nfds, no timeout); with --watch also ppoll (glfwWaitEventsTimeout)
+            waiting = (len(fields) >= 4 and int(fields[2], 16) >= 2
+                       and ((fields[0] == "7" and int(fields[3], 16) & 0xFFFFFFFF == 0xFFFFFFFF)
+                            or (self.watching and fields[0] in ("7", "271"))))
             seen = seen + 1 if waiting else 0
             if seen >= 2:
                 return
@@ -1348,6 +1351,414 @@ def case_hud_animation(s):
     shots, last = replay_screenshots(s, model, rec, flags, 1, "replay")
     require_same(shot, shots[0], "replay of the HUD scrub")
     require_same(shot, last, "replay's --screenshot")
+
+
+# --- the viewer at first sight (issue 12, item 6) -------------------------------------------------
+
+KEY_Y, KEY_PAGE_DOWN, KEY_PAGE_UP = 89, 267, 266
+
+
+def hud_layouts(v):
+    """Every `hud-layout: display WxH; NAME X Y W H open|collapsed; ...; gizmo CX CY R` line printed so far,
+    as dicts: {"display": (w, h), "panels": {name: (x, y, w, h, collapsed)}, "gizmo": (cx, cy, r) or None}."""
+    layouts = []
+    for l in v.stdout:
+        if not l.startswith("hud-layout: "):
+            continue
+        parts = l[len("hud-layout: "):].split("; ")
+        w, h = (int(n) for n in parts[0].split()[1].split("x"))
+        layout = {"display": (w, h), "panels": {}, "gizmo": None, "line": l}
+        for part in parts[1:]:
+            f = part.split()
+            if f[0] == "gizmo":
+                layout["gizmo"] = tuple(float(n) for n in f[1:4])
+            else:
+                layout["panels"][f[0]] = (*(float(n) for n in f[1:5]), f[5] == "collapsed")
+        layouts.append(layout)
+    if not layouts:
+        raise Failure("quatview printed no hud-layout line")
+    return layouts
+
+
+def rect_inside(rect, display):
+    x, y, w, h = rect[:4]
+    return x >= 0 and y >= 0 and x + w <= display[0] and y + h <= display[1]
+
+
+def rect_covers_disc(rect, display):
+    """Whether the rectangle reaches into the disc the model is framed in (centre, radius min(w, h) / 2)."""
+    cx, cy, r = display[0] / 2, display[1] / 2, min(display) / 2
+    x, y, w, h = rect[:4]
+    nx, ny = min(max(cx, x), x + w), min(max(cy, y), y + h)
+    return math.hypot(nx - cx, ny - cy) < r
+
+
+def pixel(rgba, width, x, y):
+    i = (y * width + x) * 4
+    return rgba[i], rgba[i + 1], rgba[i + 2]
+
+
+def read_png_rgb(path):
+    """An 8-bit RGB or RGBA PNG (what quatview writes), as (width, height, RGBA bytes)."""
+    data = Path(path).read_bytes()
+    pos, chunks = 8, {}
+    idat = b""
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IDAT":
+            idat += body
+        else:
+            chunks[kind] = body
+        pos += 12 + n
+    w, h, depth, colour = struct.unpack(">IIBB", chunks[b"IHDR"][:10])
+    if depth != 8 or colour not in (2, 6):
+        raise Failure(f"{path}: expected 8-bit RGB or RGBA")
+    channels = 3 if colour == 2 else 4
+    raw, stride = zlib.decompress(idat), w * channels
+    out, prev = bytearray(), bytearray(stride)
+    for y in range(h):
+        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - channels] if i >= channels else 0
+            b, c = prev[i], prev[i - channels] if i >= channels else 0
+            if kind == 1:
+                line[i] = (line[i] + a) & 255
+            elif kind == 2:
+                line[i] = (line[i] + b) & 255
+            elif kind == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        prev = line
+        for x in range(w):
+            out += line[x * channels:x * channels + 3] + b"\xff"
+    return w, h, bytes(out)
+
+
+def differing_fraction(a, b, width, rect, levels=24):
+    """The share of the rectangle's pixels in which images a and b (RGBA bytes, `width` wide) differ by more
+    than `levels` in some channel."""
+    x0, y0, w, h = (int(round(c)) for c in rect[:4])
+    differ = total = 0
+    for y in range(y0, y0 + h):
+        for x in range(x0, x0 + w):
+            total += 1
+            if max(abs(p - q) for p, q in zip(pixel(a, width, x, y), pixel(b, width, x, y))) > levels:
+                differ += 1
+    return differ / max(1, total)
+
+
+def case_hud_first_frame(s):
+    """The HUD is on the very first frame (it used to appear only after the first mouse move): with no
+    input at all, the window on the screen shows the panel where --hud-layout says it is (most of its
+    pixels differ from `quatview render`'s), and with --no-hud the same region is render's picture (so
+    the check can fail)."""
+    model = s.model("letter_f.glb")
+    size = (1280, 720)
+    ref = s.render(model, IDENTITY, size, "render")
+    _, _, expected = read_png_rgb(ref)
+    v = Viewer(s, model, "--size", f"{size[0]}x{size[1]}", "--hud-layout")
+    layout = hud_layouts(v)[0]
+    shot = v.save_capture("first_frame_with_hud")
+    w, _, shown = read_png_rgb(shot)
+    panel = layout["panels"].get("quatview")
+    if not panel or panel[4] or panel[3] < 200:
+        raise Failure(f"the first frame's layout has no open HUD panel: {layout['line']}")
+    share = differing_fraction(shown, expected, w, panel)
+    if share < 0.5:
+        raise Failure(f"the first frame shows no HUD: only {share:.1%} of the panel's rectangle differs from render")
+    log(f"ok: the first frame shows the HUD panel ({share:.0%} of its rectangle differs from render)")
+    v.quit()
+    bare = Viewer(s, model, "--size", f"{size[0]}x{size[1]}", "--no-hud")
+    _, _, bare_rgba = read_png_rgb(bare.save_capture("first_frame_no_hud"))
+    share = differing_fraction(bare_rgba, expected, w, panel)
+    if share > 0.01:
+        raise Failure(f"--no-hud: {share:.1%} of the panel's rectangle differs from render (the check cannot fail)")
+    log(f"ok: with --no-hud the same rectangle is render's picture ({share:.2%} differs)")
+    bare.quit()
+
+
+def keys_recording(path, size, presses, extra=()):
+    """`presses` K presses, one a frame, then `extra` events (frame numbers after the presses)."""
+    events = []
+    for i in range(presses):
+        events += [key_event(i, KEY_K), key_event(i, KEY_K, 0)]
+    events += [dict(e, frame=presses + e["frame"]) for e in extra]
+    write_recording(path, events, presses + (max((e["frame"] for e in extra), default=0) + 1), size)
+
+
+def check_layouts(layouts, keep_off_disc):
+    """Every panel and the gizmo inside the window in every layout; off the framed disc where `keep_off_disc(display)`."""
+    for layout in layouts:
+        display = layout["display"]
+        things = list(layout["panels"].items()) + ([("gizmo", (layout["gizmo"][0] - layout["gizmo"][2],
+                                                              layout["gizmo"][1] - layout["gizmo"][2],
+                                                              2 * layout["gizmo"][2], 2 * layout["gizmo"][2]))]
+                                                   if layout["gizmo"] else [])
+        for name, rect in things:
+            if not rect_inside(rect, display):
+                raise Failure(f"{name} is outside the {display[0]}x{display[1]} window: {layout['line']}")
+            if keep_off_disc(display) and rect_covers_disc(rect, display):
+                raise Failure(f"{name} covers the model's framed disc: {layout['line']}")
+    log(f"ok: {len(layouts)} layouts, every panel inside the window")
+
+
+def case_hud_layout(s):
+    """30 keyframes added by replayed K presses: at 800x600 every panel (collapsed: no room beside the
+    model) and the gizmo stay inside the window and off the disc the model is framed in, and the window's
+    pixels in that disc are the screenshot's (S: no HUD); at 1280x720 the panels are open in the strips
+    beside the disc, the keyframe list scrolls (the panel does not grow off the window as it did), and
+    after a resize to 640x360 every panel is still inside."""
+    model = s.model("letter_f.glb")
+    # 800x600: collapsed panels, nothing over the model.
+    rec = s.workdir / "keys_800.json"
+    keys_recording(rec, (800, 600), 30)
+    v = Viewer(s, model, "--replay", rec, "--hud-layout", cwd=s.workdir / "run800")
+    shot = v.screenshot("800x600_screenshot")
+    shown = v.save_capture("800x600_on_screen")
+    layouts = hud_layouts(v)
+    v.quit()
+    check_layouts(layouts, lambda display: True)
+    last = layouts[-1]
+    if "keyframes" not in last["panels"] or not last["panels"]["quatview"][4]:
+        raise Failure(f"expected the keyframes panel and a collapsed main panel at 800x600: {last['line']}")
+    w, h, on_screen = read_png_rgb(shown)
+    _, _, saved = read_png_rgb(shot)
+    r = min(w, h) / 2
+    inside = [(x, y) for y in range(0, h, 3) for x in range(0, w, 3) if math.hypot(x - w / 2, y - h / 2) < r]
+    bad = sum(1 for x, y in inside
+              if max(abs(p - q) for p, q in zip(pixel(on_screen, w, x, y), pixel(saved, w, x, y))) > 24)
+    if bad > len(inside) * 0.001:
+        raise Failure(f"800x600: {bad} of {len(inside)} pixels in the framed disc differ from the screenshot (HUD over the model)")
+    log(f"ok: 800x600: the framed disc on the screen is the screenshot's picture ({bad} of {len(inside)} pixels differ)")
+    # Twin: outside the disc the HUD is on the screen (so the comparison sees it where it is).
+    panel = last["panels"]["keyframes"]
+    if differing_fraction(on_screen, saved, w, panel) < 0.3:
+        raise Failure("the keyframes panel is not on the screen where --hud-layout puts it (the check cannot fail)")
+    # 1280x720: open panels in the strips; then a resize.
+    rec = s.workdir / "keys_1280.json"
+    keys_recording(rec, (1280, 720), 30, [{"frame": 0, "type": "resize", "width": 640, "height": 360}])
+    v = Viewer(s, model, "--replay", rec, "--hud-layout", cwd=s.workdir / "run1280")
+    layouts = hud_layouts(v)
+    v.quit()
+    wide = [l for l in layouts if l["display"] == (1280, 720)]
+    check_layouts(layouts, lambda display: display == (1280, 720))
+    keys = wide[-1]["panels"].get("keyframes")
+    if not keys or keys[4] or wide[-1]["panels"]["quatview"][4]:
+        raise Failure(f"expected both panels open at 1280x720: {wide[-1]['line']}")
+    if not any(l["display"] == (640, 360) for l in layouts):
+        raise Failure("no layout at 640x360 after the resize")
+    log(f"ok: 1280x720: panels open beside the disc, the keyframes panel {keys[2]:.0f}x{keys[3]:.0f} after 30 keys")
+
+
+def text_rows(rgba, width, rect):
+    """The runs of rows (heights) within the rectangle that hold text pixels (all channels > 200: ImGui's
+    white text; the panel's background and the model behind it are darker)."""
+    x0, y0, w, h = (int(round(c)) for c in rect[:4])
+    runs, run = [], 0
+    for y in range(y0, y0 + h):
+        has = any(min(pixel(rgba, width, x, y)) > 200 for x in range(x0, x0 + w))
+        if has:
+            run += 1
+        elif run:
+            runs.append(run)
+            run = 0
+    if run:
+        runs.append(run)
+    return runs
+
+
+def case_hud_scale(s):
+    """--hud-scale 2 draws the HUD's text twice as tall (the runs of pixel rows that hold text in the main
+    panel: the title, the model's name, the triangle count) and the panel twice as large as --hud-scale 1;
+    without the flag (Xvfb's content scale is 1) the rows are those of --hud-scale 1, so the ratio check
+    can fail."""
+    model = s.model("letter_f.glb")
+    size = "1700x700"
+    measured = {}
+    for name, flags in (("1", ["--hud-scale", "1"]), ("2", ["--hud-scale", "2"]), ("default", [])):
+        v = Viewer(s, model, "--size", size, "--hud-layout", *flags)
+        layout = hud_layouts(v)[-1]
+        w, _, rgba = read_png_rgb(v.save_capture(f"scale_{name}"))
+        v.quit()
+        panel = layout["panels"]["quatview"]
+        if panel[4]:
+            raise Failure(f"--hud-scale {name}: the panel is collapsed: {layout['line']}")
+        runs = text_rows(rgba, w, panel)[:3]
+        if len(runs) < 3:
+            raise Failure(f"--hud-scale {name}: fewer than three rows of text in the panel: {runs}")
+        measured[name] = (runs, panel)
+        log(f"ok: scale {name}: text rows {runs} px, panel {panel[2]:.0f}x{panel[3]:.0f}")
+    one, two = measured["1"], measured["2"]
+    ratios = [b / a for a, b in zip(one[0], two[0])] + [two[1][2] / one[1][2], two[1][3] / one[1][3]]
+    if not all(1.75 <= r <= 2.25 for r in ratios):
+        raise Failure(f"--hud-scale 2 vs 1: ratios {ratios}, expected about 2")
+    if measured["default"][0] != one[0]:
+        raise Failure(f"the default (content scale 1) rows {measured['default'][0]} differ from --hud-scale 1's {one[0]}")
+    log(f"ok: --hud-scale 2 vs 1: text and panel {', '.join(f'{r:.2f}' for r in ratios)} times; default = 1")
+
+
+GIZMO_COLOURS = {0: lambda r, g, b: r > 150 and g < 120 and b < 120,
+                 1: lambda r, g, b: g > 150 and r < 120 and b < 120,
+                 2: lambda r, g, b: b > 180 and r < 130 and g < 170}
+
+
+def rotate(q, v):
+    p = qmul(qmul(q, (0.0,) + tuple(v)), (q[0], -q[1], -q[2], -q[3]))
+    return p[1:]
+
+
+def gizmo_mismatches(rgba, width, gizmo, q):
+    """Where the gizmo does not show the axes of orientation q: for each axis whose turned direction shows
+    (projected length over 0.35), the pixels around 70% along it must be the axis's colour."""
+    cx, cy, radius = gizmo
+    wrong = []
+    for axis in range(3):
+        d = rotate(q, AXIS["xyz"[axis]])
+        if math.hypot(d[0], d[1]) < 0.35:
+            continue
+        px, py = cx + 0.7 * radius * d[0], cy - 0.7 * radius * d[1]
+        near = [pixel(rgba, width, int(px) + dx, int(py) + dy) for dx in range(-2, 3) for dy in range(-2, 3)]
+        if not any(GIZMO_COLOURS[axis](*p) for p in near):
+            wrong.append(f"{'XYZ'[axis]} at ({px:.0f}, {py:.0f}): {near[12]}")
+    return wrong
+
+
+def case_gizmo(s):
+    """The axes gizmo turns with the model: at rest X (red) points right and Y (green) up; after a replayed
+    drag of 90 degrees about the view's y axis (Y held), Z (blue) points right and Y up, as the rotation
+    computed here says; each picture fails the other's rotation (the check can fail). The screenshot (S)
+    is still `quatview render`'s picture (no gizmo in it)."""
+    model = s.model("letter_f.glb")
+    size = (600, 600)
+    v = Viewer(s, model, "--size", f"{size[0]}x{size[1]}", "--hud-layout")
+    gizmo = hud_layouts(v)[-1]["gizmo"]
+    w, _, at_rest = read_png_rgb(v.save_capture("gizmo_at_rest"))
+    v.quit()
+    centre = (300, 300)
+    release = (300 + round(300 * math.sin(math.radians(45))), 300)
+    turned = predict(IDENTITY, size, centre, release, "y")
+    if abs(angle_between(turned, IDENTITY) - 90) > 0.2:
+        raise Failure(f"test error: the drag turns {angle_between(turned, IDENTITY):.2f} degrees")
+    events = [{"frame": 0, "type": "cursor", "x": centre[0], "y": centre[1]}, key_event(0, KEY_Y),
+              {"frame": 1, "type": "button", "x": centre[0], "y": centre[1], "button": 0, "action": 1, "mods": 0},
+              {"frame": 2, "type": "cursor", "x": release[0], "y": release[1]},
+              {"frame": 3, "type": "button", "x": release[0], "y": release[1], "button": 0, "action": 0, "mods": 0},
+              key_event(4, KEY_Y, 0)]
+    rec = s.workdir / "drag_about_y.json"
+    write_recording(rec, events, 5, size)
+    r = Viewer(s, model, "--replay", rec, "--hud-layout", cwd=s.workdir / "replay")
+    gizmo_after = hud_layouts(r)[-1]["gizmo"]
+    _, _, after = read_png_rgb(r.save_capture("gizmo_after_drag"))
+    shot = r.screenshot("after_drag")
+    check_orientation(r.quit(), turned, "the drag about y")
+    s.check_prediction(None, model, turned, size, "after the drag about y", screenshot=shot)
+    for name, rgba, g, q, other in (("at rest", at_rest, gizmo, IDENTITY, turned),
+                                    ("after the drag", after, gizmo_after, turned, IDENTITY)):
+        wrong = gizmo_mismatches(rgba, w, g, q)
+        if wrong:
+            raise Failure(f"the gizmo {name} does not show the axes of {wxyz(q)}: {wrong}")
+        if not gizmo_mismatches(rgba, w, g, other):
+            raise Failure(f"the gizmo {name} also fits {wxyz(other)}: the check cannot fail")
+        log(f"ok: the gizmo {name} shows the axes of {wxyz(q)}, and not those of {wxyz(other)}")
+
+
+def gltf_square(rgb, glb=False):
+    """A unit square (two triangles, +Z facing) of base colour `rgb`, as .gltf text or .glb bytes."""
+    positions = struct.pack("<12f", -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0)
+    normals = struct.pack("<12f", *(0, 0, 1) * 4)
+    indices = struct.pack("<6H", 0, 1, 2, 0, 2, 3)
+    data = positions + normals + indices
+    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+           "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 0}]}],
+           "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [*rgb, 1], "metallicFactor": 0}}],
+           "buffers": [{"byteLength": len(data)}],
+           "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+                           {"buffer": 0, "byteOffset": 96, "byteLength": 12}],
+           "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                          "min": [-1, -1, 0], "max": [1, 1, 0]},
+                         {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                         {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]}
+    if not glb:
+        import base64
+        doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
+        return json.dumps(doc)
+    text = json.dumps(doc).encode()
+    text += b" " * (-len(text) % 4)
+    data += b"\0" * (-len(data) % 4)
+    body = struct.pack("<I4s", len(text), b"JSON") + text + struct.pack("<I4s", len(data), b"BIN\0") + data
+    return struct.pack("<4sII", b"glTF", 2, 12 + len(body)) + body
+
+
+def case_model_folder(s):
+    """Page Down / Page Up step through the .gltf/.glb files of the model's folder in name order: from
+    a.gltf (red), Page Down reaches b.gltf (broken: its one-line error, the viewer stays up on a.gltf),
+    again c.glb (blue), again a.gltf (wrapped), Page Up c.glb; each screenshot is `quatview render` of
+    that model at the orientation the viewer started with (kept across loads), not at the rest
+    orientation."""
+    folder = s.workdir / "models"
+    folder.mkdir()
+    (folder / "a.gltf").write_text(gltf_square((0.9, 0.1, 0.1)))
+    (folder / "b.gltf").write_text('{"asset": {"version": "2.0"}, "meshes": [')
+    (folder / "c.glb").write_bytes(gltf_square((0.1, 0.2, 0.9), glb=True))
+    (folder / "notes.txt").write_text("not a model")
+    look = ["--axis-angle", "0,1,0,40"]
+    size = (256, 256)
+    events = []
+    for frame, key in enumerate([KEY_PAGE_DOWN, KEY_PAGE_DOWN, KEY_PAGE_DOWN, KEY_PAGE_UP]):
+        events += [key_event(2 * frame, key), key_event(2 * frame, key, 0), key_event(2 * frame + 1, KEY_S),
+                   key_event(2 * frame + 1, KEY_S, 0)]
+    rec = s.workdir / "pages.json"
+    write_recording(rec, events, 8, size)
+    shots, _ = replay_screenshots(s, folder / "a.gltf", rec, look, 4, "replay")
+    errors = [l for l in s.viewers[-1].stderr if "error" in l]
+    if len(errors) != 1 or "b.gltf" not in errors[0]:
+        raise Failure(f"expected one error line naming b.gltf, got {errors}")
+    log(f"ok: the broken model gave one error line: {errors[0]}")
+    for shot, name in zip(shots, ["a.gltf", "c.glb", "a.gltf", "c.glb"]):
+        at = s.render(folder / name, IDENTITY, size, f"render_{name}", look)
+        require_same(shot, at, f"after stepping to {name}: screenshot vs render at the start orientation")
+        rest = s.render(folder / name, IDENTITY, size, f"render_{name}_at_rest")
+        require_different(s, shot, rest, f"after stepping to {name}: screenshot vs render at rest")
+
+
+def case_watch(s):
+    """--watch reloads the model when its file changes on disk, keeping the orientation: the test rewrites
+    it in place (red, then green) while the viewer idles and the screenshot becomes `quatview render` of
+    the green model; a broken rewrite (half a file, as while an exporter writes) shows its error and keeps
+    the green model, the viewer stays up; the next good rewrite (blue) is loaded."""
+    path = s.workdir / "watched.gltf"
+    path.write_text(gltf_square((0.9, 0.1, 0.1)))
+    look = ["--axis-angle", "0,1,0,30"]
+    size = (256, 256)
+    v = Viewer(s, path, "--size", f"{size[0]}x{size[1]}", "--no-hud", "--watch", *look, watching=True)
+    previous = v.screenshot("red")
+    for name, rgb in (("green", (0.1, 0.8, 0.1)), ("broken", None), ("blue", (0.1, 0.2, 0.9))):
+        before = v.capture()[2]
+        errors = len([l for l in v.stderr if "error" in l])
+        path.write_text(gltf_square(rgb) if rgb else gltf_square((1, 1, 0))[:200])
+        deadline = time.monotonic() + 10
+        while True:  # until the viewer has noticed: a new picture, or a new error line
+            if (v.capture()[2] != before if rgb else len([l for l in v.stderr if "error" in l]) > errors):
+                break
+            if time.monotonic() > deadline:
+                raise Failure(f"the viewer did not notice the {name} rewrite within 10 s")
+            time.sleep(0.05)
+        v.wait_idle()
+        shot = v.screenshot(name)
+        v.require_alive(f"after the {name} rewrite")
+        if rgb:
+            ref = s.render(path, IDENTITY, size, f"render_{name}", look)
+            require_same(shot, ref, f"after the {name} rewrite: screenshot vs render of the new file")
+            require_different(s, shot, previous, f"after the {name} rewrite: screenshot vs the one before")
+            previous = shot
+        else:
+            log(f"ok: the broken rewrite: {v.stderr[-1]}")
+            require_same(shot, previous, "after the broken rewrite: the model before stays")
+    v.quit()
 
 
 CASES = {name[5:]: f for name, f in sorted(globals().items()) if name.startswith("case_")}

@@ -1,0 +1,57 @@
+#pragma once
+// Where the HUD puts things, apart from ImGui: the disc the model is framed in, the strips beside it that
+// panels may fill, the gizmo's corner, and the layout a frame ended with (printed by --hud-layout).
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+namespace quatview {
+
+// Screen pixels in the window, y down.
+struct HudRect {
+  float x = 0, y = 0, width = 0, height = 0;
+};
+
+// The circle the framing fits the model's bounding sphere into, at any orientation: centred, of radius
+// half the smaller side (the framing's margin keeps the model inside it).
+bool coversFramedDisc(const HudRect& rect, float displayWidth, float displayHeight);
+bool insideDisplay(const HudRect& rect, float displayWidth, float displayHeight);
+
+// The width a panel gets in the strip left or right of the disc (less a margin each side), or 0 when the
+// strip is narrower than `minWidth`: then the panel opens collapsed.
+float stripPanelWidth(float displayWidth, float displayHeight, float margin, float minWidth);
+
+// The axes gizmo: a circle in the bottom-right corner, `radius` the axes' length.
+struct GizmoPlace {
+  float centreX = 0, centreY = 0, radius = 0;
+};
+GizmoPlace gizmoPlace(float displayWidth, float displayHeight, float scale);
+
+// A gizmo axis as drawn: the model's axis turned by the orientation, in view space (x right, y up, z
+// towards the viewer), mapped to the screen (y down). Drawn back to front by `depth`.
+struct GizmoAxis {
+  int axis = 0;          // 0 x, 1 y, 2 z
+  float endX = 0, endY = 0;  // the tip in window pixels
+  float depth = 0;       // view-space z of the turned axis
+};
+
+// The three axes for `orientation`, back to front.
+std::vector<GizmoAxis> gizmoAxes(const glm::quat& orientation, const GizmoPlace& place);
+
+struct PanelLayout {
+  std::string name;
+  HudRect rect;
+  bool collapsed = false;
+};
+
+struct HudLayout {
+  float displayWidth = 0, displayHeight = 0;
+  std::vector<PanelLayout> panels;
+  bool gizmoShown = false;
+  GizmoPlace gizmo;
+  // "display 800x600; quatview 10 10 98 19 collapsed; gizmo 750 550 40": --hud-layout's line.
+  std::string describe() const;
+};
+
+}  // namespace quatview

@@ -56,17 +56,23 @@ bool Hud::beginPanel(const char* name, PanelPlace place) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float margin = 10 * scale_;
   const bool right = place == PanelPlace::TopRight;
-  const float width = stripPanelWidth(display.x, display.y, margin, 16 * ImGui::GetFontSize());
+  // 20 font sizes hold the longest unwrapped line (34 characters of ImGui's font).
+  const float width = stripPanelWidth(display.x, display.y, margin, 20 * ImGui::GetFontSize());
   // Room for the gizmo below a panel on the right.
-  const float below = right ? 2 * gizmoPlace(display.x, display.y, scale_).radius + margin : 0.0f;
+  const float below = right ? 2 * gizmoPlace(display.x, display.y, scale_).extent + margin : 0.0f;
   const float maxHeight = std::max(ImGui::GetFrameHeight(), display.y - 2 * margin - below);
   ImGui::SetNextWindowPos(ImVec2(right ? display.x - margin : margin, margin), ImGuiCond_Always,
                           ImVec2(right ? 1.0f : 0.0f, 0.0f));
   panelWidth_ = width;
+  const auto known = collapsed_.find(name);
   if (width > 0) {
     ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, maxHeight));
-  } else {
+  } else if (known == collapsed_.end() || known->second) {
+    // Collapsed (at first, or still): a title bar only as wide as its title, in the corner.
     ImGui::SetNextWindowCollapsed(true, ImGuiCond_Once);
+    const float title = ImGui::CalcTextSize(name).x + 2 * ImGui::GetFontSize() + 2 * ImGui::GetStyle().FramePadding.x;
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(title, maxHeight));
+  } else {
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin), maxHeight));
   }
   ImGui::SetNextWindowBgAlpha(0.75f);
@@ -85,6 +91,7 @@ float Hud::fieldWidth(float fonts, float labelFonts) const {
 void Hud::endPanel(const char* name) {
   const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   layout_.panels.push_back({name, {pos.x, pos.y, size.x, size.y}, ImGui::IsWindowCollapsed()});
+  collapsed_[name] = ImGui::IsWindowCollapsed();
   ImGui::End();
 }
 
@@ -151,7 +158,7 @@ void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
   // are made (ImGuiListClipper).
   const float row = ImGui::GetTextLineHeightWithSpacing();
   const float room = ImGui::GetIO().DisplaySize.y - ImGui::GetCursorScreenPos().y -
-                     2 * gizmoPlace(0, 0, scale_).radius - 4 * ImGui::GetStyle().WindowPadding.y;
+                     2 * gizmoPlace(0, 0, scale_).extent - 4 * ImGui::GetStyle().WindowPadding.y;
   const int rows = std::max(1, std::min(static_cast<int>(std::min<std::size_t>(track.size(), 8)),
                                         static_cast<int>(room / row)));
   ImGui::BeginChild("keys", ImVec2(width, static_cast<float>(rows) * row + ImGui::GetStyle().WindowPadding.y), false,
@@ -305,6 +312,7 @@ void Hud::drawStats(const HudInfo& info, const glm::quat& orientation, HudAction
   if (info.constraintAxis != glm::vec3(0.0f))
     ImGui::Text("constrained to view axis %+.0f %+.0f %+.0f", info.constraintAxis.x, info.constraintAxis.y,
                 info.constraintAxis.z);
+  ImGui::PopTextWrapPos();  // (the fields' labels never wrap)
   ImGui::Separator();
   // The fields follow the model until the user edits one; Enter applies it.
   const ImGuiInputTextFlags flags = ImGuiInputTextFlags_EnterReturnsTrue;
@@ -331,9 +339,10 @@ void Hud::drawStats(const HudInfo& info, const glm::quat& orientation, HudAction
     typedError_ = result.error;
   }
   editingAxisAngle_ = ImGui::IsItemActive();
+  ImGui::PopItemWidth();
+  ImGui::PushTextWrapPos(0.0f);
   // A typed value that is no rotation is shown, never applied (and never ends the viewer).
   if (!typedError_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", typedError_.c_str());
-  ImGui::PopItemWidth();
   ImGui::TextDisabled("Enter applies a typed orientation.  H: help");
   ImGui::PopTextWrapPos();
   if (typed) actions.events.push_back(orientationEvent(*typed));
@@ -353,7 +362,7 @@ void Hud::drawGizmo(const glm::quat& orientation) {
   layout_.gizmo = place;
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const ImVec2 centre(place.centreX, place.centreY);
-  draw->AddCircleFilled(centre, place.radius * 1.2f, IM_COL32(20, 20, 24, 190), 32);
+  draw->AddCircleFilled(centre, place.extent, IM_COL32(20, 20, 24, 190), 32);
   static constexpr ImU32 kColours[3] = {IM_COL32(235, 60, 60, 255), IM_COL32(60, 205, 60, 255),
                                         IM_COL32(70, 120, 255, 255)};
   static constexpr const char* kNames[3] = {"X", "Y", "Z"};
@@ -410,15 +419,17 @@ HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
   ImGui_ImplGlfw_NewFrame();
   HudActions actions;
   // ImGui sizes a window from what it held the frame before, and hides a new one for a frame: when the
-  // panels shown or the display change, a layout pass first (built, not drawn), so that the frame shown
+  // panels shown, opened or closed, or the display change, a layout pass first (built, not drawn), so that the frame shown
   // (the very first one too) has every panel at its size.
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   char panels[96];
   std::snprintf(panels, sizeof panels, "%d%d%d%d %.0fx%.0f %g", info.showStats, !info.error.empty(), info.showHelp,
                 info.track && !info.track->empty(), static_cast<double>(display.x), static_cast<double>(display.y),
                 static_cast<double>(scale_));
-  if (panels != shownPanels_) {
-    shownPanels_ = panels;
+  std::string shown = panels;
+  for (const auto& [name, collapsed] : collapsed_) shown += collapsed ? 'c' : 'o';  // a panel opened or closed
+  if (shown != shownPanels_) {
+    shownPanels_ = shown;
     ImGui::NewFrame();
     build(info, orientation, actions);
     ImGui::EndFrame();

@@ -9,6 +9,7 @@
 // Layout (hud_layout.h): every panel stays inside the window and off the disc the model is framed in;
 // a panel that has no room beside that disc opens collapsed (its title bar, in a corner). Text and
 // spacing follow the monitor's content scale (or --hud-scale).
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,7 @@ class Hud {
   bool beginPanel(const char* name, PanelPlace place);  // ImGui::Begin at its place; endPanel always
   void endPanel(const char* name);  // records where the panel is (layout()), then ImGui::End
   float fieldWidth(float fonts, float labelFonts) const;
+  std::map<std::string, bool> collapsed_;  // each panel's state in the last frame
   float panelWidth_ = 0;  // of the panel being built: its strip's width, 0 when it sizes itself
   void drawGizmo(const glm::quat& orientation);
   void drawStats(const HudInfo& info, const glm::quat& orientation, HudActions& actions);

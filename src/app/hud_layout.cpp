@@ -23,8 +23,8 @@ float stripPanelWidth(float displayWidth, float displayHeight, float margin, flo
 }
 
 GizmoPlace gizmoPlace(float displayWidth, float displayHeight, float scale) {
-  const float radius = 40 * scale, margin = 10 * scale;
-  return {displayWidth - margin - radius, displayHeight - margin - radius, radius};
+  const float length = 30 * scale, extent = 1.45f * length, margin = 10 * scale;
+  return {displayWidth - margin - extent, displayHeight - margin - extent, length, extent};
 }
 
 std::vector<GizmoAxis> gizmoAxes(const glm::quat& orientation, const GizmoPlace& place) {
@@ -33,7 +33,7 @@ std::vector<GizmoAxis> gizmoAxes(const glm::quat& orientation, const GizmoPlace&
     glm::vec3 unit(0.0f);
     unit[i] = 1.0f;
     const glm::vec3 turned = orientation * unit;
-    axes.push_back({i, place.centreX + place.radius * turned.x, place.centreY - place.radius * turned.y, turned.z});
+    axes.push_back({i, place.centreX + place.length * turned.x, place.centreY - place.length * turned.y, turned.z});
   }
   std::sort(axes.begin(), axes.end(), [](const GizmoAxis& a, const GizmoAxis& b) { return a.depth < b.depth; });
   return axes;
@@ -51,8 +51,9 @@ std::string HudLayout::describe() const {
     text += part;
   }
   if (gizmoShown) {
-    std::snprintf(part, sizeof part, "; gizmo %.1f %.1f %.1f", static_cast<double>(gizmo.centreX),
-                  static_cast<double>(gizmo.centreY), static_cast<double>(gizmo.radius));
+    std::snprintf(part, sizeof part, "; gizmo %.1f %.1f %.1f %.1f", static_cast<double>(gizmo.centreX),
+                  static_cast<double>(gizmo.centreY), static_cast<double>(gizmo.length),
+                  static_cast<double>(gizmo.extent));
     text += part;
   }
   return text;

@@ -22,9 +22,10 @@ bool insideDisplay(const HudRect& rect, float displayWidth, float displayHeight)
 // strip is narrower than `minWidth`: then the panel opens collapsed.
 float stripPanelWidth(float displayWidth, float displayHeight, float margin, float minWidth);
 
-// The axes gizmo: a circle in the bottom-right corner, `radius` the axes' length.
+// The axes gizmo: a dark disc of radius `extent` in the bottom-right corner (the axes' labels inside it),
+// the axes `length` pixels long from its centre.
 struct GizmoPlace {
-  float centreX = 0, centreY = 0, radius = 0;
+  float centreX = 0, centreY = 0, length = 0, extent = 0;
 };
 GizmoPlace gizmoPlace(float displayWidth, float displayHeight, float scale);
 
@@ -50,7 +51,7 @@ struct HudLayout {
   std::vector<PanelLayout> panels;
   bool gizmoShown = false;
   GizmoPlace gizmo;
-  // "display 800x600; quatview 10 10 98 19 collapsed; gizmo 750 550 40": --hud-layout's line.
+  // "display 800x600; quatview 10 10 98 19 collapsed; gizmo 746.5 546.5 30 43.5": --hud-layout's line.
   std::string describe() const;
 };
 

@@ -1084,9 +1084,17 @@ def hud_type(v, x, y, text):
     press("Return")
 
 
-# The HUD's typed fields (ImGui's default style, panel at (10, 10)): the first and last of the four
-# "axis, deg" numbers, below the title, six lines of text and two separators.
-HUD_AXIS_X, HUD_ANGLE, HUD_AXIS_ROW = (52, 181), (269, 181), 181
+# The HUD's typed fields (ImGui's default style, panel at (10, 10), opened): the first and last of the
+# four "axis, deg" numbers, below the title, eight lines of text and two separators.
+HUD_AXIS_X, HUD_ANGLE, HUD_AXIS_ROW = (52, 214), (269, 214), 214
+HUD_OPEN = (20, 19)  # the main panel's collapse arrow
+
+
+def open_hud(v):
+    """Open the main panel: in a window with no room for it beside the model it opens collapsed."""
+    v.move(*HUD_OPEN)
+    v.s.xdotool("click", "1")
+    v.wait_idle()
 
 
 def case_hud_overlong_number(s):
@@ -1095,8 +1103,7 @@ def case_hud_overlong_number(s):
     angle field then still turns the model (90 degrees about the axis shown, so the clicks did reach
     the fields)."""
     v = Viewer(s, s.model("letter_f.glb"), "--size", "512x512")
-    v.move(400, 450)  # the HUD lays its panel out on the frame after the first
-    v.move(420, 460)
+    open_hud(v)
     hud_type(v, *HUD_AXIS_X, "1" + "9" * 60)
     v.require_alive("after an overlong number in the axis field")
     hud_type(v, *HUD_ANGLE, "90")
@@ -1307,9 +1314,9 @@ def case_animation_keys(s):
     s.compare(cube, render("cube", *look, "--scene", "1"), True, "G vs render --scene 1")
 
 
-# The HUD's Animation section (ImGui's default style, panel at (10, 10), a file with animations): the
+# The HUD's Animation section (ImGui's default style, panel at (10, 10) and opened, a file with animations): the
 # time slider's row, from its left to its right end.
-HUD_TIME_ROW, HUD_TIME_LEFT, HUD_TIME_RIGHT = 271, 20, 224
+HUD_TIME_ROW, HUD_TIME_LEFT, HUD_TIME_RIGHT = 301, 20, 224
 
 
 def case_hud_animation(s):
@@ -1326,6 +1333,7 @@ def case_hud_animation(s):
     wait_drawn_busy(v)
     v.s.xdotool("key", "--window", v.wid, "p")
     v.wait_idle()
+    open_hud(v)
     x = HUD_TIME_LEFT + 0.75 * (HUD_TIME_RIGHT - HUD_TIME_LEFT)
     v.move(x, HUD_TIME_ROW)
     v.s.xdotool("click", "1")
@@ -1360,7 +1368,7 @@ KEY_Y, KEY_PAGE_DOWN, KEY_PAGE_UP = 89, 267, 266
 
 def hud_layouts(v):
     """Every `hud-layout: display WxH; NAME X Y W H open|collapsed; ...; gizmo CX CY R` line printed so far,
-    as dicts: {"display": (w, h), "panels": {name: (x, y, w, h, collapsed)}, "gizmo": (cx, cy, r) or None}."""
+    as dicts: {"display": (w, h), "panels": {name: (x, y, w, h, collapsed)}, "gizmo": (cx, cy, length, extent) or None}."""
     layouts = []
     for l in v.stdout:
         if not l.startswith("hud-layout: "):
@@ -1371,7 +1379,7 @@ def hud_layouts(v):
         for part in parts[1:]:
             f = part.split()
             if f[0] == "gizmo":
-                layout["gizmo"] = tuple(float(n) for n in f[1:4])
+                layout["gizmo"] = tuple(float(n) for n in f[1:5])
             else:
                 layout["panels"][f[0]] = (*(float(n) for n in f[1:5]), f[5] == "collapsed")
         layouts.append(layout)
@@ -1494,10 +1502,10 @@ def check_layouts(layouts, keep_off_disc):
     """Every panel and the gizmo inside the window in every layout; off the framed disc where `keep_off_disc(display)`."""
     for layout in layouts:
         display = layout["display"]
-        things = list(layout["panels"].items()) + ([("gizmo", (layout["gizmo"][0] - layout["gizmo"][2],
-                                                              layout["gizmo"][1] - layout["gizmo"][2],
-                                                              2 * layout["gizmo"][2], 2 * layout["gizmo"][2]))]
-                                                   if layout["gizmo"] else [])
+        things = list(layout["panels"].items())
+        if layout["gizmo"]:
+            cx, cy, _, extent = layout["gizmo"]
+            things.append(("gizmo", (cx - extent, cy - extent, 2 * extent, 2 * extent)))
         for name, rect in things:
             if not rect_inside(rect, display):
                 raise Failure(f"{name} is outside the {display[0]}x{display[1]} window: {layout['line']}")
@@ -1536,7 +1544,7 @@ def case_hud_layout(s):
     log(f"ok: 800x600: the framed disc on the screen is the screenshot's picture ({bad} of {len(inside)} pixels differ)")
     # Twin: outside the disc the HUD is on the screen (so the comparison sees it where it is).
     panel = last["panels"]["keyframes"]
-    if differing_fraction(on_screen, saved, w, panel) < 0.3:
+    if differing_fraction(on_screen, saved, w, panel, levels=10) < 0.3:
         raise Failure("the keyframes panel is not on the screen where --hud-layout puts it (the check cannot fail)")
     # 1280x720: open panels in the strips; then a resize.
     rec = s.workdir / "keys_1280.json"
@@ -1573,11 +1581,11 @@ def text_rows(rgba, width, rect):
 
 def case_hud_scale(s):
     """--hud-scale 2 draws the HUD's text twice as tall (the runs of pixel rows that hold text in the main
-    panel: the title, the model's name, the triangle count) and the panel twice as large as --hud-scale 1;
+    panel: the title, the model's name, the triangle count) and the gizmo twice as large as --hud-scale 1;
     without the flag (Xvfb's content scale is 1) the rows are those of --hud-scale 1, so the ratio check
     can fail."""
     model = s.model("letter_f.glb")
-    size = "1700x700"
+    size = "1900x700"  # the strips beside the disc hold the panel at scale 2 (20 font sizes: 520 px)
     measured = {}
     for name, flags in (("1", ["--hud-scale", "1"]), ("2", ["--hud-scale", "2"]), ("default", [])):
         v = Viewer(s, model, "--size", size, "--hud-layout", *flags)
@@ -1590,15 +1598,15 @@ def case_hud_scale(s):
         runs = text_rows(rgba, w, panel)[:3]
         if len(runs) < 3:
             raise Failure(f"--hud-scale {name}: fewer than three rows of text in the panel: {runs}")
-        measured[name] = (runs, panel)
-        log(f"ok: scale {name}: text rows {runs} px, panel {panel[2]:.0f}x{panel[3]:.0f}")
+        measured[name] = (runs, layout["gizmo"])
+        log(f"ok: scale {name}: text rows {runs} px, gizmo axes {layout['gizmo'][2]:.0f} px")
     one, two = measured["1"], measured["2"]
-    ratios = [b / a for a, b in zip(one[0], two[0])] + [two[1][2] / one[1][2], two[1][3] / one[1][3]]
+    ratios = [b / a for a, b in zip(one[0], two[0])] + [two[1][2] / one[1][2]]
     if not all(1.75 <= r <= 2.25 for r in ratios):
         raise Failure(f"--hud-scale 2 vs 1: ratios {ratios}, expected about 2")
     if measured["default"][0] != one[0]:
         raise Failure(f"the default (content scale 1) rows {measured['default'][0]} differ from --hud-scale 1's {one[0]}")
-    log(f"ok: --hud-scale 2 vs 1: text and panel {', '.join(f'{r:.2f}' for r in ratios)} times; default = 1")
+    log(f"ok: --hud-scale 2 vs 1: text rows and gizmo {', '.join(f'{r:.2f}' for r in ratios)} times; default = 1")
 
 
 GIZMO_COLOURS = {0: lambda r, g, b: r > 150 and g < 120 and b < 120,
@@ -1614,7 +1622,7 @@ def rotate(q, v):
 def gizmo_mismatches(rgba, width, gizmo, q):
     """Where the gizmo does not show the axes of orientation q: for each axis whose turned direction shows
     (projected length over 0.35), the pixels around 70% along it must be the axis's colour."""
-    cx, cy, radius = gizmo
+    cx, cy, radius, _ = gizmo
     wrong = []
     for axis in range(3):
         d = rotate(q, AXIS["xyz"[axis]])

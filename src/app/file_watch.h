@@ -1,8 +1,8 @@
 #pragma once
 // `view --watch`: whether the model's file changed on disk since it was last looked at.
+#include <sys/types.h>
 #include <chrono>
 #include <string>
-#include <sys/types.h>
 
 namespace quatview {
 

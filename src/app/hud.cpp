@@ -76,8 +76,8 @@ bool Hud::beginPanel(const char* name, PanelPlace place) {
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin), maxHeight));
   }
   ImGui::SetNextWindowBgAlpha(0.75f);
-  return ImGui::Begin(name, nullptr,
-                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoMove);
+  return ImGui::Begin(
+      name, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoMove);
 }
 
 // A field's width: `fonts` font sizes, within a panel of fixed width less `labelFonts` for its label. (A
@@ -159,8 +159,8 @@ void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
   const float row = ImGui::GetTextLineHeightWithSpacing();
   const float room = ImGui::GetIO().DisplaySize.y - ImGui::GetCursorScreenPos().y -
                      2 * gizmoPlace(0, 0, scale_).extent - 4 * ImGui::GetStyle().WindowPadding.y;
-  const int rows = std::max(1, std::min(static_cast<int>(std::min<std::size_t>(track.size(), 8)),
-                                        static_cast<int>(room / row)));
+  const int rows =
+      std::max(1, std::min(static_cast<int>(std::min<std::size_t>(track.size(), 8)), static_cast<int>(room / row)));
   ImGui::BeginChild("keys", ImVec2(width, static_cast<float>(rows) * row + ImGui::GetStyle().WindowPadding.y), false,
                     ImGuiWindowFlags_HorizontalScrollbar);
   ImGuiListClipper clipper;
@@ -404,8 +404,8 @@ void Hud::build(const HudInfo& info, const glm::quat& orientation, HudActions& a
   if (info.showHelp) {
     const float margin = 10 * scale_;
     ImGui::SetNextWindowPos(ImVec2(display.x - margin, margin), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin),
-                                                             std::max(1.0f, display.y - 2 * margin)));
+    ImGui::SetNextWindowSizeConstraints(
+        ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin), std::max(1.0f, display.y - 2 * margin)));
     ImGui::Begin("controls", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_HorizontalScrollbar);
     ImGui::TextUnformatted(kViewerControls);
     endPanel("controls");
@@ -419,8 +419,8 @@ HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
   ImGui_ImplGlfw_NewFrame();
   HudActions actions;
   // ImGui sizes a window from what it held the frame before, and hides a new one for a frame: when the
-  // panels shown, opened or closed, or the display change, a layout pass first (built, not drawn), so that the frame shown
-  // (the very first one too) has every panel at its size.
+  // panels shown, opened or closed, or the display change, a layout pass first (built, not drawn), so that the frame
+  // shown (the very first one too) has every panel at its size.
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   char panels[96];
   std::snprintf(panels, sizeof panels, "%d%d%d%d %.0fx%.0f %g", info.showStats, !info.error.empty(), info.showHelp,

@@ -77,13 +77,13 @@ class Hud {
   void setScale(float scale);  // rebuilds the font at 13 * scale pixels and scales the style
   void build(const HudInfo& info, const glm::quat& orientation, HudActions& actions);
   bool beginPanel(const char* name, PanelPlace place);  // ImGui::Begin at its place; endPanel always
-  void endPanel(const char* name);  // records where the panel is (layout()), then ImGui::End
+  void endPanel(const char* name);                      // records where the panel is (layout()), then ImGui::End
   float fieldWidth(float fonts, float labelFonts) const;
   std::map<std::string, bool> collapsed_;  // each panel's state in the last frame
-  float panelWidth_ = 0;  // of the panel being built: its strip's width, 0 when it sizes itself
+  float panelWidth_ = 0;                   // of the panel being built: its strip's width, 0 when it sizes itself
   void drawGizmo(const glm::quat& orientation);
   void drawStats(const HudInfo& info, const glm::quat& orientation, HudActions& actions);
-  float scale_ = 0;  // of the font built; 0 before the first
+  float scale_ = 0;          // of the font built; 0 before the first
   std::string shownPanels_;  // which panels the last frame had, and the display: a change is laid out first
   HudLayout layout_;
   float typedQuaternion_[4] = {1, 0, 0, 0};                    // w, x, y, z

@@ -46,8 +46,8 @@ std::string HudLayout::describe() const {
   std::string text = part;
   for (const PanelLayout& p : panels) {
     std::snprintf(part, sizeof part, "; %s %.0f %.0f %.0f %.0f %s", p.name.c_str(), static_cast<double>(p.rect.x),
-                  static_cast<double>(p.rect.y), static_cast<double>(p.rect.width),
-                  static_cast<double>(p.rect.height), p.collapsed ? "collapsed" : "open");
+                  static_cast<double>(p.rect.y), static_cast<double>(p.rect.width), static_cast<double>(p.rect.height),
+                  p.collapsed ? "collapsed" : "open");
     text += part;
   }
   if (gizmoShown) {

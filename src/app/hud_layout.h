@@ -32,9 +32,9 @@ GizmoPlace gizmoPlace(float displayWidth, float displayHeight, float scale);
 // A gizmo axis as drawn: the model's axis turned by the orientation, in view space (x right, y up, z
 // towards the viewer), mapped to the screen (y down). Drawn back to front by `depth`.
 struct GizmoAxis {
-  int axis = 0;          // 0 x, 1 y, 2 z
+  int axis = 0;              // 0 x, 1 y, 2 z
   float endX = 0, endY = 0;  // the tip in window pixels
-  float depth = 0;       // view-space z of the turned axis
+  float depth = 0;           // view-space z of the turned axis
 };
 
 // The three axes for `orientation`, back to front.

@@ -409,7 +409,7 @@ class ViewSession {
       viewer_.resetFraming();
       info_.recovered.reset();  // measure the new model
       window_.setTitle("quatview - " + modelName(modelPath_));
-      browsed_ = path;  // Page Down goes on from a dropped file
+      browsed_ = path;                                                        // Page Down goes on from a dropped file
       if (watch_ && watch_->path() != modelPath_) watch_->watch(modelPath_);  // --watch follows the model shown
       shownError_.clear();
     } catch (const std::exception& e) {

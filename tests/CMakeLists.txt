@@ -29,6 +29,7 @@ quatview_unit_test(environment_test SOURCES environment_test.cpp LIBS quatview_e
 quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene NEEDS_MODELS)
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_app)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_app)
+quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview_app)
 quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_app)
 quatview_unit_test(horn_test SOURCES horn_test.cpp LIBS quatview_verify)
 quatview_unit_test(rotation_properties_test SOURCES rotation_properties_test.cpp LIBS quatview_app NEEDS_MODELS)

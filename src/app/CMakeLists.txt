@@ -2,7 +2,8 @@
 # quatview executable is main.cpp on top.
 add_library(quatview_app STATIC options.cpp commands.cpp info_command.cpp animate_command.cpp viewer.cpp viewer_control.cpp recording.cpp
                          keyframe_file.cpp json_input.cpp sequence.cpp validate_command.cpp window_module.cpp resources.cpp
-                         thumbnail_command.cpp render_session.cpp scene_cache.cpp batch.cpp)
+                         thumbnail_command.cpp render_session.cpp scene_cache.cpp batch.cpp hud_layout.cpp
+                         model_folder.cpp file_watch.cpp)
 target_include_directories(quatview_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quatview_app PUBLIC quatview_hosts quatview_render quatview_verify quatview_scene quatview_image quatview_core
                                    PRIVATE nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS} quatview_warnings)
@@ -12,7 +13,7 @@ target_compile_definitions(quatview_app PRIVATE QUATVIEW_SOURCE_ASSETS="${PROJEC
 # The window side: `view`'s loop, the HUD and the GLFW window, with GLFW and ImGui (and through them
 # X11 and GLX). The executable loads it as the module quatview-window.so for `view` only; what it uses
 # of the other layers it takes from the executable (ENABLE_EXPORTS), so there is one copy of each.
-add_library(quatview_window OBJECT view_command.cpp hud.cpp hud_layout.cpp model_folder.cpp file_watch.cpp ${PROJECT_SOURCE_DIR}/src/host/window_host.cpp)
+add_library(quatview_window OBJECT view_command.cpp hud.cpp ${PROJECT_SOURCE_DIR}/src/host/window_host.cpp)
 set_target_properties(quatview_window PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(quatview_window PUBLIC quatview_app PRIVATE nlohmann_json::nlohmann_json PkgConfig::IMGUI glfw
                                       quatview_warnings)

@@ -64,7 +64,7 @@ TEST(FileWatch, ChangesAreSeenOnceAndAMissingFileIsAChange) {
     return watch.changed();
   };
   EXPECT_FALSE(afterInterval());
-  write(path, "three");  // another size
+  write(path, "three");           // another size
   EXPECT_FALSE(watch.changed());  // within the interval: not looked at yet
   EXPECT_TRUE(afterInterval());
   EXPECT_FALSE(afterInterval());  // seen once

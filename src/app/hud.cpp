@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <backends/imgui_impl_glfw.h>
@@ -428,17 +429,23 @@ HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
                 static_cast<double>(scale_));
   std::string shown = panels;
   for (const auto& [name, collapsed] : collapsed_) shown += collapsed ? 'c' : 'o';  // a panel opened or closed
+  // What ImGui saw this frame is in the io state after the first NewFrame only.
+  bool first = true;
+  const auto newFrame = [&] {
+    ImGui::NewFrame();
+    if (!std::exchange(first, false)) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    for (int b = 0; b < IM_ARRAYSIZE(io.MouseDown); ++b) actions.settle |= io.MouseClicked[b] || io.MouseReleased[b];
+    for (const float held : io.KeysDownDuration) actions.settle |= held == 0.0f;  // pressed this frame
+    actions.settle |= !io.InputQueueCharacters.empty();
+  };
   if (shown != shownPanels_) {
     shownPanels_ = shown;
-    ImGui::NewFrame();
+    newFrame();
     build(info, orientation, actions);
     ImGui::EndFrame();
   }
-  ImGui::NewFrame();
-  const ImGuiIO& io = ImGui::GetIO();
-  for (int b = 0; b < IM_ARRAYSIZE(io.MouseDown); ++b) actions.settle |= io.MouseClicked[b] || io.MouseReleased[b];
-  for (const float held : io.KeysDownDuration) actions.settle |= held == 0.0f;  // pressed this frame
-  actions.settle |= !io.InputQueueCharacters.empty();
+  newFrame();
   build(info, orientation, actions);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

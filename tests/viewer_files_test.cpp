@@ -104,6 +104,8 @@ TEST(HudLayout, GizmoAxesTurnWithTheOrientation) {
       EXPECT_NEAR(a.endX, place.centreX + place.length, 1e-4);
       EXPECT_NEAR(a.endY, place.centreY, 1e-4);
     }
-    if (a.axis == 1) EXPECT_NEAR(a.endY, place.centreY - place.length, 1e-4);  // up is -y on the screen
+    if (a.axis == 1) {
+      EXPECT_NEAR(a.endY, place.centreY - place.length, 1e-4);  // up is -y on the screen
+    }
   }
 }

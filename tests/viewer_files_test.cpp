@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path freshFolder(const std::string& name) {
-  const fs::path folder = fs::path(QUATVIEW_TEST_OUTPUT_DIR) / "viewer_files_test" / name;
+  fs::path folder = fs::path(QUATVIEW_TEST_OUTPUT_DIR) / "viewer_files_test" / name;
   fs::remove_all(folder);
   fs::create_directories(folder);
   return folder;

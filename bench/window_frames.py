@@ -4,11 +4,13 @@ it with `quatview view --replay REC --benchmark` (vsync off) and report the mean
 frame time quatview prints. A benchmark, not a test: it prints numbers and exits 0 unless a tool fails.
 
     python3 bench/window_frames.py [--runs 5] [--size 1280x720] [--screen 1920x1080x24] [--moves 240]
-                                   [--quatview build/quatview] [--model FILE] [--keep DIR]
+                                   [--quatview build/quatview] [--model FILE] [--keep DIR] [--no-floor]
 
 Each step runs in its own `xvfb-run -a` X server (llvmpipe renders, as in CI). The recording is made
 live: xdotool presses the left button, moves the real pointer around a circle (one move per drawn
 frame: the next move is sent once quatview waits for input again), releases it and presses Q.
+The floor row replays the same recording on the 36-triangle letter F (`generate_models.py glb`): what
+a frame costs without the mesh (the window's clear, scale-up, HUD and swap through Xvfb).
 Needs xvfb-run and xdotool; the Python standard library only.
 """
 import argparse
@@ -92,6 +94,7 @@ def main():
     p.add_argument("--quatview", default=str(REPO / "build" / "quatview"))
     p.add_argument("--model", help="default: a fresh `assets/generate_models.py bench` model")
     p.add_argument("--keep", help="copy the recording here")
+    p.add_argument("--no-floor", action="store_true", help="leave out the replay on the 36-triangle model")
     p.add_argument("--record", help=argparse.SUPPRESS)  # internal: record into this file, in this X server
     args = p.parse_args()
     args.quatview = str(Path(args.quatview).resolve())
@@ -117,11 +120,17 @@ def main():
         triangles = re.search(r"triangles: (\d+)", info)
         print(f"model: {args.model} ({triangles.group(1) if triangles else '?'} triangles), "
               f"window {args.size} on a {args.screen} Xvfb, llvmpipe, vsync off")
-        results = {}
-        for label, flags in (("HUD on", []), ("--no-hud", ["--no-hud"])):
-            rows = []
-            for run in range(args.runs):
-                out = subprocess.run([*xvfb, args.quatview, "view", args.model, "--replay", str(rec), "--benchmark",
+        replays = [("HUD on", args.model, []), ("--no-hud", args.model, ["--no-hud"])]
+        if not args.no_floor:
+            tiny = str(tmp / "letter_f.glb")
+            subprocess.run([sys.executable, str(REPO / "assets" / "generate_models.py"), "glb", tiny], check=True,
+                           stdout=subprocess.DEVNULL)
+            replays += [("floor: 36 triangles, HUD on", tiny, []), ("floor: 36 triangles, --no-hud", tiny, ["--no-hud"])]
+        results = {label: [] for label, _, _ in replays}
+        for run in range(args.runs):  # the replays alternate, so the machine's load hits them alike
+            for label, model, flags in replays:
+                rows = results[label]
+                out = subprocess.run([*xvfb, args.quatview, "view", model, "--replay", str(rec), "--benchmark",
                                       *flags], capture_output=True, text=True, timeout=600)
                 m = SUMMARY.search(out.stdout)
                 if out.returncode != 0 or not m:
@@ -130,7 +139,6 @@ def main():
                 rows.append((int(m.group(1)), float(m.group(2)), float(m.group(3)), float(m.group(4)),
                              int(d.group(1)) if d else 0, float(d.group(3)) if d else float("nan")))
                 print(f"  {label:9} run {run + 1}: {m.group(0)}" + (f"; {d.group(0)}" if d else ""))
-            results[label] = rows
         print()
         print("| replay | frames | mean frame time (median of runs) | 99th percentile (median) | "
               "99th percentile (worst run) | drafts | mean draft frame (median) |")

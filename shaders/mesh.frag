@@ -1,7 +1,9 @@
 // MEASURING: the modes for checking rotations from the pixels (docs/TESTING.md), computed exactly as
-// they always were. Otherwise: the glTF metallic-roughness material (Appendix B, with
-// KHR_materials_ior / _specular / _emissive_strength / _unlit) under the image-based light and the
-// punctual lights, exposed, tone mapped and sRGB encoded; or one of its inputs (the debug views).
+// they always were. DRAFT: the window's drag-time picture of the lit mode (below). Otherwise: the glTF
+// metallic-roughness material (Appendix B, with KHR_materials_ior / _specular / _emissive_strength /
+// _unlit) under the image-based light and the punctual lights, exposed, tone mapped and sRGB encoded;
+// or one of its inputs (the debug views). Without TEXTURES every slot holds the white texture, which
+// samples to exactly 1, so the samples are left out; without LIGHTS the frame has no punctual light.
 in vec3 vViewPosition;
 in vec3 vNormal;
 in vec4 vTangent;
@@ -28,7 +30,11 @@ vec2 slotUv(int slot) {
   return vec2(dot(slots[slot].row0.xyz, uv), dot(slots[slot].row1.xyz, uv));
 }
 
+#ifdef TEXTURES
 #define SAMPLE_SLOT(slot) texture(uSlotTexture[slot], slotUv(slot))
+#else
+#define SAMPLE_SLOT(slot) vec4(1.0)
+#endif
 
 void main() {
   vec4 base = baseColorFactor * SAMPLE_SLOT(SLOT_BASE_COLOR) * vColor;
@@ -46,6 +52,40 @@ void main() {
   } else {
     fragColor = vec4(n * 0.5 + 0.5, 1.0);  // the view-space normal, unencoded
   }
+#elif defined(DRAFT)
+  // While the pointer moves the view: the base colour under the image light's diffuse part (its 9 SH
+  // terms) and one lookup of its prefiltered specular, weighted by Schlick's Fresnel at n.v with the
+  // roughness term of iblFresnel, plus the punctual lights' diffuse part; the material's factors
+  // without its other textures, no normal map, no split-sum table. Exposed and tone mapped as the full
+  // frame, so the two differ in the highlights, not in brightness.
+  vec3 color = base.rgb;
+  if (unlit == 0 && uHasNormals != 0) {
+    vec3 n = normalize(vNormal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 v = orthographic != 0 ? vec3(0.0, 0.0, 1.0) : normalize(-vViewPosition);
+    float grazing = 1.0 - clamp(dot(n, v), 0.0, 1.0);
+    float grazing2 = grazing * grazing;
+    vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
+    vec3 fresnel = f0 + (max(vec3(1.0 - roughness), f0) - f0) * (grazing2 * grazing2 * grazing);
+    color = vec3(0.0);
+    if (environment != 0) {
+      vec3 specularLight = textureLod(uEnvironment, reflect(-v, n), roughness * (environmentLevels - 1.0)).rgb;
+      color = (1.0 - metallic) * (1.0 - fresnel) * irradianceAt(n) * base.rgb + fresnel * specularLight;
+    }
+#ifdef LIGHTS
+    for (int i = 0; i < lightCount; ++i) {
+      Light light = lights[i];
+      int type = int(light.direction.w);
+      vec3 pointToLight = type == LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - vViewPosition;
+      vec3 intensity = light.color.rgb * clamp(dot(n, normalize(pointToLight)), 0.0, 1.0);
+      if (type != LIGHT_DIRECTIONAL) intensity *= rangeAttenuation(light.position.w, length(pointToLight));
+      if (type == LIGHT_SPOT) intensity *= spotAttenuation(pointToLight, light.direction.xyz, light.cone.x, light.cone.y);
+      color += intensity * base.rgb / kPi;
+    }
+#endif
+    color += emissive.rgb;
+  }
+  fragColor = vec4(toDisplay(color), alpha);
 #else
   if (shading == SHADING_UNLIT || shading == SHADING_BASE_COLOR) {
     fragColor = vec4(linearToSrgb(base.rgb), alpha);
@@ -132,6 +172,7 @@ void main() {
       }
       color += mix(dielectric, metallicPart, metal) * occlusion;  // occlusion darkens indirect light only
     }
+#ifdef LIGHTS
     for (int i = 0; i < lightCount; ++i) {
       Light light = lights[i];
       int type = int(light.direction.w);
@@ -151,6 +192,7 @@ void main() {
       vec3 metallicPart = fresnelSchlick(base.rgb, vec3(1.0), VdotH) * specular;
       color += mix(dielectric, metallicPart, metal);
     }
+#endif
     color += emissiveColor;
   }
   fragColor = vec4(toDisplay(color), alpha);

@@ -79,6 +79,8 @@ struct Renderer::Impl {
   RenderStats stats;
   bool resolved = false;     // the resolve target holds the last frame
   bool transparent = false;  // the last frame was drawn over nothing (BackgroundKind::None)
+  bool draftShading = false;  // the frame being drawn is a lit draft (the drag-time variant)
+  bool punctualLights = false;  // the frame being drawn has punctual lights
 
   const Framing& currentFraming() const { return framing ? *framing : scene->framing; }
   bool imageLight(const ViewSettings& view) const { return environment && view.environmentLight; }
@@ -119,9 +121,12 @@ Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
   glBufferData(GL_UNIFORM_BUFFER, sizeof(FrameBlock), nullptr, GL_DYNAMIC_DRAW);
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
   glGenVertexArrays(1, &impl_->emptyVertexArray);
-  // The lit program now (while a host may still be loading the model); the measuring, skinned and
-  // morphed variants when a frame first needs them.
-  impl_->variants.get(VariantKey{});
+  // The lit program of plain materials under the image light (the default light) now, while a host may
+  // still be loading the model; every other variant when a frame first needs it.
+  VariantKey first;
+  first.textures = false;
+  first.lights = false;
+  impl_->variants.get(first);
 }
 
 Renderer::~Renderer() {
@@ -172,6 +177,7 @@ void Renderer::Impl::uploadFrame(const ViewSettings& view, const ViewCamera& cam
   frame.lightCount = static_cast<std::int32_t>(lights.lights.size());
   std::copy(lights.lights.begin(), lights.lights.end(), frame.lights);
   stats.lightsDrawn = frame.lightCount;
+  punctualLights = frame.lightCount > 0;
   stats.lightsDropped = lights.dropped;
   glBindBuffer(GL_UNIFORM_BUFFER, frameBuffer);
   glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof frame, &frame);
@@ -207,7 +213,23 @@ void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool m
   const Node& node = scene->nodes[static_cast<std::size_t>(item.node)];
   const GpuPrimitive& p = *item.primitive;
   const bool skinned = node.skin >= 0 && p.hasJoints && static_cast<std::size_t>(node.skin) < pose.joints.size();
-  const VariantKey key{measuring, skinned, p.morphTargets > 0};
+  const Material& m = *item.material;
+  const TextureRef* refs[kTextureSlotCount] = {&m.baseColorTexture,    &m.metallicRoughnessTexture, &m.normalTexture,
+                                               &m.occlusionTexture,    &m.emissiveTexture,          &m.specularTexture,
+                                               &m.specularColorTexture};
+  GLuint textures[kTextureSlotCount];
+  bool textured = false;  // a slot holds more than the white texture
+  for (int i = 0; i < kTextureSlotCount; ++i) {
+    textures[i] = gpu->texture(refs[i]->texture, refs[i]->colorSpace);
+    textured = textured || textures[i] != gpu->whiteTexture();
+  }
+  VariantKey key;
+  key.measuring = measuring;
+  key.skinned = skinned;
+  key.morphed = p.morphTargets > 0;
+  key.textures = textured;
+  key.lights = punctualLights && !measuring;
+  key.draft = draftShading && !measuring;
   const MeshProgram& program = variants.get(key);
   if (&program != bound) {
     glUseProgram(program.program->id());
@@ -237,19 +259,16 @@ void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool m
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::Joints));
     glBindTexture(GL_TEXTURE_BUFFER, gpu->joints());
   }
-  const Material& m = *item.material;
   if (m.doubleSided)
     glDisable(GL_CULL_FACE);
   else
     glEnable(GL_CULL_FACE);
   glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialBlockBinding, gpu->materialBuffer(p.material));
-  const TextureRef* refs[kTextureSlotCount] = {&m.baseColorTexture,    &m.metallicRoughnessTexture, &m.normalTexture,
-                                               &m.occlusionTexture,    &m.emissiveTexture,          &m.specularTexture,
-                                               &m.specularColorTexture};
-  const int slotsUsed = measuring ? 1 : kTextureSlotCount;  // measuring reads the base colour's alpha only
+  // Measuring reads the base colour's alpha only; a variant without textures samples none.
+  const int slotsUsed = !textured ? 0 : measuring ? 1 : kTextureSlotCount;
   for (int i = 0; i < slotsUsed; ++i) {
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::BaseColor) + static_cast<GLenum>(i));
-    glBindTexture(GL_TEXTURE_2D, gpu->texture(refs[i]->texture, refs[i]->colorSpace));
+    glBindTexture(GL_TEXTURE_2D, textures[i]);
   }
   // Generic attribute constants are context state, not vertex-array state: set them per draw.
   for (unsigned l = 0; l < kAttributeLocationCount; ++l)
@@ -331,7 +350,10 @@ void Renderer::render(const ViewSettings& view, int width, int height, FrameQual
   else
     glClearColor(view.background.r, view.background.g, view.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // A lit draft shades with the drag-time variant; the debug views are cheap and stay as they are.
+  d.draftShading = quality == FrameQuality::Draft && view.shading == Shading::Lit;
   d.drawScene(view, width, height, true);
+  d.draftShading = false;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   d.resolved = false;  // resolved on demand: a window resolves straight onto its own framebuffer
 }

@@ -30,8 +30,10 @@ struct MeasuredFrame {
 inline constexpr int kWantedSamples = 4;
 
 // What a frame costs. Full is what `render` draws: kWantedSamples per pixel. Draft is one sample per
-// pixel, for a window while the pointer moves the view (the window draws it smaller and scales it up);
-// it has its own framebuffers, so going back and forth between the two allocates nothing.
+// pixel, for a window while the pointer moves the view (the window draws it smaller and scales it up),
+// and in the lit mode the drag-time shading (shaders/mesh.frag, DRAFT: the base colour under the image
+// light's SH diffuse and one specular lookup, no other texture); it has its own framebuffers, so going
+// back and forth between the two allocates nothing.
 enum class FrameQuality { Full, Draft };
 
 // Budget of one frame's memory (bytes), checked before any framebuffer is allocated; `--max-frame-bytes`

@@ -48,6 +48,9 @@ std::string VariantKey::name() const {
   std::string text = measuring ? "measuring" : "lit";
   if (skinned) text += "+skinned";
   if (morphed) text += "+morphed";
+  if (!textures) text += "-textures";
+  if (!lights) text += "-lights";
+  if (draft) text += "+draft";
   return text;
 }
 
@@ -108,6 +111,9 @@ std::string shaderPrelude(const VariantKey& key) {
   if (key.measuring) text += "#define MEASURING 1\n";
   if (key.skinned) text += "#define SKINNED 1\n";
   if (key.morphed) text += "#define MORPHED 1\n";
+  if (key.textures) text += "#define TEXTURES 1\n";
+  if (key.lights) text += "#define LIGHTS 1\n";
+  if (key.draft) text += "#define DRAFT 1\n";
   return text;
 }
 

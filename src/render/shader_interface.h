@@ -44,20 +44,30 @@ enum class TextureUnit : int {
   BrdfLut,       // sampler2D: the split-sum table
 };
 
-// What one compiled program can do (Filament-style material key): measuring or lit, and whether the
-// vertex shader skins and morphs. Each costs tens of milliseconds to compile on llvmpipe, so only the
-// keys a scene uses are compiled.
+// What one compiled program can do (Filament-style material key): measuring or lit, whether the
+// vertex shader skins and morphs, whether the fragment shader samples the material's textures and loops
+// over punctual lights, and whether it shades a draft. Each costs tens of milliseconds to compile and
+// as much again to JIT on llvmpipe, so only the keys a frame uses are compiled. A key without textures
+// or lights draws the same bytes as one with them wherever it is chosen: every slot of its material
+// holds the 1x1 white texture (which samples to exactly 1) and the frame has no punctual light.
 struct VariantKey {
   bool measuring = false;
   bool skinned = false;
   bool morphed = false;
-  int index() const { return (measuring ? 1 : 0) | (skinned ? 2 : 0) | (morphed ? 4 : 0); }
+  bool textures = true;  // false: every texture slot of the material is the white texture
+  bool lights = true;    // false: the frame has no punctual light (the image light alone)
+  bool draft = false;    // the window's drag-time shading (FrameQuality::Draft; lit only, not `render`'s pixels)
+  int index() const {
+    return (measuring ? 1 : 0) | (skinned ? 2 : 0) | (morphed ? 4 : 0) | (textures ? 0 : 8) | (lights ? 0 : 16) |
+           (draft ? 32 : 0);
+  }
   std::string name() const;
 };
-inline constexpr int kVariantCount = 8;
+inline constexpr int kVariantCount = 64;
 
 // "#version 330 core" and the #defines of the shared names: SHADING_*, TONEMAP_*, ALPHA_*, LIGHT_*,
-// ATTRIBUTE_*, UNIT_*, MAX_LIGHTS, and the variant's MEASURING / SKINNED / MORPHED.
+// ATTRIBUTE_*, UNIT_*, MAX_LIGHTS, and the variant's MEASURING / SKINNED / MORPHED / TEXTURES / LIGHTS /
+// DRAFT.
 std::string shaderPrelude(const VariantKey& key);
 
 }  // namespace quatview

@@ -58,7 +58,7 @@ void main() {
   // roughness term of iblFresnel, plus the punctual lights' diffuse part; the material's factors
   // without its other textures, no normal map, no split-sum table. Exposed and tone mapped as the full
   // frame, so the two differ in the highlights, not in brightness.
-  vec3 color = base.rgb;
+  vec3 color = unlit != 0 ? base.rgb : emissive.rgb + base.rgb;  // as the full frame without normals
   if (unlit == 0 && uHasNormals != 0) {
     vec3 n = normalize(vNormal);
     if (!gl_FrontFacing) n = -n;

@@ -117,7 +117,13 @@ GLint blockSize(GLuint program, const char* block) {
 TEST(RenderInterface, UniformBlocksMatchTheirCppMirrors) {
   Context::get();
   ShaderVariants variants;
-  for (const VariantKey key : {VariantKey{}, VariantKey{true, false, false}, VariantKey{false, true, true}}) {
+  VariantKey lean;  // the blocks keep their std140 layout where the variant reads fewer of their members
+  lean.textures = false;
+  lean.lights = false;
+  VariantKey draft = lean;
+  draft.draft = true;
+  for (const VariantKey key :
+       {VariantKey{}, VariantKey{true, false, false}, VariantKey{false, true, true}, lean, draft}) {
     const GLuint program = variants.get(key).program->id();
     EXPECT_EQ(mismatches(program, materialMembers()), std::vector<std::string>{}) << key.name();
     EXPECT_EQ(mismatches(program, frameMembers()), std::vector<std::string>{}) << key.name();
@@ -160,6 +166,19 @@ TEST(RenderInterface, PreludeConstantsComeFromTheEnums) {
   EXPECT_NE(prelude.find("#define SKINNED 1\n"), std::string::npos);
   EXPECT_EQ(prelude.find("#define MORPHED"), std::string::npos);
   EXPECT_EQ(prelude.find("#define MEASURING"), std::string::npos);
+  EXPECT_NE(prelude.find("#define TEXTURES 1\n"), std::string::npos);
+  EXPECT_NE(prelude.find("#define LIGHTS 1\n"), std::string::npos);
+  EXPECT_EQ(prelude.find("#define DRAFT"), std::string::npos);
+  VariantKey lean;
+  lean.textures = false;
+  lean.lights = false;
+  lean.draft = true;
+  const std::string leanPrelude = shaderPrelude(lean);
+  EXPECT_EQ(leanPrelude.find("#define TEXTURES"), std::string::npos);
+  EXPECT_EQ(leanPrelude.find("#define LIGHTS"), std::string::npos);
+  EXPECT_NE(leanPrelude.find("#define DRAFT 1\n"), std::string::npos);
+  EXPECT_EQ(lean.name(), "lit-textures-lights+draft");
+  EXPECT_NE(lean.index(), VariantKey{}.index());
 }
 
 TEST(RenderInterface, EveryDrawnStreamHasALocation) {
@@ -170,8 +189,10 @@ TEST(RenderInterface, EveryDrawnStreamHasALocation) {
   EXPECT_EQ(attributeLocation(Attribute::Color, 1), std::nullopt);
 }
 
-// A renderer compiles the lit program up front and every other variant only when a frame needs it:
-// the measuring pass adds one, a static scene drawn lit adds none.
+// A renderer compiles the lit program of untextured materials under the image light up front and every
+// other variant only when a frame needs it: this scene without an environment is lit by the default
+// punctual lights, which adds the variant with the light loop; the measuring pass adds one; drawing
+// the same again adds none.
 TEST(RenderInterface, OnlyTheUsedVariantsAreCompiled) {
   Renderer& renderer = *Context::get().renderer;
   EXPECT_EQ(renderer.stats().programsCompiled, 1);
@@ -190,9 +211,11 @@ TEST(RenderInterface, OnlyTheUsedVariantsAreCompiled) {
   scene.framing.bounds = Bounds{glm::vec3(0), glm::vec3(1, 1, 0)};
   renderer.setScene(scene);
   renderer.render(ViewSettings{}, 16, 16);
-  EXPECT_EQ(renderer.stats().programsCompiled, 1);
+  EXPECT_EQ(renderer.stats().programsCompiled, 2);
   renderer.renderMeasured(ViewSettings{}, 16, 16);
-  EXPECT_EQ(renderer.stats().programsCompiled, 2);
+  EXPECT_EQ(renderer.stats().programsCompiled, 3);
   renderer.render(ViewSettings{}, 16, 16);
-  EXPECT_EQ(renderer.stats().programsCompiled, 2);
+  EXPECT_EQ(renderer.stats().programsCompiled, 3);
+  renderer.render(ViewSettings{}, 16, 16, FrameQuality::Draft);  // the drag-time variant
+  EXPECT_EQ(renderer.stats().programsCompiled, 4);
 }

@@ -77,9 +77,9 @@ struct Renderer::Impl {
   GLint samples = 1;
   RenderLimits limits;
   RenderStats stats;
-  bool resolved = false;     // the resolve target holds the last frame
-  bool transparent = false;  // the last frame was drawn over nothing (BackgroundKind::None)
-  bool draftShading = false;  // the frame being drawn is a lit draft (the drag-time variant)
+  bool resolved = false;        // the resolve target holds the last frame
+  bool transparent = false;     // the last frame was drawn over nothing (BackgroundKind::None)
+  bool draftShading = false;    // the frame being drawn is a lit draft (the drag-time variant)
   bool punctualLights = false;  // the frame being drawn has punctual lights
 
   const Framing& currentFraming() const { return framing ? *framing : scene->framing; }

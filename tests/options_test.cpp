@@ -240,25 +240,30 @@ TEST(Options, OutputsMustBeRegularFilesInExistingFolders) {
 
 TEST(Options, TheFormatFollowsTheExtension) {
   EXPECT_EQ(errorOf({"render", "-o", "o.jpg"}),
-            "-o: \"o.jpg\" ends in .jpg; the format follows the extension, and this output can be .png (.pfm is for "
-            "--shading coordinates)");
+            "-o: quatview writes PNG here: \"o.jpg\" has the extension .jpg (give it .png; .pfm is for --shading "
+            "coordinates)");
   EXPECT_EQ(errorOf({"render", "-o", "o"}),
-            "-o: \"o\" has no extension; the format follows the extension, and this output can be .png (.pfm is for "
-            "--shading coordinates)");
+            "-o: quatview writes PNG here: \"o\" has no extension (give it .png; .pfm is for --shading coordinates)");
   EXPECT_EQ(errorOf({"render", "-o", "o.pfm", "--shading", "coordinates"}), "no error");
   EXPECT_EQ(errorOf({"render", "-o", "o.PNG"}), "no error");
   EXPECT_EQ(errorOf({"render", "-o", "o.png", "--depth", "d.png"}),
-            "--depth: \"d.png\" ends in .png; the format follows the extension, and this output can be .pfm");
+            "--depth: quatview writes PFM here: \"d.png\" has the extension .png (give it .pfm)");
   EXPECT_EQ(errorOf({"render", "--turntable", "3", "-o", "f_%d.pfm", "--shading", "coordinates"}),
-            "-o: \"f_%d.pfm\" ends in .pfm; the format follows the extension, and this output can be .png (sequences "
-            "write PNG frames)");
-  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--diff", "d.pfm"}).rfind("--diff: \"d.pfm\" ends in .pfm", 0), 0u);
-  EXPECT_EQ(errorOf({"view", "--screenshot", "s.jpeg"}).rfind("--screenshot: \"s.jpeg\" ends in .jpeg", 0), 0u);
-  EXPECT_EQ(errorOf({"verify", "--axis-angle", "0,1,0,3", "--image", "c.tif", "--depth", "d.pfm"})
-                .rfind("--image: \"c.tif\" ends in .tif; the format follows the extension, and this output can be "
-                       ".png or .pfm",
-                       0),
-            0u);
+            "-o: quatview writes PNG here: \"f_%d.pfm\" has the extension .pfm (give it .png; sequences write PNG "
+            "frames)");
+  EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--diff", "d.pfm"}),
+            "--diff: quatview writes PNG here: \"d.pfm\" has the extension .pfm (give it .png)");
+  EXPECT_EQ(errorOf({"view", "--screenshot", "s.jpeg"}),
+            "--screenshot: quatview writes PNG here: \"s.jpeg\" has the extension .jpeg (give it .png)");
+  EXPECT_EQ(errorOf({"verify", "--axis-angle", "0,1,0,3", "--image", "c.tif", "--depth", "d.pfm"}),
+            "--image: quatview reads PNG or PFM here: \"c.tif\" has the extension .tif (give it .png or .pfm)");
+  // Standard output has no extension to follow: `-o -` is a PNG (not for a thumbnail, nor for --depth).
+  EXPECT_EQ(errorOf({"render", "-o", "-"}), "no error");
+  EXPECT_EQ(errorOf({"render", "-o", "-", "--shading", "coordinates", "--bits", "16"}), "no error");
+  EXPECT_EQ(errorOf({"thumbnail", "m.glb", "-", "128"}),
+            "-o: quatview writes PNG here: \"-\" has no extension (give it .png; .pfm is for --shading coordinates)");
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--depth", "-"}),
+            "--depth: standard output takes -o's PNG only; give --depth a file, D.pfm");
 }
 
 TEST(Options, AFifoBeforeTheCommandWordNeverBlocks) {

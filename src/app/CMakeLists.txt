@@ -2,7 +2,7 @@
 # quatview executable is main.cpp on top.
 add_library(quatview_app STATIC options.cpp commands.cpp info_command.cpp animate_command.cpp viewer.cpp viewer_control.cpp recording.cpp
                          keyframe_file.cpp json_input.cpp sequence.cpp validate_command.cpp window_module.cpp resources.cpp
-                         thumbnail_command.cpp render_session.cpp scene_cache.cpp batch.cpp)
+                         thumbnail_command.cpp render_session.cpp scene_cache.cpp batch.cpp messages.cpp)
 target_include_directories(quatview_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quatview_app PUBLIC quatview_hosts quatview_render quatview_verify quatview_scene quatview_image quatview_core
                                    PRIVATE nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS} quatview_warnings)

@@ -196,7 +196,7 @@ int runBatch(const std::string& jobs, const BatchDefaults& defaults) {
   RenderSession session(true);
   BatchFiles files(jobs);
   LineReader reader(fd);
-  const bool progress = isatty(STDERR_FILENO);
+  const bool progress = showProgress();
   bool badJob = false, failedWrite = false, progressShown = false;
   const auto report = [&](std::size_t line, const std::string& kind, const std::string& text) {
     if (progressShown) std::cerr << "\n";
@@ -233,7 +233,8 @@ int runBatch(const std::string& jobs, const BatchDefaults& defaults) {
       if (tooLong)
         throw InputError("", "", "a job's line is longer than " + std::to_string(kMaxJobLineBytes) + " bytes");
       const Command command = parseBatchJob(defaults, parseJobLine(text));
-      for (const std::string& w : command.warnings) report(lineNumber, "warning", w);
+      if (verbosity() != Verbosity::Quiet)
+        for (const std::string& w : command.warnings) report(lineNumber, "warning", w);
       files.claim(command.render, lineNumber);
       session.renderJob(command.render, lineNumber);
     } catch (const InputError& e) {

@@ -1,5 +1,7 @@
 #include "app/commands.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include "app/render_session.h"
 #include "app/selector.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "core/rotation.h"
 #include "image/image.h"
 #include "render/renderer.h"
@@ -40,6 +43,9 @@ FloatImage readFloatImage(const std::string& path, std::uint64_t maxBytes) {
     throw InputError(path, "", e.what());
   }
 }
+
+// A quaternion as JSON: [w, x, y, z], as the text form prints it.
+nlohmann::ordered_json wxyz(const glm::quat& q) { return {q.w, q.x, q.y, q.z}; }
 
 }  // namespace
 
@@ -92,6 +98,22 @@ int runVerify(const VerifyOptions& options) {
   const AxisAngle axisAngle = toAxisAngle(recovered);
   const double error = glm::degrees(static_cast<double>(angleBetween(recovered, options.view.orientation)));
   const bool matches = error <= options.maxErrorDegrees;
+  if (options.json) {
+    nlohmann::ordered_json j;
+    if (!drawnBy.empty()) j["backend"] = drawnBy;
+    j["requested"] = wxyz(options.view.orientation);
+    j["recovered"] = wxyz(recovered);
+    j["recoveredAxisAngle"] = {{"axis", {axisAngle.axis.x, axisAngle.axis.y, axisAngle.axis.z}},
+                               {"degrees", glm::degrees(static_cast<double>(axisAngle.radians))}};
+    j["pixels"] = measured.pixels;
+    j["rmsResidual"] = measured.rmsResidual;
+    j["conditioning"] = measured.conditioning;
+    j["errorDegrees"] = error;
+    j["allowedDegrees"] = options.maxErrorDegrees;
+    j["result"] = matches ? "match" : "differ";
+    std::cout << j.dump(2) << "\n";
+    return matches ? kExitOk : kExitDiffer;
+  }
   char line[256];
   if (!drawnBy.empty()) std::printf("backend: %s\n", drawnBy.c_str());
   std::printf("requested: %s\n", formatWxyz(options.view.orientation).c_str());
@@ -107,24 +129,32 @@ int runVerify(const VerifyOptions& options) {
 }
 
 LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& options) {
+  const StepTimer timer;
   LoadedScene loaded = loadGltf(path, options);
   for (const std::string& w : loaded.warnings) printWarning(path, w);
+  const Scene& s = loaded.scene;
+  timer.done("loaded " + shownInput(path) + ": " + std::to_string(s.nodes.size()) + " nodes, " +
+             std::to_string(s.meshes.size()) + " meshes, " + std::to_string(s.drawnVertexCount()) + " vertices, " +
+             std::to_string(s.drawnTriangleCount()) + " triangles, " + std::to_string(s.materials.size()) +
+             " materials, " + std::to_string(s.textures.size()) + " textures, " + std::to_string(s.animations.size()) +
+             " animations");
   return loaded;
 }
 
 void writeImageOrThrow(const std::string& path, const Image& image) {
   try {
-    writePng(path, image);
+    if (path == kStandardStream)
+      writeStandardOutput(encodePng(image));  // SystemError when the write fails
+    else
+      writePng(path, image);
   } catch (const ImageError& e) {
     throw SystemError(path + ": cannot write: " + e.what());  // exit 3
   }
 }
 
-void printWarning(const std::string& path, const std::string& text) {
-  std::cerr << messageLine("quatview: warning: ", (path.empty() ? "" : path + ": ") + text) << "\n";
-}
-
 int runRender(const RenderOptions& options) {
+  if (options.output == kStandardStream && ::isatty(STDOUT_FILENO))
+    throw InputError("", "-o", "- writes the PNG to standard output, which is a terminal; redirect it (> out.png) or pipe it");
   RenderSession session(false);
   session.renderJob(options);
   for (const RenderSession::Failure& failure : session.collect(true)) std::rethrow_exception(failure.error);
@@ -140,10 +170,23 @@ int runCompare(const CompareCommandOptions& options) {
                          " differs from the reference's " + std::to_string(reference.width) + "x" +
                          std::to_string(reference.height) + " (" + options.reference + ")");
   const CompareResult result = compareImages(actual, reference, options.compare);
-  std::cout << formatCompareResult(result, options.compare);
-  if (!options.diff.empty()) {
-    writeImageOrThrow(options.diff, makeDiffImage(actual, reference, options.compare));
-    std::cout << "diff image: " << options.diff << "\n";
+  if (!options.diff.empty()) writeImageOrThrow(options.diff, makeDiffImage(actual, reference, options.compare));
+  if (options.json) {
+    nlohmann::ordered_json j;
+    j["differingPixels"] = result.differingPixels;
+    j["totalPixels"] = result.totalPixels;
+    j["differingFraction"] = result.differingFraction;
+    j["tolerance"] = options.compare.channelTolerance;
+    j["maxFraction"] = options.compare.maxDifferingFraction;
+    j["maxChannelDifference"] = result.maxChannelDifference;
+    j["rmse"] = result.rmse;
+    j["psnr"] = std::isinf(result.psnr) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(result.psnr);
+    j["result"] = result.matches ? "match" : "differ";
+    if (!options.diff.empty()) j["diffImage"] = options.diff;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << formatCompareResult(result, options.compare);
+    if (!options.diff.empty()) std::cout << "diff image: " << options.diff << "\n";
   }
   return result.matches ? kExitOk : kExitDiffer;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // The work behind each command; each returns the process exit code.
+#include "app/messages.h"
 #include "app/options.h"
 #include "app/resources.h"
 #include "image/image.h"
@@ -18,13 +19,11 @@ int runValidate(const ValidateOptions& options);    // validate_command.cpp
 int runAnimate(const AnimateOptions& options);      // animate_command.cpp
 int runThumbnail(const ThumbnailOptions& options);  // thumbnail_command.cpp
 
-// Loads a model and prints its warnings; throws InputError.
+// Loads a model and prints its warnings (with --verbose, what it holds and the time); throws InputError.
 LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& options = {});
 
 // Writes a PNG; throws SystemError (exit 3) when it cannot.
 void writeImageOrThrow(const std::string& path, const Image& image);
 
-// Prints "quatview: warning: PATH: text" on stderr.
-void printWarning(const std::string& path, const std::string& text);
 
 }  // namespace quatview

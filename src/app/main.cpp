@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   using namespace quatview;
   try {
     const Command command = parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+    setVerbosity(command.verbosity);
     for (const std::string& w : command.warnings) printWarning("", w);
     switch (command.kind) {
       case CommandKind::Help: std::cout << helpText(command.helpTopic); return kExitOk;
@@ -29,7 +30,9 @@ int main(int argc, char** argv) {
       case CommandKind::Thumbnail: return runThumbnail(command.thumbnail);
     }
   } catch (const InputError& e) {
-    std::cerr << messageLine("quatview: error: ", e.what()) << "\n";
+    // "-" named alone would read as a typo: say which stream it is.
+    const std::string text = e.path() == "-" ? InputError(shownInput(e.path()), e.where(), e.reason()).what() : e.what();
+    std::cerr << messageLine("quatview: error: ", text) << "\n";
     return kExitBadInput;
   } catch (const SystemError& e) {
     std::cerr << messageLine("quatview: error: ", e.what()) << "\n";

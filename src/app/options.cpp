@@ -29,6 +29,13 @@ namespace quatview {
     "--limit", "NAME=N", "raise or lower one of the loader's budgets (repeatable; docs/CLI.md)"      \
   }
 
+// What goes to stderr, for every command (app/messages.h).
+#define OUTPUT_OPTIONS                                                                            \
+  {"--quiet", nullptr, "no warnings or progress on stderr (the one line of an error still is)"}, { \
+    "--verbose", nullptr, "also say on stderr what was loaded, the OpenGL backend, what was written and how long "  \
+                          "each step took"                                                                           \
+  }
+
 // The picture's light and look, for render and view.
 #define LOOK_OPTIONS                                                                                             \
   {"--shading", "MODE",                                                                                          \
@@ -71,11 +78,13 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--screenshot", "OUT.png", "save the last frame of the replay (or the first frame) without the HUD, and exit"},
         {"--benchmark", nullptr, "with --replay: print mean and 99th percentile frame time, and exit"},
         {"--keyframes", "KEYS.json", "load a keyframe track at start (Space plays it); Ctrl+S writes it back"},
-        LOAD_OPTIONS}},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
       {"render",
        "quatview render [MODEL] -o OUT.png [options]",
        "Render MODEL (default: the bundled model) offscreen (OSMesa or EGL) to a PNG. No display needed.",
-       {{"-o", "OUT.png", "output PNG (required); same input and flags give the same bytes", "--output"},
+       {{"-o", "OUT.png", "output PNG (required; - for standard output); same input and flags give the same bytes",
+         "--output"},
         {"--size", "WxH", "image size in pixels (default 512x512)"},
         {"--orientation", "W,X,Y,Z", "model orientation as a quaternion, scalar first (normalised with a warning)"},
         {"--axis-angle", "X,Y,Z,DEG", "model orientation as a turn of DEG degrees about the axis X,Y,Z"},
@@ -90,7 +99,9 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--animation", "N|NAME", "pose the model by the file's animation N (or the one named NAME)"},
         {"--time", "T", "with --animation: the time in seconds (default the animation's start)"},
         {"--fps", "F", "with --animation: a sequence of frames 1/F s apart over the animation"},
-        {"--bits", "8|16", "PNG sample depth for coordinates/normals (default 8); -o X.pfm writes floats"},
+        {"--bits", "8|16",
+         "PNG sample depth for --shading coordinates or normals (default 8; 16 for single renders); -o X.pfm "
+         "writes floats"},
         {"--depth", "D.pfm", "also write the linear depth in scene units (PFM, +inf where empty)"},
         {"--keyframes", "KEYS.json", "render a sequence sampled from this keyframe track (with --frames)"},
         {"--frames", "N", "frames evenly spaced over the keyframe track and/or the animation, both ends included"},
@@ -102,14 +113,17 @@ const std::vector<CommandSpec>& commandSpecs() {
          "every job's defaults (docs/CLI.md)"},
         {"--backend", "osmesa|egl|auto",
          "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)"},
-        LOAD_OPTIONS}},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
       {"compare",
        "quatview compare ACTUAL.png REFERENCE.png [options]",
        "Compare two PNGs; exit 0 when they match, 1 when they differ, 2 when unreadable or of different sizes.",
        {{"--diff", "DIFF.png", "write an image that shows the differing pixels in magenta"},
         {"--tolerance", "LEVELS", "per-channel difference (0-255) a pixel may have and still match (default 8)"},
         {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)"},
-        {"--max-image-bytes", "N", "largest decoded size of each image in bytes (default 268435456)"}}},
+        {"--max-image-bytes", "N", "largest decoded size of each image in bytes (default 268435456)"},
+        {"--json", nullptr, "print one JSON object instead of text (docs/CLI.md)"},
+        OUTPUT_OPTIONS}},
       {"verify",
        "quatview verify [MODEL] --orientation W,X,Y,Z | --axis-angle X,Y,Z,DEG [options]",
        "Render MODEL's coordinates and depth, recover its orientation from the pixels (Horn's method) and "
@@ -131,12 +145,14 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--max-frame-bytes", "N", "memory budget of the measuring frame in bytes (default 1073741824)"},
         {"--backend", "osmesa|egl|auto",
          "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)"},
-        LOAD_OPTIONS}},
+        {"--json", nullptr, "print one JSON object instead of text (docs/CLI.md)"},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
       {"info",
        "quatview info [MODEL] [--json] [options]",
        "Print what MODEL holds: scenes, nodes, meshes, primitives, vertices, triangles, materials, textures, "
        "animations and bounds.",
-       {{"--json", nullptr, "print JSON instead of text"}, LOAD_OPTIONS}},
+       {{"--json", nullptr, "print JSON instead of text"}, LOAD_OPTIONS, OUTPUT_OPTIONS}},
       {"animate",
        "quatview animate MODEL (--times T1,T2,... | --frames K) [--animation N|NAME] [--json] [options]",
        "Print, at each time, every node the file's animation moves: local translation, rotation (W,X,Y,Z), "
@@ -145,22 +161,24 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--times", "T1,T2,...", "sample at these times in seconds"},
         {"--frames", "K", "sample at K times evenly spaced over the animation, both ends included"},
         {"--json", nullptr, "print JSON instead of text"},
-        LOAD_OPTIONS}},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
       {"thumbnail",
        "quatview thumbnail MODEL OUT.png SIZE [options]",
        "Write a SIZE x SIZE PNG of MODEL with a transparent background, for file managers (the freedesktop "
        "thumbnailer convention); exit 3 without an output when it takes longer than the time limit.",
-       {{"--time-limit", "SECONDS", "give up after this long (default 20)"}, LOAD_OPTIONS}},
+       {{"--time-limit", "SECONDS", "give up after this long (default 20)"}, LOAD_OPTIONS, OUTPUT_OPTIONS}},
       {"validate",
        "quatview validate MODEL [--json] [options]",
        "Check MODEL against glTF 2.0 and quatview's limits; print every error and warning with its place; "
        "exit 1 when it has errors (or warnings, with --strict).",
-       {{"--json", nullptr, "print the report as JSON"}, LOAD_OPTIONS}},
+       {{"--json", nullptr, "print the report as JSON"}, LOAD_OPTIONS, OUTPUT_OPTIONS}},
   };
   return specs;
 }
 #undef LOAD_OPTIONS
 #undef LOOK_OPTIONS
+#undef OUTPUT_OPTIONS
 
 const char* const kRotationFlagsText =
     "Rotation flags may be repeated: each one turns the model further, after the previous ones,\n"
@@ -277,6 +295,8 @@ std::vector<double> parseNumbers(const std::string& flag, const std::string& tex
     throw InputError("", flag, "\"" + text + "\" is not " + form + " (" + std::to_string(count) + " numbers)");
   return values;
 }
+
+std::string lowerExtension(const std::string& path);
 
 // A double as a person would write it: the shortest text that reads back as the same value (0.05, 255).
 std::string numberText(double value) {
@@ -567,6 +587,23 @@ RenderOptions parseRenderFlags(const RawArgs& raw, std::vector<std::string>& war
   return o;
 }
 
+// --bits 16 where the values are floats and the PNG is the float pass: coordinates and normals, single renders.
+void requireBits(const RenderOptions& o) {
+  if (o.bits != 16) return;
+  if (o.sequence()) throw InputError("", "--bits", "16 is for single renders; a sequence writes 8-bit PNG frames");
+  const Shading shading = o.view.shading;
+  if (shading == Shading::Coordinates && lowerExtension(o.output) == ".pfm")
+    throw InputError("", "--bits", "is the depth of a PNG's samples; -o " + o.output + " writes 32-bit floats");
+  if (shading == Shading::Coordinates || shading == Shading::Normals) return;
+  std::string name;
+  for (const Named<Shading>& n : kShadingNames)
+    if (n.value == shading) name = n.name;
+  throw InputError("", "--bits",
+                   "16 is for --shading coordinates or normals, whose values are floats; --shading " + name +
+                       (shading == Shading::Silhouette ? " is 0 or 1 per pixel, exact in 8 bits"
+                                                       : " is drawn as 8-bit sRGB colour"));
+}
+
 RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings) {
   bool rotated = false;
   RenderOptions o = parseRenderFlags(raw, warnings, rotated);
@@ -591,9 +628,18 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
   requireFrameBudget(o.width, o.height,
                      frameBytes(o.width, o.height, !measuring, measuring || !o.depth.empty(), kWantedSamples),
                      o.maxFrameBytes);
-  if (o.sequence() && !isFramePattern(o.output))
+  const bool toStdout = o.output == kStandardStream;
+  if (o.sequence() && !toStdout && !isFramePattern(o.output))
     throw InputError("", "-o",
                      "\"" + o.output + "\" needs one frame number conversion for a sequence, e.g. frame_%04d.png");
+  // With --fps the count is known once the animation is loaded (RenderSession checks it then).
+  if (toStdout && o.sequence() && o.motion.fps <= 0 && sequenceFrameCount(o) > 1)
+    throw InputError("", "-o",
+                     "- (standard output) takes one image, and this sequence has " +
+                         std::to_string(sequenceFrameCount(o)) + " frames; give a pattern such as frame_%04d.png");
+  if (o.depth == kStandardStream)
+    throw InputError("", "--depth", "standard output takes -o's PNG only; give --depth a file, D.pfm");
+  requireBits(o);
   return o;
 }
 
@@ -607,6 +653,8 @@ RenderOptions parseBatchCommand(const RawArgs& raw, BatchDefaults& defaults, std
       o.batch = value;
     } else if (flag == "-o") {
       throw InputError("", flag, "is each job's own \"output\" in a batch");
+    } else if (flag == "--quiet" || flag == "--verbose") {
+      continue;  // the process's, read by parseCommandLine
     } else {
       defaults.options.emplace_back(flag, value);
     }
@@ -615,6 +663,8 @@ RenderOptions parseBatchCommand(const RawArgs& raw, BatchDefaults& defaults, std
   RawArgs checked = raw;
   checked.options = defaults.options;
   defaults.model = parseRenderFlags(checked, warnings, rotated).model;
+  if (defaults.model == kStandardStream)
+    throw InputError("", "MODEL", "a batch reads its models from files; - (standard input) can be read only once");
   return o;
 }
 
@@ -638,6 +688,8 @@ VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings
       o.image = value;
     else if (flag == "--depth")
       o.depth = value;
+    else if (flag == "--json")
+      o.json = true;
   }
   if (!raw.has("--orientation") && !raw.has("--axis-angle"))
     throw InputError("", "verify", "needs the requested orientation: --orientation W,X,Y,Z or --axis-angle X,Y,Z,DEG");
@@ -653,6 +705,10 @@ VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings
 ViewOptions parseView(const RawArgs& raw, std::vector<std::string>& warnings) {
   ViewOptions o;
   o.model = modelArgument(raw, "view");
+  if (o.model == kStandardStream)
+    throw InputError("", "MODEL",
+                     "- (standard input): the window reads its model from a file; pipe a model to render, info, "
+                     "validate, verify or animate");
   for (const auto& [flag, value] : raw.options) {
     if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
     if (parseLoadFlag(flag, value, o.load)) continue;
@@ -693,6 +749,8 @@ CompareCommandOptions parseCompare(const RawArgs& raw) {
       o.compare.maxDifferingFraction = parseNumberIn(flag, value, 0, 1);
     else if (flag == "--max-image-bytes")
       o.maxImageBytes = parseByteBudget(flag, value);
+    else if (flag == "--json")
+      o.json = true;
   }
   return o;
 }
@@ -774,17 +832,23 @@ std::string lowerExtension(const std::string& path) {
   return extension;
 }
 
-// An image output must end in one of `allowed` (".png", ".pfm"): the format follows the extension.
+// An image file must end in one of `allowed` (".png", ".pfm"): the format follows the extension.
 void requireExtension(const std::string& flag, const std::string& path, const std::vector<std::string>& allowed,
-                      const std::string& why = "") {
+                      const std::string& why = "", const char* verb = "writes") {
   const std::string extension = lowerExtension(path);
   if (std::find(allowed.begin(), allowed.end(), extension) != allowed.end()) return;
-  std::string list;
-  for (std::size_t i = 0; i < allowed.size(); ++i)
-    list += (i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ") + allowed[i];
+  std::string formats, list;
+  for (std::size_t i = 0; i < allowed.size(); ++i) {
+    const char* separator = i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ";
+    std::string format = allowed[i].substr(1);
+    for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    formats += separator + format;
+    list += separator + allowed[i];
+  }
   throw InputError("", flag,
-                   "\"" + path + "\" " + (extension.empty() ? "has no extension" : "ends in " + extension) +
-                       "; the format follows the extension, and this output can be " + list + why);
+                   std::string("quatview ") + verb + " " + formats + " here: \"" + path + "\" " +
+                       (extension.empty() ? "has no extension" : "has the extension " + extension) + " (give it " +
+                       list + why + ")");
 }
 
 // A file the command names, with the flag (or positional) that names it.
@@ -837,8 +901,8 @@ bool same(const FileIdentity& a, const FileIdentity& b) {
 void checkFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs, int frames = 0) {
   std::map<std::string, std::string> folders;
   std::vector<std::pair<const NamedFile*, FileIdentity>> known;
-  for (const NamedFile& input : inputs)
-    if (!input.path.empty()) known.emplace_back(&input, identify(input.path, folders));
+  for (const NamedFile& input : inputs)  // "-": standard input, no file
+    if (!input.path.empty() && input.path != kStandardStream) known.emplace_back(&input, identify(input.path, folders));
   const auto conflict = [](const NamedFile& output, const std::string& path, const NamedFile& other) {
     const std::string shown = path == output.path ? "\"" + path + "\"" : "frame \"" + path + "\"";
     return InputError(
@@ -858,7 +922,7 @@ void checkFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFil
   };
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const NamedFile& output = outputs[i];
-    if (output.path.empty()) continue;
+    if (output.path.empty() || output.path == kStandardStream) continue;  // "-": standard output (render -o only)
     if (i == 0 && frames > 0) {
       for (int k = 0; k < frames; ++k) check(output, framePath(output.path, k));
       continue;
@@ -867,25 +931,27 @@ void checkFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFil
   }
 }
 
-void checkRenderFiles(const RenderOptions& o) {
+// `standardOutput`: -o may be "-" (render; a thumbnail's watchdog could cut a stream short).
+void checkRenderFiles(const RenderOptions& o, bool standardOutput) {
   const bool coordinates = o.view.shading == Shading::Coordinates;
   // With --fps the frame count is known after loading: the first frame's path stands for all.
   checkFiles(
       {{"MODEL", o.model}, {"--keyframes", o.keyframes}, {"--environment", o.light.none() ? "" : o.light.environment}},
       {{"-o", o.output}, {"--depth", o.depth}}, o.sequence() ? (o.motion.fps > 0 ? 1 : sequenceFrameCount(o)) : 0);
+  if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"});
+  if (standardOutput && o.output == kStandardStream) return;  // runRender refuses a terminal
   if (o.sequence())
-    requireExtension("-o", o.output, {".png"}, " (sequences write PNG frames)");
+    requireExtension("-o", o.output, {".png"}, "; sequences write PNG frames");
   else
     requireExtension("-o", o.output,
                      coordinates ? std::vector<std::string>{".png", ".pfm"} : std::vector<std::string>{".png"},
-                     coordinates ? "" : " (.pfm is for --shading coordinates)");
-  if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"});
+                     coordinates ? "" : "; .pfm is for --shading coordinates");
 }
 
 void checkFiles(Command& command) {
   switch (command.kind) {
-    case CommandKind::Render: checkRenderFiles(command.render); break;
-    case CommandKind::Thumbnail: checkRenderFiles(command.thumbnail.render); break;
+    case CommandKind::Render: checkRenderFiles(command.render, true); break;
+    case CommandKind::Thumbnail: checkRenderFiles(command.thumbnail.render, false); break;
     case CommandKind::Compare: {
       const CompareCommandOptions& o = command.compare;
       checkFiles({{"ACTUAL", o.actual}, {"REFERENCE", o.reference}}, {{"--diff", o.diff}});
@@ -894,8 +960,8 @@ void checkFiles(Command& command) {
     }
     case CommandKind::Verify: {
       const VerifyOptions& o = command.verify;
-      if (!o.image.empty()) requireExtension("--image", o.image, {".png", ".pfm"});
-      if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"});
+      if (!o.image.empty()) requireExtension("--image", o.image, {".png", ".pfm"}, "", "reads");
+      if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"}, "", "reads");
       // No outputs; the coordinates and the depth are two different images.
       std::map<std::string, std::string> folders;
       if (!o.image.empty() && !o.depth.empty() && same(identify(o.image, folders), identify(o.depth, folders)))
@@ -971,6 +1037,8 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     return command;
   }
   const RawArgs raw = split(*spec, args, 1);
+  if (raw.has("--quiet") && raw.has("--verbose")) throw InputError("", "--verbose", "contradicts --quiet");
+  command.verbosity = raw.has("--quiet") ? Verbosity::Quiet : raw.has("--verbose") ? Verbosity::Verbose : Verbosity::Normal;
   const std::string name = spec->name;
   if (name == "view") {
     command.kind = CommandKind::View;
@@ -1021,9 +1089,15 @@ Command parseBatchJob(const BatchDefaults& defaults, const std::vector<JobOption
     if (option.name == "model") {
       if (!single) throw InputError("", pointer, "needs a file name");
       model = option.values[0];
+      if (model == kStandardStream)
+        throw InputError("", pointer, "a batch reads its models from files; - (standard input) can be read only once");
       continue;
     }
     if (option.name == "batch") throw InputError("", pointer, "a job cannot name another batch");
+    if (option.name == "quiet" || option.name == "verbose")
+      throw InputError("", pointer, "is the whole batch's: give --" + option.name + " with --batch");
+    if (option.name == "output" && single && option.values[0] == kStandardStream)
+      throw InputError("", pointer, "a batch writes its images to files (its standard output lists them), not to -");
     const std::string flag = option.name == "output" ? "-o" : "--" + option.name;
     const OptionSpec* found = option.name == "o" ? nullptr : specOf(flag);
     if (!found) unknownOption(flag, spec);

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "app/messages.h"
 #include "core/framing.h"
 #include "host/offscreen_host.h"
 #include "image/compare.h"
@@ -37,14 +38,15 @@ struct MotionOptions {
 
 struct RenderOptions {
   std::string model;   // "" for the bundled default model
-  std::string output;  // PNG path, required; for a sequence a printf pattern with one integer (frame_%04d.png)
+  std::string output;  // PNG path, required; for a sequence a printf pattern with one integer (frame_%04d.png);
+                       // "-" standard output (one image)
   int width = 512, height = 512;     // pixels, 1-16384
   ViewSettings view;                 // orientation: the product of every rotation flag, each applied after the previous
   std::string keyframes;             // --keyframes KEYS.json: a sequence sampled from this track
   int frames = 0;                    // --frames N (>= 1) with --keyframes
   int turntable = 0;                 // --turntable N (>= 1): N frames of a full turn about turntableAxis
   glm::vec3 turntableAxis{0, 1, 0};  // view space, --axis X,Y,Z
-  int bits = 8;                      // --bits 8|16: PNG sample depth for the measuring modes
+  int bits = 8;                      // --bits 8|16: PNG sample depth for coordinates and normals (single renders)
   std::string depth;                 // --depth D.pfm: also write the linear depth (scene units)
   LoadOptions load;                  // --resource-dir, --strict, --limit, --scene
   LightOptions light;
@@ -69,6 +71,7 @@ struct VerifyOptions {
   std::string camera;                                   // --camera N|NAME: measured through the file's camera
   Backend backend = Backend::Auto;                      // --backend osmesa|egl|auto
   LoadOptions load;
+  bool json = false;  // --json: one JSON object on stdout instead of the text
 };
 
 struct ViewOptions {
@@ -91,6 +94,7 @@ struct CompareCommandOptions {
   std::string diff;  // "" for no diff image
   CompareOptions compare;
   std::uint64_t maxImageBytes = kDefaultMaxImageBytes;  // --max-image-bytes: each image decoded
+  bool json = false;                                    // --json: one JSON object on stdout instead of the text
 };
 
 struct InfoOptions {
@@ -141,6 +145,7 @@ struct JobOption {
 struct Command {
   CommandKind kind = CommandKind::Help;
   std::string helpTopic;  // for Help: "" or a command name
+  Verbosity verbosity = Verbosity::Normal;  // --quiet, --verbose (every command)
   ViewOptions viewer;
   RenderOptions render;
   CompareCommandOptions compare;

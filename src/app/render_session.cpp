@@ -1,7 +1,5 @@
 #include "app/render_session.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -16,6 +14,7 @@
 #include "app/selector.h"
 #include "app/sequence.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "core/rotation.h"
 #include "image/float_image.h"
 #include "scene/animation.h"
@@ -34,9 +33,12 @@ void writeOrThrow(const std::string& path, Write write) {
   }
 }
 
-// The coordinates as an image file: PFM (RGB floats, NaN where empty), 16-bit or 8-bit PNG (RGBA).
+// The float pass (coordinates, or normals) as an image file: PFM (RGB floats, NaN where empty), 16-bit or
+// 8-bit PNG (RGBA); "-" a PNG on standard output.
 void writeCoordinates(const std::string& path, const FloatImage& coordinates, int bits) {
-  if (isPfmPath(path)) {
+  if (path == kStandardStream && bits == 16) {
+    writeOrThrow(path, [&] { writeStandardOutput(encodePng16(coordinates)); });
+  } else if (isPfmPath(path)) {
     FloatImage rgb(coordinates.width, coordinates.height, 3);
     for (std::size_t i = 0; i < static_cast<std::size_t>(coordinates.width) * coordinates.height; ++i)
       for (int c = 0; c < 3; ++c)
@@ -70,7 +72,12 @@ bool isPfmPath(const std::string& path) {
   return extension == ".pfm";
 }
 
-std::unique_ptr<OffscreenHost> createRenderHost(Backend backend) { return createOffscreenHost(backend); }
+std::unique_ptr<OffscreenHost> createRenderHost(Backend backend) {
+  const StepTimer timer;
+  std::unique_ptr<OffscreenHost> host = createOffscreenHost(backend);
+  timer.done("OpenGL context: " + host->description());
+  return host;
+}
 
 void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, int width, int height) {
   const RenderLimits& limits = renderer.limits();
@@ -182,7 +189,18 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
   const std::vector<glm::quat> orientations = sequenceOrientations(options, track ? &*track : nullptr, count);
   const std::vector<double> times = played ? sequenceTimes(options, *played, count) : std::vector<double>{};
   // Frame k+1 draws while frame k is encoded on the other core; the first failed frame stops the sequence.
-  const bool progress = isatty(STDERR_FILENO);
+  if (options.output == kStandardStream) {  // the parser let a sequence of one frame through (or one of --fps)
+    if (count != 1)
+      throw InputError("", "-o",
+                       "- (standard output) takes one image, and this sequence has " + std::to_string(count) +
+                           " frames; give a pattern such as frame_%04d.png");
+    view.orientation = orientations[0];
+    if (played) renderer.setPose(poseAt(scene, animation, times[0]));
+    printVerbose("frame 0: " + frameLine("-", orientations[0], played ? &times[0] : nullptr));
+    writeSingle(options, view, tag);
+    return;
+  }
+  const bool progress = showProgress();
   for (int k = 0; k < count; ++k) {
     const auto i = static_cast<std::size_t>(k);
     view.orientation = orientations[i];
@@ -207,19 +225,36 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
 
 void RenderSession::writeSingle(const RenderOptions& options, const ViewSettings& view, std::size_t tag) {
   Renderer& renderer = gl_->renderer;
-  const bool measuring = options.view.shading == Shading::Coordinates;
-  if (measuring || !options.depth.empty()) {
+  const Shading shading = options.view.shading;
+  // 16-bit normals come from the float pass, as the coordinates always do.
+  const bool floatPass = shading == Shading::Coordinates || (shading == Shading::Normals && options.bits == 16);
+  const bool toStdout = options.output == kStandardStream;
+  const StepTimer timer;
+  if (floatPass || !options.depth.empty()) {
     collectInto(true);  // the images queued before are reported first: stdout stays in job order
-    const MeasuredFrame frame = renderer.renderMeasured(view, options.width, options.height);
-    if (measuring) writeCoordinates(options.output, frame.coordinates, options.bits);
+    const MeasuredFrame frame = renderer.renderMeasured(view, options.width, options.height, shading);
+    timer.done("drew the float pass, " + std::to_string(options.width) + "x" + std::to_string(options.height));
+    if (floatPass) writeCoordinates(options.output, frame.coordinates, options.bits);
     if (!options.depth.empty()) writeOrThrow(options.depth, [&] { writePfm(options.depth, frame.depth); });
-    if (measuring) {
+    if (!options.depth.empty()) printVerbose("wrote " + options.depth);
+    if (floatPass) {
+      printVerbose("wrote " + (toStdout ? std::string("the PNG to standard output") : options.output));
       if (announceSingles_) std::cout << options.output << std::endl;
       return;
     }
   }
+  const StepTimer drawing;
   renderer.render(view, options.width, options.height);
-  queue_.push(options.output, renderer.readPixels(), announceSingles_ ? options.output : "", tag);
+  Image pixels = renderer.readPixels();
+  drawing.done("drew " + std::to_string(options.width) + "x" + std::to_string(options.height));
+  if (toStdout) {  // encoded whole in memory, then written: complete or not at all, and nothing else on stdout
+    collectInto(true);
+    const StepTimer writing;
+    writeImageOrThrow(options.output, pixels);
+    writing.done("wrote the PNG to standard output");
+    return;
+  }
+  queue_.push(options.output, std::move(pixels), announceSingles_ ? options.output : "", tag);
 }
 
 void RenderSession::collectInto(bool all) {
@@ -227,7 +262,9 @@ void RenderSession::collectInto(bool all) {
   for (const PngWriteQueue::Written& written : queue_.takeWritten(all)) {
     if (written.error) {
       failures_.push_back({written.tag, writeFailure(written)});
-    } else if (!written.line.empty()) {
+    } else {
+      printVerbose("wrote " + written.path);
+      if (written.line.empty()) continue;
       std::cout << written.line << "\n";
       printed = true;
     }

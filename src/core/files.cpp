@@ -295,4 +295,32 @@ void writeFileAtomically(const std::string& target, const std::string& bytes) {
   file.commit();
 }
 
+std::string readStandardInput(std::uint64_t maxBytes, const std::string& limitName) {
+  if (::isatty(STDIN_FILENO))
+    throw InputError(kStandardStream, "", "standard input is a terminal; pipe the file into it (cat model.glb | ...)");
+  std::string bytes;
+  char chunk[65536];
+  for (;;) {
+    const ssize_t n = ::read(STDIN_FILENO, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(kStandardStream, "", std::string("cannot read: ") + std::strerror(errno));
+    if (n == 0) return bytes;
+    if (bytes.size() + static_cast<std::size_t>(n) > maxBytes)
+      throw InputError(kStandardStream, "",
+                       "has more than " + std::to_string(maxBytes) + " bytes, the limit" +
+                           (limitName.empty() ? "" : " (" + limitName + ")"));
+    bytes.append(chunk, static_cast<std::size_t>(n));
+  }
+}
+
+void writeStandardOutput(const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(STDOUT_FILENO, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw SystemError(std::string("standard output: cannot write: ") + std::strerror(n < 0 ? errno : EIO));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
 }  // namespace quatview

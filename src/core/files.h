@@ -60,4 +60,15 @@ class AtomicFile {
 // Writes `bytes` to `target` through an AtomicFile.
 void writeFileAtomically(const std::string& target, const std::string& bytes);
 
+// "-" as a file name: standard input for a model, standard output for `-o`.
+inline constexpr const char* kStandardStream = "-";
+
+// Reads standard input to its end, within `maxBytes`: past it, InputError("-", "", ...) naming the limit and
+// `limitName`, read no further than one 64 KiB block past it. A terminal is refused (it would wait for typing).
+std::string readStandardInput(std::uint64_t maxBytes, const std::string& limitName = "");
+
+// Writes `bytes` to standard output whole (short writes and EINTR retried), for an output made complete
+// in memory first. Throws SystemError "standard output: cannot write: <reason>" (exit 3).
+void writeStandardOutput(const std::string& bytes);
+
 }  // namespace quatview

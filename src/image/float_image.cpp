@@ -370,24 +370,47 @@ void convertRow(const png_byte* row, std::size_t samples, int bitDepth, float* o
 
 }  // namespace
 
-void writePng16(const std::string& path, const FloatImage& image) {
+namespace {
+
+// A 16-bit PNG's rows (big-endian samples) and the job that writes them; the job points into `rows`
+// (moving a vector keeps its buffer).
+struct Png16 {
+  std::vector<std::uint8_t> rows;
+  png_internal::PngWriteJob job;
+};
+
+Png16 png16(const FloatImage& image) {
   requireConsistent(image);
   requireWritableSize(image, "PNG");
-  std::vector<std::uint8_t> rows(image.data.size() * 2);  // PNG's 16-bit samples are big-endian
+  Png16 png;
+  png.rows.resize(image.data.size() * 2);  // PNG's 16-bit samples are big-endian
   for (std::size_t i = 0; i < image.data.size(); ++i) {
     const std::uint16_t value = toUnorm16(image.data[i]);
-    rows[2 * i] = static_cast<std::uint8_t>(value >> 8);
-    rows[2 * i + 1] = static_cast<std::uint8_t>(value & 0xff);
+    png.rows[2 * i] = static_cast<std::uint8_t>(value >> 8);
+    png.rows[2 * i + 1] = static_cast<std::uint8_t>(value & 0xff);
   }
   const auto width = static_cast<png_uint_32>(image.width);
-  png_internal::writePngFile(path, {nullptr,
-                                    rows.data(),
-                                    width,
-                                    static_cast<png_uint_32>(image.height),
-                                    16,
-                                    colorTypeFor(image.channels),
-                                    static_cast<std::size_t>(width) * static_cast<std::size_t>(image.channels) * 2,
-                                    {}});
+  png.job = {nullptr,
+             png.rows.data(),
+             width,
+             static_cast<png_uint_32>(image.height),
+             16,
+             colorTypeFor(image.channels),
+             static_cast<std::size_t>(width) * static_cast<std::size_t>(image.channels) * 2,
+             {}};
+  return png;
+}
+
+}  // namespace
+
+void writePng16(const std::string& path, const FloatImage& image) {
+  const Png16 png = png16(image);
+  png_internal::writePngFile(path, png.job);
+}
+
+std::string encodePng16(const FloatImage& image) {
+  const Png16 png = png16(image);
+  return png_internal::encodePngBytes(png.job);
 }
 
 FloatImage readPngFloat(const std::string& path, std::uint64_t maxBytes) {

@@ -55,6 +55,9 @@ FloatImage readPfm(const std::string& path, std::uint64_t maxBytes = kDefaultMax
 // and InputError/SystemError like writePng (written through an AtomicFile).
 void writePng16(const std::string& path, const FloatImage& image);
 
+// The bytes writePng16 would write, in memory (for standard output). Throws ImageError like writePng16.
+std::string encodePng16(const FloatImage& image);
+
 // Reads any PNG with the channels it stores: grey 1, grey+alpha 2, RGB 3, RGBA 4; a palette becomes RGB,
 // and a tRNS chunk (palette, grey or RGB) becomes an alpha channel. Samples of 1-8 bits become k / (2^bits - 1)
 // (so 8-bit k / 255), 16-bit k / 65535, each the nearest float to that ratio; no gamma or colour conversion

@@ -89,23 +89,31 @@ Image readPng(const std::string& path, std::uint64_t maxBytes) {
   return image;
 }
 
-void writePng(const std::string& path, const Image& image) {
+namespace {
+
+// The PNG of an RGBA8 image: checked, rows straight from the image.
+png_internal::PngWriteJob rgbaJob(const Image& image) {
   if (image.width <= 0 || image.height <= 0 || image.width > kMaxImageDimension || image.height > kMaxImageDimension) {
     throw ImageError("invalid image: size " + sizeText(image.width, image.height) + " (PNG needs 1x1 to " +
                      sizeText(kMaxImageDimension, kMaxImageDimension) + ")");
   }
   requireConsistent(image);
-
   const auto width = static_cast<png_uint_32>(image.width);
-  png_internal::writePngFile(path, {nullptr,
-                                    image.rgba.data(),
-                                    width,
-                                    static_cast<png_uint_32>(image.height),
-                                    8,
-                                    PNG_COLOR_TYPE_RGB_ALPHA,
-                                    static_cast<std::size_t>(width) * 4,
-                                    {}});
+  return {nullptr,
+          image.rgba.data(),
+          width,
+          static_cast<png_uint_32>(image.height),
+          8,
+          PNG_COLOR_TYPE_RGB_ALPHA,
+          static_cast<std::size_t>(width) * 4,
+          {}};
 }
+
+}  // namespace
+
+void writePng(const std::string& path, const Image& image) { png_internal::writePngFile(path, rgbaJob(image)); }
+
+std::string encodePng(const Image& image) { return png_internal::encodePngBytes(rgbaJob(image)); }
 
 void flipRows(Image& image) {
   const std::size_t rowBytes = static_cast<std::size_t>(image.width) * 4;

@@ -56,6 +56,10 @@ Image readPng(const std::string& path, std::uint64_t maxBytes = kDefaultMaxImage
 // temporary cannot be made or renamed (e.g. a read-only folder).
 void writePng(const std::string& path, const Image& image);
 
+// The bytes writePng would write, in memory (for standard output, which is written complete or not at
+// all). Throws ImageError "invalid image: <detail>" or "encode failed: <detail>".
+std::string encodePng(const Image& image);
+
 // Reverses the row order in place (turns OpenGL's bottom-row-first readback into top-row-first);
 // throws ImageError "invalid image: ..." if rgba.size() != width*height*4.
 void flipRows(Image& image);

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -164,6 +165,25 @@ inline void writePngFile(const std::string& path, PngWriteJob job) {
   errno = 0;
   if (!encodePng(&job)) throw ImageError(std::string("write failed: ") + job.message);
   commitOutput(file);
+}
+
+// Encodes job (all fields but file and message set) into memory: the whole PNG, or ImageError "encode
+// failed: <detail>" and nothing (for standard output, which cannot be renamed into place: complete or not
+// at all).
+inline std::string encodePngBytes(PngWriteJob job) {
+  char* data = nullptr;
+  std::size_t size = 0;
+  std::FILE* memory = open_memstream(&data, &size);
+  if (memory == nullptr) throw ImageError(std::string("encode failed: ") + std::strerror(errno));
+  job.file = memory;
+  job.message[0] = '\0';
+  const bool encoded = encodePng(&job);
+  const bool closed = std::fclose(memory) == 0;  // sets data and size
+  std::string bytes = encoded && closed ? std::string(data, size) : std::string();
+  std::free(data);  // NOLINT(cppcoreguidelines-no-malloc): open_memstream's buffer is malloc'd
+  if (!encoded) throw ImageError(std::string("encode failed: ") + job.message);
+  if (!closed) throw ImageError("encode failed: out of memory");
+  return bytes;
 }
 
 }  // namespace quatview::png_internal

@@ -336,7 +336,7 @@ void Renderer::render(const ViewSettings& view, int width, int height, FrameQual
   d.resolved = false;  // resolved on demand: a window resolves straight onto its own framebuffer
 }
 
-MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int height) {
+MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int height, Shading image) {
   Impl& d = *impl_;
   d.measure.ensure(width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, d.measure.framebuffer());
@@ -346,7 +346,7 @@ MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int 
   glClearBufferfv(GL_COLOR, 1, far);
   glClear(GL_DEPTH_BUFFER_BIT);
   ViewSettings coordinates = view;
-  coordinates.shading = Shading::Coordinates;
+  coordinates.shading = image == Shading::Normals ? Shading::Normals : Shading::Coordinates;
   d.drawScene(coordinates, width, height, false);
 
   MeasuredFrame frame{FloatImage(width, height, 4), FloatImage(width, height, 1)};

@@ -22,7 +22,7 @@ namespace quatview {
 
 // A measuring frame: one sample per pixel, no blending, float values.
 struct MeasuredFrame {
-  FloatImage coordinates;  // RGBA: rest-pose scene position normalised to the bounds; alpha 1 covered, 0 not
+  FloatImage coordinates;  // RGBA: rest-pose scene position normalised to the bounds (or the normal); alpha 1 covered, 0 not
   FloatImage depth;  // 1 channel: linear depth (distance along the view direction), scene units; +inf where not covered
 };
 
@@ -81,8 +81,9 @@ class Renderer {
   void setEnvironment(std::shared_ptr<const PrefilteredEnvironment> environment);
   // Draws the scene into the offscreen framebuffer of width x height pixels (> 0) and resolves it.
   void render(const ViewSettings& view, int width, int height, FrameQuality quality = FrameQuality::Full);
-  // Draws the Coordinates mode and the linear depth, single-sampled in float, and reads both back.
-  MeasuredFrame renderMeasured(const ViewSettings& view, int width, int height);
+  // Draws the Coordinates mode and the linear depth, single-sampled in float, and reads both back;
+  // `image` Normals draws the normals (n * 0.5 + 0.5) instead of the coordinates (for 16-bit PNGs).
+  MeasuredFrame renderMeasured(const ViewSettings& view, int width, int height, Shading image = Shading::Coordinates);
   // The last frame, resolved first if it was not yet, as RGBA8, top row first.
   Image readPixels();
   // What this context can draw (queried once, when the renderer is made).

@@ -42,6 +42,26 @@ struct Fd {
   ~Fd() { ::close(fd); }
 };
 
+// The model's bytes, wherever they are: a file read in place (pread), or standard input read into memory.
+class ModelBytes {
+ public:
+  explicit ModelBytes(int fd, std::uint64_t size) : fd_(fd), size_(size) {}
+  explicit ModelBytes(std::string bytes) : memory_(std::move(bytes)), size_(memory_.size()) {}
+  std::uint64_t size() const { return size_; }
+  // Exactly `size` bytes at `offset`; false past the end.
+  bool read(std::uint64_t offset, void* out, std::size_t size) const {
+    if (fd_ >= 0) return readAt(fd_, offset, out, size);
+    if (offset > size_ || size > size_ - offset) return false;
+    if (size > 0) std::memcpy(out, memory_.data() + offset, size);
+    return true;
+  }
+
+ private:
+  int fd_ = -1;
+  std::string memory_;
+  std::uint64_t size_;
+};
+
 std::string limitText(const char* name, std::uint64_t value) {
   return std::to_string(value) + " (--limit " + name + "=N)";
 }
@@ -52,10 +72,11 @@ struct GlbProblem {
   std::string where, reason;
 };
 
-void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const LoadLimits& limits, ModelFile& out) {
+void readGlb(const std::string& path, const ModelBytes& file, const LoadLimits& limits, ModelFile& out) {
+  const std::uint64_t fileSize = file.size();
   out.binary = true;
   unsigned char header[12];
-  if (fileSize < 12 || !readAt(fd, 0, header, 12))
+  if (fileSize < 12 || !file.read(0, header, 12))
     throw GlbProblem{"GLB_UNEXPECTED_END_OF_HEADER", "glb header",
                      "the file has " + std::to_string(fileSize) + " bytes; a GLB needs at least 12"};
   const std::uint32_t version = readU32(header + 4), length = readU32(header + 8);
@@ -76,7 +97,7 @@ void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const Load
   for (int chunk = 0; offset < length; ++chunk) {
     const std::string where = "glb chunk " + std::to_string(chunk);
     unsigned char chunkHeader[8];
-    if (length - offset < 8 || !readAt(fd, offset, chunkHeader, 8))
+    if (length - offset < 8 || !file.read(offset, chunkHeader, 8))
       throw GlbProblem{"GLB_UNEXPECTED_END_OF_CHUNK_HEADER", where, "header runs past the end of the file"};
     const std::uint32_t chunkLength = readU32(chunkHeader), type = readU32(chunkHeader + 4);
     if (chunkLength > length - offset - 8)
@@ -95,7 +116,7 @@ void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const Load
                          "the JSON chunk has " + std::to_string(chunkLength) + " bytes, more than the limit of " +
                              limitText("json-bytes", limits.jsonBytes)};
       out.json.resize(chunkLength);
-      if (!readAt(fd, data, out.json.data(), chunkLength)) throw GlbProblem{"IO_ERROR", where, "cannot be read whole"};
+      if (!file.read(data, out.json.data(), chunkLength)) throw GlbProblem{"IO_ERROR", where, "cannot be read whole"};
       sawJson = true;
     } else if (type == kChunkJson) {
       throw GlbProblem{"GLB_DUPLICATE_CHUNK", where, "a second JSON chunk"};
@@ -104,7 +125,7 @@ void readGlb(const std::string& path, int fd, std::uint64_t fileSize, const Load
       if (chunk != 1) throw GlbProblem{"GLB_UNEXPECTED_BIN_CHUNK", where, "the BIN chunk must be the second chunk"};
       sawBin = true;
       Bytes bin(chunkLength);
-      if (chunkLength > 0 && !readAt(fd, data, bin.data(), chunkLength))
+      if (chunkLength > 0 && !file.read(data, bin.data(), chunkLength))
         throw GlbProblem{"IO_ERROR", where, "cannot be read whole"};
       out.bin = std::move(bin);
     } else {
@@ -245,20 +266,15 @@ std::string shortened(const std::string& text, std::size_t limit) {
   return clean.substr(0, keep / 2 + keep % 2) + "..." + clean.substr(clean.size() - keep / 2);
 }
 
-ModelFile readModelFile(const std::string& path, const LoadLimits& limits) {
-  Fd file{openRegularFile(path)};
-  struct stat status {};
-  ::fstat(file.fd, &status);
-  const auto size = static_cast<std::uint64_t>(status.st_size);
-  if (size > limits.fileBytes)
-    throw InputError(
-        path, "",
-        "has " + std::to_string(size) + " bytes, more than the limit of " + limitText("file-bytes", limits.fileBytes));
+namespace {
+
+ModelFile readModelBytes(const std::string& path, const ModelBytes& file, const LoadLimits& limits) {
+  const std::uint64_t size = file.size();
   ModelFile out;
   unsigned char magic[4] = {};
-  if (size >= 4 && readAt(file.fd, 0, magic, 4) && readU32(magic) == kGlbMagic) {
+  if (size >= 4 && file.read(0, magic, 4) && readU32(magic) == kGlbMagic) {
     try {
-      readGlb(path, file.fd, size, limits, out);
+      readGlb(path, file, limits, out);
     } catch (const GlbProblem& problem) {
       out.json.clear();
       out.issues.push_back({Severity::Error, problem.code, "", problem.where + ": " + problem.reason, true});
@@ -270,13 +286,28 @@ ModelFile readModelFile(const std::string& path, const LoadLimits& limits) {
                      "has " + std::to_string(size) + " bytes of JSON, more than the limit of " +
                          limitText("json-bytes", limits.jsonBytes));
   out.json.resize(static_cast<std::size_t>(size));
-  if (size > 0 && !readAt(file.fd, 0, out.json.data(), out.json.size()))
-    throw InputError(path, "", "cannot be read whole");
+  if (size > 0 && !file.read(0, out.json.data(), out.json.size())) throw InputError(path, "", "cannot be read whole");
   std::size_t first = 0;
   while (first < out.json.size() && std::isspace(static_cast<unsigned char>(out.json[first]))) ++first;
   if (first == out.json.size() || out.json[first] != '{')
     throw InputError(path, "", "not a glTF file (neither JSON nor a binary glTF header)");
   return out;
+}
+
+}  // namespace
+
+ModelFile readModelFile(const std::string& path, const LoadLimits& limits) {
+  if (path == kStandardStream)  // read whole, within the same budget as a file, before anything is parsed
+    return readModelBytes(path, ModelBytes(readStandardInput(limits.fileBytes, "--limit file-bytes")), limits);
+  Fd file{openRegularFile(path)};
+  struct stat status {};
+  ::fstat(file.fd, &status);
+  const auto size = static_cast<std::uint64_t>(status.st_size);
+  if (size > limits.fileBytes)
+    throw InputError(
+        path, "",
+        "has " + std::to_string(size) + " bytes, more than the limit of " + limitText("file-bytes", limits.fileBytes));
+  return readModelBytes(path, ModelBytes(file.fd, size), limits);
 }
 
 ResolvedUri resolveUri(const std::string& modelPath, const std::string& uri,
@@ -292,6 +323,11 @@ ResolvedUri resolveUri(const std::string& modelPath, const std::string& uri,
     return result;
   }
   if (isAbsoluteOrScheme(decoded, result.reason)) return result;
+  if (modelPath == kStandardStream) {
+    result.reason = "names a file, and a model read from standard input has no folder to find it in (embed it as a "
+                    "data: URI, or give the model's file name)";
+    return result;
+  }
   std::vector<std::string> allowed = {realPath(folderOf(modelPath))};
   for (const std::string& dir : resourceDirs) allowed.push_back(realPath(dir));
   bool existsOutside = false;  // some base led outside the allowed folders

@@ -20,14 +20,16 @@ struct ModelFile {
   std::vector<Issue> issues;  // problems of the GLB container that still let it be read
 };
 
-// Reads the model file: a regular file only, within limits.fileBytes and limits.jsonBytes. Throws
-// InputError naming the file and the place ("glb header", "glb chunk 1") for what cannot be read.
+// Reads the model file: a regular file only, within limits.fileBytes and limits.jsonBytes; "-" is standard
+// input, read whole within limits.fileBytes before it is parsed. Throws InputError naming the file and the
+// place ("glb header", "glb chunk 1") for what cannot be read.
 ModelFile readModelFile(const std::string& path, const LoadLimits& limits);
 
 // Where a relative URI of the model leads, or why it may not be followed. The URI is percent-decoded;
 // schemes (file:, http:, ...) and absolute paths are refused; the path is resolved against the model's
 // folder, then against each resource folder in turn, and the first that exists is taken; it must lie,
-// with every symlink followed, inside the model's folder or a resource folder.
+// with every symlink followed, inside the model's folder or a resource folder. A model read from standard
+// input ("-") has no folder: only data: URIs (and a GLB's BIN chunk) can give it bytes.
 struct ResolvedUri {
   std::string file;    // the resolved path, when allowed and found
   std::string reason;  // otherwise why not (no file name outside the allowed folders is revealed)

@@ -104,12 +104,13 @@ CASES = [
 
     # The format follows the extension.
     Case("output_wrong_extension", ["render", "-o", "out.jpg"], exit=2,
-         stderr=r"^quatview: error: -o: \"out\.jpg\" ends in \.jpg; the format follows the extension, and this "
-                r"output can be \.png"),
+         stderr=r"^quatview: error: -o: quatview writes PNG here: \"out\.jpg\" has the extension \.jpg \(give it "
+                r"\.png"),
     Case("output_pfm_needs_coordinates", ["render", "-o", "out.pfm"], exit=2,
-         stderr=r"this output can be \.png \(\.pfm is for --shading coordinates\)\n$"),
+         stderr=r"\(give it \.png; \.pfm is for --shading coordinates\)\n$"),
     Case("depth_wrong_extension", ["render", "-o", "out.png", "--depth", "d.png"], exit=2,
-         stderr=r"^quatview: error: --depth: \"d\.png\" ends in \.png; [^\n]* can be \.pfm\n$"),
+         stderr=r"^quatview: error: --depth: quatview writes PFM here: \"d\.png\" has the extension \.png \(give it "
+                r"\.pfm\)\n$"),
     Case("sequence_wrong_extension", ["render", "--turntable", "2", "-o", "f_%03d.tga"], exit=2,
          stderr=r"^quatview: error: -o: \"f_%03d\.tga\" ends in \.tga; [^\n]*\(sequences write PNG frames\)\n$"),
     Case("diff_wrong_extension", ["compare", "a.png", "b.png", "--diff", "d"], exit=2,

@@ -168,3 +168,36 @@ quatview_cli_test(tolerance_not_whole EXIT 2 ONE_LINE ARGS compare ${REFS}/axes_
 quatview_cli_test(diff_is_input EXIT 2 ONE_LINE ARGS compare ${REFS}/axes_identity.png ${REFS}/axes_yaw_90.png
   --diff ${REFS}/axes_yaw_90.png STDERR "--diff: \"[^\n]*axes_yaw_90.png\" is the same file as REFERENCE")
 quatview_cli_test(validate_help EXIT 0 ARGS help validate STDOUT "quatview validate MODEL \\[--json\\].*--limit NAME=N")
+
+# What goes to stderr (docs/CLI.md, "What goes to stderr"): --quiet drops warnings but never the one line
+# of an error; --verbose adds what was loaded, the backend and each step's time; both together are refused.
+quatview_cli_test(quiet_drops_warnings EXIT 0 ARGS render -o ${OUT}/quiet.png --size 16x16 --orientation 2,0,0,0 --quiet
+  STDERR "^$")
+quatview_cli_test(quiet_keeps_the_error EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --orientation 0,0,0,0 --quiet
+  STDERR "^quatview: error: --orientation: \"0,0,0,0\" is a zero quaternion, which is no rotation\n$")
+quatview_cli_test(quiet_info_load_warning EXIT 0 ARGS info ${DATA}/no_position.gltf --quiet STDERR "^$"
+  STDOUT "skippedPrimitives: 1\n")
+quatview_cli_test(verbose_render EXIT 0 ARGS render ${QUATVIEW_MODELS}/letter_f.glb -o ${OUT}/verbose.png --size 32x32 --verbose
+  STDERR "^quatview: loaded [^\n]*letter_f.glb: 1 nodes, 1 meshes, 20 vertices, 36 triangles, 1 materials, 0 textures, 0 animations \\([0-9.]+ ms\\)\nquatview: OpenGL context: [a-z]+ [^\n]*\\([0-9.]+ ms\\)\nquatview: drew 32x32 \\([0-9.]+ ms\\)\nquatview: wrote [^\n]*verbose.png\n$")
+quatview_cli_test(verbose_verify EXIT 0 ARGS verify --axis-angle 0,1,0,30 --size 64x64 --verbose
+  STDERR "quatview: loaded [^\n]*quatview_axes.gltf: [^\n]* triangles[^\n]*\nquatview: OpenGL context: ")
+quatview_cli_test(quiet_and_verbose EXIT 2 ONE_LINE ARGS info --quiet --verbose
+  STDERR "^quatview: error: --verbose: contradicts --quiet\n$")
+quatview_cli_test(quiet_in_help EXIT 0 ARGS help compare STDOUT "--json .*--quiet .*--verbose ")
+
+# The format follows the extension (docs/CLI.md, "Outputs").
+quatview_cli_test(output_extension_jpg EXIT 2 ONE_LINE ARGS render -o ${OUT}/out.jpg
+  STDERR "^quatview: error: -o: quatview writes PNG here: \"[^\n]*out.jpg\" has the extension .jpg \\(give it .png; .pfm is for --shading coordinates\\)\n$")
+quatview_cli_test(sequence_pattern_extension EXIT 2 ONE_LINE ARGS render --turntable 2 -o ${OUT}/f_%d.jpg
+  STDERR "^quatview: error: -o: quatview writes PNG here: \"[^\n]*f_%d.jpg\" has the extension .jpg \\(give it .png; sequences write PNG frames\\)\n$")
+
+# -o - and a MODEL of -, through real pipes; --bits 16 honoured or refused; --json for compare and verify.
+add_test(NAME cli.standard_streams
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/stdio_test.py $<TARGET_FILE:quatview>
+                 ${QUATVIEW_MODELS} ${OUT})
+add_test(NAME cli.bits16
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bits_test.py $<TARGET_FILE:quatview>
+                 ${QUATVIEW_MODELS}/bench_100k.glb ${OUT})
+add_test(NAME cli.json
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_test.py $<TARGET_FILE:quatview> ${REFS} ${OUT})
+set_tests_properties(cli.standard_streams cli.bits16 cli.json PROPERTIES FIXTURES_REQUIRED models LABELS cli)

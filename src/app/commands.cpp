@@ -154,7 +154,8 @@ void writeImageOrThrow(const std::string& path, const Image& image) {
 
 int runRender(const RenderOptions& options) {
   if (options.output == kStandardStream && ::isatty(STDOUT_FILENO))
-    throw InputError("", "-o", "- writes the PNG to standard output, which is a terminal; redirect it (> out.png) or pipe it");
+    throw InputError("", "-o",
+                     "- writes the PNG to standard output, which is a terminal; redirect it (> out.png) or pipe it");
   RenderSession session(false);
   session.renderJob(options);
   for (const RenderSession::Failure& failure : session.collect(true)) std::rethrow_exception(failure.error);

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
     }
   } catch (const InputError& e) {
     // "-" named alone would read as a typo: say which stream it is.
-    const std::string text = e.path() == "-" ? InputError(shownInput(e.path()), e.where(), e.reason()).what() : e.what();
+    const std::string text =
+        e.path() == "-" ? InputError(shownInput(e.path()), e.where(), e.reason()).what() : e.what();
     std::cerr << messageLine("quatview: error: ", text) << "\n";
     return kExitBadInput;
   } catch (const SystemError& e) {

@@ -21,172 +21,6 @@
 
 namespace quatview {
 
-// The loader's flags, for every command that loads a model.
-#define LOAD_OPTIONS                                                                                 \
-  {"--resource-dir", "DIR", "a folder besides the model's own that its URIs may name (repeatable)"}, \
-      {"--strict", nullptr, "refuse a model with warnings too"},                                     \
-      {"--scene", "N|NAME", "the glTF scene to draw (default: the file's)"}, {                       \
-    "--limit", "NAME=N", "raise or lower one of the loader's budgets (repeatable; docs/CLI.md)"      \
-  }
-
-// What goes to stderr, for every command (app/messages.h).
-#define OUTPUT_OPTIONS                                                                            \
-  {"--quiet", nullptr, "no warnings or progress on stderr (the one line of an error still is)"}, { \
-    "--verbose", nullptr, "also say on stderr what was loaded, the OpenGL backend, what was written and how long "  \
-                          "each step took"                                                                           \
-  }
-
-// The picture's light and look, for render and view.
-#define LOOK_OPTIONS                                                                                             \
-  {"--shading", "MODE",                                                                                          \
-   "lit (default), unlit, normals, silhouette, coordinates (docs/TESTING.md), or a PBR input: base-color, "      \
-   "metallic, roughness, occlusion, emissive, shading-normal, texcoord0, texcoord1, alpha"},                     \
-      {"--background", "R,G,B|environment|none",                                                                 \
-       "background colour, sRGB 0-1, the blurred environment, or none: RGBA with alpha = coverage"},             \
-      {"--environment", "FILE.hdr|none",                                                                         \
-       "image-based light: an equirectangular Radiance HDR (default: the "                                       \
-       "bundled studio); none for no image light"},                                                              \
-      {"--exposure", "EV", "exposure in stops before tone mapping (default 0)"},                                 \
-      {"--tonemap", "pbr-neutral|aces|none", "tone mapper (default pbr-neutral, as the Khronos Sample Viewer)"}, \
-      {"--point-size", "PX", "size of POINTS primitives in pixels (default 1)"},                                 \
-      {"--energy-compensation", "on|off",                                                                        \
-       "image light with the Sample Viewer's multiple-scattering compensation (default on), or off: the split "  \
-       "sum of glTF Appendix B's BRDF alone"},                                                                   \
-  {                                                                                                              \
-    "--camera", "N|NAME", "look through the file's camera N (or the one named NAME)"                             \
-  }
-
-const std::vector<CommandSpec>& commandSpecs() {
-  static const std::vector<CommandSpec> specs = {
-      {"view",
-       "quatview [view] [MODEL] [options]",
-       "Open MODEL (default: the bundled model) in a window; drag to rotate (quatview view --help for the controls).",
-       {{"--size", "WxH", "window size in screen coordinates (default 1280x720)"},
-        {"--orientation", "W,X,Y,Z", "start orientation as a quaternion, scalar first"},
-        {"--axis-angle", "X,Y,Z,DEG", "start orientation as a turn of DEG degrees about the axis X,Y,Z"},
-        {"--projection", "perspective|ortho", "camera projection (default perspective)"},
-        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)"},
-        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)"},
-        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
-         "the model's up axis, turned to the screen's up before any rotation flag "
-         "(default +Y, as glTF; +Z for Z-up models)"},
-        LOOK_OPTIONS,
-        {"--animation", "N|NAME", "the file's animation to play on open (default: the first)"},
-        {"--no-hud", nullptr, "hide the orientation/statistics panel"},
-        {"--record", "EVENTS.json", "write every input event, with its frame number, on exit"},
-        {"--replay", "EVENTS.json", "play recorded events back frame by frame instead of live input"},
-        {"--screenshot", "OUT.png", "save the last frame of the replay (or the first frame) without the HUD, and exit"},
-        {"--benchmark", nullptr, "with --replay: print mean and 99th percentile frame time, and exit"},
-        {"--keyframes", "KEYS.json", "load a keyframe track at start (Space plays it); Ctrl+S writes it back"},
-        LOAD_OPTIONS,
-        OUTPUT_OPTIONS}},
-      {"render",
-       "quatview render [MODEL] -o OUT.png [options]",
-       "Render MODEL (default: the bundled model) offscreen (OSMesa or EGL) to a PNG. No display needed.",
-       {{"-o", "OUT.png", "output PNG (required; - for standard output); same input and flags give the same bytes",
-         "--output"},
-        {"--size", "WxH", "image size in pixels (default 512x512)"},
-        {"--orientation", "W,X,Y,Z", "model orientation as a quaternion, scalar first (normalised with a warning)"},
-        {"--axis-angle", "X,Y,Z,DEG", "model orientation as a turn of DEG degrees about the axis X,Y,Z"},
-        {"--projection", "perspective|ortho",
-         "camera projection (default perspective, 45 degree vertical field of view)"},
-        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)"},
-        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)"},
-        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
-         "the model's up axis, turned to the screen's up before any rotation flag "
-         "(default +Y, as glTF; +Z for Z-up models)"},
-        LOOK_OPTIONS,
-        {"--animation", "N|NAME", "pose the model by the file's animation N (or the one named NAME)"},
-        {"--time", "T", "with --animation: the time in seconds (default the animation's start)"},
-        {"--fps", "F", "with --animation: a sequence of frames 1/F s apart over the animation"},
-        {"--bits", "8|16",
-         "PNG sample depth for --shading coordinates or normals (default 8; 16 for single renders); -o X.pfm "
-         "writes floats"},
-        {"--depth", "D.pfm", "also write the linear depth in scene units (PFM, +inf where empty)"},
-        {"--keyframes", "KEYS.json", "render a sequence sampled from this keyframe track (with --frames)"},
-        {"--frames", "N", "frames evenly spaced over the keyframe track and/or the animation, both ends included"},
-        {"--turntable", "N", "render N frames of a full turn (no repeated last frame), after the orientation flags"},
-        {"--axis", "X,Y,Z", "the turntable's axis in view space (default 0,1,0)"},
-        {"--max-frame-bytes", "N", "memory budget of one frame in bytes (default 1073741824; docs/CLI.md)"},
-        {"--batch", "JOBS.jsonl|-",
-         "render every job of a JSON Lines file (- for standard input) in one process; the other flags are "
-         "every job's defaults (docs/CLI.md)"},
-        {"--backend", "osmesa|egl|auto",
-         "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)"},
-        LOAD_OPTIONS,
-        OUTPUT_OPTIONS}},
-      {"compare",
-       "quatview compare ACTUAL.png REFERENCE.png [options]",
-       "Compare two PNGs; exit 0 when they match, 1 when they differ, 2 when unreadable or of different sizes.",
-       {{"--diff", "DIFF.png", "write an image that shows the differing pixels in magenta"},
-        {"--tolerance", "LEVELS", "per-channel difference (0-255) a pixel may have and still match (default 8)"},
-        {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)"},
-        {"--max-image-bytes", "N", "largest decoded size of each image in bytes (default 268435456)"},
-        {"--json", nullptr, "print one JSON object instead of text (docs/CLI.md)"},
-        OUTPUT_OPTIONS}},
-      {"verify",
-       "quatview verify [MODEL] --orientation W,X,Y,Z | --axis-angle X,Y,Z,DEG [options]",
-       "Render MODEL's coordinates and depth, recover its orientation from the pixels (Horn's method) and "
-       "compare it with the requested one; exit 1 above --max-error-deg.",
-       {{"--orientation", "W,X,Y,Z", "the requested orientation (rotation flags compose as for render)"},
-        {"--axis-angle", "X,Y,Z,DEG", "the requested orientation as a turn about an axis"},
-        {"--projection", "perspective|ortho", "camera projection (default perspective)"},
-        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)"},
-        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)"},
-        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
-         "the model's up axis, turned to the screen's up before any rotation flag "
-         "(default +Y, as glTF; +Z for Z-up models)"},
-        {"--size", "WxH", "size of the measuring render (default 512x512)"},
-        {"--camera", "N|NAME", "measure through the file's camera (turns about the sphere centre in its axes)"},
-        {"--max-error-deg", "DEG", "largest angle allowed between recovered and requested (default 0.05)"},
-        {"--image", "C.png|C.pfm", "measure this coordinates image (e.g. a window screenshot) instead of rendering"},
-        {"--depth", "D.pfm", "the linear depth that goes with --image"},
-        {"--max-image-bytes", "N", "largest decoded size of --image and --depth in bytes (default 268435456)"},
-        {"--max-frame-bytes", "N", "memory budget of the measuring frame in bytes (default 1073741824)"},
-        {"--backend", "osmesa|egl|auto",
-         "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)"},
-        {"--json", nullptr, "print one JSON object instead of text (docs/CLI.md)"},
-        LOAD_OPTIONS,
-        OUTPUT_OPTIONS}},
-      {"info",
-       "quatview info [MODEL] [--json] [options]",
-       "Print what MODEL holds: scenes, nodes, meshes, primitives, vertices, triangles, materials, textures, "
-       "animations and bounds.",
-       {{"--json", nullptr, "print JSON instead of text"}, LOAD_OPTIONS, OUTPUT_OPTIONS}},
-      {"animate",
-       "quatview animate MODEL (--times T1,T2,... | --frames K) [--animation N|NAME] [--json] [options]",
-       "Print, at each time, every node the file's animation moves: local translation, rotation (W,X,Y,Z), "
-       "scale, morph weights and world matrix (docs/CLI.md).",
-       {{"--animation", "N|NAME", "the animation (default: the first)"},
-        {"--times", "T1,T2,...", "sample at these times in seconds"},
-        {"--frames", "K", "sample at K times evenly spaced over the animation, both ends included"},
-        {"--json", nullptr, "print JSON instead of text"},
-        LOAD_OPTIONS,
-        OUTPUT_OPTIONS}},
-      {"thumbnail",
-       "quatview thumbnail MODEL OUT.png SIZE [options]",
-       "Write a SIZE x SIZE PNG of MODEL with a transparent background, for file managers (the freedesktop "
-       "thumbnailer convention); exit 3 without an output when it takes longer than the time limit.",
-       {{"--time-limit", "SECONDS", "give up after this long (default 20)"}, LOAD_OPTIONS, OUTPUT_OPTIONS}},
-      {"validate",
-       "quatview validate MODEL [--json] [options]",
-       "Check MODEL against glTF 2.0 and quatview's limits; print every error and warning with its place; "
-       "exit 1 when it has errors (or warnings, with --strict).",
-       {{"--json", nullptr, "print the report as JSON"}, LOAD_OPTIONS, OUTPUT_OPTIONS}},
-  };
-  return specs;
-}
-#undef LOAD_OPTIONS
-#undef LOOK_OPTIONS
-#undef OUTPUT_OPTIONS
-
-const char* const kRotationFlagsText =
-    "Rotation flags may be repeated: each one turns the model further, after the previous ones,\n"
-    "about the camera's axes (x right, y up, z towards the viewer).\n";
-const char* const kExitCodesText =
-    "Exit codes: 0 success; 1 compare found a difference; 2 bad usage or bad input;\n"
-    "3 the system failed (no OpenGL context, cannot write a file).\n";
-
 namespace {
 
 const CommandSpec* findCommand(const std::string& name) {
@@ -339,39 +173,6 @@ double parseNumberIn(const std::string& flag, const std::string& text, double lo
   return v;
 }
 
-// The flags of every command that loads a model; true when `flag` was one of them.
-bool parseLoadFlag(const std::string& flag, const std::string& value, LoadOptions& load) {
-  if (flag == "--resource-dir") {
-    struct stat status {};
-    if (value.empty() || ::stat(value.c_str(), &status) != 0)
-      throw InputError("", flag, "\"" + value + "\" does not exist (it must be a directory)");
-    if (!S_ISDIR(status.st_mode)) throw InputError("", flag, "\"" + value + "\" is not a directory");
-    load.resourceDirs.push_back(value);
-  } else if (flag == "--strict") {
-    load.strict = true;
-  } else if (flag == "--scene") {
-    if (value.empty()) throw InputError("", flag, "needs a scene index or name");
-    load.scene = value;
-  } else if (flag == "--limit") {
-    const auto eq = value.find('=');
-    const std::string name = value.substr(0, eq);
-    std::string names;
-    const LoadLimit* limit = nullptr;
-    for (const LoadLimit& l : loadLimitTable()) {
-      names += std::string(names.empty() ? "" : ", ") + l.name;
-      if (name == l.name) limit = &l;
-    }
-    if (eq == std::string::npos)
-      throw InputError("", flag, "\"" + value + "\" is not NAME=N (NAME one of " + names + ")");
-    if (!limit) throw InputError("", flag, "\"" + name + "\" is no limit; the limits are " + names);
-    load.limits.*(limit->field) =
-        parseWhole(flag, value.substr(eq + 1), 0, std::numeric_limits<std::int64_t>::max(), name + "=N with N");
-  } else {
-    return false;
-  }
-  return true;
-}
-
 // A frame over the memory budget is refused before any GL work (llvmpipe would fail or crash allocating it).
 void requireFrameBudget(int width, int height, std::uint64_t bytes, std::uint64_t budget) {
   if (bytes > budget)
@@ -443,83 +244,6 @@ Enum parseName(const std::string& flag, const std::string& value, const Named<En
   throw InputError("", flag, "\"" + value + "\" is not one of " + list);
 }
 
-// The flags of the file's motion and cameras, and of the light; true when `flag` was one of them.
-bool parseMotionFlag(const std::string& flag, const std::string& value, MotionOptions& motion, LightOptions* light) {
-  if (flag == "--animation") {
-    if (value.empty()) throw InputError("", flag, "needs an animation index or name");
-    motion.animation = value;
-  } else if (flag == "--time") {
-    motion.time = parseNumberIn(flag, value, 0, 1e9);
-    motion.timeGiven = true;
-  } else if (flag == "--fps") {
-    motion.fps = parseNumberIn(flag, value, 0.001, 10000);
-  } else if (flag == "--camera") {
-    if (value.empty()) throw InputError("", flag, "needs a camera index or name");
-    motion.camera = value;
-  } else if (flag == "--environment" && light) {
-    if (value.empty()) throw InputError("", flag, "needs FILE.hdr or none");
-    light->environment = value;
-  } else {
-    return false;
-  }
-  return true;
-}
-
-// The flags render and view share; true when `flag` was one of them.
-bool parseSceneFlag(const std::string& flag, const std::string& value, ViewSettings& view, int& width, int& height,
-                    std::vector<std::string>& warnings) {
-  if (flag == "--size") {
-    const auto x = value.find('x');
-    if (x == std::string::npos) throw InputError("", flag, "\"" + value + "\" is not WxH (e.g. 512x512)");
-    width = parseDimension(flag, value, value.substr(0, x));
-    height = parseDimension(flag, value, value.substr(x + 1));
-  } else if (flag == "--orientation") {
-    view.orientation = parseOrientation(flag, value, warnings) * view.orientation;
-  } else if (flag == "--axis-angle") {
-    view.orientation = parseAxisAngle(flag, value) * view.orientation;
-  } else if (flag == "--up") {
-    // Right-multiplied: the up axis is turned first, wherever the flag stands among the rotations.
-    view.orientation = view.orientation * upAxisRotation(flag, value);
-  } else if (flag == "--fov") {
-    view.fovY = static_cast<float>(parseNumberIn(flag, value, 1, 179) * M_PI / 180.0);
-  } else if (flag == "--zoom") {
-    view.zoom = static_cast<float>(parseNumberIn(flag, value, 0.01, 100));
-  } else if (flag == "--projection") {
-    if (value == "perspective")
-      view.projection = Projection::Perspective;
-    else if (value == "ortho" || value == "orthographic")
-      view.projection = Projection::Orthographic;
-    else
-      throw InputError("", flag, "\"" + value + "\" is not perspective or ortho");
-  } else if (flag == "--shading") {
-    view.shading = parseName(flag, value, kShadingNames);
-  } else if (flag == "--tonemap") {
-    view.toneMap = parseName(flag, value, kToneMapNames);
-  } else if (flag == "--exposure") {
-    view.exposure = static_cast<float>(parseNumberIn(flag, value, -20, 20));
-  } else if (flag == "--energy-compensation") {
-    if (value != "on" && value != "off") throw InputError("", flag, "\"" + value + "\" is not on or off");
-    view.energyCompensation = value == "on";
-  } else if (flag == "--point-size") {
-    view.pointSize = static_cast<float>(parseNumberIn(flag, value, 1, 64));
-  } else if (flag == "--background" && value == "environment") {
-    view.backgroundKind = BackgroundKind::Environment;
-  } else if (flag == "--background" && value == "none") {
-    view.backgroundKind = BackgroundKind::None;
-  } else if (flag == "--background") {
-    view.backgroundKind = BackgroundKind::Color;
-    const auto c = parseNumbers(flag, value, 3, "R,G,B");
-    for (double v : c)
-      if (v < 0 || v > 1) throw InputError("", flag, "\"" + value + "\": each channel must be from 0 to 1");
-    view.background = glm::vec3(glm::dvec3(c[0], c[1], c[2]));
-  } else {
-    return false;
-  }
-  // Products of unit quaternions drift by rounding only; a single flag's value is kept exactly.
-  view.orientation = *unitRotation(view.orientation);
-  return true;
-}
-
 Backend parseBackend(const std::string& flag, const std::string& text) {
   for (Backend backend : {Backend::Auto, Backend::Osmesa, Backend::Egl})
     if (text == backendName(backend)) return backend;
@@ -550,41 +274,444 @@ bool isFramePattern(const std::string& pattern) {
 
 bool isRotationFlag(const std::string& flag) { return flag == "--orientation" || flag == "--axis-angle"; }
 
-// Every flag's value, one by one (also the defaults of a batch, checked before the first job).
-RenderOptions parseRenderFlags(const RawArgs& raw, std::vector<std::string>& warnings, bool& rotated) {
-  RenderOptions o;
-  o.model = modelArgument(raw, "render");
-  for (const auto& [flag, value] : raw.options) {
-    if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) {
-      rotated = rotated || isRotationFlag(flag);
-      continue;
-    }
-    if (parseLoadFlag(flag, value, o.load)) continue;
-    if (parseMotionFlag(flag, value, o.motion, &o.light)) continue;
-    if (flag == "--max-frame-bytes") {
-      o.maxFrameBytes = parseByteBudget(flag, value);
-    } else if (flag == "--backend") {
-      o.backend = parseBackend(flag, value);
-    } else if (flag == "-o") {
-      o.output = value;
-    } else if (flag == "--bits") {
-      if (value != "8" && value != "16") throw InputError("", flag, "\"" + value + "\" is not 8 or 16");
-      o.bits = value == "16" ? 16 : 8;
-    } else if (flag == "--depth") {
-      o.depth = value;
-    } else if (flag == "--keyframes") {
-      o.keyframes = value;
-    } else if (flag == "--frames") {
-      o.frames = parseCount(flag, value);
-    } else if (flag == "--turntable") {
-      o.turntable = parseCount(flag, value);
-    } else if (flag == "--axis") {
-      const auto v = parseNumbers(flag, value, 3, "X,Y,Z");
-      if (v[0] == 0 && v[1] == 0 && v[2] == 0) throw InputError("", flag, "\"" + value + "\" is a zero axis");
-      o.turntableAxis = glm::normalize(glm::vec3(glm::dvec3(v[0], v[1], v[2])));
-    }
+// ---- What each flag does: the handlers the option table binds to its rows ----
+
+}  // namespace
+
+// Where one command's flags land: the Command, and the parts of it the flags several commands share.
+struct OptionTarget {
+  Command& command;
+  ViewSettings* view = nullptr;
+  int* width = nullptr;
+  int* height = nullptr;
+  LoadOptions* load = nullptr;
+  MotionOptions* motion = nullptr;
+  LightOptions* light = nullptr;
+  Backend* backend = nullptr;
+  std::uint64_t* maxFrameBytes = nullptr;
+  std::uint64_t* maxImageBytes = nullptr;
+  bool* json = nullptr;
+  bool rotated = false;  // a rotation flag was given
+};
+
+namespace {
+
+// A shared part the command's parser did not bind is a bug of the table, not the user's.
+template <typename T>
+T& part(T* bound, const std::string& flag) {
+  if (!bound) throw std::logic_error("the option table binds " + flag + " to a part its command does not have");
+  return *bound;
+}
+
+using Target = OptionTarget;
+using Text = const std::string&;
+
+void setResourceDir(Target& t, Text flag, Text value) {
+  struct stat status {};
+  if (value.empty() || ::stat(value.c_str(), &status) != 0)
+    throw InputError("", flag, "\"" + value + "\" does not exist (it must be a directory)");
+  if (!S_ISDIR(status.st_mode)) throw InputError("", flag, "\"" + value + "\" is not a directory");
+  part(t.load, flag).resourceDirs.push_back(value);
+}
+void setStrict(Target& t, Text flag, Text) { part(t.load, flag).strict = true; }
+void setScene(Target& t, Text flag, Text value) {
+  if (value.empty()) throw InputError("", flag, "needs a scene index or name");
+  part(t.load, flag).scene = value;
+}
+void setLimit(Target& t, Text flag, Text value) {
+  const auto eq = value.find('=');
+  const std::string name = value.substr(0, eq);
+  std::string names;
+  const LoadLimit* limit = nullptr;
+  for (const LoadLimit& l : loadLimitTable()) {
+    names += std::string(names.empty() ? "" : ", ") + l.name;
+    if (name == l.name) limit = &l;
   }
-  return o;
+  if (eq == std::string::npos)
+    throw InputError("", flag, "\"" + value + "\" is not NAME=N (NAME one of " + names + ")");
+  if (!limit) throw InputError("", flag, "\"" + name + "\" is no limit; the limits are " + names);
+  part(t.load, flag).limits.*(limit->field) =
+      parseWhole(flag, value.substr(eq + 1), 0, std::numeric_limits<std::int64_t>::max(), name + "=N with N");
+}
+void setQuiet(Target& t, Text flag, Text) {
+  if (t.command.verbosity == Verbosity::Verbose) throw InputError("", flag, "contradicts --verbose");
+  t.command.verbosity = Verbosity::Quiet;
+}
+void setVerbose(Target& t, Text flag, Text) {
+  if (t.command.verbosity == Verbosity::Quiet) throw InputError("", flag, "contradicts --quiet");
+  t.command.verbosity = Verbosity::Verbose;
+}
+void setJson(Target& t, Text flag, Text) { part(t.json, flag) = true; }
+void setBackend(Target& t, Text flag, Text value) { part(t.backend, flag) = parseBackend(flag, value); }
+void setMaxFrameBytes(Target& t, Text flag, Text value) { part(t.maxFrameBytes, flag) = parseByteBudget(flag, value); }
+void setMaxImageBytes(Target& t, Text flag, Text value) { part(t.maxImageBytes, flag) = parseByteBudget(flag, value); }
+
+// The view: size, rotations (each composed after the previous), projection, look.
+void setSize(Target& t, Text flag, Text value) {
+  const auto x = value.find('x');
+  if (x == std::string::npos) throw InputError("", flag, "\"" + value + "\" is not WxH (e.g. 512x512)");
+  part(t.width, flag) = parseDimension(flag, value, value.substr(0, x));
+  part(t.height, flag) = parseDimension(flag, value, value.substr(x + 1));
+}
+// Products of unit quaternions drift by rounding only; a single flag's value is kept exactly.
+void turn(Target& t, Text flag, const glm::quat& before, const glm::quat& after) {
+  ViewSettings& view = part(t.view, flag);
+  view.orientation = *unitRotation(before * view.orientation * after);
+}
+void setOrientation(Target& t, Text flag, Text value) {
+  turn(t, flag, parseOrientation(flag, value, t.command.warnings), glm::quat(1, 0, 0, 0));
+  t.rotated = true;
+}
+void setAxisAngle(Target& t, Text flag, Text value) {
+  turn(t, flag, parseAxisAngle(flag, value), glm::quat(1, 0, 0, 0));
+  t.rotated = true;
+}
+// Right-multiplied: the up axis is turned first, wherever the flag stands among the rotations.
+void setUp(Target& t, Text flag, Text value) { turn(t, flag, glm::quat(1, 0, 0, 0), upAxisRotation(flag, value)); }
+void setFov(Target& t, Text flag, Text value) {
+  part(t.view, flag).fovY = static_cast<float>(parseNumberIn(flag, value, 1, 179) * M_PI / 180.0);
+}
+void setZoom(Target& t, Text flag, Text value) {
+  part(t.view, flag).zoom = static_cast<float>(parseNumberIn(flag, value, 0.01, 100));
+}
+void setProjection(Target& t, Text flag, Text value) {
+  if (value == "perspective")
+    part(t.view, flag).projection = Projection::Perspective;
+  else if (value == "ortho" || value == "orthographic")
+    part(t.view, flag).projection = Projection::Orthographic;
+  else
+    throw InputError("", flag, "\"" + value + "\" is not perspective or ortho");
+}
+void setShading(Target& t, Text flag, Text value) {
+  part(t.view, flag).shading = parseName(flag, value, kShadingNames);
+}
+void setToneMap(Target& t, Text flag, Text value) {
+  part(t.view, flag).toneMap = parseName(flag, value, kToneMapNames);
+}
+void setExposure(Target& t, Text flag, Text value) {
+  part(t.view, flag).exposure = static_cast<float>(parseNumberIn(flag, value, -20, 20));
+}
+void setEnergyCompensation(Target& t, Text flag, Text value) {
+  if (value != "on" && value != "off") throw InputError("", flag, "\"" + value + "\" is not on or off");
+  part(t.view, flag).energyCompensation = value == "on";
+}
+void setPointSize(Target& t, Text flag, Text value) {
+  part(t.view, flag).pointSize = static_cast<float>(parseNumberIn(flag, value, 1, 64));
+}
+void setBackground(Target& t, Text flag, Text value) {
+  ViewSettings& view = part(t.view, flag);
+  if (value == "environment") {
+    view.backgroundKind = BackgroundKind::Environment;
+  } else if (value == "none") {
+    view.backgroundKind = BackgroundKind::None;
+  } else {
+    view.backgroundKind = BackgroundKind::Color;
+    const auto c = parseNumbers(flag, value, 3, "R,G,B");
+    for (double v : c)
+      if (v < 0 || v > 1) throw InputError("", flag, "\"" + value + "\": each channel must be from 0 to 1");
+    view.background = glm::vec3(glm::dvec3(c[0], c[1], c[2]));
+  }
+}
+void setEnvironment(Target& t, Text flag, Text value) {
+  if (value.empty()) throw InputError("", flag, "needs FILE.hdr or none");
+  part(t.light, flag).environment = value;
+}
+
+// The file's motion and cameras.
+void setAnimation(Target& t, Text flag, Text value) {
+  if (value.empty()) throw InputError("", flag, "needs an animation index or name");
+  part(t.motion, flag).animation = value;
+}
+void setTime(Target& t, Text flag, Text value) {
+  part(t.motion, flag).time = parseNumberIn(flag, value, 0, 1e9);
+  t.motion->timeGiven = true;
+}
+void setFps(Target& t, Text flag, Text value) { part(t.motion, flag).fps = parseNumberIn(flag, value, 0.001, 10000); }
+void setCamera(Target& t, Text flag, Text value) {
+  if (value.empty()) throw InputError("", flag, "needs a camera index or name");
+  part(t.motion, flag).camera = value;
+}
+
+// render's own.
+void setOutput(Target& t, Text, Text value) { t.command.render.output = value; }
+void setBits(Target& t, Text flag, Text value) {
+  if (value != "8" && value != "16") throw InputError("", flag, "\"" + value + "\" is not 8 or 16");
+  t.command.render.bits = value == "16" ? 16 : 8;
+}
+void setRenderDepth(Target& t, Text, Text value) { t.command.render.depth = value; }
+void setRenderKeyframes(Target& t, Text, Text value) { t.command.render.keyframes = value; }
+void setRenderFrames(Target& t, Text flag, Text value) { t.command.render.frames = parseCount(flag, value); }
+void setTurntable(Target& t, Text flag, Text value) { t.command.render.turntable = parseCount(flag, value); }
+void setAxis(Target& t, Text flag, Text value) {
+  const auto v = parseNumbers(flag, value, 3, "X,Y,Z");
+  if (v[0] == 0 && v[1] == 0 && v[2] == 0) throw InputError("", flag, "\"" + value + "\" is a zero axis");
+  t.command.render.turntableAxis = glm::normalize(glm::vec3(glm::dvec3(v[0], v[1], v[2])));
+}
+void setBatch(Target& t, Text flag, Text value) {
+  if (!t.command.render.batch.empty()) throw InputError("", flag, "is given more than once");
+  if (value.empty()) throw InputError("", flag, "needs a file of jobs, or - for standard input");
+  t.command.render.batch = value;
+}
+
+// view's own.
+void setNoHud(Target& t, Text, Text) { t.command.viewer.hud = false; }
+void setRecord(Target& t, Text, Text value) { t.command.viewer.record = value; }
+void setReplay(Target& t, Text, Text value) { t.command.viewer.replay = value; }
+void setScreenshot(Target& t, Text, Text value) { t.command.viewer.screenshot = value; }
+void setBenchmark(Target& t, Text, Text) { t.command.viewer.benchmark = true; }
+void setViewKeyframes(Target& t, Text, Text value) { t.command.viewer.keyframes = value; }
+
+// compare's own.
+void setDiff(Target& t, Text, Text value) { t.command.compare.diff = value; }
+void setTolerance(Target& t, Text flag, Text value) {
+  t.command.compare.compare.channelTolerance = static_cast<int>(parseWhole(flag, value, 0, 255));
+}
+void setMaxFraction(Target& t, Text flag, Text value) {
+  t.command.compare.compare.maxDifferingFraction = parseNumberIn(flag, value, 0, 1);
+}
+
+// verify's own.
+void setMaxError(Target& t, Text flag, Text value) {
+  t.command.verify.maxErrorDegrees = parseNumberIn(flag, value, 0, 180);
+}
+void setVerifyCamera(Target& t, Text, Text value) { t.command.verify.camera = value; }
+void setImage(Target& t, Text, Text value) { t.command.verify.image = value; }
+void setVerifyDepth(Target& t, Text, Text value) { t.command.verify.depth = value; }
+
+// animate's and thumbnail's own.
+void setAnimateAnimation(Target& t, Text flag, Text value) {
+  if (value.empty()) throw InputError("", flag, "needs an animation index or name");
+  t.command.animate.animation = value;
+}
+void setAnimateFrames(Target& t, Text flag, Text value) { t.command.animate.frames = parseCount(flag, value); }
+void setTimes(Target& t, Text flag, Text value) {
+  std::vector<double>& times = t.command.animate.times;
+  std::size_t start = 0;
+  while (start <= value.size()) {
+    const std::size_t comma = std::min(value.find(',', start), value.size());
+    times.push_back(parseNumberIn(flag, value.substr(start, comma - start), -1e9, 1e9));
+    if (times.size() > 1000000) throw InputError("", flag, "has more than 1000000 times");
+    start = comma + 1;
+  }
+}
+void setTimeLimit(Target& t, Text flag, Text value) {
+  t.command.thumbnail.timeLimitSeconds = parseNumberIn(flag, value, 0.001, 3600);
+}
+
+}  // namespace
+
+// The loader's flags, for every command that loads a model.
+#define LOAD_OPTIONS                                                                                                 \
+  {"--resource-dir", "DIR", "a folder besides the model's own that its URIs may name (repeatable)", setResourceDir}, \
+      {"--strict", nullptr, "refuse a model with warnings too", setStrict},                                          \
+      {"--scene", "N|NAME", "the glTF scene to draw (default: the file's)", setScene}, {                             \
+    "--limit", "NAME=N", "raise or lower one of the loader's budgets (repeatable; docs/CLI.md)", setLimit            \
+  }
+
+// What goes to stderr, for every command (app/messages.h).
+#define OUTPUT_OPTIONS                                                                                       \
+  {"--quiet", nullptr, "no warnings or progress on stderr (the one line of an error still is)", setQuiet}, { \
+    "--verbose", nullptr,                                                                                    \
+        "also say on stderr what was loaded, the OpenGL backend, what was written and how long each step "   \
+        "took",                                                                                              \
+        setVerbose                                                                                           \
+  }
+
+// The picture's light and look, for render and view.
+#define LOOK_OPTIONS                                                                                                \
+  {"--shading", "MODE",                                                                                             \
+   "lit (default), unlit, normals, silhouette, coordinates (docs/TESTING.md), or a PBR input: base-color, "         \
+   "metallic, roughness, occlusion, emissive, shading-normal, texcoord0, texcoord1, alpha",                         \
+   setShading},                                                                                                     \
+      {"--background", "R,G,B|environment|none",                                                                    \
+       "background colour, sRGB 0-1, the blurred environment, or none: RGBA with alpha = coverage", setBackground}, \
+      {"--environment", "FILE.hdr|none",                                                                            \
+       "image-based light: an equirectangular Radiance HDR (default: the bundled studio); none for no image light", \
+       setEnvironment},                                                                                             \
+      {"--exposure", "EV", "exposure in stops before tone mapping (default 0)", setExposure},                       \
+      {"--tonemap", "pbr-neutral|aces|none", "tone mapper (default pbr-neutral, as the Khronos Sample Viewer)",     \
+       setToneMap},                                                                                                 \
+      {"--point-size", "PX", "size of POINTS primitives in pixels (default 1)", setPointSize},                      \
+      {"--energy-compensation", "on|off",                                                                           \
+       "image light with the Sample Viewer's multiple-scattering compensation (default on), or off: the split "     \
+       "sum of glTF Appendix B's BRDF alone",                                                                       \
+       setEnergyCompensation},                                                                                      \
+  {                                                                                                                 \
+    "--camera", "N|NAME", "look through the file's camera N (or the one named NAME)", setCamera                     \
+  }
+
+const std::vector<CommandSpec>& commandSpecs() {
+  static const std::vector<CommandSpec> specs = {
+      {"view",
+       "quatview [view] [MODEL] [options]",
+       "Open MODEL (default: the bundled model) in a window; drag to rotate (quatview view --help for the controls).",
+       {{"--size", "WxH", "window size in screen coordinates (default 1280x720)", setSize},
+        {"--orientation", "W,X,Y,Z", "start orientation as a quaternion, scalar first", setOrientation},
+        {"--axis-angle", "X,Y,Z,DEG", "start orientation as a turn of DEG degrees about the axis X,Y,Z", setAxisAngle},
+        {"--projection", "perspective|ortho", "camera projection (default perspective)", setProjection},
+        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)", setFov},
+        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)", setZoom},
+        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
+         "the model's up axis, turned to the screen's up before any rotation flag "
+         "(default +Y, as glTF; +Z for Z-up models)",
+         setUp},
+        LOOK_OPTIONS,
+        {"--animation", "N|NAME", "the file's animation to play on open (default: the first)", setAnimation},
+        {"--no-hud", nullptr, "hide the orientation/statistics panel", setNoHud},
+        {"--record", "EVENTS.json", "write every input event, with its frame number, on exit", setRecord},
+        {"--replay", "EVENTS.json", "play recorded events back frame by frame instead of live input", setReplay},
+        {"--screenshot", "OUT.png", "save the last frame of the replay (or the first frame) without the HUD, and exit",
+         setScreenshot},
+        {"--benchmark", nullptr, "with --replay: print mean and 99th percentile frame time, and exit", setBenchmark},
+        {"--keyframes", "KEYS.json", "load a keyframe track at start (Space plays it); Ctrl+S writes it back",
+         setViewKeyframes},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
+      {"render",
+       "quatview render [MODEL] -o OUT.png [options]",
+       "Render MODEL (default: the bundled model) offscreen (OSMesa or EGL) to a PNG. No display needed.",
+       {{"-o", "OUT.png", "output PNG (required; - for standard output); same input and flags give the same bytes",
+         setOutput, "--output"},
+        {"--size", "WxH", "image size in pixels (default 512x512)", setSize},
+        {"--orientation", "W,X,Y,Z", "model orientation as a quaternion, scalar first (normalised with a warning)",
+         setOrientation},
+        {"--axis-angle", "X,Y,Z,DEG", "model orientation as a turn of DEG degrees about the axis X,Y,Z", setAxisAngle},
+        {"--projection", "perspective|ortho",
+         "camera projection (default perspective, 45 degree vertical field of view)", setProjection},
+        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)", setFov},
+        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)", setZoom},
+        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
+         "the model's up axis, turned to the screen's up before any rotation flag "
+         "(default +Y, as glTF; +Z for Z-up models)",
+         setUp},
+        LOOK_OPTIONS,
+        {"--animation", "N|NAME", "pose the model by the file's animation N (or the one named NAME)", setAnimation},
+        {"--time", "T", "with --animation: the time in seconds (default the animation's start)", setTime},
+        {"--fps", "F", "with --animation: a sequence of frames 1/F s apart over the animation", setFps},
+        {"--bits", "8|16",
+         "PNG sample depth for --shading coordinates or normals (default 8; 16 for single renders); -o X.pfm "
+         "writes floats",
+         setBits},
+        {"--depth", "D.pfm", "also write the linear depth in scene units (PFM, +inf where empty)", setRenderDepth},
+        {"--keyframes", "KEYS.json", "render a sequence sampled from this keyframe track (with --frames)",
+         setRenderKeyframes},
+        {"--frames", "N", "frames evenly spaced over the keyframe track and/or the animation, both ends included",
+         setRenderFrames},
+        {"--turntable", "N", "render N frames of a full turn (no repeated last frame), after the orientation flags",
+         setTurntable},
+        {"--axis", "X,Y,Z", "the turntable's axis in view space (default 0,1,0)", setAxis},
+        {"--max-frame-bytes", "N", "memory budget of one frame in bytes (default 1073741824; docs/CLI.md)",
+         setMaxFrameBytes},
+        {"--batch", "JOBS.jsonl|-",
+         "render every job of a JSON Lines file (- for standard input) in one process; the other flags are "
+         "every job's defaults (docs/CLI.md)",
+         setBatch},
+        {"--backend", "osmesa|egl|auto",
+         "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)", setBackend},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
+      {"compare",
+       "quatview compare ACTUAL.png REFERENCE.png [options]",
+       "Compare two PNGs; exit 0 when they match, 1 when they differ, 2 when unreadable or of different sizes.",
+       {{"--diff", "DIFF.png", "write an image that shows the differing pixels in magenta", setDiff},
+        {"--tolerance", "LEVELS", "per-channel difference (0-255) a pixel may have and still match (default 8)",
+         setTolerance},
+        {"--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)", setMaxFraction},
+        {"--max-image-bytes", "N", "largest decoded size of each image in bytes (default 268435456)", setMaxImageBytes},
+        {"--json", nullptr, "print one JSON object instead of text (docs/CLI.md)", setJson},
+        OUTPUT_OPTIONS}},
+      {"verify",
+       "quatview verify [MODEL] --orientation W,X,Y,Z | --axis-angle X,Y,Z,DEG [options]",
+       "Render MODEL's coordinates and depth, recover its orientation from the pixels (Horn's method) and "
+       "compare it with the requested one; exit 1 above --max-error-deg.",
+       {{"--orientation", "W,X,Y,Z", "the requested orientation (rotation flags compose as for render)",
+         setOrientation},
+        {"--axis-angle", "X,Y,Z,DEG", "the requested orientation as a turn about an axis", setAxisAngle},
+        {"--projection", "perspective|ortho", "camera projection (default perspective)", setProjection},
+        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)", setFov},
+        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)", setZoom},
+        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
+         "the model's up axis, turned to the screen's up before any rotation flag "
+         "(default +Y, as glTF; +Z for Z-up models)",
+         setUp},
+        {"--size", "WxH", "size of the measuring render (default 512x512)", setSize},
+        {"--camera", "N|NAME", "measure through the file's camera (turns about the sphere centre in its axes)",
+         setVerifyCamera},
+        {"--max-error-deg", "DEG", "largest angle allowed between recovered and requested (default 0.05)", setMaxError},
+        {"--image", "C.png|C.pfm", "measure this coordinates image (e.g. a window screenshot) instead of rendering",
+         setImage},
+        {"--depth", "D.pfm", "the linear depth that goes with --image", setVerifyDepth},
+        {"--max-image-bytes", "N", "largest decoded size of --image and --depth in bytes (default 268435456)",
+         setMaxImageBytes},
+        {"--max-frame-bytes", "N", "memory budget of the measuring frame in bytes (default 1073741824)",
+         setMaxFrameBytes},
+        {"--backend", "osmesa|egl|auto",
+         "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)", setBackend},
+        {"--json", nullptr, "print one JSON object instead of text (docs/CLI.md)", setJson},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
+      {"info",
+       "quatview info [MODEL] [--json] [options]",
+       "Print what MODEL holds: scenes, nodes, meshes, primitives, vertices, triangles, materials, textures, "
+       "animations and bounds.",
+       {{"--json", nullptr, "print JSON instead of text", setJson}, LOAD_OPTIONS, OUTPUT_OPTIONS}},
+      {"animate",
+       "quatview animate MODEL (--times T1,T2,... | --frames K) [--animation N|NAME] [--json] [options]",
+       "Print, at each time, every node the file's animation moves: local translation, rotation (W,X,Y,Z), "
+       "scale, morph weights and world matrix (docs/CLI.md).",
+       {{"--animation", "N|NAME", "the animation (default: the first)", setAnimateAnimation},
+        {"--times", "T1,T2,...", "sample at these times in seconds", setTimes},
+        {"--frames", "K", "sample at K times evenly spaced over the animation, both ends included", setAnimateFrames},
+        {"--json", nullptr, "print JSON instead of text", setJson},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
+      {"thumbnail",
+       "quatview thumbnail MODEL OUT.png SIZE [options]",
+       "Write a SIZE x SIZE PNG of MODEL with a transparent background, for file managers (the freedesktop "
+       "thumbnailer convention); exit 3 without an output when it takes longer than the time limit.",
+       {{"--time-limit", "SECONDS", "give up after this long (default 20)", setTimeLimit},
+        LOAD_OPTIONS,
+        OUTPUT_OPTIONS}},
+      {"validate",
+       "quatview validate MODEL [--json] [options]",
+       "Check MODEL against glTF 2.0 and quatview's limits; print every error and warning with its place; "
+       "exit 1 when it has errors (or warnings, with --strict).",
+       {{"--json", nullptr, "print the report as JSON", setJson}, LOAD_OPTIONS, OUTPUT_OPTIONS}},
+  };
+  return specs;
+}
+#undef LOAD_OPTIONS
+#undef LOOK_OPTIONS
+#undef OUTPUT_OPTIONS
+
+const char* const kRotationFlagsText =
+    "Rotation flags may be repeated: each one turns the model further, after the previous ones,\n"
+    "about the camera's axes (x right, y up, z towards the viewer).\n";
+const char* const kExitCodesText =
+    "Exit codes: 0 success; 1 compare found a difference; 2 bad usage or bad input;\n"
+    "3 the system failed (no OpenGL context, cannot write a file).\n";
+
+namespace {
+
+// Every flag given, in order, through the handler its row binds (split() made each flag the row's name).
+void applyOptions(const CommandSpec& spec, const std::vector<std::pair<std::string, std::string>>& options,
+                  OptionTarget& target) {
+  for (const auto& [flag, value] : options) {
+    const auto row = std::find_if(spec.options.begin(), spec.options.end(),
+                                  [&given = flag](const OptionSpec& o) { return given == o.name; });
+    if (row == spec.options.end()) unknownOption(flag, spec);
+    row->apply(target, flag, value);
+  }
+}
+
+// render's flags into command.render (also the defaults of a batch, checked before the first job); true when
+// a rotation flag was among them.
+bool parseRenderFlags(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  RenderOptions& o = command.render;
+  o.model = modelArgument(raw, "render");
+  OptionTarget t{command, &o.view, &o.width, &o.height, &o.load, &o.motion, &o.light, &o.backend, &o.maxFrameBytes};
+  applyOptions(spec, raw.options, t);
+  return t.rotated;
 }
 
 // --bits 16 where the values are floats and the PNG is the float pass: coordinates and normals, single renders.
@@ -604,9 +731,9 @@ void requireBits(const RenderOptions& o) {
                                                        : " is drawn as 8-bit sRGB colour"));
 }
 
-RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings) {
-  bool rotated = false;
-  RenderOptions o = parseRenderFlags(raw, warnings, rotated);
+void parseRender(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  const bool rotated = parseRenderFlags(spec, raw, command);
+  const RenderOptions& o = command.render;
   if (o.output.empty()) throw InputError("", "-o", "render needs an output file: -o OUT.png");
   if (!o.keyframes.empty() && o.turntable) throw InputError("", "--turntable", "cannot be combined with --keyframes");
   if (!o.keyframes.empty() && rotated)
@@ -640,57 +767,37 @@ RenderOptions parseRender(const RawArgs& raw, std::vector<std::string>& warnings
   if (o.depth == kStandardStream)
     throw InputError("", "--depth", "standard output takes -o's PNG only; give --depth a file, D.pfm");
   requireBits(o);
-  return o;
 }
 
 // `render --batch JOBS`: the other flags are checked now, one by one, and kept as every job's defaults.
-RenderOptions parseBatchCommand(const RawArgs& raw, BatchDefaults& defaults, std::vector<std::string>& warnings) {
-  RenderOptions o;
+void parseBatchCommand(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  BatchDefaults& defaults = command.batchDefaults;
+  RawArgs process;  // the flags that are the process's, not the jobs'
   for (const auto& [flag, value] : raw.options) {
-    if (flag == "--batch") {
-      if (!o.batch.empty()) throw InputError("", flag, "is given more than once");
-      if (value.empty()) throw InputError("", flag, "needs a file of jobs, or - for standard input");
-      o.batch = value;
-    } else if (flag == "-o") {
-      throw InputError("", flag, "is each job's own \"output\" in a batch");
-    } else if (flag == "--quiet" || flag == "--verbose") {
-      continue;  // the process's, read by parseCommandLine
-    } else {
+    if (flag == "-o") throw InputError("", flag, "is each job's own \"output\" in a batch");
+    if (flag == "--batch" || flag == "--quiet" || flag == "--verbose")
+      process.options.emplace_back(flag, value);
+    else
       defaults.options.emplace_back(flag, value);
-    }
   }
-  bool rotated = false;
-  RawArgs checked = raw;
-  checked.options = defaults.options;
-  defaults.model = parseRenderFlags(checked, warnings, rotated).model;
+  Command checked;  // the defaults, checked as a render's flags
+  RawArgs jobFlags = raw;
+  jobFlags.options = defaults.options;
+  parseRenderFlags(spec, jobFlags, checked);
+  defaults.model = checked.render.model;
   if (defaults.model == kStandardStream)
     throw InputError("", "MODEL", "a batch reads its models from files; - (standard input) can be read only once");
-  return o;
+  for (const std::string& w : checked.warnings) command.warnings.push_back(w);
+  OptionTarget t{command};
+  applyOptions(spec, process.options, t);
 }
 
-VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings) {
-  VerifyOptions o;
+void parseVerify(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  VerifyOptions& o = command.verify;
   o.model = modelArgument(raw, "verify");
-  for (const auto& [flag, value] : raw.options) {
-    if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
-    if (parseLoadFlag(flag, value, o.load)) continue;
-    if (flag == "--max-error-deg")
-      o.maxErrorDegrees = parseNumberIn(flag, value, 0, 180);
-    else if (flag == "--max-image-bytes")
-      o.maxImageBytes = parseByteBudget(flag, value);
-    else if (flag == "--max-frame-bytes")
-      o.maxFrameBytes = parseByteBudget(flag, value);
-    else if (flag == "--backend")
-      o.backend = parseBackend(flag, value);
-    else if (flag == "--camera")
-      o.camera = value;
-    else if (flag == "--image")
-      o.image = value;
-    else if (flag == "--depth")
-      o.depth = value;
-    else if (flag == "--json")
-      o.json = true;
-  }
+  OptionTarget t{command, &o.view,    &o.width,         &o.height,        &o.load, nullptr,
+                 nullptr, &o.backend, &o.maxFrameBytes, &o.maxImageBytes, &o.json};
+  applyOptions(spec, raw.options, t);
   if (!raw.has("--orientation") && !raw.has("--axis-angle"))
     throw InputError("", "verify", "needs the requested orientation: --orientation W,X,Y,Z or --axis-angle X,Y,Z,DEG");
   if (o.image.empty() != o.depth.empty()) throw InputError("", "--image", "--image and --depth go together");
@@ -699,126 +806,79 @@ VerifyOptions parseVerify(const RawArgs& raw, std::vector<std::string>& warnings
         static_cast<std::uint64_t>(o.width) * static_cast<std::uint64_t>(o.height) * sizeof(PointPair);
     requireFrameBudget(o.width, o.height, frameBytes(o.width, o.height, false, true) + pairs, o.maxFrameBytes);
   }
-  return o;
 }
 
-ViewOptions parseView(const RawArgs& raw, std::vector<std::string>& warnings) {
-  ViewOptions o;
+void parseView(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  ViewOptions& o = command.viewer;
   o.model = modelArgument(raw, "view");
   if (o.model == kStandardStream)
     throw InputError("", "MODEL",
                      "- (standard input): the window reads its model from a file; pipe a model to render, info, "
                      "validate, verify or animate");
-  for (const auto& [flag, value] : raw.options) {
-    if (parseSceneFlag(flag, value, o.view, o.width, o.height, warnings)) continue;
-    if (parseLoadFlag(flag, value, o.load)) continue;
-    if (parseMotionFlag(flag, value, o.motion, &o.light)) continue;
-    if (flag == "--no-hud")
-      o.hud = false;
-    else if (flag == "--record")
-      o.record = value;
-    else if (flag == "--replay")
-      o.replay = value;
-    else if (flag == "--screenshot")
-      o.screenshot = value;
-    else if (flag == "--benchmark")
-      o.benchmark = true;
-    else if (flag == "--keyframes")
-      o.keyframes = value;
-  }
+  OptionTarget t{command, &o.view, &o.width, &o.height, &o.load, &o.motion, &o.light};
+  applyOptions(spec, raw.options, t);
   if (o.benchmark && o.replay.empty()) throw InputError("", "--benchmark", "needs --replay EVENTS.json to time");
   if (o.view.backgroundKind == BackgroundKind::None) {
-    warnings.emplace_back("--background none: a window has no transparency; it shows the background colour");
+    command.warnings.emplace_back("--background none: a window has no transparency; it shows the background colour");
     o.view.backgroundKind = BackgroundKind::Color;
   }
-  return o;
 }
 
-CompareCommandOptions parseCompare(const RawArgs& raw) {
-  CompareCommandOptions o;
+void parseCompare(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  CompareCommandOptions& o = command.compare;
   if (raw.positional.size() != 2)
     throw InputError("", "compare", "needs two images: quatview compare ACTUAL.png REFERENCE.png");
   o.actual = raw.positional[0];
   o.reference = raw.positional[1];
-  for (const auto& [flag, value] : raw.options) {
-    if (flag == "--diff")
-      o.diff = value;
-    else if (flag == "--tolerance")
-      o.compare.channelTolerance = static_cast<int>(parseWhole(flag, value, 0, 255));
-    else if (flag == "--max-fraction")
-      o.compare.maxDifferingFraction = parseNumberIn(flag, value, 0, 1);
-    else if (flag == "--max-image-bytes")
-      o.maxImageBytes = parseByteBudget(flag, value);
-    else if (flag == "--json")
-      o.json = true;
-  }
-  return o;
+  OptionTarget t{command};
+  t.maxImageBytes = &o.maxImageBytes;
+  t.json = &o.json;
+  applyOptions(spec, raw.options, t);
 }
 
-InfoOptions parseInfo(const RawArgs& raw) {
-  InfoOptions o;
+void parseInfo(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  InfoOptions& o = command.info;
   o.model = modelArgument(raw, "info");
-  for (const auto& [flag, value] : raw.options) {
-    if (parseLoadFlag(flag, value, o.load)) continue;
-    if (flag == "--json") o.json = true;
-  }
-  return o;
+  OptionTarget t{command};
+  t.load = &o.load;
+  t.json = &o.json;
+  applyOptions(spec, raw.options, t);
 }
 
-AnimateOptions parseAnimate(const RawArgs& raw) {
-  AnimateOptions o;
+void parseAnimate(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  AnimateOptions& o = command.animate;
   o.model = modelArgument(raw, "animate");
   if (o.model.empty()) throw InputError("", "animate", "needs a model: quatview animate MODEL --frames K");
-  for (const auto& [flag, value] : raw.options) {
-    if (parseLoadFlag(flag, value, o.load)) continue;
-    if (flag == "--json") {
-      o.json = true;
-    } else if (flag == "--animation") {
-      if (value.empty()) throw InputError("", flag, "needs an animation index or name");
-      o.animation = value;
-    } else if (flag == "--frames") {
-      o.frames = parseCount(flag, value);
-    } else if (flag == "--times") {
-      std::size_t start = 0;
-      while (start <= value.size()) {
-        const std::size_t comma = std::min(value.find(',', start), value.size());
-        o.times.push_back(parseNumberIn(flag, value.substr(start, comma - start), -1e9, 1e9));
-        if (o.times.size() > 1000000) throw InputError("", flag, "has more than 1000000 times");
-        start = comma + 1;
-      }
-    }
-  }
+  OptionTarget t{command};
+  t.load = &o.load;
+  t.json = &o.json;
+  applyOptions(spec, raw.options, t);
   if (o.times.empty() == (o.frames == 0))
     throw InputError("", "animate", "needs one of --times T1,T2,... or --frames K");
-  return o;
 }
 
-ValidateOptions parseValidate(const RawArgs& raw) {
-  ValidateOptions o;
+void parseValidate(const CommandSpec& spec, const RawArgs& raw, Command& command) {
+  ValidateOptions& o = command.validate;
   o.model = modelArgument(raw, "validate");
   if (o.model.empty()) throw InputError("", "validate", "needs a model: quatview validate MODEL");
-  for (const auto& [flag, value] : raw.options) {
-    if (parseLoadFlag(flag, value, o.load)) continue;
-    if (flag == "--json") o.json = true;
-  }
-  return o;
+  OptionTarget t{command};
+  t.load = &o.load;
+  t.json = &o.json;
+  applyOptions(spec, raw.options, t);
 }
 
-ThumbnailOptions parseThumbnail(const RawArgs& raw) {
+void parseThumbnail(const CommandSpec& spec, const RawArgs& raw, Command& command) {
   if (raw.positional.size() != 3)
     throw InputError("", "thumbnail", "needs MODEL OUT.png SIZE: quatview thumbnail MODEL OUT.png SIZE");
-  ThumbnailOptions o;
-  RenderOptions& r = o.render;
+  RenderOptions& r = command.thumbnail.render;
   r.model = raw.positional[0];
   r.output = raw.positional[1];
   // Thumbnails are 128 to 1024 pixels (freedesktop); 4096 bounds the frame memory well under its budget.
   r.width = r.height = static_cast<int>(parseWhole("SIZE", raw.positional[2], 1, 4096, "a size in pixels:"));
   r.view.backgroundKind = BackgroundKind::None;
-  for (const auto& [flag, value] : raw.options) {
-    if (parseLoadFlag(flag, value, r.load)) continue;
-    if (flag == "--time-limit") o.timeLimitSeconds = parseNumberIn(flag, value, 0.001, 3600);
-  }
-  return o;
+  OptionTarget t{command};
+  t.load = &r.load;
+  applyOptions(spec, raw.options, t);
 }
 
 // ---- The files of a command, checked together after parsing and before any work ----
@@ -1037,37 +1097,26 @@ Command parseCommandLine(const std::vector<std::string>& args) {
     return command;
   }
   const RawArgs raw = split(*spec, args, 1);
-  if (raw.has("--quiet") && raw.has("--verbose")) throw InputError("", "--verbose", "contradicts --quiet");
-  command.verbosity = raw.has("--quiet") ? Verbosity::Quiet : raw.has("--verbose") ? Verbosity::Verbose : Verbosity::Normal;
   const std::string name = spec->name;
-  if (name == "view") {
-    command.kind = CommandKind::View;
-    command.viewer = parseView(raw, command.warnings);
-  } else if (name == "verify") {
-    command.kind = CommandKind::Verify;
-    command.verify = parseVerify(raw, command.warnings);
-  } else if (name == "render" && raw.has("--batch")) {
-    command.kind = CommandKind::Render;
-    command.render = parseBatchCommand(raw, command.batchDefaults, command.warnings);
-    return command;  // each job's files are checked when the job is parsed
-  } else if (name == "render") {
-    command.kind = CommandKind::Render;
-    command.render = parseRender(raw, command.warnings);
-  } else if (name == "compare") {
-    command.kind = CommandKind::Compare;
-    command.compare = parseCompare(raw);
-  } else if (name == "thumbnail") {
-    command.kind = CommandKind::Thumbnail;
-    command.thumbnail = parseThumbnail(raw);
-  } else if (name == "validate") {
-    command.kind = CommandKind::Validate;
-    command.validate = parseValidate(raw);
-  } else if (name == "animate") {
-    command.kind = CommandKind::Animate;
-    command.animate = parseAnimate(raw);
-  } else {
-    command.kind = CommandKind::Info;
-    command.info = parseInfo(raw);
+  using Parse = void (*)(const CommandSpec&, const RawArgs&, Command&);
+  const std::pair<const char*, std::pair<CommandKind, Parse>> parsers[] = {
+      {"view", {CommandKind::View, parseView}},
+      {"render", {CommandKind::Render, parseRender}},
+      {"compare", {CommandKind::Compare, parseCompare}},
+      {"verify", {CommandKind::Verify, parseVerify}},
+      {"info", {CommandKind::Info, parseInfo}},
+      {"animate", {CommandKind::Animate, parseAnimate}},
+      {"thumbnail", {CommandKind::Thumbnail, parseThumbnail}},
+      {"validate", {CommandKind::Validate, parseValidate}},
+  };
+  for (const auto& [command_name, parser] : parsers) {
+    if (name != command_name) continue;
+    command.kind = parser.first;
+    if (command.kind == CommandKind::Render && raw.has("--batch")) {
+      parseBatchCommand(*spec, raw, command);
+      return command;  // each job's files are checked when the job is parsed
+    }
+    parser.second(*spec, raw, command);
   }
   checkFiles(command);
   return command;

@@ -22,7 +22,8 @@ namespace quatview {
 
 // A measuring frame: one sample per pixel, no blending, float values.
 struct MeasuredFrame {
-  FloatImage coordinates;  // RGBA: rest-pose scene position normalised to the bounds (or the normal); alpha 1 covered, 0 not
+  FloatImage
+      coordinates;   // RGBA: rest-pose scene position normalised to the bounds (or the normal); alpha 1 covered, 0 not
   FloatImage depth;  // 1 channel: linear depth (distance along the view direction), scene units; +inf where not covered
 };
 

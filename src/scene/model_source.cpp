@@ -324,8 +324,9 @@ ResolvedUri resolveUri(const std::string& modelPath, const std::string& uri,
   }
   if (isAbsoluteOrScheme(decoded, result.reason)) return result;
   if (modelPath == kStandardStream) {
-    result.reason = "names a file, and a model read from standard input has no folder to find it in (embed it as a "
-                    "data: URI, or give the model's file name)";
+    result.reason =
+        "names a file, and a model read from standard input has no folder to find it in (embed it as a "
+        "data: URI, or give the model's file name)";
     return result;
   }
   std::vector<std::string> allowed = {realPath(folderOf(modelPath))};

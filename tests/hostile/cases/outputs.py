@@ -112,9 +112,10 @@ CASES = [
          stderr=r"^quatview: error: --depth: quatview writes PFM here: \"d\.png\" has the extension \.png \(give it "
                 r"\.pfm\)\n$"),
     Case("sequence_wrong_extension", ["render", "--turntable", "2", "-o", "f_%03d.tga"], exit=2,
-         stderr=r"^quatview: error: -o: \"f_%03d\.tga\" ends in \.tga; [^\n]*\(sequences write PNG frames\)\n$"),
+         stderr=r"^quatview: error: -o: quatview writes PNG here: \"f_%03d\.tga\" has the extension \.tga "
+                r"\(give it \.png; sequences write PNG frames\)\n$"),
     Case("diff_wrong_extension", ["compare", "a.png", "b.png", "--diff", "d"], exit=2,
-         files={"a.png": SMALL, "b.png": SMALL}, stderr=r"^quatview: error: --diff: \"d\" has no extension"),
+         files={"a.png": SMALL, "b.png": SMALL}, stderr=r"^quatview: error: --diff: quatview writes PNG here: \"d\" has no extension"),
 
     # Image inputs that are not regular files: refused without opening (a FIFO would block).
     Case("compare_input_fifo", ["compare", "a.png", "b.png"], exit=2, files={"b.png": SMALL}, setup=fifo("a.png"),

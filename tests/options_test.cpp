@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <map>
 
+#include "app/option_table.h"
 #include "app/options.h"
 #include "core/error.h"
 #include "core/rotation.h"
@@ -275,6 +277,30 @@ TEST(Options, AFifoBeforeTheCommandWordNeverBlocks) {
   EXPECT_EQ(c.kind, CommandKind::View);
   EXPECT_EQ(c.viewer.model, d + "/rendr");
   EXPECT_EQ(errorOf({"rendr"}), "rendr: no such command (did you mean render?)");
+}
+
+// Every row's handler writes to a part its command binds (a handler bound to a part the command lacks is
+// a std::logic_error, which escapes this loop and fails the test); a bad value is the user's InputError.
+TEST(OptionTable, EveryRowAppliesToItsCommand) {
+  const std::map<std::string, std::vector<std::string>> positionals = {{"compare", {"a.png", "b.png"}},
+                                                                       {"thumbnail", {"m.glb", "t.png", "64"}},
+                                                                       {"animate", {"m.glb"}},
+                                                                       {"validate", {"m.glb"}}};
+  int applied = 0;
+  for (const CommandSpec& spec : commandSpecs())
+    for (const OptionSpec& option : spec.options) {
+      std::vector<std::string> args{spec.name};
+      if (const auto p = positionals.find(spec.name); p != positionals.end())
+        args.insert(args.end(), p->second.begin(), p->second.end());
+      args.emplace_back(option.name);
+      if (option.value) args.emplace_back("1");
+      try {
+        parseCommandLine(args);
+      } catch (const InputError&) {
+      }
+      ++applied;
+    }
+  EXPECT_GT(applied, 100);
 }
 
 TEST(Help, ListsEveryOption) {

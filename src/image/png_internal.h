@@ -180,7 +180,7 @@ inline std::string encodePngBytes(PngWriteJob job) {
   const bool encoded = encodePng(&job);
   const bool closed = std::fclose(memory) == 0;  // sets data and size
   std::string bytes = encoded && closed ? std::string(data, size) : std::string();
-  std::free(data);  // NOLINT(cppcoreguidelines-no-malloc): open_memstream's buffer is malloc'd
+  std::free(data);  // open_memstream's buffer is malloc'd
   if (!encoded) throw ImageError(std::string("encode failed: ") + job.message);
   if (!closed) throw ImageError("encode failed: out of memory");
   return bytes;

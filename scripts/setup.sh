@@ -11,6 +11,8 @@ QUATVIEW_PACKAGES=(cmake g++ make pkg-config python3 python3-glad libglfw3-dev l
   clang-format clang-tidy  # scripts/check-style, scripts/check-tidy
   xvfb xauth xdotool python3-xlib twm xfonts-base  # the window tests (twm needs X core fonts)
   strace  # the hostile-input tests prove that nothing outside a model's folder is opened
+  libdraco-dev libmeshoptimizer-dev libwebp-dev  # KHR_draco_mesh_compression, EXT_meshopt_compression, EXT_texture_webp
+  gltfpack  # tests/compressed: meshopt-compressed and quantised models made live
   python3-numpy  # tests/animation and tests/pbr: the independent numpy references (Appendix C, Appendix B)
   man-db desktop-file-utils shared-mime-info zsh fish  # tests/packaging: man -l, the desktop entry, completions
   dpkg-dev)  # cpack -G DEB finds the package's dependencies with dpkg-shlibdeps

@@ -107,6 +107,7 @@ add_subdirectory(window)
 add_subdirectory(hostile)
 add_subdirectory(animation)  # sampling, poses, animate, skins and morphs (tests/animation/README.md)
 add_subdirectory(pbr)  # the PBR proofs (tests/pbr/CMakeLists.txt)
+add_subdirectory(compressed)  # Draco, meshopt, WebP, Basis fallbacks from gltfpack and glTF-Transform
 add_subdirectory(docs)  # docs/QUATERNIONS.md's worked examples, checked (tests/docs/CMakeLists.txt)
 add_subdirectory(batch)  # render --batch (tests/batch/batch_test.py)
 add_subdirectory(backends)  # OSMesa and EGL draw the same pixels (tests/backends/CMakeLists.txt)

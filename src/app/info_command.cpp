@@ -71,7 +71,7 @@ Json describe(const std::string& path, const Scene& s) {
   j["textures"] = s.textures.size();
   Json extensions = Json::array();
   for (const ExtensionUse& e : s.extensions)
-    extensions.push_back({{"name", e.name}, {"required", e.required}, {"drawn", e.drawn}});
+    extensions.push_back({{"name", e.name}, {"required", e.required}, {"drawn", e.drawn}, {"decoded", e.decoded}});
   j["extensions"] = extensions;
   Json animations = Json::array();
   for (std::size_t i = 0; i < s.animations.size(); ++i) {

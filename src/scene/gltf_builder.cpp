@@ -396,6 +396,7 @@ void SceneBuilder::listExtensions(Scene& scene) {
     use.required = std::find(model_.extensionsRequired.begin(), model_.extensionsRequired.end(), name) !=
                    model_.extensionsRequired.end();
     use.drawn = isDrawnExtension(name);
+    use.decoded = isDecodedExtension(name);
     if (!use.drawn)
       warn("extensionsUsed", "the file uses " + name + ", which quatview does not draw; drawn without it");
     scene.extensions.push_back(std::move(use));

@@ -290,6 +290,15 @@ void checkAsset(Checker& c, bool& supported) {
   }
 }
 
+// Image formats an extension the file uses allows: WebP (EXT_texture_webp, decoded) and KTX2
+// (KHR_texture_basisu, never decoded: its textures are drawn from their fallback).
+bool enabledByExtension(const json& root, const std::string& mime) {
+  const char* extension = mime == "image/webp" ? "EXT_texture_webp" : mime == "image/ktx2" ? "KHR_texture_basisu" : "";
+  const auto used = root.find("extensionsUsed");
+  if (*extension == 0 || used == root.end() || !used->is_array()) return false;
+  return std::find(used->begin(), used->end(), json(extension)) != used->end();
+}
+
 // glTF 1.0 keeps its top-level collections in objects keyed by id, not arrays.
 bool looksLikeGltf1(const json& root) {
   for (const char* name : {"meshes", "nodes", "accessors", "bufferViews", "buffers", "materials", "scenes"}) {
@@ -322,6 +331,10 @@ void checkExtensions(Checker& c) {
       if (!used.count(name))
         c.refuse("UNUSED_EXTENSION_REQUIRED", p,
                  "extension " + shown((*list)[i]) + " is required but not in extensionsUsed");
+      else if (name == "KHR_texture_basisu")
+        c.refuse("QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION", p,
+                 "the file requires KHR_texture_basisu (KTX2 textures), which quatview cannot decode: no Debian "
+                 "package provides a Basis Universal transcoder");
       else if (!isDrawnExtension(name))
         c.refuse("QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION", p,
                  "the file requires " + shown((*list)[i]) + ", which quatview does not draw");
@@ -538,9 +551,12 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
                    "indices must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
         if (const json* a = c.element("accessors", *indices)) {
           const auto bv = a->find("bufferView");
-          if (bv == a->end())
+          const bool draco = prim.contains("extensions") && prim["extensions"].is_object() &&
+                             prim["extensions"].contains("KHR_draco_mesh_compression");
+          if (bv == a->end() && !draco)  // Draco's indices get a bufferView when decoded (draco_decode.cpp)
             c.refuse("QUATVIEW_INDICES_WITHOUT_BUFFER_VIEW", at(pp, "indices"),
-                     "index accessors must have a bufferView");
+                     "index accessors must have a bufferView (there is no KHR_draco_mesh_compression data here "
+                     "to decode them from)");
           else if (isInteger(*bv)) {
             const auto view = static_cast<std::size_t>(asInt64(*bv));
             indexViews.insert(view);
@@ -733,7 +749,7 @@ void checkTexturesImagesSamplers(Checker& c) {
     if (view && !mime) c.refuse("UNSATISFIED_DEPENDENCY", p, "an image in a bufferView needs a mimeType");
     if (mime) {
       const std::string m = mime->get<std::string>();
-      if (m != "image/png" && m != "image/jpeg")
+      if (m != "image/png" && m != "image/jpeg" && !enabledByExtension(c.root(), m))
         c.warn("VALUE_NOT_IN_LIST", at(p, "mimeType"), shown(*mime) + " is not image/png or image/jpeg");
     }
   });
@@ -838,8 +854,14 @@ bool isDrawnExtension(const std::string& name) {
   // drawn right, and anything else used is drawn without it.
   static const char* const kDrawn[] = {
       "KHR_materials_emissive_strength", "KHR_materials_ior",     "KHR_materials_specular", "KHR_materials_unlit",
-      "KHR_mesh_quantization",           "KHR_texture_transform", "KHR_lights_punctual"};
+      "KHR_mesh_quantization",           "KHR_texture_transform", "KHR_lights_punctual",
+      "KHR_draco_mesh_compression",      "EXT_meshopt_compression", "EXT_texture_webp"};
   return std::find(std::begin(kDrawn), std::end(kDrawn), name) != std::end(kDrawn);
+}
+
+bool isDecodedExtension(const std::string& name) {
+  static const char* const kDecoded[] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_texture_webp"};
+  return std::find(std::begin(kDecoded), std::end(kDecoded), name) != std::end(kDecoded);
 }
 
 void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<Issue>& issues) {
@@ -1015,9 +1037,25 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     visitComponents(data + offset, count, step, components, type, each);
     return true;
   };
-  c.forEach("accessors", [&](const json& a, const std::string& p, std::size_t) {
+  // Draco's accessors keep the bounds of the data before quantisation (KHR_draco_mesh_compression):
+  // what it decodes to may lie a quantisation step away, so their min/max are not compared.
+  std::set<std::size_t> dracoAccessors;
+  c.forEach("meshes", [&](const json& m, const std::string&, std::size_t) {
+    const auto prims = m.find("primitives");
+    if (prims == m.end() || !prims->is_array()) return;
+    for (const json& prim : *prims) {
+      const auto ext = prim.find("extensions");
+      if (!prim.is_object() || ext == prim.end() || !ext->is_object() || !ext->contains("KHR_draco_mesh_compression"))
+        continue;
+      const auto attributes = prim.find("attributes");
+      if (attributes != prim.end() && attributes->is_object())
+        for (const json& a : *attributes)
+          if (isInteger(a)) dracoAccessors.insert(static_cast<std::size_t>(asInt64(a)));
+    }
+  });
+  c.forEach("accessors", [&](const json& a, const std::string& p, std::size_t i) {
     const auto mn = a.find("min"), mx = a.find("max");
-    if (mn == a.end() && mx == a.end()) return;
+    if ((mn == a.end() && mx == a.end()) || dracoAccessors.count(i)) return;
     // Sized before the walk (eachComponent visits exactly the type's components), so it stays a tight loop.
     const auto t = a.find("type");
     const std::size_t components = t != a.end() && t->is_string() ? componentCount(t->get<std::string>()) : 0;
@@ -1089,7 +1127,7 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
       c.warn("IMAGE_UNRECOGNIZED_FORMAT", p, "the image format is not recognised; the image is not drawn");
     } else if (mime != im.end() && mime->is_string() && *mime != found) {
       c.refuse("IMAGE_MIME_TYPE_INVALID", p, "the data is " + found + " but mimeType says " + shown(*mime));
-    } else if (found != "image/png" && found != "image/jpeg") {
+    } else if (found != "image/png" && found != "image/jpeg" && !enabledByExtension(root, found)) {
       c.refuse("IMAGE_NON_ENABLED_MIME_TYPE", p, found + " images need an extension quatview does not support");
     }
   });

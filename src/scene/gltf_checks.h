@@ -24,5 +24,7 @@ void checkData(const nlohmann::json& root, const std::vector<std::optional<Bytes
 // Extensions quatview draws: a file that requires any other is refused; one that only uses another is
 // drawn without it, with a warning.
 bool isDrawnExtension(const std::string& name);
+// Of those, the ones whose compressed data or images quatview decodes (compressed_data.h).
+bool isDecodedExtension(const std::string& name);
 
 }  // namespace quatview

@@ -1,15 +1,7 @@
 #include "scene/gltf_loader.h"
 
-#include <png.h>
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
-
-// A private copy of stb_image (the same libstb-dev header tinygltf decodes with), used only to read
-// an image's header (stbi_info_from_memory) so its size is checked before tinygltf decodes it.
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_NO_STDIO
-#include <stb/stb_image.h>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -34,17 +26,18 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rotation.h"
+#include "scene/compressed_data.h"
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_builder.h"
 #include "scene/gltf_checks.h"
 #include "scene/model_source.h"
-#include "scene/png_decode.h"
+#include "scene/image_decode.h"
 
 namespace quatview {
 namespace {
 
-// Images are decoded by tinygltf (stb_image) while it parses; a few bytes of PNG or JPEG header can
-// ask for gigabytes. Checked from the header before decoding: each side, and the decoded bytes of all
+// Images are decoded (image_decode.h) while tinygltf parses; a few bytes of an image header can ask
+// for gigabytes. Checked from the header before decoding: each side, and the decoded bytes of all
 // images together against --limit image-bytes (RGBA, as tinygltf stores them; 16-bit and HDR images
 // count two and four bytes per channel).
 constexpr int kMaxImageSide = 8192;
@@ -163,36 +156,11 @@ bool readResource(std::vector<unsigned char>* out, std::string* err, const std::
   return true;
 }
 bool writeNothing(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
-// stb_image's PNG decoder grows its buffer to the length an IDAT chunk declares before it reads the
-// chunk, so 40 bytes of PNG can ask for 2 GiB. Returns why the chunks do not fit in the data, or "".
-std::string pngChunkProblem(const unsigned char* bytes, std::size_t size) {
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  if (size < 8 || std::memcmp(bytes, kSignature, 8) != 0) return "";
-  std::size_t offset = 8;
-  while (size - offset >= 8) {
-    const std::uint32_t length = static_cast<std::uint32_t>(bytes[offset]) << 24 |
-                                 static_cast<std::uint32_t>(bytes[offset + 1]) << 16 |
-                                 static_cast<std::uint32_t>(bytes[offset + 2]) << 8 | bytes[offset + 3];
-    std::string type;
-    for (std::size_t i = 4; i < 8; ++i) {
-      const char c = static_cast<char>(bytes[offset + i]);
-      type += std::isalpha(static_cast<unsigned char>(c)) ? c : '?';
-    }
-    const std::size_t left = size - offset - 8;
-    if (length > left)
-      return "PNG chunk " + type + " at byte " + std::to_string(offset) + " declares " + std::to_string(length) +
-             " bytes but only " + std::to_string(left) + " follow";
-    if (type == "IEND") break;
-    offset += 8 + std::size_t{length} + std::min<std::size_t>(4, left - length);  // + CRC
-  }
-  return "";
-}
-
-// tinygltf's image loader (stb_image) behind checks: an image in a bufferView must lie inside its
-// buffer (tinygltf does not check), and the image's header must be readable and its size within
-// kMaxImageSide and --limit image-bytes before anything is decoded; a PNG's chunks must fit in it.
-bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
-                      int height, const unsigned char* bytes, int size, void* user) {
+// The image decoder behind checks: an image in a bufferView must lie inside its buffer (tinygltf does
+// not check), and the image's header must be readable and its size within kMaxImageSide and --limit
+// image-bytes before anything is decoded.
+bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                      const unsigned char* bytes, int size, void* user) {
   LoadContext& context = *static_cast<LoadContext*>(user);
   const std::string where = indexed("images", index);
   if (image->bufferView >= 0) {
@@ -206,29 +174,20 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
                               std::to_string(view.byteLength) + ") runs past the end of " +
                               indexed("buffers", view.buffer) + " (" + std::to_string(bufferSize) + " bytes)",
                           err);
-    if (view.byteLength > static_cast<std::size_t>(INT_MAX))
-      return context.fail(where, viewName + " is larger than 2 GiB", err);
   }
-  if (size <= 0 || bytes == nullptr) return context.fail(where, "has no image data", err);
-  if (const std::string problem = pngChunkProblem(bytes, static_cast<std::size_t>(size)); !problem.empty())
+  const std::size_t length = size > 0 ? static_cast<std::size_t>(size) : 0;
+  ImageHeader header;
+  if (const std::string problem = readImageHeader(bytes, length, header); !problem.empty())
     return context.fail(where, problem, err);
-  int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_memory(bytes, size, &w, &h, &channels)) {
-    const char* why = stbi_failure_reason();
-    return context.fail(where,
-                        std::string("is not an image quatview can decode (PNG, JPEG, BMP, GIF, ...): ") +
-                            (why ? why : "unknown format"),
-                        err);
-  }
+  if (header.format == "KTX2") return true;  // KHR_texture_basisu: its textures are drawn from their fallback
+  const int w = header.width, h = header.height;
   if (w > kMaxImageSide || h > kMaxImageSide)
     return context.fail(where,
                         std::to_string(w) + "x" + std::to_string(h) + " pixels is larger than the limit of " +
                             std::to_string(kMaxImageSide) + " pixels a side",
                         err);
-  const int bytesPerChannel = stbi_is_hdr_from_memory(bytes, size)      ? 4
-                              : stbi_is_16_bit_from_memory(bytes, size) ? 2
-                                                                        : 1;
-  const std::uint64_t decoded = std::uint64_t(w) * std::uint64_t(h) * 4u * std::uint64_t(bytesPerChannel);
+  const std::uint64_t decoded =
+      std::uint64_t(w) * std::uint64_t(h) * 4u * static_cast<std::uint64_t>(header.bytesPerChannel);
   const std::uint64_t limit = context.limits->imageBytes;
   if (decoded > limit || context.decodedImageBytes > limit - decoded)
     return context.fail(where,
@@ -238,21 +197,16 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
                             " (--limit image-bytes=N raises it)",
                         err);
   context.decodedImageBytes += decoded;
-  if (bytesPerChannel == 1 && size >= 8 && png_sig_cmp(bytes, 0, 8) == 0) {
-    int decodedWidth = 0, decodedHeight = 0;
-    const std::string problem =
-        decodePngRgba8(bytes, static_cast<std::size_t>(size), decodedWidth, decodedHeight, image->image);
-    if (!problem.empty()) return context.fail(where, "could not be decoded: " + problem, err);
-    image->width = decodedWidth;
-    image->height = decodedHeight;
-    image->component = 4;
-    image->bits = 8;
-    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    return true;
-  }
-  std::string decodeError;  // no user data: tinygltf's default options (RGBA)
-  if (tinygltf::LoadImageData(image, index, &decodeError, warn, width, height, bytes, size, nullptr)) return true;
-  return context.fail(where, "could not be decoded: " + oneLine(decodeError), err);
+  DecodedImage out;
+  if (const std::string problem = decodeImage(bytes, length, header, out); !problem.empty())
+    return context.fail(where, "could not be decoded (" + header.format + "): " + problem, err);
+  image->image = std::move(out.pixels);
+  image->width = out.width;
+  image->height = out.height;
+  image->component = 4;
+  image->bits = out.bits;
+  image->pixel_type = out.bits == 16 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  return true;
 }
 
 // --- The load: pre-pass, then tinygltf, then the conversion ----------------------------------------
@@ -325,6 +279,8 @@ class Loader {
   // Reads the bytes every buffer and image URI names (data: URIs decoded), or refuses the URI.
   void readResources();
   std::optional<Bytes> readUri(const std::string& uri, const std::string& pointer);
+  // Decodes the compressed data (compressed_data.h), so the rest reads a plain document.
+  void decodeCompressed();
 
   const std::string& path_;
   const LoadOptions& options_;
@@ -380,6 +336,14 @@ void Loader::readResources() {
   }
 }
 
+void Loader::decodeCompressed() {
+  const std::uint64_t limit = options_.limits.fileBytes;
+  DecodeBudget budget{limit - std::min(limit, resourceBytes_)};
+  decodeMeshoptViews(root_, buffers_, budget, issues_);
+  decodeDracoPrimitives(root_, buffers_, options_.limits, budget, issues_);
+  chooseTextureSources(root_, issues_);
+}
+
 std::optional<LoadedScene> Loader::run() {
   try {
     return runSteps();
@@ -420,6 +384,7 @@ std::optional<LoadedScene> Loader::runSteps() {
   checkDocument(root_, file_.binary, file_.bin.has_value(), issues_);
   if (refused() && !collectAll_) return std::nullopt;
   readResources();
+  decodeCompressed();
   checkData(root_, buffers_, images_, issues_);
   if (refused()) return std::nullopt;
 

@@ -246,6 +246,7 @@ struct ExtensionUse {
   std::string name;
   bool required = false;
   bool drawn = false;
+  bool decoded = false;  // compressed data or images quatview decodes (Draco, meshopt, WebP)
 };
 
 struct Scene {

@@ -1,0 +1,124 @@
+#include "scene/image_decode.h"
+
+#include <webp/decode.h>
+
+// A private copy of stb_image (the libstb-dev header), for the formats neither libpng nor libwebp reads.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_NO_STDIO
+#include <stb/stb_image.h>
+
+#include <algorithm>
+#include <cctype>
+#include <climits>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+
+#include "scene/png_decode.h"
+
+namespace quatview {
+namespace {
+
+bool isPng(const unsigned char* bytes, std::size_t size) {
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  return size >= 8 && std::memcmp(bytes, kSignature, 8) == 0;
+}
+
+bool isWebp(const unsigned char* bytes, std::size_t size) {
+  return size >= 12 && std::memcmp(bytes, "RIFF", 4) == 0 && std::memcmp(bytes + 8, "WEBP", 4) == 0;
+}
+
+// stb_image's PNG decoder grows its buffer to the length an IDAT chunk declares before it reads the
+// chunk, so 40 bytes of PNG can ask for 2 GiB. Returns why the chunks do not fit in the data, or "".
+std::string pngChunkProblem(const unsigned char* bytes, std::size_t size) {
+  std::size_t offset = 8;
+  while (size - offset >= 8) {
+    const std::uint32_t length = static_cast<std::uint32_t>(bytes[offset]) << 24 |
+                                 static_cast<std::uint32_t>(bytes[offset + 1]) << 16 |
+                                 static_cast<std::uint32_t>(bytes[offset + 2]) << 8 | bytes[offset + 3];
+    std::string type;
+    for (std::size_t i = 4; i < 8; ++i) {
+      const char c = static_cast<char>(bytes[offset + i]);
+      type += std::isalpha(static_cast<unsigned char>(c)) ? c : '?';
+    }
+    const std::size_t left = size - offset - 8;
+    if (length > left)
+      return "PNG chunk " + type + " at byte " + std::to_string(offset) + " declares " + std::to_string(length) +
+             " bytes but only " + std::to_string(left) + " follow";
+    if (type == "IEND") break;
+    offset += 8 + std::size_t{length} + std::min<std::size_t>(4, left - length);  // + CRC
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string readImageHeader(const unsigned char* bytes, std::size_t size, ImageHeader& header) {
+  if (bytes == nullptr || size == 0) return "has no image data";
+  if (size > static_cast<std::size_t>(INT_MAX)) return "is larger than 2 GiB";
+  const int length = static_cast<int>(size);
+  if (isWebp(bytes, size)) {
+    header.format = "WebP";
+    if (!WebPGetInfo(bytes, size, &header.width, &header.height)) return "is not a WebP image libwebp can read";
+    header.bytesPerChannel = 1;
+    return "";
+  }
+  if (size >= 12 && std::memcmp(bytes, "\xABKTX 20\xBB\r\n\x1A\n", 12) == 0) {
+    header.format = "KTX2";  // KHR_texture_basisu: no Debian transcoder; its textures use their fallback
+    return "";
+  }
+  if (isPng(bytes, size)) {
+    if (std::string problem = pngChunkProblem(bytes, size); !problem.empty()) return problem;
+    header.format = "PNG";
+  }
+  int channels = 0;
+  if (!stbi_info_from_memory(bytes, length, &header.width, &header.height, &channels)) {
+    const char* why = stbi_failure_reason();
+    return std::string("is not an image quatview can decode (PNG, JPEG, WebP, BMP, GIF, ...): ") +
+           (why ? why : "unknown format");
+  }
+  if (header.format.empty()) header.format = "other";
+  header.bytesPerChannel = stbi_is_hdr_from_memory(bytes, length)      ? 4
+                           : stbi_is_16_bit_from_memory(bytes, length) ? 2
+                                                                       : 1;
+  return "";
+}
+
+std::string decodeImage(const unsigned char* bytes, std::size_t size, const ImageHeader& header, DecodedImage& out) {
+  if (header.format == "WebP") {
+    // Decoded straight into the final buffer (its size is the header's, already within budget).
+    out.pixels.resize(std::size_t(header.width) * std::size_t(header.height) * 4);
+    const int stride = header.width * 4;
+    if (!WebPDecodeRGBAInto(bytes, size, out.pixels.data(), out.pixels.size(), stride)) {
+      out.pixels.clear();
+      return "corrupt WebP data";
+    }
+    out.width = header.width, out.height = header.height, out.bits = 8;
+    return "";
+  }
+  if (header.format == "KTX2") return "KTX2 (Basis Universal) images need a transcoder quatview does not have";
+  if (header.format == "PNG" && header.bytesPerChannel == 1) {
+    out.bits = 8;
+    return decodePngRgba8(bytes, size, out.width, out.height, out.pixels);
+  }
+  // The rest through stb_image, as tinygltf would: 16-bit PNGs keep 16 bits, everything else 8.
+  const int length = static_cast<int>(size);
+  int w = 0, h = 0, channels = 0;
+  const bool sixteen = header.bytesPerChannel == 2;
+  std::unique_ptr<void, void (*)(void*)> data(
+      sixteen ? static_cast<void*>(stbi_load_16_from_memory(bytes, length, &w, &h, &channels, 4))
+              : static_cast<void*>(stbi_load_from_memory(bytes, length, &w, &h, &channels, 4)),
+      &stbi_image_free);
+  if (!data || w < 1 || h < 1) {
+    const char* why = stbi_failure_reason();
+    return std::string("corrupt image: ") + (why ? why : "unknown reason");
+  }
+  if (w != header.width || h != header.height) return "its decoded size differs from its header";
+  out.width = w, out.height = h, out.bits = sixteen ? 16 : 8;
+  const auto* first = static_cast<const unsigned char*>(data.get());
+  out.pixels.assign(first, first + std::size_t(w) * std::size_t(h) * 4 * (sixteen ? 2 : 1));
+  return "";
+}
+
+}  // namespace quatview

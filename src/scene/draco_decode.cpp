@@ -102,8 +102,8 @@ bool toComponent(float value, bool normalized, T& out) {
 template <typename T>
 std::string writeValues(const draco::PointCloud& cloud, const draco::PointAttribute& attribute, const Layout& layout,
                         unsigned char* out) {
-  const bool integerToInteger = std::is_integral_v<T> && attribute.data_type() != draco::DT_FLOAT32 &&
-                                attribute.data_type() != draco::DT_FLOAT64;
+  const bool integerToInteger =
+      std::is_integral_v<T> && attribute.data_type() != draco::DT_FLOAT32 && attribute.data_type() != draco::DT_FLOAT64;
   T values[4] = {};
   float floats[4] = {};
   for (draco::PointIndex p(0); p < cloud.num_points(); ++p) {
@@ -115,7 +115,8 @@ std::string writeValues(const draco::PointCloud& cloud, const draco::PointAttrib
       ok = attribute.ConvertValue<T>(v, n, values);  // by value, range-checked by Draco
     } else {
       ok = attribute.ConvertValue<float>(v, n, floats);
-      for (std::size_t c = 0; ok && c < layout.components; ++c) ok = toComponent(floats[c], layout.normalized, values[c]);
+      for (std::size_t c = 0; ok && c < layout.components; ++c)
+        ok = toComponent(floats[c], layout.normalized, values[c]);
     }
     if (!ok) return "value " + std::to_string(p.value()) + " does not fit the accessor's componentType";
     std::memcpy(out + std::size_t{p.value()} * layout.stride, values, layout.components * sizeof(T));
@@ -204,8 +205,8 @@ std::string PrimitiveDecoder::plan(const json& primitive, const json& extension)
     const auto layout = layoutOf(root_, *indices, true, problem);
     if (!layout) return "the indices " + problem;
     if (layout->count > limits_.indices)
-      return "the indices have " + std::to_string(layout->count) + " elements, more than --limit indices=" +
-             std::to_string(limits_.indices);
+      return "the indices have " + std::to_string(layout->count) +
+             " elements, more than --limit indices=" + std::to_string(limits_.indices);
     bytes_ = (bytes_ + 3) / 4 * 4;
     indices_ = Target{indices->get<std::size_t>(), *layout, 0, bytes_};
     bytes_ += layout->count * layout->stride;
@@ -269,8 +270,8 @@ std::string PrimitiveDecoder::decode(const json& primitive, const json& extensio
 
   out_.assign(bytes_, 0);
   for (const Target& t : attributes_)
-    if (std::string problem = writeAttribute(*cloud, *cloud->GetAttributeByUniqueId(t.uniqueId), t.layout,
-                                             out_.data() + t.offset);
+    if (std::string problem =
+            writeAttribute(*cloud, *cloud->GetAttributeByUniqueId(t.uniqueId), t.layout, out_.data() + t.offset);
         !problem.empty())
       return "Draco attribute " + std::to_string(t.uniqueId) + ": " + problem;
   if (indices_ && mesh)

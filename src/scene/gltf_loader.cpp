@@ -30,8 +30,8 @@
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_builder.h"
 #include "scene/gltf_checks.h"
-#include "scene/model_source.h"
 #include "scene/image_decode.h"
+#include "scene/model_source.h"
 
 namespace quatview {
 namespace {

@@ -13,7 +13,8 @@ using json = nlohmann::json;
 constexpr const char* kName = "EXT_meshopt_compression";
 
 // The unsigned integer `object[key]`, or `fallback` when absent; nullopt when present but not one.
-std::optional<std::uint64_t> unsignedMember(const json& object, const char* key, std::optional<std::uint64_t> fallback) {
+std::optional<std::uint64_t> unsignedMember(const json& object, const char* key,
+                                            std::optional<std::uint64_t> fallback) {
   const auto it = object.find(key);
   if (it == object.end()) return fallback;
   if (!it->is_number_unsigned()) return std::nullopt;
@@ -39,7 +40,8 @@ std::string decodeView(const json& view, const json& extension, const json& buff
   if (!source || !sourceOffset || !sourceLength || !stride || !count)
     return "buffer, byteLength, byteStride and count must be unsigned integers";
   if (!target || !targetOffset || !targetLength) return "the bufferView's buffer, byteOffset or byteLength is invalid";
-  if (*source >= buffers.size() || !buffers[*source]) return "its source buffer " + std::to_string(*source) + " has no data";
+  if (*source >= buffers.size() || !buffers[*source])
+    return "its source buffer " + std::to_string(*source) + " has no data";
   if (*target >= bufferList.size() || *target >= buffers.size() || !bufferList[*target].is_object())
     return "the bufferView's buffer " + std::to_string(*target) + " does not exist";
   const std::string mode = stringMember(extension, "mode", "");
@@ -53,8 +55,8 @@ std::string decodeView(const json& view, const json& extension, const json& buff
     return "byteStride " + std::to_string(*stride) + " or count " + std::to_string(*count) + " is out of range";
   const std::uint64_t decoded = *count * *stride;
   if (decoded > *targetLength)
-    return std::to_string(*count) + " elements of " + std::to_string(*stride) + " bytes do not fit in the bufferView (" +
-           std::to_string(*targetLength) + " bytes)";
+    return std::to_string(*count) + " elements of " + std::to_string(*stride) +
+           " bytes do not fit in the bufferView (" + std::to_string(*targetLength) + " bytes)";
 
   // The target: a fallback buffer without data becomes zeros of its byteLength (budgeted).
   std::optional<Bytes>& out = buffers[*target];

@@ -28,7 +28,8 @@ void chooseTextureSources(nlohmann::json& root, std::vector<Issue>& issues) {
       issues.push_back({Severity::Warning, "QUATVIEW_BASISU_FALLBACK", pointer + "/extensions/KHR_texture_basisu",
                         texture.contains("source")
                             ? "a KTX2 (Basis Universal) texture, which quatview cannot decode: drawn from its "
-                              "fallback source images[" + texture["source"].dump() + "]"
+                              "fallback source images[" +
+                                  texture["source"].dump() + "]"
                             : "a KTX2 (Basis Universal) texture without a fallback source: drawn without it",
                         false});
   }

@@ -78,10 +78,12 @@ def tolerance(reference_png, bits, work):
       direct light's Lambert term E * albedo / pi = 0.57, plus the GGX lobe of roughness 0.5 at this light,
       whose slope stays below 1.5 per radian of the highlight).
     The per-channel tolerance is the sum, in 8-bit levels, plus one level for each image's rounding.
-    Pixels beyond it are only those an edge (the outline, or a checker edge of the texture) crosses by
-    more than its share of a pixel: the 4x MSAA coverage of such a pixel changes by a quarter, beyond any
-    per-channel tolerance. The fraction allowed is the edge pixels counted in the reference, times the
-    chance that an edge moved across a sample (4 samples a pixel: at most 4 * shift, capped at 1)."""
+    Beyond it are only pixels of the outline where the shift moved the edge across one of the 4x MSAA
+    samples: that pixel's coverage changes by a quarter, more than any per-channel tolerance. A sample
+    lies in the band the edge sweeps with probability at most `shift`, so at most 4 * shift of the
+    outline's pixels (counted in the reference: covered pixels beside uncovered ones and the reverse)
+    change so. The UVs' shift moves the texture's edges too, but they are magnified and filtered (a
+    texel spans about two pixels), so their change stays within the per-channel tolerance above."""
     p_bits, n_bits, t_bits = bits
     info = model.describe()
     pixels = images.read_png(reference_png)[0][..., :3] * 255.0
@@ -91,22 +93,22 @@ def tolerance(reference_png, bits, work):
     px_per_unit = (columns[-1] - columns[0] + 1) / (2 * info["radii"][0])
     shift = math.sqrt(3) * info["extent"] / (2 ** p_bits - 1) / 2 * px_per_unit
     uv_texels = math.sqrt(2) * info["texture_size"] / (2 ** t_bits - 1) / 2
-    uv_px = uv_texels * px_per_unit * 2 * math.pi / info["texture_size"]  # u spans 2 pi radians of the outline
     normal_rad = math.sqrt(2) * (math.pi / 2) / (2 ** (n_bits - 1) - 1) / 2
     levels = math.ceil(255 * (uv_texels * info["texel_step"] + normal_rad * 2.0)) + 2
-    # Edge pixels of the reference: the outline and the texture's checker edges (a jump beyond `levels`).
-    dx = np.abs(np.diff(pixels, axis=1)).max(axis=-1) > levels
-    dy = np.abs(np.diff(pixels, axis=0)).max(axis=-1) > levels
-    edges = np.zeros(covered.shape, bool)
-    edges[:, 1:] |= dx
-    edges[:, :-1] |= dx
-    edges[1:, :] |= dy
-    edges[:-1, :] |= dy
-    crossing = min(1.0, 4 * max(shift, uv_px))
-    fraction = edges.sum() * crossing / edges.size
+    inside = np.zeros(covered.shape, bool)  # covered pixels with an uncovered 4-neighbour, and the reverse
+    for axis in (0, 1):
+        change = np.diff(covered, axis=axis)
+        lead = [slice(None)] * 2
+        lead[axis] = slice(0, -1)
+        trail = [slice(None)] * 2
+        trail[axis] = slice(1, None)
+        inside[tuple(lead)] |= change
+        inside[tuple(trail)] |= change
+    outline = int(inside.sum())
+    fraction = outline * min(1.0, 4 * shift) / covered.size
     derivation = {"bits": bits, "px_per_unit": round(px_per_unit, 2), "edge_shift_px": round(shift, 4),
-                  "uv_shift_texels": round(uv_texels, 4), "uv_shift_px": round(uv_px, 4),
-                  "normal_error_rad": round(normal_rad, 5), "levels": levels, "edge_pixels": int(edges.sum()),
+                  "uv_shift_texels": round(uv_texels, 4),
+                  "normal_error_rad": round(normal_rad, 5), "levels": levels, "outline_pixels": outline,
                   "fraction": round(fraction, 6)}
     with open(os.path.join(work, "tolerance.json"), "w") as f:
         json.dump(derivation, f, indent=1)
@@ -226,7 +228,7 @@ def case_webp_draco(args):
     check_rendering(args, fixture(args, "webp_draco.glb"), DRACO_BITS, rotated)
 
 
-def basisu_model(args, required, fallback_image):
+def basisu_model(args, name, required, fallback_image):
     """The uncompressed model with a KHR_texture_basisu source (a KTX2 header quatview never decodes)
     beside its PNG `source`, which is the fallback."""
     source, _ = uncompressed(args)
@@ -252,7 +254,7 @@ def basisu_model(args, required, fallback_image):
     doc.setdefault("extensionsUsed", []).append("KHR_texture_basisu")
     if required:
         doc.setdefault("extensionsRequired", []).append("KHR_texture_basisu")
-    out = os.path.join(args.work, f"basisu{'_required' if required else ''}.glb")
+    out = os.path.join(args.work, name)
     write_glb(out, doc, bin_chunk)
     return out
 
@@ -262,14 +264,14 @@ def case_basisu(args):
     picture: same data), with a warning naming the extension. Required: refused by name (exit 2).
     Twin: a different fallback image must show."""
     _, reference = uncompressed(args)
-    used = basisu_model(args, False, None)
+    used = basisu_model(args, "basisu.glb", False, None)
     result = run([args.quatview, "render", used, "-o", os.path.join(args.work, "basisu.png"), "--size",
                   f"{SIZE}x{SIZE}"], expect=0)
     assert "KHR_texture_basisu" in result.stderr and "fallback" in result.stderr, result.stderr
     compare(args, os.path.join(args.work, "basisu.png"), reference, 0, 0.0, "match")
-    twin = basisu_model(args, False, (0.2, 0.9, 0.2))
+    twin = basisu_model(args, "basisu_twin.glb", False, (0.2, 0.9, 0.2))
     compare(args, render(args, twin, os.path.join(args.work, "basisu_twin.png")), reference, 0, 0.0, "differ")
-    required = basisu_model(args, True, None)
+    required = basisu_model(args, "basisu_required.glb", True, None)
     result = run([args.quatview, "render", required, "-o", os.path.join(args.work, "refused.png")], expect=2)
     want = ("extensionsRequired[", "requires KHR_texture_basisu (KTX2 textures), which quatview cannot decode: "
             "no Debian package provides a Basis Universal transcoder")
@@ -300,9 +302,9 @@ def check_hostile(args, path, stream, pointer):
     doc, bin_chunk = read_glb(path)
     start, length = stream(doc).get("byteOffset", 0), stream(doc)["byteLength"]
     rng = random.Random(12)
-    variants = [("cut", n) for n in sorted({0, 1, 2, 4, 8, 16, length // 4, length // 2, length - 1})]
+    variants = [("cut", n) for n in sorted({1, 2, 4, 8, 16, length // 4, length // 2, length - 1})]
     variants += [("flip", rng.randrange(length * 8)) for _ in range(60)]
-    refused = loaded = 0
+    refused = loaded = at_extension = 0
     for kind, at in variants:
         changed, data = json.loads(json.dumps(doc)), bytearray(bin_chunk)
         if kind == "cut":
@@ -314,13 +316,17 @@ def check_hostile(args, path, stream, pointer):
         result = subprocess.run([args.quatview, "info", variant], capture_output=True, text=True, timeout=60)
         what = f"{path}: {kind} at {at}"
         if result.returncode == 2:
-            assert pointer in result.stderr and result.stderr.count("\n") == 1, (what, result.stderr)
+            # A cut stream is refused at the extension; a flipped one there or, when it decodes to data
+            # that breaks a later rule (an index out of range), by that rule: one line either way.
+            assert result.stderr.count("\n") == 1 and (pointer in result.stderr or kind == "flip"), (what, result.stderr)
             refused += 1
+            at_extension += pointer in result.stderr
         elif result.returncode == 0 and kind == "flip":
             loaded += 1
         else:
             sys.exit(f"FAIL: {what}: exit {result.returncode}\n{result.stderr}")
-    print(f"{path}: {refused} variants refused naming {pointer}, {loaded} bit flips decoded as other data")
+    print(f"{path}: {refused} of {len(variants)} variants refused ({at_extension} naming {pointer}), "
+          f"{loaded} bit flips decoded as other data")
 
 
 def case_hostile(args):

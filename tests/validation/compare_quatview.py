@@ -62,10 +62,10 @@ EXPECTED = os.path.join(DATA, "expected.json")
 
 # Valid to the validator, refused by quatview on purpose (docs/CLI.md, "What quatview refuses").
 QUATVIEW_REFUSES = {
-    # glTF 2.0 section 3.12: a client that does not support a required extension must not load the
-    # asset; the validator only notes that it cannot check the extension (UNSUPPORTED_EXTENSION, info).
-    "extension_required_draco.gltf": "QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION",
-    "extension_required_meshopt.gltf": "QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION",
+    # The validator does not check these extensions' data (UNSUPPORTED_EXTENSION, info); quatview decodes
+    # it, and these files' "compressed" data is not a real stream, so the decoders refuse it.
+    "extension_required_draco.gltf": "QUATVIEW_DRACO_DECODE",
+    "extension_required_meshopt.gltf": "QUATVIEW_MESHOPT_DECODE",
     # A .gltf buffer without uri whose bytes a bufferView reads: the data exists nowhere.
     "buffer_without_uri_read_in_gltf.gltf": "BUFFER_MISSING_GLB_DATA",
 }

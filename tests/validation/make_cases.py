@@ -612,7 +612,7 @@ def _draco(d):
 
 
 case("extension_required_draco.gltf",
-     "extensionsRequired KHR_draco_mesh_compression (quatview cannot decode it); the primitive carries the "
+     "extensionsRequired KHR_draco_mesh_compression; the primitive carries the "
      "extension object (its 'compressed' data is not real Draco)", "/extensionsRequired/0")(edit(_draco))
 
 
@@ -624,7 +624,7 @@ def _meshopt(d):
 
 
 case("extension_required_meshopt.gltf",
-     "extensionsRequired EXT_meshopt_compression (quatview cannot decode it) on bufferViews[0]; the data "
+     "extensionsRequired EXT_meshopt_compression on bufferViews[0]; the data "
      "is not really compressed", "/extensionsRequired/0")(edit(_meshopt))
 
 # ---- images ---------------------------------------------------------------------------------

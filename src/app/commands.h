@@ -25,5 +25,4 @@ LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& op
 // Writes a PNG; throws SystemError (exit 3) when it cannot.
 void writeImageOrThrow(const std::string& path, const Image& image);
 
-
 }  // namespace quatview

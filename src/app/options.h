@@ -147,7 +147,7 @@ struct JobOption {
 
 struct Command {
   CommandKind kind = CommandKind::Help;
-  std::string helpTopic;  // for Help: "" or a command name
+  std::string helpTopic;                    // for Help: "" or a command name
   Verbosity verbosity = Verbosity::Normal;  // --quiet, --verbose (every command)
   ViewOptions viewer;
   RenderOptions render;

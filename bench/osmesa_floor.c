@@ -6,7 +6,7 @@
  *
  *   osmesa_floor OUT.png [WIDTH HEIGHT [TRIANGLES]]   (default 512 512 2)
  *
- * Built by bench/CMakeLists.txt (target osmesa_floor) or by hand:
+ * Built by bench/CMakeLists.txt (`cmake --build build --target osmesa_floor`) or by hand:
  *   cc -O2 bench/osmesa_floor.c -o osmesa_floor $(pkg-config --cflags --libs osmesa libpng) -lm
  */
 #define GL_GLEXT_PROTOTYPES 1

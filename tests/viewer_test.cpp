@@ -421,6 +421,11 @@ Scene fileWith(const std::vector<std::pair<float, float>>& ranges, int cameras =
 }
 
 InputEvent press(int k) { return key(k, GLFW_PRESS); }
+InputEvent shiftPress(int k) {
+  InputEvent e = press(k);
+  e.mods = GLFW_MOD_SHIFT;
+  return e;
+}
 
 }  // namespace
 
@@ -554,14 +559,14 @@ TEST(ViewerCameras, CCyclesTheFilesCamerasThenTheFramingOne) {
   EXPECT_FALSE(v.handle(press(GLFW_KEY_C)));
 }
 
-TEST(ViewerScenes, GRequestsTheNextSceneWhichTheLoopLoads) {
+TEST(ViewerScenes, ShiftGRequestsTheNextSceneWhichTheLoopLoads) {
   ViewerController v(ViewSettings{}, 800, 600);
   v.openModel(fileWith({}, 0, 3, 0), -1);
-  v.handle(press(GLFW_KEY_G));
+  v.handle(shiftPress(GLFW_KEY_G));
   EXPECT_EQ(v.takeSceneRequest(), 1);
   EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
   v.openModel(fileWith({}, 0, 3, 2), -1);  // the loop loaded scene 2
-  v.handle(press(GLFW_KEY_G));
+  v.handle(shiftPress(GLFW_KEY_G));
   EXPECT_EQ(v.takeSceneRequest(), 0);  // wraps
   v.handle(controlEvent(ViewerControl::Scene, 1));
   EXPECT_EQ(v.takeSceneRequest(), 1);
@@ -569,9 +574,33 @@ TEST(ViewerScenes, GRequestsTheNextSceneWhichTheLoopLoads) {
   EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
   v.handle(controlEvent(ViewerControl::Scene, 3));
   EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
-  v.openModel(fileWith({}, 0, 1, 0), -1);  // one scene: G does nothing
-  v.handle(press(GLFW_KEY_G));
+  v.openModel(fileWith({}, 0, 1, 0), -1);  // one scene: Shift+G does nothing
+  v.handle(shiftPress(GLFW_KEY_G));
   EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
+  EXPECT_TRUE(v.handle(press(GLFW_KEY_G)));  // G alone is the grid, never a scene
+  EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
+}
+
+TEST(ViewerOverlays, GTogglesTheGridAndWTheWireframe) {
+  ViewSettings start;
+  start.up = glm::vec3(0, 0, 1);  // --up +Z
+  ViewerController v(start, 800, 600);
+  v.openModel(fileWith({}, 0, 3, 0), -1);
+  EXPECT_FALSE(v.view().grid);
+  EXPECT_TRUE(v.handle(press(GLFW_KEY_G)));
+  EXPECT_TRUE(v.view().grid);
+  EXPECT_FALSE(v.view().wireframe);
+  EXPECT_TRUE(v.handle(press(GLFW_KEY_W)));
+  EXPECT_TRUE(v.view().wireframe);
+  v.handle(key(GLFW_KEY_W, GLFW_RELEASE));  // a release toggles nothing
+  EXPECT_TRUE(v.view().wireframe);
+  v.handle(press(GLFW_KEY_G));
+  v.handle(press(GLFW_KEY_W));
+  EXPECT_FALSE(v.view().grid);
+  EXPECT_FALSE(v.view().wireframe);
+  EXPECT_EQ(v.view().up, glm::vec3(0, 0, 1));              // the grid stays across the model's up axis
+  EXPECT_FALSE(v.handle(press(GLFW_KEY_W), false, true));  // the HUD is typing: the letter is its
+  EXPECT_FALSE(v.view().wireframe);
 }
 
 TEST(ViewerLight, KeysToggleCycleAndStep) {

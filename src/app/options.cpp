@@ -367,7 +367,12 @@ void setAxisAngle(Target& t, Text flag, Text value) {
   t.rotated = true;
 }
 // Right-multiplied: the up axis is turned first, wherever the flag stands among the rotations.
-void setUp(Target& t, Text flag, Text value) { turn(t, flag, glm::quat(1, 0, 0, 0), upAxisRotation(flag, value)); }
+void setUp(Target& t, Text flag, Text value) {
+  const glm::quat up = upAxisRotation(flag, value);
+  turn(t, flag, glm::quat(1, 0, 0, 0), up);
+  ViewSettings& view = part(t.view, flag);
+  view.up = glm::conjugate(up) * view.up;  // the scene axis the turns so far put on the screen's up
+}
 void setFov(Target& t, Text flag, Text value) {
   part(t.view, flag).fovY = static_cast<float>(parseNumberIn(flag, value, 1, 179) * M_PI / 180.0);
 }
@@ -398,6 +403,8 @@ void setEnergyCompensation(Target& t, Text flag, Text value) {
 void setPointSize(Target& t, Text flag, Text value) {
   part(t.view, flag).pointSize = static_cast<float>(parseNumberIn(flag, value, 1, 64));
 }
+void setGrid(Target& t, Text flag, Text) { part(t.view, flag).grid = true; }
+void setWireframe(Target& t, Text flag, Text) { part(t.view, flag).wireframe = true; }
 void setBackground(Target& t, Text flag, Text value) {
   ViewSettings& view = part(t.view, flag);
   if (value == "environment") {
@@ -537,6 +544,8 @@ void setTimeLimit(Target& t, Text flag, Text value) {
       {"--tonemap", "pbr-neutral|aces|none", "tone mapper (default pbr-neutral, as the Khronos Sample Viewer)",     \
        setToneMap},                                                                                                 \
       {"--point-size", "PX", "size of POINTS primitives in pixels (default 1)", setPointSize},                      \
+      {"--grid", nullptr, "draw a ground grid under the model, across its up axis (--up)", setGrid},                \
+      {"--wireframe", nullptr, "draw every triangle's edges over the shaded model", setWireframe},                  \
       {"--energy-compensation", "on|off",                                                                           \
        "image light with the Sample Viewer's multiple-scattering compensation (default on), or off: the split "     \
        "sum of glTF Appendix B's BRDF alone",                                                                       \

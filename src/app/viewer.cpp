@@ -33,7 +33,9 @@ const char* const kViewerControls =
     "N               next animation of the file (after the last: none, the rest pose)\n"
     "Left / Right    the file's animation 0.1 s back / on (pauses it)\n"
     "C               next camera of the file (after the last: the framing camera)\n"
-    "G               next scene of the file (reloads it)\n"
+    "Shift+G         next scene of the file (reloads it)\n"
+    "G               ground grid on / off (under the model, across its up axis)\n"
+    "W               wireframe on / off (the triangles' edges over the model)\n"
     "E               image-based light on / off\n"
     "B               background: colour / blurred environment\n"
     "T               next tone mapper (pbr-neutral, aces, none)\n"
@@ -324,9 +326,14 @@ bool ViewerController::handleKey(const InputEvent& e) {
       view_.camera = view_.camera + 1 < cameras_ ? view_.camera + 1 : -1;
       return true;
     case GLFW_KEY_G:
+      if (!(e.mods & GLFW_MOD_SHIFT)) {
+        view_.grid = !view_.grid;
+        return true;
+      }
       if (scenes_ < 2) return false;
       sceneRequest_ = (std::max(scene_, 0) + 1) % scenes_;
       return false;
+    case GLFW_KEY_W: view_.wireframe = !view_.wireframe; return true;
     case GLFW_KEY_E: view_.environmentLight = !view_.environmentLight; return true;
     case GLFW_KEY_B:
       view_.backgroundKind =

@@ -103,7 +103,7 @@ class ViewerController {
   bool screenshotRequested() const { return screenshot_; }
   bool takeScreenshotRequest() { return std::exchange(screenshot_, false); }
   std::vector<std::string> takeDroppedPaths() { return std::exchange(dropped_, {}); }
-  std::optional<int> takeSceneRequest() { return std::exchange(sceneRequest_, std::nullopt); }  // G, the HUD
+  std::optional<int> takeSceneRequest() { return std::exchange(sceneRequest_, std::nullopt); }  // Shift+G, the HUD
   // Page Down (+1) / Page Up (-1): the next or previous model of the folder.
   std::optional<int> takeFolderStep() { return std::exchange(folderStep_, std::nullopt); }
 

@@ -13,7 +13,8 @@ set_target_properties(quatview_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Shaders are embedded into the binary.
 set(SHADER_SOURCES ${PROJECT_SOURCE_DIR}/shaders/blocks.glsl ${PROJECT_SOURCE_DIR}/shaders/shading.glsl
                    ${PROJECT_SOURCE_DIR}/shaders/mesh.vert ${PROJECT_SOURCE_DIR}/shaders/mesh.frag
-                   ${PROJECT_SOURCE_DIR}/shaders/background.vert ${PROJECT_SOURCE_DIR}/shaders/background.frag)
+                   ${PROJECT_SOURCE_DIR}/shaders/background.vert ${PROJECT_SOURCE_DIR}/shaders/background.frag
+                   ${PROJECT_SOURCE_DIR}/shaders/grid.vert ${PROJECT_SOURCE_DIR}/shaders/grid.frag)
 set(SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/render/shaders.h)
 add_custom_command(
   OUTPUT ${SHADER_HEADER}
@@ -26,6 +27,7 @@ add_custom_command(
 # quatview_render: draws a Scene at an orientation into its own FBO. Never creates a context.
 add_library(quatview_render STATIC renderer.cpp gpu_scene.cpp shader_program.cpp shader_interface.cpp
                                    shader_variants.cpp view_camera.cpp frame_lights.cpp environment_gpu.cpp
+                                   overlays.cpp ground_grid.cpp
                                    ${SHADER_HEADER})
 target_include_directories(quatview_render PUBLIC ${PROJECT_SOURCE_DIR}/src
                                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -13,6 +13,7 @@
 #include "render/frame_lights.h"
 #include "render/gpu_blocks.h"
 #include "render/gpu_scene.h"
+#include "render/overlays.h"
 #include "render/render_targets.h"
 #include "render/shader_interface.h"
 #include "render/shader_variants.h"
@@ -74,6 +75,7 @@ struct Renderer::Impl {
   Framebuffers draft;                         // FrameQuality::Draft: single-sampled
   const Framebuffers* shown = &framebuffers;  // the last frame drawn
   MeasureTargets measure;
+  GroundGrid grid;
   GLint samples = 1;
   RenderLimits limits;
   RenderStats stats;
@@ -319,6 +321,10 @@ void Renderer::Impl::drawScene(const ViewSettings& view, int width, int height, 
   glDepthMask(GL_TRUE);
   const MeshProgram* bound = nullptr;
   for (const DrawItem& item : opaque) draw(item, camera, measuring, bound);
+  if (view.grid && !measuring) {  // overlays.h: under blended primitives, behind opaque ones
+    grid.draw(currentFraming(), view.up, camera, transparent);
+    bound = nullptr;
+  }
   if (blending) {
     glEnable(GL_BLEND);
     if (transparent)  // coverage accumulates: alpha over alpha (the colour stays premultiplied until read)
@@ -328,6 +334,12 @@ void Renderer::Impl::drawScene(const ViewSettings& view, int width, int height, 
     glDepthMask(GL_FALSE);
   }
   for (const DrawItem& item : blended) draw(item, camera, measuring, bound);
+  if (view.wireframe && !measuring) {
+    const WireframeState edges;  // overlays.h: every triangle's edges over the picture
+    for (const std::vector<DrawItem>* items : {&opaque, &blended})
+      for (const DrawItem& item : *items)
+        if (item.primitive->mode == GL_TRIANGLES) draw(item, camera, measuring, bound);
+  }
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glBindVertexArray(0);

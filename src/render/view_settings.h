@@ -60,6 +60,11 @@ struct ViewSettings {
   // dielectric's diffuse weighted by the exact hemispherical mean of 1 - F (the white-furnace proof).
   bool energyCompensation = true;
   float pointSize = 1.0f;  // pixels, for POINTS primitives
+  // Drawn over the lit picture and the debug views (never the measuring modes): the ground grid under
+  // the model (render/ground_grid.h) and every triangle's edges.
+  bool grid = false;
+  bool wireframe = false;
+  glm::vec3 up{0, 1, 0};  // the model's up axis in scene space (--up): the ground grid lies across it
 };
 
 }  // namespace quatview

@@ -87,13 +87,15 @@ set_tests_properties(window.hud_overlong_number PROPERTIES RUN_SERIAL TRUE)
 # The window while the pointer moves the view (issue 11): drafts, then the full frame.
 quatview_window_test(drag_draft)
 # The viewer at first sight (issue 12): the HUD on the first frame, inside the window and off the model,
-# scaled, the axes gizmo, the model folder (Page Down/Up) and --watch.
+# scaled, the axes gizmo, the model folder (Page Down/Up), --watch, the grid and the wireframe.
 quatview_window_test(hud_first_frame)
 quatview_window_test(hud_layout)
 quatview_window_test(hud_scale SCREEN 1920x1080x24)
 quatview_window_test(gizmo)
 quatview_window_test(model_folder)
 quatview_window_test(watch)
+# The ground grid (G) and the wireframe (W) against render --grid / --wireframe, byte for byte.
+quatview_window_test(overlays)
 # No Xvfb needed: the executable's libraries, and `view` without its module.
 find_program(QUATVIEW_READELF readelf REQUIRED)
 add_test(NAME window.module_split

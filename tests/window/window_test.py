@@ -888,7 +888,7 @@ def key_event(frame, key, action=1, mods=0):
     return {"frame": frame, "type": "key", "key": key, "action": action, "mods": mods}
 
 
-KEY_K, KEY_S, MOD_CONTROL = 75, 83, 2
+KEY_K, KEY_S, MOD_SHIFT, MOD_CONTROL = 75, 83, 1, 2
 
 
 def case_replay_many_keys(s):
@@ -1254,8 +1254,8 @@ def case_animation_playback(s):
 
 
 def case_animation_keys(s):
-    """N, C, G and the light's keys, replayed from a recording: N moves on to the second animation
-    ("bob": the slab rises), C looks through the file's first camera, G shows the second scene (a green
+    """N, C, Shift+G and the light's keys, replayed from a recording: N moves on to the second animation
+    ("bob": the slab rises), C looks through the file's first camera, Shift+G shows the second scene (a green
     cube), B, E, T, ] and M change the picture as `quatview render` with --background environment,
     --environment none, --tonemap, --exposure and --shading say; each check also against a picture it
     must not match."""
@@ -1267,15 +1267,17 @@ def case_animation_keys(s):
     def press(*names):
         nonlocal frame
         for name in names:
-            events.append(key_event(frame, KEY_S if name == "S" else KEY[name]))
+            shifted = name.startswith("Shift+")  # G alone is the ground grid; Shift+G the next scene
+            key = name[len("Shift+"):] if shifted else name
+            events.append(key_event(frame, KEY_S if key == "S" else KEY[key], mods=MOD_SHIFT if shifted else 0))
             frame += 1
 
     # At rest (P pauses the first animation at its start, t = 0), with the image light of the studio:
     # B shows it behind the model, and back; E turns it off; T: aces; ]: +0.5 EV; M: base-color; N:
-    # "bob" (playing: paused by P at its start, then Right 0.1 s on); C: the front camera; G: the second
-    # scene.
+    # "bob" (playing: paused by P at its start, then Right 0.1 s on); C: the front camera; Shift+G: the
+    # second scene.
     press("P", "S", "B", "S", "B", "E", "S", "T", "S", "RIGHT_BRACKET", "S", "M", "S", "M", "M", "M", "M", "M", "M", "M", "M", "M",
-          "N", "P", "RIGHT", "S", "C", "S", "G", "S")
+          "N", "P", "RIGHT", "S", "C", "S", "Shift+G", "S")
     rec = s.workdir / "keys.json"
     write_recording(rec, events, frame, window=ANIM_SIZE)
     shots, _ = replay_screenshots(s, model, rec, ["--axis-angle", "1,0,0,30"], 9, "replay")
@@ -1310,8 +1312,8 @@ def case_animation_keys(s):
     s.compare(camera, render("camera", *look, "--animation", "1", "--time", "0.1", "--camera", "0"), True,
               "C vs render --camera 0")
     s.compare(camera, bob, False, "C: the file's camera vs the framing one")
-    require_different(s, camera, cube, "G: the second scene")
-    s.compare(cube, render("cube", *look, "--scene", "1"), True, "G vs render --scene 1")
+    require_different(s, camera, cube, "Shift+G: the second scene")
+    s.compare(cube, render("cube", *look, "--scene", "1"), True, "Shift+G vs render --scene 1")
 
 
 # The HUD's Animation section (ImGui's default style, panel at (10, 10) and opened, a file with animations): the
@@ -1731,6 +1733,53 @@ def case_model_folder(s):
         require_same(shot, at, f"after stepping to {name}: screenshot vs render at the start orientation")
         rest = s.render(folder / name, IDENTITY, size, f"render_{name}_at_rest")
         require_different(s, shot, rest, f"after stepping to {name}: screenshot vs render at rest")
+
+
+def case_overlays(s):
+    """G shows the ground grid and W the wireframe, pressed live in the window: after G the screenshot is
+    `quatview render --grid` byte for byte, after G again the plain render's bytes; the same for W and
+    `--wireframe`; G and W together give `render --grid --wireframe`; each picture differs from the one
+    before it (so each byte check can fail). The Z-up twin of the model (tests/overlays/tower_model.py)
+    opened with --up +Z: G gives `render --up +Z --grid`, not the grid of the same turn made by
+    --axis-angle."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "overlays"))
+    from tower_model import tower_gltf
+    size = (256, 256)
+    look = ["--axis-angle", "1,1,0,20"]
+    model = s.workdir / "tower.gltf"
+    model.write_text(tower_gltf("Y"))
+    v = Viewer(s, model, "--size", f"{size[0]}x{size[1]}", *look)
+
+    def press(key):
+        s.xdotool("key", "--window", v.wid, key)
+        v.wait_idle()
+
+    def render(stem, *flags, on=model):
+        return s.render(on, IDENTITY, size, stem, [*look, *flags])
+
+    plain = v.screenshot("plain")
+    require_same(plain, render("render_plain"), "at start: screenshot vs render")
+    steps = [("g", "grid", ["--grid"]), ("g", "grid_off", []), ("w", "wireframe", ["--wireframe"]),
+             ("w", "wireframe_off", []), ("g", "grid_again", ["--grid"]), ("w", "both", ["--grid", "--wireframe"])]
+    before = plain
+    for key, stem, flags in steps:
+        press(key)
+        shot = v.screenshot(stem)
+        require_same(shot, render("render_" + stem, *flags), f"{key.upper()} ({stem}): screenshot vs render {' '.join(flags)}")
+        require_different(s, shot, before, f"{key.upper()} ({stem}): vs the picture before")
+        before = shot
+    v.quit()
+
+    z_up = s.workdir / "tower_z.gltf"
+    z_up.write_text(tower_gltf("Z"))
+    look = ["--up", "+Z"]
+    v = Viewer(s, z_up, "--size", f"{size[0]}x{size[1]}", *look)
+    press("g")
+    shot = v.screenshot("z_up_grid")
+    require_same(shot, render("render_z_up_grid", "--grid", on=z_up), "--up +Z, G: screenshot vs render --up +Z --grid")
+    v.quit()
+    turned = s.render(z_up, IDENTITY, size, "render_z_turned_grid", ["--axis-angle", "1,0,0,-90", "--grid"])
+    require_different(s, shot, turned, "--up +Z, G vs the grid of --axis-angle 1,0,0,-90 (across the scene's Y)")
 
 
 def case_watch(s):

@@ -1,0 +1,51 @@
+#pragma once
+// What the renderer draws over the model on request (ViewSettings::grid, ::wireframe): the ground grid
+// and the wireframe's GL state. Internal to the renderer (includes the GL loader); the lit and debug
+// pictures only, never the measuring ones.
+#include <memory>
+
+#include <glad/gl.h>
+#include <glm/glm.hpp>
+
+#include "core/framing.h"
+#include "render/shader_program.h"
+#include "render/view_camera.h"
+
+namespace quatview {
+
+// The ground grid (ground_grid.h), its own small program compiled on first use. Drawn after the
+// opaque primitives with the depth test and without writing depth, so the model hides it and blended
+// primitives still go over it.
+class GroundGrid {
+ public:
+  GroundGrid() = default;
+  ~GroundGrid();
+  GroundGrid(const GroundGrid&) = delete;
+  GroundGrid& operator=(const GroundGrid&) = delete;
+
+  // Into the framebuffer bound now. `transparent`: the target's alpha is coverage (--background none),
+  // so the grid adds its own; else the target stays opaque. Nothing for empty bounds.
+  void draw(const Framing& framing, const glm::vec3& up, const ViewCamera& camera, bool transparent);
+
+ private:
+  std::unique_ptr<ShaderProgram> program_;
+  GLuint vertexArray_ = 0;  // the square's corners come from gl_VertexID
+  GLint modelViewProjection_ = -1, center_ = -1, axisU_ = -1, axisV_ = -1, extent_ = -1, spacing_ = -1, color_ = -1;
+};
+
+// While one lives, triangles draw as their edges, 1 pixel wide (multisampled as the frame is), in
+// black whatever the fragment shader computes (the blend takes neither its colour nor its
+// alpha: the target's alpha stays coverage), in front of the surfaces they bound (depth LEQUAL and a
+// polygon offset towards the viewer), without writing depth. Restores the renderer's state after.
+class WireframeState {
+ public:
+  WireframeState();
+  ~WireframeState();
+  WireframeState(const WireframeState&) = delete;
+  WireframeState& operator=(const WireframeState&) = delete;
+};
+
+// The grid's lines (sRGB) and the opacity of a line near the centre.
+inline constexpr glm::vec4 kGridColor{0.62f, 0.64f, 0.68f, 0.85f};
+
+}  // namespace quatview

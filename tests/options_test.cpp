@@ -58,6 +58,30 @@ TEST(RenderOptions, RotationFlagsComposeInOrderAfterEachOther) {
   EXPECT_NEAR(y.z, 1, 1e-6);  // +Y is untouched by the first turn, then tipped to +Z by the second
 }
 
+TEST(RenderOptions, OverlaysAreSwitchesAndTheGridFollowsUp) {
+  const Command plain = parse({"render", "-o", "o.png"});
+  EXPECT_FALSE(plain.render.view.grid);
+  EXPECT_FALSE(plain.render.view.wireframe);
+  EXPECT_EQ(plain.render.view.up, glm::vec3(0, 1, 0));
+  const Command c = parse({"render", "-o", "o.png", "--grid", "--wireframe", "--axis-angle", "0,1,0,30", "--up", "+Z"});
+  EXPECT_TRUE(c.render.view.grid);
+  EXPECT_TRUE(c.render.view.wireframe);
+  // The scene axis the orientation puts on the screen's up (before the rotation flags): +Z.
+  const glm::vec3 up = c.render.view.up;
+  EXPECT_NEAR(up.z, 1, 1e-6);
+  const glm::quat upTurn = rotationFromAxisAngle({1, 0, 0}, glm::radians(-90.0f));
+  const glm::vec3 onScreen = upTurn * up;
+  EXPECT_NEAR(onScreen.y, 1, 1e-6);
+  // Two --up flags compose like the turns they are: the orientation still puts `up` on the screen's up.
+  const Command twice = parse({"render", "-o", "o.png", "--up", "+Z", "--up", "-X"});
+  const glm::vec3 y = twice.render.view.orientation * twice.render.view.up;
+  EXPECT_NEAR(y.y, 1, 1e-6);
+  const Command view = parse({"view", "--wireframe", "--up", "-Y"});
+  EXPECT_TRUE(view.viewer.view.wireframe);
+  EXPECT_NEAR(view.viewer.view.up.y, -1, 1e-6);
+  EXPECT_THROW(parse({"verify", "--axis-angle", "0,1,0,1", "--grid"}), InputError);  // measuring only
+}
+
 TEST(RenderOptions, OrientationIsScalarFirstAndNormalisedWithWarning) {
   const Command c = parse({"render", "-o", "o.png", "--orientation", "0,0,3,0"});
   EXPECT_TRUE(sameRotation(c.render.view.orientation, glm::quat(0, 0, 1, 0), 1e-6f));

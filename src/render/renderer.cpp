@@ -335,10 +335,12 @@ void Renderer::Impl::drawScene(const ViewSettings& view, int width, int height, 
   }
   for (const DrawItem& item : blended) draw(item, camera, measuring, bound);
   if (view.wireframe && !measuring) {
-    const WireframeState edges;  // overlays.h: every triangle's edges over the picture
+    // overlays.h: every triangle's edges over the picture; the measuring variant, whose fragment
+    // shader is the cheapest (the blend sets the colour), a third of the lit one's cost.
+    const WireframeState edges;
     for (const std::vector<DrawItem>* items : {&opaque, &blended})
       for (const DrawItem& item : *items)
-        if (item.primitive->mode == GL_TRIANGLES) draw(item, camera, measuring, bound);
+        if (item.primitive->mode == GL_TRIANGLES) draw(item, camera, true, bound);
   }
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);

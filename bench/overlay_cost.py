@@ -16,7 +16,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from render_vs_f3d import machine_lines, prepare_model, run_child, run_main  # noqa: E402
+from render_vs_f3d import BenchError, foreground_fraction, machine_lines, prepare_model, run_child, run_main  # noqa: E402
 
 VARIANTS = [("plain", []), ("--grid", ["--grid"]), ("--wireframe", ["--wireframe"]),
             ("--grid --wireframe", ["--grid", "--wireframe"])]
@@ -50,6 +50,9 @@ def main(argv):
             if code != 0:
                 raise SystemExit("%s failed (exit %d); see %s" % (name, code, log))
             samples[name].append((wall, usage.ru_utime + usage.ru_stime))
+            last = os.path.join(work, "frame_%03d.png" % (args.frames - 1))
+            if not os.path.exists(last) or foreground_fraction(last) == 0:
+                raise BenchError("%s wrote a missing or blank %s" % (name, last))
     print("\n".join(machine_lines()))
     print("\n%d runs of a %d-frame turntable at %s, alternating\n" % (args.runs, args.frames, args.size))
     print("| variant | median wall s | median CPU s | wall / plain | added per frame, wall ms | added per frame, CPU ms |")

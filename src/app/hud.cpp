@@ -247,7 +247,7 @@ void Hud::drawCamerasAndScenes(const HudInfo& info, HudActions& actions) {
   }
   if (scene.scenes.size() >= 2) {
     const auto name = [&](int i) { return itemLabel(i, scene.scenes[static_cast<std::size_t>(i)].name); };
-    indexCombo("scene (G)", scene.sceneIndex, static_cast<int>(scene.scenes.size()), nullptr, name,
+    indexCombo("scene (Shift+G)", scene.sceneIndex, static_cast<int>(scene.scenes.size()), nullptr, name,
                ViewerControl::Scene, actions);
   }
   ImGui::PopItemWidth();

@@ -557,7 +557,7 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
             c.refuse("QUATVIEW_INDICES_WITHOUT_BUFFER_VIEW", at(pp, "indices"),
                      "index accessors must have a bufferView (there is no KHR_draco_mesh_compression data here "
                      "to decode them from)");
-          else if (isInteger(*bv)) {
+          else if (bv != a->end() && isInteger(*bv)) {
             const auto view = static_cast<std::size_t>(asInt64(*bv));
             indexViews.insert(view);
             const json* v = c.element("bufferViews", view);

@@ -512,6 +512,16 @@ void setTimeLimit(Target& t, Text flag, Text value) {
 
 }  // namespace
 
+// The camera's framing, for view, render and verify.
+#define FRAMING_OPTIONS                                                                                  \
+  {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)", setFov},             \
+      {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)", setZoom}, { \
+    "--up", "+Y|-Y|+X|-X|+Z|-Z",                                                                         \
+        "the model's up axis, turned to the screen's up before any rotation flag "                       \
+        "(default +Y, as glTF; +Z for Z-up models)",                                                     \
+        setUp                                                                                            \
+  }
+
 // The loader's flags, for every command that loads a model.
 #define LOAD_OPTIONS                                                                                                 \
   {"--resource-dir", "DIR", "a folder besides the model's own that its URIs may name (repeatable)", setResourceDir}, \
@@ -563,12 +573,7 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--orientation", "W,X,Y,Z", "start orientation as a quaternion, scalar first", setOrientation},
         {"--axis-angle", "X,Y,Z,DEG", "start orientation as a turn of DEG degrees about the axis X,Y,Z", setAxisAngle},
         {"--projection", "perspective|ortho", "camera projection (default perspective)", setProjection},
-        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)", setFov},
-        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)", setZoom},
-        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
-         "the model's up axis, turned to the screen's up before any rotation flag "
-         "(default +Y, as glTF; +Z for Z-up models)",
-         setUp},
+        FRAMING_OPTIONS,
         LOOK_OPTIONS,
         {"--animation", "N|NAME", "the file's animation to play on open (default: the first)", setAnimation},
         {"--no-hud", nullptr, "hide the orientation/statistics panel and the axes gizmo", setNoHud},
@@ -604,12 +609,7 @@ const std::vector<CommandSpec>& commandSpecs() {
         {"--axis-angle", "X,Y,Z,DEG", "model orientation as a turn of DEG degrees about the axis X,Y,Z", setAxisAngle},
         {"--projection", "perspective|ortho",
          "camera projection (default perspective, 45 degree vertical field of view)", setProjection},
-        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)", setFov},
-        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)", setZoom},
-        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
-         "the model's up axis, turned to the screen's up before any rotation flag "
-         "(default +Y, as glTF; +Z for Z-up models)",
-         setUp},
+        FRAMING_OPTIONS,
         LOOK_OPTIONS,
         {"--animation", "N|NAME", "pose the model by the file's animation N (or the one named NAME)", setAnimation},
         {"--time", "T", "with --animation: the time in seconds (default the animation's start)", setTime},
@@ -654,12 +654,7 @@ const std::vector<CommandSpec>& commandSpecs() {
          setOrientation},
         {"--axis-angle", "X,Y,Z,DEG", "the requested orientation as a turn about an axis", setAxisAngle},
         {"--projection", "perspective|ortho", "camera projection (default perspective)", setProjection},
-        {"--fov", "DEG", "vertical field of view of the perspective camera (default 45)", setFov},
-        {"--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)", setZoom},
-        {"--up", "+Y|-Y|+X|-X|+Z|-Z",
-         "the model's up axis, turned to the screen's up before any rotation flag "
-         "(default +Y, as glTF; +Z for Z-up models)",
-         setUp},
+        FRAMING_OPTIONS,
         {"--size", "WxH", "size of the measuring render (default 512x512)", setSize},
         {"--camera", "N|NAME", "measure through the file's camera (turns about the sphere centre in its axes)",
          setVerifyCamera},
@@ -706,6 +701,7 @@ const std::vector<CommandSpec>& commandSpecs() {
   };
   return specs;
 }
+#undef FRAMING_OPTIONS
 #undef LOAD_OPTIONS
 #undef LOOK_OPTIONS
 #undef OUTPUT_OPTIONS

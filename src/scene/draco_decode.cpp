@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "scene/compressed_data.h"
+#include "scene/gltf_checks.h"
 
 namespace quatview {
 namespace {
@@ -25,26 +26,6 @@ struct Layout {
   int componentType = 0;
   bool normalized = false;
 };
-
-std::size_t componentCount(const std::string& type) {
-  if (type == "SCALAR") return 1;
-  if (type == "VEC2") return 2;
-  if (type == "VEC3") return 3;
-  if (type == "VEC4") return 4;
-  return 0;  // matrices are never vertex attributes or indices
-}
-
-std::size_t componentSize(int componentType) {
-  switch (componentType) {
-    case 5120:
-    case 5121: return 1;
-    case 5122:
-    case 5123: return 2;
-    case 5125:
-    case 5126: return 4;
-    default: return 0;
-  }
-}
 
 // The layout accessors[index] describes, or "" in `problem` why it cannot hold decoded data.
 std::optional<Layout> layoutOf(const json& root, const json& index, bool isIndices, std::string& problem) {
@@ -67,7 +48,8 @@ std::optional<Layout> layoutOf(const json& root, const json& index, bool isIndic
   }
   layout.count = count->get<std::size_t>();
   layout.componentType = componentType->get<int>();
-  layout.components = componentCount(type->get<std::string>());
+  // Matrices are never vertex attributes or indices.
+  layout.components = type->get<std::string>().rfind("MAT", 0) == 0 ? 0 : componentCount(type->get<std::string>());
   layout.componentSize = componentSize(layout.componentType);
   layout.normalized = accessor.value("normalized", false);
   if (layout.components == 0 || layout.componentSize == 0 || (isIndices && layout.components != 1)) {

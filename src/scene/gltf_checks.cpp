@@ -64,28 +64,6 @@ std::int64_t asInt64(const json& v) {
   return static_cast<std::int64_t>(v.get<double>());
 }
 
-std::size_t componentSize(std::int64_t type) {
-  switch (type) {
-    case 5120:
-    case 5121: return 1;
-    case 5122:
-    case 5123: return 2;
-    case 5125:
-    case 5126: return 4;
-    default: return 0;
-  }
-}
-
-std::size_t componentCount(const std::string& type) {
-  if (type == "SCALAR") return 1;
-  if (type == "VEC2") return 2;
-  if (type == "VEC3") return 3;
-  if (type == "VEC4" || type == "MAT2") return 4;
-  if (type == "MAT3") return 9;
-  if (type == "MAT4") return 16;
-  return 0;
-}
-
 class Checker {
  public:
   Checker(const json& root, std::vector<Issue>& issues) : root_(root), issues_(issues) {}
@@ -848,6 +826,28 @@ void checkCamerasSkinsAnimations(Checker& c) {
 }
 
 }  // namespace
+
+std::size_t componentSize(std::int64_t type) {
+  switch (type) {
+    case 5120:
+    case 5121: return 1;
+    case 5122:
+    case 5123: return 2;
+    case 5125:
+    case 5126: return 4;
+    default: return 0;
+  }
+}
+
+std::size_t componentCount(const std::string& type) {
+  if (type == "SCALAR") return 1;
+  if (type == "VEC2") return 2;
+  if (type == "VEC3") return 3;
+  if (type == "VEC4" || type == "MAT2") return 4;
+  if (type == "MAT3") return 9;
+  if (type == "MAT4") return 16;
+  return 0;
+}
 
 bool isDrawnExtension(const std::string& name) {
   // Extensions whose meaning the loader and renderer implement; anything else required cannot be

@@ -2,7 +2,10 @@
 // The loader's pre-pass: the Khronos glTF-Validator's rules for what quatview reads, checked on the JSON
 // document (and then on the bytes of its buffers and images) before tinygltf sees anything. Private to
 // the scene module: everything outside it sees only Issues.
+#include <cstddef>
+#include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +23,11 @@ void checkDocument(const nlohmann::json& root, bool binary, bool hasBinChunk, st
 // MIME types. `buffers[i]`/`images[i]` are the bytes of buffers[i]/images[i] where they could be read.
 void checkData(const nlohmann::json& root, const std::vector<std::optional<Bytes>>& buffers,
                const std::vector<std::optional<Bytes>>& images, std::vector<Issue>& issues);
+
+// glTF 3.6.2's accessor tables: bytes per component of a componentType, components per element of a
+// type ("SCALAR" ... "MAT4"); 0 for a value glTF does not define.
+std::size_t componentSize(std::int64_t componentType);
+std::size_t componentCount(const std::string& type);
 
 // Extensions quatview draws: a file that requires any other is refused; one that only uses another is
 // drawn without it, with a warning.

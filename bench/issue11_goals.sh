@@ -17,12 +17,12 @@ uptime >"$out/00_uptime.txt"
 q=$build/quatview
 python3 bench/render_vs_f3d.py --quatview "$q" --runs 7 --breakdown --model "$models/engine.glb" >"$out/01_engine.txt" 2>&1
 python3 bench/render_vs_f3d.py --quatview "$q" --runs 5 --model "$models/surface_1m.glb" >"$out/02_1m.txt" 2>&1
-# The floor (bench/osmesa_floor.c) for as many triangles, alternating with quatview: wall s, peak KiB.
+# The floor (bench/osmesa_floor.cpp: the same file read by a bare tinygltf parse and drawn with a two-line
+# shader), alternating with quatview: wall s, peak KiB.
 for i in 1 2 3 4 5; do
-  for model in engine:118034 surface_1m:1000000; do
-    name=${model%%:*} triangles=${model##*:}
+  for name in engine surface_1m; do
     /usr/bin/time -f "quatview $name %e %M" "$q" render "$models/$name.glb" -o "$out/q_$name.png" 2>>"$out/03_floor.txt"
-    /usr/bin/time -f "floor $name %e %M" "$build/bench/osmesa_floor" "$out/f_$name.png" 512 512 "$triangles" 2>>"$out/03_floor.txt"
+    /usr/bin/time -f "floor $name %e %M" "$build/bench/osmesa_floor" "$out/f_$name.png" 512 512 "$models/$name.glb" 2>>"$out/03_floor.txt"
   done
 done
 # info against the bare tinygltf parse, alternating: wall s, peak KiB, user s, system s.

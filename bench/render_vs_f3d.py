@@ -10,9 +10,9 @@ quatview, f3d, ... so that machine noise hits both tools alike.
 f3d needs an X server: ONE Xvfb is started before the runs and stopped after them, so its
 start-up is not part of f3d's time. quatview runs without DISPLAY (OSMesa, no display needed).
 
-A third program runs in the same rotation: bench/osmesa_floor.c (compiled here with cc), the least an
-OSMesa renderer does for one snapshot of as many triangles at the same size (context, a two-line
-shader, one indexed draw with 4x MSAA, readback, PNG). Its ratio to f3d is the machine's limit for the
+A third program runs in the same rotation: bench/osmesa_floor.cpp (compiled here with c++), the least an
+OSMesa renderer does for one snapshot of the same file at the same size (a bare tinygltf parse, every
+triangle into one array, context, a two-line shader, one indexed draw with 4x MSAA, readback, PNG). Its ratio to f3d is the machine's limit for the
 time goal while quatview draws on Debian's OSMesa; quatview/floor is what quatview adds to it.
 
 Goals (docs/PERFORMANCE.md): quatview's median wall time <= 1/5 of f3d's and its median peak
@@ -180,12 +180,12 @@ def prepare_model(model_arg, work):
 
 
 def build_floor(work):
-    """Compile bench/osmesa_floor.c into work; return its path."""
-    source = os.path.join(REPO, "bench", "osmesa_floor.c")
+    """Compile bench/osmesa_floor.cpp into work; return its path."""
+    source = os.path.join(REPO, "bench", "osmesa_floor.cpp")
     binary = os.path.join(work, "osmesa_floor")
-    flags = subprocess.run(["pkg-config", "--cflags", "--libs", "osmesa", "libpng"], check=True,
+    flags = subprocess.run(["pkg-config", "--cflags", "--libs", "osmesa", "libpng", "tinygltf", "glm"], check=True,
                            capture_output=True, text=True).stdout.split()
-    subprocess.run(["cc", "-O2", source, "-o", binary] + flags + ["-lm"], check=True)
+    subprocess.run(["c++", "-O2", source, "-o", binary] + flags, check=True)
     return binary
 
 
@@ -343,8 +343,7 @@ def main(argv):
             # --dry-run: ignore any user f3d config file, so the defaults are what is measured
             ("f3d", [f3d, "--dry-run", "--output=" + f_png,
                      "--resolution=%d,%d" % (args.width, args.height), model], f3d_env, f_png),
-            ("floor", [floor_binary, o_png, str(args.width), str(args.height), str(triangles)],
-             base_env, o_png),
+            ("floor", [floor_binary, o_png, str(args.width), str(args.height), model], base_env, o_png),
         ]
 
         def run(tool):
@@ -387,7 +386,7 @@ def main(argv):
 
         rows = [summarise("quatview render", samples["quatview"]),
                 summarise("f3d --output (Xvfb)", samples["f3d"]),
-                summarise("osmesa_floor (%d triangles)" % triangles, samples["floor"])]
+                summarise("osmesa_floor (the file, %d triangles)" % triangles, samples["floor"])]
         print_table(rows)
         q, f, o = rows
         t_ratio, r_ratio = q["median"] / f["median"], q["rss"] / f["rss"]

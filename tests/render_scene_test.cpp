@@ -17,6 +17,7 @@
 
 #include "host/offscreen_host.h"
 #include "image/image.h"
+#include "render/draft_mesh.h"
 #include "render/renderer.h"
 #include "render/view_camera.h"
 #include "test_backend.h"
@@ -738,4 +739,78 @@ TEST(RenderCameras, AspectRatioIsFittedWithoutStretching) {
   const ViewCamera wide = viewCamera(scene, restPose(scene), scene.framing, view, 128, 64);
   EXPECT_NEAR(wide.projection[1][1], 1 / std::tan(0.25f), 1e-5);  // the same aspect: yfov as given
   EXPECT_NEAR(wide.projection[0][0], horizontal, 1e-5);
+}
+
+// ---- Drafts (the window while dragging) -------------------------------------------------------------
+
+namespace {
+
+// Pixels covered (alpha > 0) in one image, and in both of two.
+struct Coverage {
+  int first = 0, both = 0, either = 0;
+  double iou() const { return either ? static_cast<double>(both) / either : 1.0; }
+};
+Coverage coverage(const Image& a, const Image& b) {
+  Coverage c;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const bool inA = a.pixel(x, y)[3] > 0, inB = b.pixel(x, y)[3] > 0;
+      c.first += inA;
+      c.both += inA && inB;
+      c.either += inA || inB;
+    }
+  return c;
+}
+
+}  // namespace
+
+// A draft of a scene above kDraftTriangleBudget draws coarser lists into the same vertices: at most
+// the budget (and not a handful), the same silhouette within a few edge pixels, and the full frame
+// after it is the full frame before it byte for byte (the draft's element buffer is not left bound).
+// The silhouette check fails on a mesh missing half its triangles.
+TEST(RenderDrafts, ABigMeshDrawsFewerTrianglesWithTheSameSilhouette) {
+  Scene scene = single(sphere(160, 320), Material{});  // 102,400 triangles
+  ASSERT_GT(scene.drawnTriangleCount(), kDraftTriangleBudget);
+  Renderer& r = *Offscreen::get().renderer;
+  const ViewSettings view = orthoView(Shading::Coordinates);
+  const Image full = render(scene, view, "draft_full", 128);
+  EXPECT_EQ(r.stats().trianglesDrawn, scene.drawnTriangleCount());
+  r.render(view, 128, 128, FrameQuality::Draft);
+  const std::size_t drafted = r.stats().trianglesDrawn;
+  EXPECT_LE(drafted, kDraftTriangleBudget);
+  EXPECT_GT(drafted, kDraftTriangleBudget / 4);
+  const Image draft = r.readPixels();
+  writePng(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/render_scene.draft_coarse.png", draft);
+  EXPECT_GT(coverage(full, draft).iou(), 0.97);
+  r.render(view, 128, 128);
+  EXPECT_EQ(r.readPixels().rgba, full.rgba);
+  EXPECT_EQ(r.stats().trianglesDrawn, scene.drawnTriangleCount());
+
+  Scene half = scene;
+  std::vector<std::uint32_t>& indices = half.meshes[0].primitives[0].indices;
+  indices.resize(indices.size() / 2);
+  EXPECT_LT(coverage(full, render(half, view, "draft_half", 128)).iou(), 0.97);
+}
+
+// A scene within the budget is drawn whole in a draft; so is each small primitive of a big scene.
+TEST(RenderDrafts, SmallMeshesAreDrawnWhole) {
+  Scene scene = single(sphere(), Material{});
+  Renderer& r = *Offscreen::get().renderer;
+  render(scene, orthoView(), "draft_small");
+  r.render(orthoView(), kSize, kSize, FrameQuality::Draft);
+  EXPECT_EQ(r.stats().trianglesDrawn, scene.drawnTriangleCount());
+
+  Mesh both;
+  both.primitives = {sphere(160, 320), sphere(16, 32)};
+  Node node;
+  node.mesh = 0;
+  const Scene big = sceneOf({both}, {node});
+  const DraftIndices drafts = draftIndices(big);
+  ASSERT_EQ(drafts.size(), 1u);
+  ASSERT_EQ(drafts[0].size(), 2u);
+  EXPECT_TRUE(drafts[0][1].empty());  // kDraftMinTriangles: whole
+  ASSERT_FALSE(drafts[0][0].empty());
+  EXPECT_EQ(drafts[0][0].size() % 3, 0u);
+  const std::size_t vertices = big.meshes[0].primitives[0].vertexCount();
+  EXPECT_TRUE(std::all_of(drafts[0][0].begin(), drafts[0][0].end(), [&](std::uint32_t i) { return i < vertices; }));
 }

@@ -38,7 +38,8 @@ using Clock = std::chrono::steady_clock;
 // without the HUD's pixel self-check. The full frame (`render`'s pixels) follows once no input has come
 // for kSettleDelay after a draft (and at once on any input that does not move the view: a release, a
 // key, a screenshot): with a draft's and the full frame's own time, within 100 ms of the pointer
-// stopping on a machine that draws the full frame in 40 ms.
+// stopping on a machine that draws the full frame in 40 ms. A draft of a big scene also draws coarser
+// triangle lists (render/draft_mesh.h: at most kDraftTriangleBudget triangles).
 constexpr int kDraftDivisor = 2;
 constexpr auto kSettleDelay = std::chrono::milliseconds(50);
 
@@ -56,9 +57,14 @@ std::string nextScreenshotPath() {
 // Frame times of the frames drawn, in milliseconds, and how many of them were drafts.
 class FrameTimes {
  public:
-  void add(double ms, bool draft) {
+  void add(double ms, bool draft, std::size_t triangles) {
     all_.push_back(ms);
-    if (draft) drafts_.push_back(ms);
+    if (draft) {
+      drafts_.push_back(ms);
+      draftTriangles_ = triangles;
+    } else {
+      fullTriangles_ = triangles;
+    }
   }
   double recentMean() const {  // over the last 60 frames, for the HUD
     const std::size_t n = std::min<std::size_t>(all_.size(), 60);
@@ -76,11 +82,12 @@ class FrameTimes {
                   sorted.size(), mean(sorted), sorted[p99], sorted.back());
     return text;
   }
-  // "draft frames: 240 (1/2 size, 1 sample), mean 12.300 ms": the drafts among all frames.
+  // "draft frames: 240 (1/2 size, 1 sample, 11840 of 100000 triangles), mean 12.300 ms": the drafts
+  // among all frames, and the triangles the last draft and the last full frame drew.
   std::string draftSummary() const {
-    char text[160];
-    std::snprintf(text, sizeof text, "draft frames: %zu (1/%d size, 1 sample), mean %.3f ms", drafts_.size(),
-                  kDraftDivisor, mean(drafts_));
+    char text[200];
+    std::snprintf(text, sizeof text, "draft frames: %zu (1/%d size, 1 sample, %zu of %zu triangles), mean %.3f ms",
+                  drafts_.size(), kDraftDivisor, draftTriangles_, fullTriangles_, mean(drafts_));
     return text;
   }
 
@@ -89,6 +96,7 @@ class FrameTimes {
     return ms.empty() ? 0 : std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
   }
   std::vector<double> all_, drafts_;
+  std::size_t draftTriangles_ = 0, fullTriangles_ = 0;
 };
 
 // The HUD's self-check: a small coordinates pass, and Horn's method on its pixels, whenever the
@@ -349,6 +357,7 @@ class ViewSession {
                        std::max(1, framebuffer.y / kDraftDivisor), quality);
     else
       renderer_.render(viewer_.view(), framebuffer.x, framebuffer.y);
+    const std::size_t triangles = renderer_.stats().trianglesDrawn;  // before the self-check draws
     renderer_.present(framebuffer.x, framebuffer.y);
     info_.modelName = modelName(modelPath_);
     info_.triangles = loaded_.scene.drawnTriangleCount();
@@ -371,7 +380,7 @@ class ViewSession {
     if (options_.hudLayout) printLayoutIfChanged();
     hudEvents_ = std::move(actions.events);
     window_.swapBuffers();
-    frameTimes_.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), draft);
+    frameTimes_.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), draft, triangles);
     ++frame_;
     if (!hudEvents_.empty() || actions.settle) return Shown::Stale;
     return draft ? Shown::Draft : Shown::Current;

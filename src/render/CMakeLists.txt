@@ -27,11 +27,13 @@ add_custom_command(
 # quatview_render: draws a Scene at an orientation into its own FBO. Never creates a context.
 add_library(quatview_render STATIC renderer.cpp gpu_scene.cpp shader_program.cpp shader_interface.cpp
                                    shader_variants.cpp view_camera.cpp frame_lights.cpp environment_gpu.cpp
-                                   overlays.cpp ground_grid.cpp
+                                   overlays.cpp ground_grid.cpp draft_mesh.cpp
                                    ${SHADER_HEADER})
 target_include_directories(quatview_render PUBLIC ${PROJECT_SOURCE_DIR}/src
                                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(quatview_render PUBLIC quatview_scene quatview_image PRIVATE quatview_gl quatview_warnings)
+find_package(meshoptimizer REQUIRED CONFIG)  # the drafts' simplifier (draft_mesh.h)
+target_link_libraries(quatview_render PUBLIC quatview_scene quatview_image
+                                      PRIVATE quatview_gl meshoptimizer::meshoptimizer quatview_warnings)
 
 # Image-based light, GL-free (environment.h, docs/IBL.md). quatview_ibl: mappings, prefiltering, SH, the
 # BRDF table, .hdr files, the studio generator and the cache format. bake_environment prefilters the studio

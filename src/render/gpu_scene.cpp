@@ -227,12 +227,31 @@ GpuScene::~GpuScene() {
       glDeleteVertexArrays(1, &p.vertexArray);
       glDeleteBuffers(1, &p.vertexBuffer);
       if (p.indexBuffer) glDeleteBuffers(1, &p.indexBuffer);
+      if (p.draftIndexBuffer) glDeleteBuffers(1, &p.draftIndexBuffer);
     }
   for (const std::vector<GLuint>* textures : {&srgbTextures_, &linearTextures_})
     for (GLuint t : *textures)
       if (t) glDeleteTextures(1, &t);
   glDeleteTextures(1, &white_);
   glDeleteBuffers(static_cast<GLsizei>(materialBuffers_.size()), materialBuffers_.data());
+}
+
+void GpuScene::uploadDrafts(const DraftIndices& drafts) {
+  for (std::size_t m = 0; m < meshes_.size() && m < drafts.size(); ++m)
+    for (std::size_t i = 0; i < meshes_[m].size() && i < drafts[m].size(); ++i) {
+      const std::vector<std::uint32_t>& indices = drafts[m][i];
+      GpuPrimitive& p = meshes_[m][i];
+      if (indices.empty() || p.draftIndexBuffer) continue;
+      // Not through the vertex array: its element buffer stays the full list (the draw binds the draft's).
+      glBindVertexArray(0);
+      glGenBuffers(1, &p.draftIndexBuffer);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.draftIndexBuffer);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                   indices.data(), GL_STATIC_DRAW);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+      p.draftCount = static_cast<GLsizei>(indices.size());
+    }
+  draftsUploaded_ = true;
 }
 
 GLuint GpuScene::texture(int index, ColorSpace colorSpace) const {

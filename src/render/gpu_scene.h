@@ -9,6 +9,7 @@
 #include <glad/gl.h>
 #include <glm/glm.hpp>
 
+#include "render/draft_mesh.h"
 #include "render/gpu_blocks.h"
 #include "scene/pose.h"
 #include "scene/scene.h"
@@ -38,6 +39,8 @@ struct GpuPrimitive {
   GLenum mode = GL_TRIANGLES;
   GLsizei count = 0;  // indices, or vertices when not indexed
   bool indexed = false;
+  GLuint draftIndexBuffer = 0;  // the draft's coarser triangle list (draft_mesh.h), when it has one
+  GLsizei draftCount = 0;
   int material = -1;
   unsigned presentLocations = 0;  // bit per AttributeLocation with a stream; the others get constants
   bool hasNormals = false, hasTangents = false, hasJoints = false;
@@ -60,6 +63,10 @@ class GpuScene {
   // The uniform buffer of material `index` (-1: the glTF default material).
   GLuint materialBuffer(int index) const;
 
+  // The draft index lists (draft_mesh.h), uploaded the first time a draft is drawn.
+  void uploadDrafts(const DraftIndices& drafts);
+  bool hasDrafts() const { return draftsUploaded_; }
+
   // Joint matrices and morph weights of `pose` into their buffer textures.
   void uploadPose(const Scene& scene, const Pose& pose);
   GLuint joints() const { return joints_.texture(); }
@@ -74,6 +81,7 @@ class GpuScene {
   std::vector<GLuint> materialBuffers_;  // one per material, then the default material's
   BufferTexture joints_, weights_;
   std::vector<int> jointOffsets_, weightOffsets_;
+  bool draftsUploaded_ = false;
 };
 
 // The uniform block of a material (factors, the alpha mode, each slot's uv transform and set).

@@ -82,6 +82,7 @@ struct Renderer::Impl {
   bool resolved = false;        // the resolve target holds the last frame
   bool transparent = false;     // the last frame was drawn over nothing (BackgroundKind::None)
   bool draftShading = false;    // the frame being drawn is a lit draft (the drag-time variant)
+  bool draftGeometry = false;   // the frame being drawn is a draft: coarser lists where a mesh has one
   bool punctualLights = false;  // the frame being drawn has punctual lights
 
   const Framing& currentFraming() const { return framing ? *framing : scene->framing; }
@@ -279,10 +280,18 @@ void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool m
       glVertexAttrib4f(l, value.x, value.y, value.z, value.w);
     }
   glBindVertexArray(p.vertexArray);
-  if (p.indexed)
+  const bool coarse = draftGeometry && p.draftCount > 0;
+  if (coarse) {
+    // The vertex array's element buffer is its own state: the draft's list for this draw, then back.
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.draftIndexBuffer);
+    glDrawElements(p.mode, p.draftCount, GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.indexBuffer);
+  } else if (p.indexed) {
     glDrawElements(p.mode, p.count, GL_UNSIGNED_INT, nullptr);
-  else
+  } else {
     glDrawArrays(p.mode, 0, p.count);
+  }
+  if (p.mode == GL_TRIANGLES) stats.trianglesDrawn += static_cast<std::size_t>(coarse ? p.draftCount : p.count) / 3;
 }
 
 // Draws the scene into the framebuffer bound now: opaque and masked primitives, then blended ones far
@@ -366,14 +375,18 @@ void Renderer::render(const ViewSettings& view, int width, int height, FrameQual
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   // A lit draft shades with the drag-time variant; the debug views are cheap and stay as they are.
   d.draftShading = quality == FrameQuality::Draft && view.shading == Shading::Lit;
+  d.draftGeometry = quality == FrameQuality::Draft;
+  if (d.draftGeometry && d.gpu && !d.gpu->hasDrafts()) d.gpu->uploadDrafts(draftIndices(*d.scene));
+  d.stats.trianglesDrawn = 0;
   d.drawScene(view, width, height, true);
-  d.draftShading = false;
+  d.draftShading = d.draftGeometry = false;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   d.resolved = false;  // resolved on demand: a window resolves straight onto its own framebuffer
 }
 
 MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int height, Shading image) {
   Impl& d = *impl_;
+  d.stats.trianglesDrawn = 0;
   d.measure.ensure(width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, d.measure.framebuffer());
   const float transparent[4] = {0, 0, 0, 0};

@@ -2,6 +2,7 @@
 // Draws a Scene at an orientation into the renderer's own framebuffer (4x MSAA where available, then
 // resolved). The renderer never creates a context and never includes a windowing header: a host makes
 // its context current and hands over its getProcAddress.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -33,8 +34,10 @@ inline constexpr int kWantedSamples = 4;
 // What a frame costs. Full is what `render` draws: kWantedSamples per pixel. Draft is one sample per
 // pixel, for a window while the pointer moves the view (the window draws it smaller and scales it up),
 // and in the lit mode the drag-time shading (shaders/mesh.frag, DRAFT: the base colour under the image
-// light's SH diffuse and one specular lookup, no other texture); it has its own framebuffers, so going
-// back and forth between the two allocates nothing.
+// light's SH diffuse and one specular lookup, no other texture), and in a scene of more than
+// kDraftTriangleBudget triangles coarser index lists into the same vertices (draft_mesh.h, made the
+// first time a draft is drawn); it has its own framebuffers, so going back and forth between the two
+// allocates nothing.
 enum class FrameQuality { Full, Draft };
 
 // Budget of one frame's memory (bytes), checked before any framebuffer is allocated; `--max-frame-bytes`
@@ -62,6 +65,7 @@ struct RenderStats {
   double compileMilliseconds = 0;  // their compile and link time
   int lightsDrawn = 0;             // punctual lights of the last frame
   int lightsDropped = 0;           // file lights beyond kMaxLights in the last frame
+  std::size_t trianglesDrawn = 0;  // by the last render() or renderMeasured(), every pass counted
 };
 
 class Renderer {

@@ -927,7 +927,7 @@ def waiting_for_input(pid):
 
 
 BENCHMARK_LINE = re.compile(r"frames: (\d+), mean frame time: [\d.]+ ms, 99th percentile: [\d.]+ ms, max: [\d.]+ ms")
-DRAFT_LINE = re.compile(r"draft frames: (\d+) \(1/2 size, 1 sample\), mean [\d.]+ ms")
+DRAFT_LINE = re.compile(r"draft frames: (\d+) \(1/2 size, 1 sample, (\d+) of (\d+) triangles\), mean [\d.]+ ms")
 
 
 def drag_recording(path, moves, pause_after=None):
@@ -1007,9 +1007,13 @@ def case_drag_draft(s):
         out_lines = [l for l in r.stdout if not l.startswith("orientation:")]
         if len(out_lines) != 2 or not BENCHMARK_LINE.fullmatch(out_lines[0]) or not DRAFT_LINE.fullmatch(out_lines[1]):
             raise Failure(f"--benchmark of {rec_name} printed {out_lines}")
-        got = (int(BENCHMARK_LINE.fullmatch(out_lines[0]).group(1)), int(DRAFT_LINE.fullmatch(out_lines[1]).group(1)))
+        drafts = DRAFT_LINE.fullmatch(out_lines[1])
+        got = (int(BENCHMARK_LINE.fullmatch(out_lines[0]).group(1)), int(drafts.group(1)))
         if got != (frames, 4):
             raise Failure(f"--benchmark of {rec_name}: {got[0]} frames, {got[1]} drafts; expected {frames} and 4")
+        if drafts.group(2) != drafts.group(3) or drafts.group(3) != "36":  # the letter F: drawn whole
+            raise Failure(f"--benchmark of {rec_name}: a draft of the 36-triangle letter F drew {drafts.group(2)} "
+                          f"of {drafts.group(3)} triangles (a scene within the draft budget is drawn whole)")
         log(f"ok: {rec_name} replayed in {frames} frames, 4 of them drafts: {out_lines}")
 
 

@@ -1,0 +1,27 @@
+#pragma once
+// What a draft frame (FrameQuality::Draft: the window while a drag, pan or zoom is in progress) draws
+// of a big scene. The policy: a scene that draws at most kDraftTriangleBudget triangles is drawn whole;
+// in a bigger one every triangle primitive of more than kDraftMinTriangles triangles gets a coarser
+// index list, its share of the budget, into the same vertices, so its skin, morph targets, streams and
+// material apply unchanged. On llvmpipe a draft's cost is per triangle (each small triangle shades at
+// least one 4x4 block), not per pixel, so fewer triangles is what makes a drag keep up.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace quatview {
+
+constexpr std::size_t kDraftTriangleBudget = 12000;
+constexpr std::size_t kDraftMinTriangles = 1024;
+
+// Per mesh, per primitive: the draft's triangle list, or empty where the primitive is drawn whole.
+using DraftIndices = std::vector<std::vector<std::vector<std::uint32_t>>>;
+
+// Simplifies with meshoptimizer's sloppy simplifier (vertex clustering: fast, about 6 ms for 100k
+// triangles and 60-75 ms for 1M on this machine, once; blind to seams and topology, which a frame shown
+// while moving can afford). Needs the Scene's positions and indices (not released by releaseUploadedData).
+DraftIndices draftIndices(const Scene& scene);
+
+}  // namespace quatview

@@ -38,23 +38,31 @@ static const char* kFragment =
     "#version 330 core\nin vec3 n; out vec4 c;\n"
     "void main() { c = vec4(vec3(0.1 + 0.9 * max(dot(normalize(n), normalize(vec3(0.3, 0.5, 1.0))), 0.0)), 1.0); }\n";
 
-#define GL_FUNCTIONS(X)                                                                                                \
-  X(PFNGLCREATESHADERPROC, glCreateShader)                                                                             \
-  X(PFNGLSHADERSOURCEPROC, glShaderSource) X(PFNGLCOMPILESHADERPROC, glCompileShader) X(                               \
-      PFNGLCREATEPROGRAMPROC, glCreateProgram) X(PFNGLATTACHSHADERPROC, glAttachShader)                                \
-      X(PFNGLLINKPROGRAMPROC, glLinkProgram) X(PFNGLUSEPROGRAMPROC, glUseProgram) X(PFNGLGENBUFFERSPROC, glGenBuffers) \
-          X(PFNGLBINDBUFFERPROC, glBindBuffer) X(PFNGLBUFFERDATAPROC, glBufferData)                                    \
-              X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays) X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray)            \
-                  X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer)                                               \
-                      X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)                                   \
-                          X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers)                                               \
-                              X(PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer)                                           \
-                                  X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers)                                     \
-                                      X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer)                                 \
-                                          X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, glRenderbufferStorageMultisample) \
-                                              X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)                   \
-                                                  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)       \
-                                                      X(PFNGLBLITFRAMEBUFFERPROC, glBlitFramebuffer)
+// clang-format off
+#define GL_FUNCTIONS(X) \
+  X(PFNGLCREATESHADERPROC, glCreateShader) \
+  X(PFNGLSHADERSOURCEPROC, glShaderSource) \
+  X(PFNGLCOMPILESHADERPROC, glCompileShader) \
+  X(PFNGLCREATEPROGRAMPROC, glCreateProgram) \
+  X(PFNGLATTACHSHADERPROC, glAttachShader) \
+  X(PFNGLLINKPROGRAMPROC, glLinkProgram) \
+  X(PFNGLUSEPROGRAMPROC, glUseProgram) \
+  X(PFNGLGENBUFFERSPROC, glGenBuffers) \
+  X(PFNGLBINDBUFFERPROC, glBindBuffer) \
+  X(PFNGLBUFFERDATAPROC, glBufferData) \
+  X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays) \
+  X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray) \
+  X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer) \
+  X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray) \
+  X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers) \
+  X(PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer) \
+  X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers) \
+  X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer) \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, glRenderbufferStorageMultisample) \
+  X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage) \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer) \
+  X(PFNGLBLITFRAMEBUFFERPROC, glBlitFramebuffer)
+// clang-format on
 
 /* GL 1.1 entry points come from GL/gl.h and libOSMesa's exports; later ones through OSMesaGetProcAddress. */
 #define DECLARE(type, name) static type p_##name;

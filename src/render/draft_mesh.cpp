@@ -21,8 +21,8 @@ std::vector<std::uint32_t> coarser(const Primitive& p, std::size_t targetTriangl
   std::vector<std::uint32_t> out(indices->size());
   // Target error 1 (the whole extent): the triangle count alone decides where it stops.
   const std::size_t count =
-      meshopt_simplifySloppy(out.data(), indices->data(), indices->size(), positions.values.data(),
-                             p.vertexCount(), sizeof(float) * 3, targetTriangles * 3, 1.0f, nullptr);
+      meshopt_simplifySloppy(out.data(), indices->data(), indices->size(), positions.values.data(), p.vertexCount(),
+                             sizeof(float) * 3, targetTriangles * 3, 1.0f, nullptr);
   out.resize(count);
   out.shrink_to_fit();
   return out;

@@ -39,7 +39,9 @@ vec2 slotUv(int slot) {
 void main() {
   vec4 base = baseColorFactor * SAMPLE_SLOT(SLOT_BASE_COLOR) * vColor;
   if (alphaMode == ALPHA_MASK && base.a < alphaCutoff) discard;
-  fragViewDepth = vViewDepth;
+#ifdef MEASURING
+  fragViewDepth = vViewDepth;  // the linear depth target exists in the measuring pass alone
+#endif
   float alpha = alphaMode == ALPHA_BLEND ? base.a : 1.0;
 
 #ifdef MEASURING
@@ -87,6 +89,7 @@ void main() {
   }
   fragColor = vec4(toDisplay(color), alpha);
 #else
+#ifdef DEBUG_VIEWS
   if (shading == SHADING_UNLIT || shading == SHADING_BASE_COLOR) {
     fragColor = vec4(linearToSrgb(base.rgb), alpha);
     return;
@@ -99,20 +102,25 @@ void main() {
     fragColor = vec4(fract(shading == SHADING_TEXCOORD0 ? vTexcoord0 : vTexcoord1), 0.0, 1.0);
     return;
   }
+#endif
   vec3 emissiveColor = emissive.rgb * SAMPLE_SLOT(SLOT_EMISSIVE).rgb;
+#ifdef DEBUG_VIEWS
   if (shading == SHADING_EMISSIVE) {
     fragColor = vec4(linearToSrgb(emissiveColor), 1.0);
     return;
   }
+#endif
   vec4 metalRough = SAMPLE_SLOT(SLOT_METALLIC_ROUGHNESS);
   float perceptualRoughness = clamp(roughness * metalRough.g, 0.0, 1.0);
   float metal = clamp(metallic * metalRough.b, 0.0, 1.0);
   float occlusion = hasSlot(SLOT_OCCLUSION) ? 1.0 + occlusionStrength * (SAMPLE_SLOT(SLOT_OCCLUSION).r - 1.0) : 1.0;
+#ifdef DEBUG_VIEWS
   if (shading == SHADING_METALLIC || shading == SHADING_ROUGHNESS || shading == SHADING_OCCLUSION) {
     float value = shading == SHADING_METALLIC ? metal : shading == SHADING_ROUGHNESS ? perceptualRoughness : occlusion;
     fragColor = vec4(vec3(value), 1.0);
     return;
   }
+#endif
 
   // The shading frame: the geometric normal, and with a normal texture and tangents the mapped one.
   vec3 ng = normalize(vNormal);
@@ -124,15 +132,19 @@ void main() {
     b = -b;
   }
   vec3 n = ng;
+#ifdef TEXTURES  // without, the material has no normal texture: the tangents are not read
   if (hasSlot(SLOT_NORMAL) && uHasTangents != 0) {
     vec3 mapped = SAMPLE_SLOT(SLOT_NORMAL).rgb * 2.0 - 1.0;
     mapped *= vec3(normalScale, normalScale, 1.0);
     n = normalize(mat3(t, b, ng) * normalize(mapped));
   }
+#endif
+#ifdef DEBUG_VIEWS
   if (shading == SHADING_SHADING_NORMAL) {
     fragColor = vec4(n * 0.5 + 0.5, 1.0);
     return;
   }
+#endif
 
   vec3 color;
   if (unlit != 0) {

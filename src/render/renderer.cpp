@@ -84,6 +84,7 @@ struct Renderer::Impl {
   bool draftShading = false;    // the frame being drawn is a lit draft (the drag-time variant)
   bool draftGeometry = false;   // the frame being drawn is a draft: coarser lists where a mesh has one
   bool punctualLights = false;  // the frame being drawn has punctual lights
+  bool debugViews = false;      // the frame being drawn is in a mode other than Lit
 
   const Framing& currentFraming() const { return framing ? *framing : scene->framing; }
   bool imageLight(const ViewSettings& view) const { return environment && view.environmentLight; }
@@ -181,6 +182,7 @@ void Renderer::Impl::uploadFrame(const ViewSettings& view, const ViewCamera& cam
   std::copy(lights.lights.begin(), lights.lights.end(), frame.lights);
   stats.lightsDrawn = frame.lightCount;
   punctualLights = frame.lightCount > 0;
+  debugViews = view.shading != Shading::Lit;
   stats.lightsDropped = lights.dropped;
   glBindBuffer(GL_UNIFORM_BUFFER, frameBuffer);
   glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof frame, &frame);
@@ -221,10 +223,10 @@ void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool m
                                                &m.occlusionTexture,    &m.emissiveTexture,          &m.specularTexture,
                                                &m.specularColorTexture};
   GLuint textures[kTextureSlotCount];
-  bool textured = false;  // a slot holds more than the white texture
+  bool textured = false;  // the material has a texture slot (one without an image reads the white texture)
   for (int i = 0; i < kTextureSlotCount; ++i) {
     textures[i] = gpu->texture(refs[i]->texture, refs[i]->colorSpace);
-    textured = textured || textures[i] != gpu->whiteTexture();
+    textured = textured || refs[i]->present();
   }
   VariantKey key;
   key.measuring = measuring;
@@ -233,6 +235,7 @@ void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool m
   key.textures = textured;
   key.lights = punctualLights && !measuring;
   key.draft = draftShading && !measuring;
+  key.debugViews = debugViews && !measuring;
   const MeshProgram& program = variants.get(key);
   if (&program != bound) {
     glUseProgram(program.program->id());

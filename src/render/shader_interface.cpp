@@ -51,6 +51,7 @@ std::string VariantKey::name() const {
   if (!textures) text += "-textures";
   if (!lights) text += "-lights";
   if (draft) text += "+draft";
+  if (debugViews) text += "+debug";
   return text;
 }
 
@@ -114,6 +115,7 @@ std::string shaderPrelude(const VariantKey& key) {
   if (key.textures) text += "#define TEXTURES 1\n";
   if (key.lights) text += "#define LIGHTS 1\n";
   if (key.draft) text += "#define DRAFT 1\n";
+  if (key.debugViews) text += "#define DEBUG_VIEWS 1\n";
   return text;
 }
 

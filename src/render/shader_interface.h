@@ -45,29 +45,32 @@ enum class TextureUnit : int {
 };
 
 // What one compiled program can do (Filament-style material key): measuring or lit, whether the
-// vertex shader skins and morphs, whether the fragment shader samples the material's textures and loops
-// over punctual lights, and whether it shades a draft. Each costs tens of milliseconds to compile and
-// as much again to JIT on llvmpipe, so only the keys a frame uses are compiled. A key without textures
-// or lights draws the same bytes as one with them wherever it is chosen: every slot of its material
-// holds the 1x1 white texture (which samples to exactly 1) and the frame has no punctual light.
+// vertex shader skins and morphs, whether the fragment shader samples the material's textures, loops
+// over punctual lights and has the debug views, and whether it shades a draft. Each costs tens of
+// milliseconds to compile and as much again to JIT on llvmpipe, so only the keys a frame uses are
+// compiled. A key without textures, lights or debug views draws the same bytes as one with them
+// wherever it is chosen: its material has no texture slot, the frame has no punctual light, the mode is
+// Lit. Leaving them out is also what makes it cheaper to draw: the linker drops the varyings nothing
+// reads (texture coordinates, tangents), and llvmpipe's cost per triangle grows with its varyings.
 struct VariantKey {
   bool measuring = false;
   bool skinned = false;
   bool morphed = false;
-  bool textures = true;  // false: every texture slot of the material is the white texture
-  bool lights = true;    // false: the frame has no punctual light (the image light alone)
-  bool draft = false;    // the window's drag-time shading (FrameQuality::Draft; lit only, not `render`'s pixels)
+  bool textures = true;     // false: the material has no texture slot (no normal map, no uv read)
+  bool lights = true;       // false: the frame has no punctual light (the image light alone)
+  bool draft = false;       // the window's drag-time shading (FrameQuality::Draft; lit only, not `render`'s pixels)
+  bool debugViews = false;  // a lit program for a mode other than Lit (unlit, the PBR inputs, the shading normal)
   int index() const {
     return (measuring ? 1 : 0) | (skinned ? 2 : 0) | (morphed ? 4 : 0) | (textures ? 0 : 8) | (lights ? 0 : 16) |
-           (draft ? 32 : 0);
+           (draft ? 32 : 0) | (debugViews ? 64 : 0);
   }
   std::string name() const;
 };
-inline constexpr int kVariantCount = 64;
+inline constexpr int kVariantCount = 128;
 
 // "#version 330 core" and the #defines of the shared names: SHADING_*, TONEMAP_*, ALPHA_*, LIGHT_*,
 // ATTRIBUTE_*, UNIT_*, MAX_LIGHTS, and the variant's MEASURING / SKINNED / MORPHED / TEXTURES / LIGHTS /
-// DRAFT.
+// DRAFT / DEBUG_VIEWS.
 std::string shaderPrelude(const VariantKey& key);
 
 }  // namespace quatview

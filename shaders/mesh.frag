@@ -36,8 +36,14 @@ vec2 slotUv(int slot) {
 #define SAMPLE_SLOT(slot) vec4(1.0)
 #endif
 
+#ifdef COLORS
+#define VERTEX_COLOR vColor
+#else
+#define VERTEX_COLOR vec4(1.0)  // no COLOR_0: the attribute's constant, and the varying is dropped
+#endif
+
 void main() {
-  vec4 base = baseColorFactor * SAMPLE_SLOT(SLOT_BASE_COLOR) * vColor;
+  vec4 base = baseColorFactor * SAMPLE_SLOT(SLOT_BASE_COLOR) * VERTEX_COLOR;
   if (alphaMode == ALPHA_MASK && base.a < alphaCutoff) discard;
 #ifdef MEASURING
   fragViewDepth = vViewDepth;  // the linear depth target exists in the measuring pass alone

@@ -130,6 +130,7 @@ Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
   VariantKey first;
   first.textures = false;
   first.lights = false;
+  first.colors = false;
   impl_->variants.get(first);
 }
 
@@ -236,6 +237,7 @@ void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool m
   key.lights = punctualLights && !measuring;
   key.draft = draftShading && !measuring;
   key.debugViews = debugViews && !measuring;
+  key.colors = (p.presentLocations & (1u << static_cast<unsigned>(AttributeLocation::Color0))) != 0;
   const MeshProgram& program = variants.get(key);
   if (&program != bound) {
     glUseProgram(program.program->id());

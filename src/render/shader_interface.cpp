@@ -52,6 +52,7 @@ std::string VariantKey::name() const {
   if (!lights) text += "-lights";
   if (draft) text += "+draft";
   if (debugViews) text += "+debug";
+  if (!colors) text += "-colors";
   return text;
 }
 
@@ -116,6 +117,7 @@ std::string shaderPrelude(const VariantKey& key) {
   if (key.lights) text += "#define LIGHTS 1\n";
   if (key.draft) text += "#define DRAFT 1\n";
   if (key.debugViews) text += "#define DEBUG_VIEWS 1\n";
+  if (key.colors) text += "#define COLORS 1\n";
   return text;
 }
 

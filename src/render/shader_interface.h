@@ -48,10 +48,10 @@ enum class TextureUnit : int {
 // vertex shader skins and morphs, whether the fragment shader samples the material's textures, loops
 // over punctual lights and has the debug views, and whether it shades a draft. Each costs tens of
 // milliseconds to compile and as much again to JIT on llvmpipe, so only the keys a frame uses are
-// compiled. A key without textures, lights or debug views draws the same bytes as one with them
-// wherever it is chosen: its material has no texture slot, the frame has no punctual light, the mode is
-// Lit. Leaving them out is also what makes it cheaper to draw: the linker drops the varyings nothing
-// reads (texture coordinates, tangents), and llvmpipe's cost per triangle grows with its varyings.
+// compiled. A key without textures, lights, debug views or vertex colours draws the same bytes as one
+// with them wherever it is chosen: its material has no texture slot, the frame has no punctual light,
+// the mode is Lit, the primitive has no COLOR_0. Leaving them out is also what makes it cheaper to draw: the linker drops the varyings nothing
+// reads (texture coordinates, tangents, colours), and llvmpipe's cost per triangle grows with its varyings.
 struct VariantKey {
   bool measuring = false;
   bool skinned = false;
@@ -60,17 +60,18 @@ struct VariantKey {
   bool lights = true;       // false: the frame has no punctual light (the image light alone)
   bool draft = false;       // the window's drag-time shading (FrameQuality::Draft; lit only, not `render`'s pixels)
   bool debugViews = false;  // a lit program for a mode other than Lit (unlit, the PBR inputs, the shading normal)
+  bool colors = true;       // false: the primitive has no COLOR_0 (its constant 1 multiplies nothing)
   int index() const {
     return (measuring ? 1 : 0) | (skinned ? 2 : 0) | (morphed ? 4 : 0) | (textures ? 0 : 8) | (lights ? 0 : 16) |
-           (draft ? 32 : 0) | (debugViews ? 64 : 0);
+           (draft ? 32 : 0) | (debugViews ? 64 : 0) | (colors ? 0 : 128);
   }
   std::string name() const;
 };
-inline constexpr int kVariantCount = 128;
+inline constexpr int kVariantCount = 256;
 
 // "#version 330 core" and the #defines of the shared names: SHADING_*, TONEMAP_*, ALPHA_*, LIGHT_*,
 // ATTRIBUTE_*, UNIT_*, MAX_LIGHTS, and the variant's MEASURING / SKINNED / MORPHED / TEXTURES / LIGHTS /
-// DRAFT / DEBUG_VIEWS.
+// DRAFT / DEBUG_VIEWS / COLORS.
 std::string shaderPrelude(const VariantKey& key);
 
 }  // namespace quatview

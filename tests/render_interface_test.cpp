@@ -173,11 +173,19 @@ TEST(RenderInterface, PreludeConstantsComeFromTheEnums) {
   lean.textures = false;
   lean.lights = false;
   lean.draft = true;
+  lean.colors = false;
   const std::string leanPrelude = shaderPrelude(lean);
   EXPECT_EQ(leanPrelude.find("#define TEXTURES"), std::string::npos);
   EXPECT_EQ(leanPrelude.find("#define LIGHTS"), std::string::npos);
   EXPECT_NE(leanPrelude.find("#define DRAFT 1\n"), std::string::npos);
-  EXPECT_EQ(lean.name(), "lit-textures-lights+draft");
+  EXPECT_EQ(leanPrelude.find("#define COLORS"), std::string::npos);
+  EXPECT_EQ(leanPrelude.find("#define DEBUG_VIEWS"), std::string::npos);
+  EXPECT_EQ(lean.name(), "lit-textures-lights+draft-colors");
+  VariantKey debug;
+  debug.debugViews = true;
+  EXPECT_NE(shaderPrelude(debug).find("#define DEBUG_VIEWS 1\n"), std::string::npos);
+  EXPECT_NE(shaderPrelude(debug).find("#define COLORS 1\n"), std::string::npos);
+  EXPECT_EQ(debug.name(), "lit+debug");
   EXPECT_NE(lean.index(), VariantKey{}.index());
 }
 

@@ -50,8 +50,9 @@ enum class TextureUnit : int {
 // milliseconds to compile and as much again to JIT on llvmpipe, so only the keys a frame uses are
 // compiled. A key without textures, lights, debug views or vertex colours draws the same bytes as one
 // with them wherever it is chosen: its material has no texture slot, the frame has no punctual light,
-// the mode is Lit, the primitive has no COLOR_0. Leaving them out is also what makes it cheaper to draw: the linker drops the varyings nothing
-// reads (texture coordinates, tangents, colours), and llvmpipe's cost per triangle grows with its varyings.
+// the mode is Lit, the primitive has no COLOR_0. Leaving them out is also what makes it cheaper to draw: the linker
+// drops the varyings nothing reads (texture coordinates, tangents, colours), and llvmpipe's cost per triangle grows
+// with its varyings.
 struct VariantKey {
   bool measuring = false;
   bool skinned = false;

@@ -82,7 +82,7 @@ class FrameTimes {
                   sorted.size(), mean(sorted), sorted[p99], sorted.back());
     return text;
   }
-  // "draft frames: 240 (1/2 size, 1 sample, 11840 of 100000 triangles), mean 12.300 ms": the drafts
+  // "draft frames: 240 (1/2 size, 1 sample, 11445 of 100000 triangles), mean 9.860 ms": the drafts
   // among all frames, and the triangles the last draft and the last full frame drew.
   std::string draftSummary() const {
     char text[200];

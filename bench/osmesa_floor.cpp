@@ -71,7 +71,7 @@ GL_FUNCTIONS(DECLARE)
 
 static GLuint shader(GLenum kind, const char* source) {
   GLuint s = p_glCreateShader(kind);
-  p_glShaderSource(s, 1, &source, NULL);
+  p_glShaderSource(s, 1, &source, nullptr);
   p_glCompileShader(s);
   return s;
 }
@@ -180,7 +180,8 @@ static Mesh readModel(const std::string& path) {
   }
   const glm::vec3 centre = (low + high) * 0.5f;
   const float radius = glm::length(high - low) * 0.5f;
-  for (size_t v = 0; v < mesh.vertices.size(); ++v) mesh.vertices[v] = (mesh.vertices[v] - centre[v % 3]) / radius;
+  for (size_t v = 0; v < mesh.vertices.size(); ++v)
+    mesh.vertices[v] = (mesh.vertices[v] - centre[static_cast<glm::length_t>(v % 3)]) / radius;
   return mesh;
 }
 
@@ -203,7 +204,7 @@ int main(int argc, char** argv) {
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, NULL);
+  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
   static unsigned char tiny[4];
   if (!context || !OSMesaMakeCurrent(context, tiny, GL_UNSIGNED_BYTE, 1, 1)) return 3;
   GL_FUNCTIONS(LOAD)
@@ -228,7 +229,7 @@ int main(int argc, char** argv) {
   p_glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(sizeof(unsigned) * mesh.indices.size()), mesh.indices.data(),
                  GL_STATIC_DRAW);
   std::vector<unsigned>().swap(mesh.indices);
-  p_glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, NULL);
+  p_glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
   glEnableVertexAttribArray(0);
 
   GLuint framebuffers[2], renderbuffers[3];
@@ -252,7 +253,7 @@ int main(int argc, char** argv) {
   glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   p_glUseProgram(program);
-  glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, NULL);
+  glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
   p_glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers[0]);
   p_glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers[1]);
   p_glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -262,7 +263,7 @@ int main(int argc, char** argv) {
 
   FILE* out = fopen(argv[1], "wb");
   if (!out) return 3;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   if (setjmp(png_jmpbuf(png))) return 3;
   png_init_io(png, out);
@@ -270,7 +271,7 @@ int main(int argc, char** argv) {
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = height - 1; y >= 0; --y) png_write_row(png, pixels + (size_t)y * (size_t)width * 4);
-  png_write_end(png, NULL);
+  png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   fclose(out);
   free(pixels);

@@ -3,8 +3,9 @@
 // of a big scene. The policy: a scene that draws at most kDraftTriangleBudget triangles is drawn whole;
 // in a bigger one every triangle primitive of more than kDraftMinTriangles triangles gets a coarser
 // index list, its share of the budget, into the same vertices, so its skin, morph targets, streams and
-// material apply unchanged (a draft's wireframe overlay shows the coarser list). On llvmpipe a draft's cost is per triangle (each small triangle shades at
-// least one 4x4 block), not per pixel, so fewer triangles is what makes a drag keep up.
+// material apply unchanged (a draft's wireframe overlay shows the coarser list). On llvmpipe a draft's
+// cost is per triangle (each small triangle shades at least one 4x4 block), not per pixel, so fewer
+// triangles is what makes a drag keep up.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

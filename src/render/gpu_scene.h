@@ -59,7 +59,6 @@ class GpuScene {
   const std::vector<GpuPrimitive>& mesh(int index) const { return meshes_[static_cast<std::size_t>(index)]; }
   // The texture in `colorSpace`, or the 1x1 white one for -1 / no image.
   GLuint texture(int index, ColorSpace colorSpace) const;
-  GLuint whiteTexture() const { return white_; }  // what texture() gives for a slot without an image
   // The uniform buffer of material `index` (-1: the glTF default material).
   GLuint materialBuffer(int index) const;
 

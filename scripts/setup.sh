@@ -15,7 +15,7 @@ QUATVIEW_PACKAGES=(cmake g++ make pkg-config python3 python3-glad libglfw3-dev l
   gltfpack  # tests/compressed: meshopt-compressed and quantised models made live
   python3-numpy  # tests/animation and tests/pbr: the independent numpy references (Appendix C, Appendix B)
   man-db desktop-file-utils shared-mime-info zsh fish  # tests/packaging: man -l, the desktop entry, completions
-  dpkg-dev)  # cpack -G DEB finds the package's dependencies with dpkg-shlibdeps
+  dpkg-dev file)  # cpack -G DEB: the dependencies by dpkg-shlibdeps, which CPack runs on what `file` calls ELF
 
 quatview_install_packages() {
   local missing=() p

@@ -26,7 +26,7 @@ quatview_unit_test(arcball_test SOURCES arcball_test.cpp LIBS quatview_core)
 quatview_unit_test(files_test SOURCES files_test.cpp LIBS quatview_core)
 quatview_unit_test(environment_test SOURCES environment_test.cpp LIBS quatview_environment quatview_image)
 
-quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene NEEDS_MODELS)
+quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene quatview_image NEEDS_MODELS)
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_app)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_app)
 quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview_app)

@@ -10,7 +10,9 @@
 
 #include "core/error.h"
 #include "core/rotation.h"
+#include "image/image.h"
 #include "scene/gltf_loader.h"
+#include "scene/image_decode.h"
 #include "scene/pose.h"
 
 using namespace quatview;
@@ -337,5 +339,37 @@ TEST(Layouts, PackedAndInterleavedReadTheValuesWritten) {
     ASSERT_NE(p.find(Attribute::Texcoord, 0), nullptr);
     EXPECT_EQ(p.find(Attribute::Texcoord, 0)->values, kQuadUvs);
     EXPECT_EQ(p.indices, kQuadIndices);
+  }
+}
+
+// The images of a file decode together on the machine's cores (scene/image_decode.h): each one to the
+// pixels it was encoded from, and a truncated one among them reported as itself, the others unharmed.
+TEST(ImageDecode, ImagesDecodedTogetherEachAsAlone) {
+  std::vector<EncodedImage> images;
+  std::vector<Image> sources;
+  for (int i = 0; i < 7; ++i) {
+    Image source(5 + i, 3 + 2 * i);
+    for (std::size_t b = 0; b < source.rgba.size(); ++b)
+      source.rgba[b] = static_cast<std::uint8_t>((b * 37 + static_cast<std::size_t>(11 * i)) & 255);
+    const std::string png = encodePng(source);
+    EncodedImage encoded;
+    encoded.bytes.assign(png.begin(), png.end());
+    ASSERT_EQ(readImageHeader(encoded.bytes.data(), encoded.bytes.size(), encoded.header), "");
+    images.push_back(std::move(encoded));
+    sources.push_back(std::move(source));
+  }
+  images[3].bytes.resize(images[3].bytes.size() / 2);
+  std::vector<DecodedImage> decoded;
+  std::vector<std::string> problems;
+  decodeImages(images, decoded, problems);
+  ASSERT_EQ(decoded.size(), images.size());
+  ASSERT_EQ(problems.size(), images.size());
+  EXPECT_FALSE(problems[3].empty());
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    if (i == 3) continue;
+    EXPECT_EQ(problems[i], "") << i;
+    EXPECT_EQ(decoded[i].width, sources[i].width) << i;
+    EXPECT_EQ(decoded[i].height, sources[i].height) << i;
+    EXPECT_EQ(decoded[i].pixels, sources[i].rgba) << i;  // a mix-up between images would differ
   }
 }

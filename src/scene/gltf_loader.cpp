@@ -126,7 +126,9 @@ struct LoadContext {
   const LoadLimits* limits = nullptr;
   std::map<std::string, Bytes>* resources = nullptr;  // what the pre-pass read, by the name tinygltf asks for
   std::uint64_t decodedImageBytes = 0;
-  std::string where, reason;  // the first image failure
+  std::vector<int> pendingIndices;    // images whose headers passed, decoded after the parse, in parallel
+  std::vector<EncodedImage> pending;  // their bytes
+  std::string where, reason;          // the first image failure
 
   bool fail(const std::string& at, const std::string& why, std::string* err) {
     if (where.empty() && reason.empty()) {
@@ -197,16 +199,33 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
                             " (--limit image-bytes=N raises it)",
                         err);
   context.decodedImageBytes += decoded;
-  DecodedImage out;
-  if (const std::string problem = decodeImage(bytes, length, header, out); !problem.empty())
-    return context.fail(where, "could not be decoded (" + header.format + "): " + problem, err);
-  image->image = std::move(out.pixels);
-  image->width = out.width;
-  image->height = out.height;
-  image->component = 4;
-  image->bits = out.bits;
-  image->pixel_type = out.bits == 16 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  context.pendingIndices.push_back(index);
+  context.pending.push_back({std::vector<unsigned char>(bytes, bytes + length), header});
   return true;
+}
+
+// The images the parse set aside, decoded together on the machine's cores (their sizes were checked
+// against the budgets from their headers); the first failure in image order is the error.
+void decodePendingImages(LoadContext& context, tinygltf::Model& model) {
+  std::vector<DecodedImage> decoded;
+  std::vector<std::string> problems;
+  decodeImages(context.pending, decoded, problems);
+  for (std::size_t i = 0; i < decoded.size(); ++i) {
+    const int index = context.pendingIndices[i];
+    if (!problems[i].empty()) {
+      context.fail(indexed("images", index),
+                   "could not be decoded (" + context.pending[i].header.format + "): " + problems[i], nullptr);
+      return;
+    }
+    tinygltf::Image& image = model.images[static_cast<std::size_t>(index)];
+    image.image = std::move(decoded[i].pixels);
+    image.width = decoded[i].width;
+    image.height = decoded[i].height;
+    image.component = 4;
+    image.bits = decoded[i].bits;
+    image.pixel_type =
+        decoded[i].bits == 16 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  }
 }
 
 // --- The load: pre-pass, then tinygltf, then the conversion ----------------------------------------
@@ -440,6 +459,8 @@ std::optional<LoadedScene> Loader::runSteps() {
   // are not failures: only its result is.
   const bool ok =
       gltf.LoadASCIIFromString(&model, &error, &warning, json.c_str(), static_cast<unsigned int>(json.size()), "");
+  if (ok && context.reason.empty()) decodePendingImages(context, model);
+  std::vector<EncodedImage>().swap(context.pending);
   if (!context.reason.empty()) {
     refuse("IMAGE_DATA_INVALID", pointerFromDotted(context.where), context.reason);
     return std::nullopt;

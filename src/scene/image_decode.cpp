@@ -9,11 +9,13 @@
 #include <stb/stb_image.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <climits>
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <thread>
 
 #include "scene/png_decode.h"
 
@@ -119,6 +121,22 @@ std::string decodeImage(const unsigned char* bytes, std::size_t size, const Imag
   const auto* first = static_cast<const unsigned char*>(data.get());
   out.pixels.assign(first, first + std::size_t(w) * std::size_t(h) * 4 * (sixteen ? 2 : 1));
   return "";
+}
+
+void decodeImages(const std::vector<EncodedImage>& images, std::vector<DecodedImage>& out,
+                  std::vector<std::string>& problems) {
+  out.assign(images.size(), DecodedImage{});
+  problems.assign(images.size(), std::string());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < images.size(); i = next++)
+      problems[i] = decodeImage(images[i].bytes.data(), images[i].bytes.size(), images[i].header, out[i]);
+  };
+  const std::size_t workers = std::min<std::size_t>(images.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> helpers;
+  for (std::size_t t = 1; t < workers; ++t) helpers.emplace_back(work);
+  work();
+  for (std::thread& t : helpers) t.join();
 }
 
 }  // namespace quatview

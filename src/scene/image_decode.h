@@ -26,4 +26,15 @@ struct DecodedImage {
 // Decodes an image whose header readImageHeader read; returns "" or why not.
 std::string decodeImage(const unsigned char* bytes, std::size_t size, const ImageHeader& header, DecodedImage& out);
 
+// An image whose header was read and checked, waiting to be decoded.
+struct EncodedImage {
+  std::vector<unsigned char> bytes;
+  ImageHeader header;
+};
+
+// Decodes every image, spread over the machine's cores (each one independent): out[i] and problems[i]
+// ("" or why not) for images[i].
+void decodeImages(const std::vector<EncodedImage>& images, std::vector<DecodedImage>& out,
+                  std::vector<std::string>& problems);
+
 }  // namespace quatview

@@ -16,8 +16,8 @@
 
 #include "core/rotation.h"
 #include "host/offscreen_host.h"
+#include "ibl/environment.h"
 #include "image/png_write_queue.h"
-#include "render/environment.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 

@@ -2,9 +2,6 @@
 # line (man page, completions) is generated at build time from the option table by quatview_option_docs.
 include(GNUInstallDirs)
 
-add_executable(quatview_option_docs ${PROJECT_SOURCE_DIR}/src/app/generate_option_docs.cpp
-                                    ${PROJECT_SOURCE_DIR}/src/app/option_docs.cpp)
-target_link_libraries(quatview_option_docs PRIVATE quatview_app quatview_warnings)
 
 set(GENERATED_SHARE ${PROJECT_BINARY_DIR}/share)
 set(MAN_PAGE ${GENERATED_SHARE}/man/man1/quatview.1)

@@ -19,24 +19,32 @@ function(quatview_unit_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ${properties})
 endfunction()
 
+# The layer order (cmake/layers.cmake) holds for src/, and the check refuses an include that reaches up.
+add_test(NAME layers.direction COMMAND ${CMAKE_COMMAND} "-DRULES=${QUATVIEW_LAYER_RULES_TEXT}"
+         -DSRC=${PROJECT_SOURCE_DIR}/src -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layers.refuses_upward_include COMMAND ${CMAKE_COMMAND} "-DRULES=low:|high:low"
+         -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/data/layers -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layers.refuses_upward_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "layers/low/bottom.h: #include \"high/top.h\" \\(low builds on: \\)")
+
 quatview_unit_test(rotation_test SOURCES rotation_test.cpp LIBS quatview_core)
 quatview_unit_test(image_test SOURCES image_test.cpp LIBS quatview_image)
 quatview_unit_test(float_image_test SOURCES float_image_test.cpp LIBS quatview_image)
 quatview_unit_test(arcball_test SOURCES arcball_test.cpp LIBS quatview_core)
 quatview_unit_test(files_test SOURCES files_test.cpp LIBS quatview_core)
-quatview_unit_test(environment_test SOURCES environment_test.cpp LIBS quatview_environment quatview_image)
+quatview_unit_test(environment_test SOURCES environment_test.cpp LIBS quatview_ibl quatview_image)
 
 quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene quatview_image NEEDS_MODELS)
-quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_app)
-quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_app)
-quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview_app)
-quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_app)
+quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_cli)
+quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_viewer)
+quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview_viewer)
+quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_core)
 quatview_unit_test(horn_test SOURCES horn_test.cpp LIBS quatview_verify)
-quatview_unit_test(rotation_properties_test SOURCES rotation_properties_test.cpp LIBS quatview_app NEEDS_MODELS)
+quatview_unit_test(rotation_properties_test SOURCES rotation_properties_test.cpp LIBS quatview_render quatview_host quatview_verify NEEDS_MODELS)
 # The renderer on hand-built scenes, on OSMesa: its GL interface (std140 blocks, generated shader
 # constants, variants) and what it draws (materials, lights, skins, morph targets, cameras).
-quatview_unit_test(render_interface_test SOURCES render_interface_test.cpp LIBS quatview_render quatview_hosts quatview_gl)
-quatview_unit_test(render_scene_test SOURCES render_scene_test.cpp LIBS quatview_render quatview_hosts)
+quatview_unit_test(render_interface_test SOURCES render_interface_test.cpp LIBS quatview_render quatview_host)
+quatview_unit_test(render_scene_test SOURCES render_scene_test.cpp LIBS quatview_render quatview_host)
 
 # The models the tests generate (assets/generate_models.py), written once per run.
 set(QUATVIEW_MODELS ${CMAKE_CURRENT_BINARY_DIR}/models)

@@ -1,4 +1,4 @@
-// The image-based light (render/environment.h): mappings, prefiltering, SH irradiance, the BRDF table,
+// The image-based light (ibl/environment.h): mappings, prefiltering, SH irradiance, the BRDF table,
 // the .hdr reader and the cache. Every reference here is computed by code of its own (brute-force sums
 // over the sphere or the hemisphere, written from the formulas in the header and glTF Appendix B), and
 // each comparison is shown to fail on a deliberately wrong input.
@@ -17,12 +17,12 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "ibl/environment.h"
+#include "ibl/environment_cache.h"
+#include "ibl/environment_hdr.h"
+#include "ibl/environment_packing.h"
+#include "ibl/environment_studio.h"
 #include "image/image.h"
-#include "render/environment.h"
-#include "render/environment_cache.h"
-#include "render/environment_hdr.h"
-#include "render/environment_packing.h"
-#include "render/environment_studio.h"
 
 namespace quatview {
 namespace {

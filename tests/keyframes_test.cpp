@@ -2,7 +2,7 @@
 // JSON keyframe files (app/keyframe_file.h). Rotations are compared with angleBetween (|dot|), never
 // component-wise, except where a rule says the stored key is returned as it is (then bit for bit).
 #include "core/keyframes.h"
-#include "app/keyframe_file.h"
+#include "core/keyframe_file.h"
 
 #include <sys/stat.h>
 
@@ -25,8 +25,8 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/gtx/quaternion.hpp>  // glm::intermediate, glm::squad: an independent squad reference
 
-#include "app/json_input.h"
 #include "core/error.h"
+#include "core/json_input.h"
 #include "core/rotation.h"
 
 namespace quatview {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <map>
 
-#include "app/option_table.h"
-#include "app/options.h"
+#include "cli/option_table.h"
+#include "cli/options.h"
 #include "core/error.h"
 #include "core/rotation.h"
 

@@ -10,9 +10,9 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "app/file_watch.h"
-#include "app/hud_layout.h"
-#include "app/model_folder.h"
+#include "viewer/file_watch.h"
+#include "viewer/hud_layout.h"
+#include "viewer/model_folder.h"
 
 using namespace quatview;
 namespace fs = std::filesystem;

@@ -16,10 +16,10 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "app/recording.h"
-#include "app/viewer.h"
 #include "core/error.h"
 #include "core/rotation.h"
+#include "viewer/recording.h"
+#include "viewer/viewer.h"
 
 using namespace quatview;
 

@@ -3,10 +3,10 @@
 #include <new>
 #include <stdexcept>
 
-#include "app/batch.h"
-#include "app/commands.h"
-#include "app/options.h"
-#include "app/window_module.h"
+#include "cli/options.h"
+#include "commands/batch.h"
+#include "commands/commands.h"
+#include "commands/window_module.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {

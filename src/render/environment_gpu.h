@@ -1,9 +1,9 @@
 #pragma once
 // The image-based light on the GPU: the GGX-prefiltered cube map (one mip level per roughness step) and
-// the split-sum BRDF table, uploaded from what render/environment.h computes. Internal to the renderer.
+// the split-sum BRDF table, uploaded from what ibl/environment.h computes. Internal to the renderer.
 #include <glad/gl.h>
 
-#include "render/environment.h"
+#include "ibl/environment.h"
 
 namespace quatview {
 

@@ -12,9 +12,9 @@
 
 #include "core/framing.h"
 #include "core/gl_loader.h"
+#include "ibl/environment.h"
 #include "image/float_image.h"
 #include "image/image.h"
-#include "render/environment.h"
 #include "render/view_settings.h"
 #include "scene/pose.h"
 #include "scene/scene.h"

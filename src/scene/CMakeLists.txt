@@ -4,10 +4,9 @@ find_package(draco REQUIRED CONFIG)
 find_package(meshoptimizer REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
-add_library(quatview_scene STATIC
-  scene.cpp pose.cpp gltf_loader.cpp gltf_accessors.cpp gltf_builder.cpp gltf_mesh.cpp gltf_material.cpp gltf_checks.cpp
-  model_source.cpp geometry.cpp issues.cpp load_options.cpp png_decode.cpp image_decode.cpp animation.cpp
-  meshopt_decode.cpp draco_decode.cpp texture_sources.cpp)
-target_include_directories(quatview_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(quatview_scene PUBLIC quatview_core PRIVATE TinyGLTF::TinyGLTF PNG::PNG nlohmann_json::nlohmann_json
-  draco::draco meshoptimizer::meshoptimizer PkgConfig::WEBP quatview_warnings)
+quatview_layer(scene
+  SOURCES scene.cpp pose.cpp gltf_loader.cpp gltf_accessors.cpp gltf_builder.cpp gltf_mesh.cpp gltf_material.cpp
+          gltf_checks.cpp model_source.cpp geometry.cpp issues.cpp load_options.cpp png_decode.cpp image_decode.cpp
+          animation.cpp meshopt_decode.cpp draco_decode.cpp texture_sources.cpp
+  DEPENDS core
+  PRIVATE TinyGLTF::TinyGLTF PNG::PNG draco::draco meshoptimizer::meshoptimizer PkgConfig::WEBP)

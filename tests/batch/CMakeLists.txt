@@ -5,8 +5,8 @@ foreach(case identical defaults bad_jobs refused_outputs stdin model_edited writ
                    ${QUATVIEW_MODELS} ${QUATVIEW_TEST_OUTPUT_DIR}/batch ${case})
   set_tests_properties(batch.${case} PROPERTIES FIXTURES_REQUIRED models LABELS cli)
 endforeach()
-quatview_unit_test(lru_cache_test SOURCES lru_cache_test.cpp LIBS quatview_app)
+quatview_unit_test(lru_cache_test SOURCES lru_cache_test.cpp LIBS quatview_commands)
 
 # A benchmark, not a test (docs/PERFORMANCE.md, "Sequence frame rate"): built on request only.
 add_executable(sequence_rate_bench EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/bench/sequence_rate.cpp)
-target_link_libraries(sequence_rate_bench PRIVATE quatview_render quatview_hosts quatview_gl quatview_warnings)
+target_link_libraries(sequence_rate_bench PRIVATE quatview_render quatview_host quatview_warnings)

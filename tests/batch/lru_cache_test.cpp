@@ -1,6 +1,6 @@
 // The render session's caches: least recently used first out, bounded by count and by bytes; and the
 // model cache loads a file again once it changed.
-#include "app/lru_cache.h"
+#include "commands/lru_cache.h"
 
 #include <gtest/gtest.h>
 

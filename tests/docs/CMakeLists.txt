@@ -2,7 +2,7 @@
 # command line (quaternion_examples.py), and the twin that doctors one number at a time and must be
 # caught by all three.
 set(QUATERNIONS_DOC ${PROJECT_SOURCE_DIR}/docs/QUATERNIONS.md)
-quatview_unit_test(quaternion_doc_test SOURCES quaternion_doc_test.cpp LIBS quatview_app)
+quatview_unit_test(quaternion_doc_test SOURCES quaternion_doc_test.cpp LIBS quatview_cli)
 target_compile_definitions(quaternion_doc_test PRIVATE QUATVIEW_QUATERNIONS_DOC="${QUATERNIONS_DOC}")
 
 # numpy (Debian python3-numpy): the interpreter CMake found, else Debian's own python3.

@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/options.h"
+#include "cli/options.h"
 #include "core/arcball.h"
 #include "core/files.h"
 #include "core/keyframes.h"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""quatview's image-based-light conventions in numpy, written from src/render/environment.h's text (not
+"""quatview's image-based-light conventions in numpy, written from src/ibl/environment.h's text (not
 from its code), for tests that check pixels against them.
 
 Library: equirect_direction, equirect_uv, cube_texel_direction, sh_basis, sh_irradiance, read_hdr (flat

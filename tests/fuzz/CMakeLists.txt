@@ -30,11 +30,10 @@ endif()
 target_compile_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer)
 
-# The app's file readers, compiled here with coverage (quatview_app as a whole would pull in GL, GLFW
-# and ImGui for nothing).
-add_library(fuzz_app_files STATIC ${PROJECT_SOURCE_DIR}/src/app/keyframe_file.cpp
-                                  ${PROJECT_SOURCE_DIR}/src/app/json_input.cpp ${PROJECT_SOURCE_DIR}/src/app/recording.cpp
-                                  ${PROJECT_SOURCE_DIR}/src/app/viewer_control.cpp)
+# The recording reader, compiled here with coverage (quatview_viewer as a whole would pull in the renderer
+# for nothing); the keyframe reader is core's.
+add_library(fuzz_app_files STATIC ${PROJECT_SOURCE_DIR}/src/viewer/recording.cpp
+                                  ${PROJECT_SOURCE_DIR}/src/viewer/viewer_control.cpp)
 target_include_directories(fuzz_app_files PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fuzz_app_files PUBLIC quatview_core nlohmann_json::nlohmann_json PRIVATE quatview_warnings)
 target_compile_options(fuzz_app_files PRIVATE -fsanitize=fuzzer-no-link)

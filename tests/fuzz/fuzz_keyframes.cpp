@@ -1,4 +1,4 @@
-// libFuzzer harness for quatview::readKeyframes (src/app/keyframe_file.cpp; see README.md here).
+// libFuzzer harness for quatview::readKeyframes (src/core/keyframe_file.cpp; see README.md here).
 // Expected: InputError for a bad file. A file that reads must also write and read back to the same
 // track, bit for bit (writeKeyframes' promise), and sample to unit quaternions.
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/keyframe_file.h"
 #include "core/error.h"
+#include "core/keyframe_file.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,11 +1,11 @@
-// libFuzzer harness for quatview::readRecording (src/app/recording.cpp; see README.md here).
+// libFuzzer harness for quatview::readRecording (src/viewer/recording.cpp; see README.md here).
 // Expected: InputError for a bad file. A recording that reads has frames that never decrease and
 // writes and reads back to the same events.
 #include <string>
 
-#include "app/recording.h"
 #include "core/error.h"
 #include "fuzz_input.h"
+#include "viewer/recording.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quatview;

@@ -1,5 +1,5 @@
 """Environments the proofs write: equirectangular Radiance .hdr files made from a function of direction,
-and the mapping between a texel and its direction, as src/render/environment.h documents it:
+and the mapping between a texel and its direction, as src/ibl/environment.h documents it:
   phi = 2 pi (u - 0.5), theta = pi v, d = (-sin(theta) sin(phi), cos(theta), sin(theta) cos(phi))
 (row 0 at the top is +Y; the centre column +Z, u = 0.25 +X, u = 0.75 -X, u = 0 -Z), in environment space,
 which quatview keeps equal to view space (+Y up, the viewer looking down -Z). Written here from that

@@ -1,4 +1,4 @@
-"""Hostile keyframe files and recordings (src/app/keyframe_file.*, recording.*): FIFOs never block,
+"""Hostile keyframe files and recordings (src/core/keyframe_file.*, recording.*): FIFOs never block,
 parsing is linear, budgets refuse what is too large before it is read, frame numbers are checked.
 Cases that need a window (replays that run, write failures of --record and Ctrl+S, the HUD) are in
 tests/window/window_test.py."""

@@ -1,0 +1,194 @@
+#pragma once
+// Command-line parsing, apart from the work: argv -> a Command with every value checked. Defaults
+// live in one place (the structs below); the help text is generated from the same option table.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "cli/messages.h"
+#include "core/framing.h"
+#include "host/offscreen_host.h"
+#include "image/compare.h"
+#include "render/renderer.h"
+#include "render/view_settings.h"
+#include "scene/load_options.h"
+
+namespace quatview {
+
+enum class CommandKind { Help, Version, View, Render, Compare, Info, Verify, Validate, Animate, Thumbnail };
+
+// The light a lit picture is made with: `--environment FILE.hdr|none` (default: the bundled studio).
+struct LightOptions {
+  std::string environment;  // "" the bundled studio environment, "none" no image light, else a .hdr path
+  bool none() const { return environment == "none"; }
+};
+
+// The file's own motion and views, chosen by index or name (resolved against the loaded scene).
+struct MotionOptions {
+  std::string animation;  // --animation N|NAME: "" for none (render) / the first (view, animate)
+  double time = 0.0;      // --time T, seconds
+  bool timeGiven = false;
+  double fps = 0.0;    // --fps F: frames at 1/F s over the animation (instead of --frames)
+  std::string camera;  // --camera N|NAME: look through the file's camera
+};
+
+struct RenderOptions {
+  std::string model;   // "" for the bundled default model
+  std::string output;  // PNG path, required; for a sequence a printf pattern with one integer (frame_%04d.png);
+                       // "-" standard output (one image)
+  int width = 512, height = 512;     // pixels, 1-16384
+  ViewSettings view;                 // orientation: the product of every rotation flag, each applied after the previous
+  std::string keyframes;             // --keyframes KEYS.json: a sequence sampled from this track
+  int frames = 0;                    // --frames N (>= 1) with --keyframes
+  int turntable = 0;                 // --turntable N (>= 1): N frames of a full turn about turntableAxis
+  glm::vec3 turntableAxis{0, 1, 0};  // view space, --axis X,Y,Z
+  int bits = 8;                      // --bits 8|16: PNG sample depth for coordinates and normals (single renders)
+  std::string depth;                 // --depth D.pfm: also write the linear depth (scene units)
+  LoadOptions load;                  // --resource-dir, --strict, --limit, --scene
+  LightOptions light;
+  MotionOptions motion;                                 // --animation with --frames K or --fps F renders the animation
+  std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes (render/renderer.h: frameBytes)
+  std::string batch;  // --batch JOBS.jsonl|-: render these jobs instead (Command::batchDefaults: the other flags)
+  Backend backend = Backend::Auto;  // --backend osmesa|egl|auto
+  // A sequence: a keyframe track, a turntable, or the file's animation over --frames K or --fps F.
+  bool sequence() const {
+    return !keyframes.empty() || turntable > 0 || (!motion.animation.empty() && (frames > 0 || motion.fps > 0));
+  }
+};
+
+struct VerifyOptions {
+  std::string model;              // "" for the bundled default model
+  int width = 512, height = 512;  // of the measuring render
+  ViewSettings view;              // the requested orientation and projection
+  double maxErrorDegrees = 0.05;  // exit 1 above this
+  std::string image, depth;       // --image C.png|.pfm --depth D.pfm: measure these instead of rendering
+  std::uint64_t maxImageBytes = kDefaultMaxImageBytes;  // --max-image-bytes: each of --image, --depth decoded
+  std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes: the measuring frame
+  std::string camera;                                   // --camera N|NAME: measured through the file's camera
+  Backend backend = Backend::Auto;                      // --backend osmesa|egl|auto
+  LoadOptions load;
+  bool json = false;  // --json: one JSON object on stdout instead of the text
+};
+
+struct ViewOptions {
+  std::string model;               // "" for the bundled default model
+  int width = 1280, height = 720;  // window size in screen coordinates, 1-16384
+  ViewSettings view;               // the start orientation, projection and background (R returns here)
+  bool hud = true;                 // --no-hud hides the stats panel and the gizmo
+  float hudScale = 0;              // --hud-scale F; 0: the monitor's content scale
+  bool hudLayout = false;          // --hud-layout: print the HUD's layout when it changes
+  bool watch = false;              // --watch: reload the model when its file changes
+  std::string record;              // --record EVENTS.json: write every input event on exit
+  std::string replay;              // --replay EVENTS.json: play events back instead of live input
+  std::string screenshot;          // --screenshot OUT.png: save the last frame (no HUD) and exit
+  bool benchmark = false;          // with --replay: print frame-time statistics and exit
+  std::string keyframes;           // --keyframes KEYS.json: loaded at start, written by Ctrl+S
+  LoadOptions load;                // also for files dropped on the window
+  LightOptions light;
+  MotionOptions motion;  // the animation played on open (default the first), the camera
+};
+
+struct CompareCommandOptions {
+  std::string actual, reference;
+  std::string diff;  // "" for no diff image
+  CompareOptions compare;
+  std::uint64_t maxImageBytes = kDefaultMaxImageBytes;  // --max-image-bytes: each image decoded
+  bool json = false;                                    // --json: one JSON object on stdout instead of the text
+};
+
+struct InfoOptions {
+  std::string model;  // "" for the bundled default model
+  bool json = false;
+  LoadOptions load;
+};
+
+// quatview animate: the file's animation sampled at times, every targeted node's local TRS, weights
+// and world matrix (docs/CLI.md gives the JSON form).
+struct AnimateOptions {
+  std::string model;          // required
+  std::string animation;      // N|NAME; "" for the first
+  std::vector<double> times;  // --times T1,T2,...
+  int frames = 0;             // --frames K: K times evenly spaced over the animation, both ends included
+  bool json = false;
+  LoadOptions load;
+};
+
+struct ValidateOptions {
+  std::string model;  // required
+  bool json = false;  // print the report as JSON
+  LoadOptions load;
+};
+
+// thumbnail MODEL OUT.png SIZE: what a file manager calls (packaging/quatview.thumbnailer, the freedesktop
+// thumbnailer convention: %i %o %s).
+struct ThumbnailOptions {
+  RenderOptions render;          // SIZE x SIZE, --background none, the model's default view
+  double timeLimitSeconds = 20;  // --time-limit: past it, exit 3 without an output
+};
+
+// `render --batch`: what the command line gives besides --batch, every job's defaults.
+struct BatchDefaults {
+  std::string model;                                         // "" for none
+  std::vector<std::pair<std::string, std::string>> options;  // (flag, value) in order; "" for a switch
+};
+
+// One option of a batch job as its JSON line gives it: "model", "output", or a render option's long name
+// without the dashes ("size", "axis-angle").
+struct JobOption {
+  enum class Kind { Value, List, True, False };
+  std::string name;
+  Kind kind = Kind::Value;
+  std::vector<std::string> values;  // one for Value, any number for List, none for True and False
+};
+
+struct Command {
+  CommandKind kind = CommandKind::Help;
+  std::string helpTopic;                    // for Help: "" or a command name
+  Verbosity verbosity = Verbosity::Normal;  // --quiet, --verbose (every command)
+  ViewOptions viewer;
+  RenderOptions render;
+  CompareCommandOptions compare;
+  InfoOptions info;
+  VerifyOptions verify;
+  ValidateOptions validate;
+  AnimateOptions animate;
+  ThumbnailOptions thumbnail;
+  BatchDefaults batchDefaults;        // for render --batch
+  std::vector<std::string> warnings;  // e.g. a non-unit quaternion that was normalised
+};
+
+// Parses argv (without the program name), then checks the command's files before any work: every image
+// output ends in an extension its mode writes (.png, or .pfm where floats are written), exists as a regular
+// file or is a new name in an existing folder, and names no input of the command nor another output
+// (sameFile: symlinks and ./ resolved; for a sequence every frame path). Throws InputError (where = the
+// flag) on bad usage.
+Command parseCommandLine(const std::vector<std::string>& args);
+
+// A batch job as the command line it stands for, parsed and checked by parseCommandLine as that command
+// line would be: `render [MODEL] DEFAULTS... JOB...`, where a default is dropped when the job names the
+// same option, and every default rotation flag is dropped when the job has one (the job's rotation flags
+// compose among themselves; they replace the defaults' instead of composing with them). A switch is true
+// (given) or false (not given, and the default's dropped); a list repeats a repeatable option. Throws
+// InputError (where: the flag, or the job's JSON pointer for a value of the wrong type).
+Command parseBatchJob(const BatchDefaults& defaults, const std::vector<JobOption>& job);
+
+// The help text: the overview for "", or one command's options.
+std::string helpText(const std::string& topic);
+
+// "W,X,Y,Z" -> quaternion, normalised; a warning is added when it was not unit. Throws InputError.
+glm::quat parseOrientation(const std::string& flag, const std::string& text, std::vector<std::string>& warnings);
+// "X,Y,Z,DEG" -> rotation quaternion (half-angle form). Throws InputError.
+glm::quat parseAxisAngle(const std::string& flag, const std::string& text);
+
+// How many frames a sequence has: --frames N, --turntable N, or with --fps F the frames that fit in the
+// animation's `duration` (floor(duration * F) + 1); 0 for a single render.
+int sequenceFrameCount(const RenderOptions& options, double duration = 0);
+
+// The pattern (checked by the option parser: one %d-style conversion) with frame number k.
+std::string framePath(const std::string& pattern, int k);
+
+}  // namespace quatview

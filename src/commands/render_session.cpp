@@ -1,0 +1,286 @@
+#include "commands/render_session.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <future>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "commands/commands.h"
+#include "commands/selector.h"
+#include "commands/sequence.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/keyframe_file.h"
+#include "core/rotation.h"
+#include "image/float_image.h"
+#include "scene/animation.h"
+#include "scene/pose.h"
+
+namespace quatview {
+namespace {
+
+// Float images go to PFM or 16-bit PNG; a failure to write is the system's (exit 3).
+template <typename Write>
+void writeOrThrow(const std::string& path, Write write) {
+  try {
+    write();
+  } catch (const ImageError& e) {
+    throw SystemError(path + ": cannot write: " + e.what());
+  }
+}
+
+// The float pass (coordinates, or normals) as an image file: PFM (RGB floats, NaN where empty), 16-bit or
+// 8-bit PNG (RGBA); "-" a PNG on standard output.
+void writeCoordinates(const std::string& path, const FloatImage& coordinates, int bits) {
+  if (path == kStandardStream && bits == 16) {
+    writeOrThrow(path, [&] { writeStandardOutput(encodePng16(coordinates)); });
+  } else if (isPfmPath(path)) {
+    FloatImage rgb(coordinates.width, coordinates.height, 3);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(coordinates.width) * coordinates.height; ++i)
+      for (int c = 0; c < 3; ++c)
+        rgb.data[i * 3 + c] =
+            coordinates.data[i * 4 + 3] > 0 ? coordinates.data[i * 4 + c] : std::numeric_limits<float>::quiet_NaN();
+    writeOrThrow(path, [&] { writePfm(path, rgb); });
+  } else if (bits == 16) {
+    writeOrThrow(path, [&] { writePng16(path, coordinates); });
+  } else {
+    Image image(coordinates.width, coordinates.height);
+    for (std::size_t i = 0; i < coordinates.data.size(); ++i)
+      image.rgba[i] = static_cast<std::uint8_t>(std::lround(std::clamp(coordinates.data[i], 0.0f, 1.0f) * 255.0f));
+    writeImageOrThrow(path, image);
+  }
+}
+
+// "PATH W,X,Y,Z[ t=T]": what a sequence prints for each frame written.
+std::string frameLine(const std::string& path, const glm::quat& orientation, const double* time) {
+  std::ostringstream line;
+  line << path << " " << formatWxyz(orientation);
+  if (time) line << " t=" << *time;
+  return line.str();
+}
+
+}  // namespace
+
+bool isPfmPath(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string extension = path.substr(path.size() - 4);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".pfm";
+}
+
+std::unique_ptr<OffscreenHost> createRenderHost(Backend backend) {
+  const StepTimer timer;
+  std::unique_ptr<OffscreenHost> host = createOffscreenHost(backend);
+  timer.done("OpenGL context: " + host->description());
+  return host;
+}
+
+void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, int width, int height) {
+  const RenderLimits& limits = renderer.limits();
+  // A host reports 0 for a limit it does not know or set (EGL); the framebuffer limits always bind.
+  const int maxWidth = host.maxWidth() > 0 ? std::min(host.maxWidth(), limits.maxWidth) : limits.maxWidth;
+  const int maxHeight = host.maxHeight() > 0 ? std::min(host.maxHeight(), limits.maxHeight) : limits.maxHeight;
+  if (width > maxWidth || height > maxHeight)
+    throw InputError("", "--size",
+                     std::to_string(width) + "x" + std::to_string(height) +
+                         " is larger than this OpenGL implementation draws (at most " + std::to_string(maxWidth) + "x" +
+                         std::to_string(maxHeight) + ")");
+}
+
+std::exception_ptr writeFailure(const PngWriteQueue::Written& written) {
+  try {
+    std::rethrow_exception(written.error);
+  } catch (const ImageError& e) {
+    return std::make_exception_ptr(SystemError(written.path + ": cannot write: " + e.what()));
+  } catch (...) {
+    return std::current_exception();
+  }
+}
+
+// The context and what the renderer holds now: a job drawing the same scene and light as the last one
+// uploads nothing again.
+struct RenderSession::Gl {
+  explicit Gl(Backend chosen) : backend(chosen) {}
+  Backend backend;  // what --backend asked for: every job of the session draws with the one host
+  std::unique_ptr<OffscreenHost> host = createRenderHost(backend);
+  Renderer renderer{host->loader()};
+  std::shared_ptr<const LoadedScene> scene;  // kept alive while the renderer draws it
+  bool posed = false;                        // a pose or an animation's framing was set since setScene
+  std::shared_ptr<const PrefilteredEnvironment> light;
+  bool lightSet = false;
+};
+
+RenderSession::RenderSession(Jobs jobs) : jobs_(jobs) {}
+
+RenderSession::~RenderSession() = default;
+
+void RenderSession::prepare(const RenderOptions& options) {
+  const std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
+  std::shared_ptr<const LoadedScene> loaded;
+  std::shared_ptr<const PrefilteredEnvironment> light;
+  if (!gl_) {
+    // The first job loads the model and the environment on the second core while this one makes the
+    // context and compiles the shaders (the two caches are separate, so the threads share nothing).
+    auto loading = std::async(std::launch::async, [&]() -> std::shared_ptr<const LoadedScene> {
+      if (jobs_ == Jobs::Many) return models_.load(modelPath, options.load);
+      drawnOnce_ = std::make_shared<LoadedScene>(loadModelWithWarnings(modelPath, options.load));
+      return drawnOnce_;
+    });
+    auto lighting = std::async(std::launch::async, [&] { return environments_.load(options.light.environment); });
+    try {
+      gl_ = std::make_unique<Gl>(options.backend);
+    } catch (const SystemError&) {
+      loading.get();  // a bad file is reported before a missing GL
+      lighting.get();
+      throw;
+    }
+    loaded = loading.get();
+    light = lighting.get();
+  } else {
+    if (options.backend != gl_->backend)
+      throw InputError("", "--backend", "a batch draws every job in one context: give --backend once, for all jobs");
+    loaded = models_.load(modelPath, options.load);
+    light = environments_.load(options.light.environment);
+  }
+  if (!gl_->lightSet || light != gl_->light) {
+    gl_->renderer.setEnvironment(light);
+    gl_->light = light;
+    gl_->lightSet = true;
+  }
+  requireSupportedSize(*gl_->host, gl_->renderer, options.width, options.height);
+  if (loaded != gl_->scene || gl_->posed) {
+    gl_->renderer.setScene(loaded->scene);  // at its rest pose and framing
+    gl_->scene = loaded;
+    gl_->posed = false;
+  }
+}
+
+void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
+  // Bad input is reported before any GL work: the track first, the model while the context is made.
+  std::optional<KeyframeTrack> track;
+  if (!options.keyframes.empty()) {
+    std::vector<std::string> warnings;
+    track = readKeyframes(options.keyframes, warnings);
+    for (const std::string& w : warnings) printWarning(options.keyframes, w);
+  }
+  prepare(options);
+  Renderer& renderer = gl_->renderer;
+  const Scene& scene = gl_->scene->scene;
+  const std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
+  ViewSettings view = options.view;
+  if (!options.motion.camera.empty())
+    view.camera = resolveSelector(modelPath, "--camera", options.motion.camera, namesOf(scene.cameras), "camera");
+  const int animation =
+      options.motion.animation.empty()
+          ? -1
+          : resolveSelector(modelPath, "--animation", options.motion.animation, namesOf(scene.animations), "animation");
+  const Animation* played = animation >= 0 ? &scene.animations[static_cast<std::size_t>(animation)] : nullptr;
+  if (played) {
+    renderer.setFraming(animationFraming(scene, animation));
+    gl_->posed = true;
+  }
+  // The framing was the last reader of the vertex data: a lone render draws from the GL copy alone.
+  if (drawnOnce_) releaseUploadedData(drawnOnce_->scene);
+  if (!options.sequence()) {
+    if (played)
+      renderer.setPose(poseAt(scene, animation, options.motion.timeGiven ? options.motion.time : played->start));
+    writeSingle(options, view, tag);
+    return;
+  }
+  const int count = sequenceFrameCount(options, played ? played->duration() : 0.0);
+  const std::vector<glm::quat> orientations = sequenceOrientations(options, track ? &*track : nullptr, count);
+  const std::vector<double> times = played ? sequenceTimes(options, *played, count) : std::vector<double>{};
+  // Frame k+1 draws while frame k is encoded on the other core; the first failed frame stops the sequence.
+  if (options.output == kStandardStream) {  // the parser let a sequence of one frame through (or one of --fps)
+    if (count != 1)
+      throw InputError("", "-o",
+                       "- (standard output) takes one image, and this sequence has " + std::to_string(count) +
+                           " frames; give a pattern such as frame_%04d.png");
+    view.orientation = orientations[0];
+    if (played) renderer.setPose(poseAt(scene, animation, times[0]));
+    printVerbose("frame 0: " + frameLine("-", orientations[0], played ? &times[0] : nullptr));
+    writeSingle(options, view, tag);
+    return;
+  }
+  const bool progress = showProgress();
+  for (int k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    view.orientation = orientations[i];
+    if (played) renderer.setPose(poseAt(scene, animation, times[i]));
+    renderer.render(view, options.width, options.height);
+    const std::string path = framePath(options.output, k);
+    queue_.push(path, renderer.readPixels(), frameLine(path, orientations[i], played ? &times[i] : nullptr), tag);
+    collectInto(false);
+    const auto failed =
+        std::find_if(failures_.begin(), failures_.end(), [tag](const Failure& f) { return f.tag == tag; });
+    if (failed != failures_.end()) {
+      queue_.cancel(tag);
+      const std::exception_ptr error = failed->error;
+      failures_.erase(failed);
+      if (progress) std::cerr << "\n";
+      std::rethrow_exception(error);
+    }
+    if (progress) std::cerr << "\rquatview: frame " << (k + 1) << "/" << count << std::flush;
+  }
+  if (progress) std::cerr << "\n";
+}
+
+void RenderSession::writeSingle(const RenderOptions& options, const ViewSettings& view, std::size_t tag) {
+  Renderer& renderer = gl_->renderer;
+  const Shading shading = options.view.shading;
+  // 16-bit normals come from the float pass, as the coordinates always do.
+  const bool floatPass = shading == Shading::Coordinates || (shading == Shading::Normals && options.bits == 16);
+  const bool toStdout = options.output == kStandardStream;
+  const StepTimer timer;
+  if (floatPass || !options.depth.empty()) {
+    collectInto(true);  // the images queued before are reported first: stdout stays in job order
+    const MeasuredFrame frame = renderer.renderMeasured(view, options.width, options.height, shading);
+    timer.done("drew the float pass, " + std::to_string(options.width) + "x" + std::to_string(options.height));
+    if (floatPass) writeCoordinates(options.output, frame.coordinates, options.bits);
+    if (!options.depth.empty()) writeOrThrow(options.depth, [&] { writePfm(options.depth, frame.depth); });
+    if (!options.depth.empty()) printVerbose("wrote " + options.depth);
+    if (floatPass) {
+      printVerbose("wrote " + (toStdout ? std::string("the PNG to standard output") : options.output));
+      if (jobs_ == Jobs::Many) std::cout << options.output << std::endl;
+      return;
+    }
+  }
+  const StepTimer drawing;
+  renderer.render(view, options.width, options.height);
+  Image pixels = renderer.readPixels();
+  drawing.done("drew " + std::to_string(options.width) + "x" + std::to_string(options.height));
+  if (toStdout) {  // encoded whole in memory, then written: complete or not at all, and nothing else on stdout
+    collectInto(true);
+    const StepTimer writing;
+    writeImageOrThrow(options.output, pixels);
+    writing.done("wrote the PNG to standard output");
+    return;
+  }
+  queue_.push(options.output, std::move(pixels), jobs_ == Jobs::Many ? options.output : "", tag);
+}
+
+void RenderSession::collectInto(bool all) {
+  bool printed = false;
+  for (const PngWriteQueue::Written& written : queue_.takeWritten(all)) {
+    if (written.error) {
+      failures_.push_back({written.tag, writeFailure(written)});
+    } else {
+      printVerbose("wrote " + written.path);
+      if (written.line.empty()) continue;
+      std::cout << written.line << "\n";
+      printed = true;
+    }
+  }
+  if (printed) std::cout.flush();  // a reader of a batch's stdout sees each job as it is written
+}
+
+std::vector<RenderSession::Failure> RenderSession::collect(bool all) {
+  collectInto(all);
+  return std::exchange(failures_, {});
+}
+
+}  // namespace quatview

@@ -1,0 +1,80 @@
+#pragma once
+// What renders `quatview render` jobs: one offscreen context and renderer for every job of the process
+// (so shader variants compile once), the models and image lights already loaded (scene_cache.h), and
+// the PNG encoder on the other core. The single render, sequences and the batch all go through
+// renderJob: one code path.
+#include <cstddef>
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/options.h"
+#include "commands/scene_cache.h"
+#include "host/offscreen_host.h"
+#include "image/png_write_queue.h"
+#include "render/renderer.h"
+
+namespace quatview {
+
+// The one place that makes the offscreen context (render, sequences, batch, verify): the host factory's
+// choice for `--backend`.
+std::unique_ptr<OffscreenHost> createRenderHost(Backend backend);
+
+// Whether the output is a PFM (the option parser checked the extension, in any case).
+bool isPfmPath(const std::string& path);
+
+// The size asked for against what the context can draw (known only once it exists): InputError (exit 2)
+// naming the maximum, rather than an incomplete framebuffer.
+void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, int width, int height);
+
+class RenderSession {
+ public:
+  // A job's image that could not be written: the job's tag and the error (SystemError or InputError).
+  struct Failure {
+    std::size_t tag;
+    std::exception_ptr error;
+  };
+
+  // What the session renders. One: a lone `render` (one job: a single image or a sequence); its model is
+  // not cached, and its vertex data and texels are freed once uploaded (scene.h, releaseUploadedData).
+  // Many: a batch; models are cached, and a single image's path is printed on stdout when it is written.
+  // A sequence prints `PATH W,X,Y,Z [t=T]` for every frame written, in both.
+  enum class Jobs { One, Many };
+  explicit RenderSession(Jobs jobs);
+  ~RenderSession();
+  RenderSession(const RenderSession&) = delete;
+  RenderSession& operator=(const RenderSession&) = delete;
+
+  // Renders one job checked by the option parser: a single image (and its --depth) or a sequence. PNGs
+  // are queued for encoding, so they may still be on their way when it returns. Throws InputError for a
+  // bad job (track, model, camera, animation, size) and SystemError when there is no GL or a frame of
+  // this sequence could not be written (the sequence stops).
+  void renderJob(const RenderOptions& options, std::size_t tag = 0);
+
+  // Prints the stdout line of every image written since the last call (waits for all with `all`) and
+  // returns the writes that failed, in order.
+  std::vector<Failure> collect(bool all = false);
+
+  // Whether the context exists (the first job made it).
+  bool started() const { return gl_ != nullptr; }
+
+ private:
+  struct Gl;
+  void prepare(const RenderOptions& options);
+  void writeSingle(const RenderOptions& options, const ViewSettings& view, std::size_t tag);
+  void collectInto(bool all);
+
+  const Jobs jobs_;
+  ModelCache models_;
+  EnvironmentCache environments_;
+  std::shared_ptr<LoadedScene> drawnOnce_;  // Jobs::One: the model, uncached (its arrays are freed)
+  std::unique_ptr<Gl> gl_;
+  PngWriteQueue queue_;
+  std::vector<Failure> failures_;
+};
+
+// A write failure as the error to report: an ImageError becomes SystemError "PATH: cannot write: reason".
+std::exception_ptr writeFailure(const PngWriteQueue::Written& written);
+
+}  // namespace quatview

@@ -1,0 +1,148 @@
+#pragma once
+// What the viewer does with input, apart from any window or GL: the arcball drag, zoom, pan, the keys,
+// the HUD's controls, keyframe playback and the file's animation. Live events and replayed events go
+// through the same handle(), so a replay is exact: every state that changes the picture comes from an
+// event (time from Tick events, HUD use from Control events).
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/arcball.h"
+#include "core/keyframes.h"
+#include "render/view_settings.h"
+#include "scene/scene.h"
+#include "viewer/input_event.h"
+#include "viewer/viewer_control.h"
+
+namespace quatview {
+
+// The controls, as listed by `quatview view --help` and the help overlay (H).
+extern const char* const kViewerControls;
+
+// How far scroll zooms and where it stops.
+inline constexpr float kZoomStep = 1.1f;  // per scroll notch
+inline constexpr float kMinZoom = 0.2f, kMaxZoom = 20.0f;
+// The light's keys and limits.
+inline constexpr float kExposureStep = 0.5f;  // EV per [ or ]
+inline constexpr float kMaxExposure = 10.0f;  // |EV|
+// The file's animation: Left/Right step its time; its speed (times real time) stays within these.
+inline constexpr double kTimeStep = 0.1;  // seconds
+inline constexpr double kMinSpeed = 0.05, kMaxSpeed = 8.0;
+
+// The modes M cycles through: the lit picture, then the Sample Viewer's debug views.
+inline constexpr Shading kShadingCycle[] = {
+    Shading::Lit,      Shading::BaseColor,     Shading::Metallic,  Shading::Roughness, Shading::Occlusion,
+    Shading::Emissive, Shading::ShadingNormal, Shading::Texcoord0, Shading::Texcoord1, Shading::Alpha};
+inline constexpr int kShadingCount = static_cast<int>(Shading::Alpha) + 1;  // every Shading
+inline constexpr int kToneMapCount = static_cast<int>(ToneMap::None) + 1;   // every ToneMap
+const char* shadingLabel(Shading shading);                                  // "base-color", as --shading names it
+const char* toneMapLabel(ToneMap toneMap);                                  // "pbr-neutral", as --tonemap names it
+
+// The file's animation as the viewer plays it.
+struct FileAnimation {
+  int index = -1;  // into Scene::animations; -1 none (the rest pose)
+  bool playing = false;
+  double time = 0;   // seconds on the animation's own time line (start-end)
+  double speed = 1;  // times real time
+  bool loop = true;  // wraps at the end; else stops there
+};
+
+// An orientation typed into the HUD: the rotation, or (rotation empty) why the numbers are none, for the
+// HUD to show. Never throws: an overlong number (ImGui reads "1e99999" as infinity), a zero quaternion
+// or axis are shown as errors and the viewer goes on.
+struct TypedOrientation {
+  std::optional<glm::quat> rotation;
+  std::string error;
+};
+TypedOrientation typedQuaternionOrientation(const float wxyz[4]);
+TypedOrientation typedAxisAngleOrientation(const float xyzDegrees[4]);
+
+class ViewerController {
+ public:
+  // `initial` is what R returns to; the window is width x height screen coordinates.
+  ViewerController(const ViewSettings& initial, int width, int height);
+
+  // Applies one event; true when the picture may have changed. While the HUD has the mouse or the
+  // keyboard (typing in a field), those events are left to it.
+  bool handle(const InputEvent& event, bool hudWantsMouse = false, bool hudWantsKeyboard = false);
+
+  // A model was opened (at start, dropped, another scene): what it holds, the animation to play from
+  // its start (-1 none; it plays when it has a duration) and the camera to look through (-1 the
+  // framing one; an index the file does not have is -1). The keyframe track stays.
+  void openModel(const Scene& scene, int animation, int camera = -1);
+  const FileAnimation& animation() const { return animation_; }
+  int animationCount() const { return static_cast<int>(animations_.size()); }
+  int cameraCount() const { return cameras_; }
+  int sceneCount() const { return scenes_; }
+  int scene() const { return scene_; }
+  // Time passes for the picture (the loop sends Tick events): keyframes or the file's animation play.
+  bool animating() const;
+
+  const ViewSettings& view() const { return view_; }
+  void setOrientation(const glm::quat& orientation);  // unit; e.g. a --keyframes track's first key
+  void resetFraming();                                // zoom 1, no pan (F, and after loading a model)
+  bool dragging() const { return arcball_.dragging(); }
+  // The last handle() moved the view by the pointer: a step of a drag, a pan or a scroll zoom (the
+  // window draws such frames as drafts while the pointer keeps moving).
+  bool movedByPointer() const { return movedByPointer_; }
+  glm::vec3 constraintAxis() const { return arcball_.constraintAxis(); }
+  bool helpVisible() const { return helpVisible_; }
+
+  // Keyframes (K adds, Backspace removes the last, Space plays or pauses, L loops, Ctrl+S saves).
+  const KeyframeTrack& track() const { return track_; }
+  void setTrack(KeyframeTrack track);  // e.g. loaded with --keyframes; shows its first key
+  bool playing() const { return playing_; }
+  double playTime() const { return playTime_; }  // seconds on the track's time line
+  void jumpToKey(std::size_t index);             // a key clicked in the HUD (a JumpToKey control)
+  bool takeSaveKeyframesRequest() { return std::exchange(saveKeyframes_, false); }
+
+  // One-shot requests the loop acts on.
+  bool takeQuitRequest() { return std::exchange(quit_, false); }
+  bool screenshotRequested() const { return screenshot_; }
+  bool takeScreenshotRequest() { return std::exchange(screenshot_, false); }
+  std::vector<std::string> takeDroppedPaths() { return std::exchange(dropped_, {}); }
+  std::optional<int> takeSceneRequest() { return std::exchange(sceneRequest_, std::nullopt); }  // Shift+G, the HUD
+  // Page Down (+1) / Page Up (-1): the next or previous model of the folder.
+  std::optional<int> takeFolderStep() { return std::exchange(folderStep_, std::nullopt); }
+
+ private:
+  ArcballConstraint heldConstraint() const;
+  void togglePlay();
+  void restartDragIfConstraintChanged();
+  bool handleKey(const InputEvent& e);
+  bool handleControl(const InputEvent& e);
+  bool handleTick(double seconds);
+  // The file's animation: choose one, play or pause, move its time (clamped; pauses).
+  void selectAnimation(int index);
+  void playAnimation(bool play);
+  void seekAnimation(double time);
+  double animationStart() const;
+  double animationEnd() const;
+
+  ViewSettings initial_, view_;
+  Arcball arcball_;
+  int width_, height_;
+  glm::dvec2 cursor_{0.0};
+  bool panning_ = false;
+  bool movedByPointer_ = false;
+  glm::dvec2 panStart_{0.0};
+  glm::vec2 panAtStart_{0.0f};
+  bool keyX_ = false, keyY_ = false, keyZ_ = false, shift_ = false;
+  ArcballConstraint dragConstraint_ = ArcballConstraint::None;
+  bool helpVisible_ = false;
+  bool quit_ = false, screenshot_ = false, saveKeyframes_ = false;
+  KeyframeTrack track_;
+  bool playing_ = false;
+  double playTime_ = 0;
+  std::vector<std::string> dropped_;
+  // The open model: each animation's start and end (seconds), its cameras and scenes.
+  std::vector<std::pair<double, double>> animations_;
+  int cameras_ = 0, scenes_ = 0, scene_ = -1;
+  FileAnimation animation_;
+  std::optional<int> sceneRequest_;
+  std::optional<int> folderStep_;
+};
+
+}  // namespace quatview

@@ -1,0 +1,173 @@
+#include "window/window_host.h"
+
+#include <cstdlib>
+#include <utility>
+
+#include <GLFW/glfw3.h>
+
+#include "core/error.h"
+
+namespace quatview {
+namespace {
+
+std::string lastGlfwError() {
+  const char* description = nullptr;
+  glfwGetError(&description);
+  return description ? description : "unknown GLFW error";
+}
+
+GlFunction glfwProc(const char* name) { return glfwGetProcAddress(name); }
+
+}  // namespace
+
+// GLFW calls plain functions; these forward into the host that owns the window.
+struct WindowCallbacks {
+  static WindowHost& host(GLFWwindow* w) { return *static_cast<WindowHost*>(glfwGetWindowUserPointer(w)); }
+  static void push(GLFWwindow* w, InputEvent e) { host(w).pending_.push_back(std::move(e)); }
+
+  static void cursor(GLFWwindow* w, double x, double y) {
+    host(w).cursor_ = {x, y};
+    host(w).cursorKnown_ = true;
+    InputEvent e;
+    e.type = InputType::CursorMove;
+    e.x = x;
+    e.y = y;
+    push(w, e);
+  }
+  static void button(GLFWwindow* w, int button, int action, int mods) {
+    InputEvent e;
+    e.type = InputType::MouseButton;
+    e.button = button;
+    e.action = action;
+    e.mods = mods;
+    // Where the press happened matters (the arcball starts there). GLFW does not say; the last
+    // cursor event is where the pointer was in event order. Asking X now (glfwGetCursorPos) would
+    // give where it is after a quick drag, so that is only the fallback before any motion.
+    WindowHost& h = host(w);
+    if (h.cursorKnown_) {
+      e.x = h.cursor_.x;
+      e.y = h.cursor_.y;
+    } else {
+      glfwGetCursorPos(w, &e.x, &e.y);
+    }
+    push(w, e);
+  }
+  static void key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
+    InputEvent e;
+    e.type = InputType::Key;
+    e.key = key;
+    e.action = action;
+    e.mods = mods;
+    push(w, e);
+  }
+  static void scroll(GLFWwindow* w, double x, double y) {
+    InputEvent e;
+    e.type = InputType::Scroll;
+    e.x = x;
+    e.y = y;
+    push(w, e);
+  }
+  static void resize(GLFWwindow* w, int width, int height) {
+    if (width <= 0 || height <= 0) return;  // minimised: nothing to draw into
+    InputEvent e;
+    e.type = InputType::Resize;
+    e.width = width;
+    e.height = height;
+    push(w, e);
+  }
+  // Exposed again (restored, uncovered) or iconified/restored: the picture must be drawn again.
+  // Not an input event: it changes nothing a recording has to replay.
+  static void refresh(GLFWwindow* w) { host(w).refreshNeeded_ = true; }
+  static void iconify(GLFWwindow* w, int /*iconified*/) { host(w).refreshNeeded_ = true; }
+  // Moved to a monitor of another scale (or the desktop's setting changed): the HUD is drawn again at it.
+  static void contentScale(GLFWwindow* w, float /*x*/, float /*y*/) { host(w).refreshNeeded_ = true; }
+  static void drop(GLFWwindow* w, int count, const char** paths) {
+    InputEvent e;
+    e.type = InputType::Drop;
+    e.paths.assign(paths, paths + count);
+    push(w, e);
+  }
+};
+
+WindowHost::WindowHost(int width, int height, const std::string& title, bool vsync) {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  const std::string advice =
+      "; render offscreen with `quatview render MODEL -o OUT.png`, or run the window under a virtual X "
+      "server: `xvfb-run -a quatview view MODEL`";
+  if ((!display || !*display) && (!wayland || !*wayland))
+    throw InputError("", "view", "no display to open a window on (DISPLAY is not set)" + advice);
+  if (!glfwInit()) throw InputError("", "view", "cannot open the display: " + lastGlfwError() + advice);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // HiDPI: the window keeps its size in points
+  glfwWindowHint(GLFW_SAMPLES, 0);                   // the renderer antialiases in its own framebuffer
+  glfwWindowHint(GLFW_DEPTH_BITS, 0);                // and has its own depth buffer
+  window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    const std::string error = lastGlfwError();
+    glfwTerminate();
+    throw SystemError("cannot create an OpenGL 3.3 core window: " + error);
+  }
+  glfwSetWindowUserPointer(window_, this);
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(vsync ? 1 : 0);
+  glfwSetCursorPosCallback(window_, WindowCallbacks::cursor);
+  glfwSetMouseButtonCallback(window_, WindowCallbacks::button);
+  glfwSetKeyCallback(window_, WindowCallbacks::key);
+  glfwSetScrollCallback(window_, WindowCallbacks::scroll);
+  glfwSetWindowSizeCallback(window_, WindowCallbacks::resize);
+  glfwSetDropCallback(window_, WindowCallbacks::drop);
+  glfwSetWindowRefreshCallback(window_, WindowCallbacks::refresh);
+  glfwSetWindowIconifyCallback(window_, WindowCallbacks::iconify);
+  glfwSetWindowContentScaleCallback(window_, WindowCallbacks::contentScale);
+}
+
+WindowHost::~WindowHost() {
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+GlLoader WindowHost::loader() const { return &glfwProc; }
+void WindowHost::waitEvents() { glfwWaitEvents(); }
+void WindowHost::waitEvents(double timeoutSeconds) { glfwWaitEventsTimeout(timeoutSeconds); }
+void WindowHost::pollEvents() { glfwPollEvents(); }
+
+std::vector<InputEvent> WindowHost::takeEvents() {
+  std::vector<InputEvent> events;
+  events.swap(pending_);
+  return events;
+}
+
+bool WindowHost::takeRefreshRequest() { return std::exchange(refreshNeeded_, false); }
+
+bool WindowHost::shouldClose() const { return glfwWindowShouldClose(window_); }
+void WindowHost::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void WindowHost::swapBuffers() { glfwSwapBuffers(window_); }
+
+glm::ivec2 WindowHost::windowSize() const {
+  glm::ivec2 size;
+  glfwGetWindowSize(window_, &size.x, &size.y);
+  return size;
+}
+
+glm::ivec2 WindowHost::framebufferSize() const {
+  glm::ivec2 size;
+  glfwGetFramebufferSize(window_, &size.x, &size.y);
+  return size;
+}
+
+bool WindowHost::iconified() const { return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE; }
+float WindowHost::contentScale() const {
+  float x = 1, y = 1;
+  glfwGetWindowContentScale(window_, &x, &y);
+  return x > 0 ? x : 1.0f;
+}
+
+void WindowHost::setWindowSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
+void WindowHost::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+
+}  // namespace quatview

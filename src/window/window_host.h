@@ -1,0 +1,53 @@
+#pragma once
+// A desktop window with an OpenGL 3.3 core context (GLFW 3.3). It turns GLFW's callbacks into
+// InputEvents and knows nothing about what they mean; the viewer decides that.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/gl_loader.h"
+#include "viewer/input_event.h"
+
+struct GLFWwindow;
+
+namespace quatview {
+
+class WindowHost {
+ public:
+  // Opens a resizable width x height window (screen coordinates) with its context current on this
+  // thread. Throws InputError when there is no display (pointing to `quatview render` and xvfb-run),
+  // SystemError when GLFW cannot make a 3.3 core context.
+  WindowHost(int width, int height, const std::string& title, bool vsync);
+  ~WindowHost();
+  WindowHost(const WindowHost&) = delete;
+  WindowHost& operator=(const WindowHost&) = delete;
+
+  GlLoader loader() const;                 // glfwGetProcAddress
+  void waitEvents();                       // sleeps until an event arrives (no CPU while idle)
+  void waitEvents(double timeoutSeconds);  // ... or until the timeout passes
+  void pollEvents();                       // gathers pending events without waiting
+  std::vector<InputEvent> takeEvents();    // what the callbacks gathered since the last call, in order
+  bool takeRefreshRequest();               // the window was exposed or restored: draw it again
+  bool shouldClose() const;
+  void requestClose();
+  void swapBuffers();
+  glm::ivec2 windowSize() const;       // screen coordinates (cursor positions use these)
+  glm::ivec2 framebufferSize() const;  // pixels (larger than windowSize on HiDPI screens)
+  bool iconified() const;
+  float contentScale() const;  // the monitor's content scale (HiDPI: 2); a change asks for a redraw
+  void setWindowSize(int width, int height);
+  void setTitle(const std::string& title);
+  GLFWwindow* handle() const { return window_; }  // for the HUD's platform backend
+
+ private:
+  friend struct WindowCallbacks;
+  GLFWwindow* window_ = nullptr;
+  std::vector<InputEvent> pending_;
+  glm::dvec2 cursor_{0.0};  // the last cursor event's position
+  bool cursorKnown_ = false;
+  bool refreshNeeded_ = false;
+};
+
+}  // namespace quatview

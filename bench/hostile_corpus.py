@@ -6,6 +6,7 @@ time and peak RSS against the goals (10 s, 1 GiB with the default budgets), as a
 
 Run it on an otherwise idle machine: the tests assert RSS and the exit code, and use time only to
 detect hangs; this measures the time goal."""
+import argparse
 import os
 import platform
 import sys
@@ -16,11 +17,18 @@ import hostile  # noqa: E402
 
 
 def main() -> int:
-    quatview = os.path.abspath(sys.argv[1])
     cases = hostile.all_cases()
-    names = sys.argv[2:] or list(cases)
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("quatview", help="the binary to measure")
+    parser.add_argument("names", nargs="*", metavar="CASE", help="default: every case")
+    args = parser.parse_args()
+    for name in args.names:
+        if name not in cases:
+            parser.error(f"no case {name!r}")
+    quatview = os.path.abspath(args.quatview)
+    names = args.names or list(cases)
     print(f"hostile corpus, {time.strftime('%Y-%m-%d')}, {platform.node()}, {os.cpu_count()} cores; "
-          f"`python3 bench/hostile_corpus.py {sys.argv[1]}`\n")
+          f"`python3 bench/hostile_corpus.py {args.quatview}`\n")
     print("| case | exit | wall s | peak RSS MiB | within goals |")
     print("| --- | --- | --- | --- | --- |")
     worst_time, worst_rss = ("", 0.0), ("", 0.0)

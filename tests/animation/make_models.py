@@ -18,6 +18,7 @@ Each model but interpolation.gltf has eight small static marker cubes at the cor
 holds the whole motion, so its framing is the same at every pose and for a static copy.
 The same command always writes the same bytes (numpy and the standard library only).
 """
+import argparse
 import math
 import os
 import sys
@@ -308,11 +309,12 @@ def write(name, path):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    os.makedirs(sys.argv[1], exist_ok=True)
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("out", help="the folder the models are written to")
+    out = parser.parse_args().out
+    os.makedirs(out, exist_ok=True)
     for name in GENERATORS:
-        write(name, os.path.join(sys.argv[1], name))
+        write(name, os.path.join(out, name))
 
 
 if __name__ == "__main__":

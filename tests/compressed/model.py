@@ -4,6 +4,7 @@ prediction and quantisation matter. An ellipsoid, not a sphere, so that its posi
 (a wrong attribute mapping shows) and its outline turns with it.
 
 `python3 model.py OUT.gltf` writes it; `python3 model.py --describe` prints what the tolerances need."""
+import argparse
 import json
 import math
 import os
@@ -63,7 +64,13 @@ def describe():
 
 
 if __name__ == "__main__":
-    if sys.argv[1:] == ["--describe"]:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("out", nargs="?", help="the .gltf to write")
+    parser.add_argument("--describe", action="store_true", help="print the model's facts as JSON instead")
+    args = parser.parse_args()
+    if args.describe == bool(args.out):
+        parser.error("give OUT or --describe")
+    if args.describe:
         print(json.dumps(describe()))
     else:
-        write(sys.argv[1])
+        write(args.out)

@@ -10,6 +10,7 @@ otherwise empty directory, so a model that refers to side files (hierarchy_textu
 .png) is also written self-contained: once with data URIs, once with the image in a bufferView, and
 once as a .glb with buffer and image in the BIN chunk.
 """
+import argparse
 import base64
 import glob
 import json
@@ -39,9 +40,9 @@ def glb(document, blob):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    out = sys.argv[1]
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("out", help="the corpus folder")
+    out = parser.parse_args().out
     os.makedirs(out, exist_ok=True)
     seeds = sorted(glob.glob(os.path.join(ROOT, "tests", "data", "*.gl*")))
     seeds.append(os.path.join(ROOT, "assets", "quatview_axes.gltf"))

@@ -7,12 +7,12 @@
 reader accepts, plus the regression inputs of that harness (tests/fuzz/regressions/KIND/), so each run
 starts from what was once a bug.
 """
+import argparse
 import glob
 import json
 import os
 import shutil
 import struct
-import sys
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -89,9 +89,11 @@ SEEDS = {"keyframes": keyframes, "recording": recording, "png": pngs, "pfm": pfm
 
 
 def main():
-    if len(sys.argv) != 3 or sys.argv[1] not in SEEDS:
-        raise SystemExit(__doc__)
-    kind, out = sys.argv[1], sys.argv[2]
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("kind", choices=sorted(SEEDS))
+    parser.add_argument("out", help="the seed folder")
+    args = parser.parse_args()
+    kind, out = args.kind, args.out
     os.makedirs(out, exist_ok=True)
     for name, data in SEEDS[kind]():
         with open(os.path.join(out, name), "wb") as f:

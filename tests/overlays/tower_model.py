@@ -5,10 +5,10 @@ onto the Y-up one exactly.
 
     python3 tower_model.py OUT.gltf [Y|Z]
 """
+import argparse
 import base64
 import json
 import struct
-import sys
 
 # Boxes (min, max), Y-up: the base slab and the column standing on it, towards +X.
 BOXES = [((-1.0, 0.0, -1.0), (1.0, 0.4, 1.0)), ((0.1, 0.4, -0.3), (0.7, 2.0, 0.3))]
@@ -51,5 +51,9 @@ def tower_gltf(up="Y"):
 
 
 if __name__ == "__main__":
-    with open(sys.argv[1], "w") as f:
-        f.write(tower_gltf(sys.argv[2] if len(sys.argv) > 2 else "Y"))
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("out", help="the .gltf to write")
+    parser.add_argument("up", nargs="?", default="Y", choices=["X", "Y", "Z"], help="the tower's axis (default Y)")
+    args = parser.parse_args()
+    with open(args.out, "w") as f:
+        f.write(tower_gltf(args.up))

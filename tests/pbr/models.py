@@ -3,9 +3,9 @@ Asset Generator). Every builder writes PATH and returns the geometry the proof r
 (world positions, triangles, per-vertex attributes) with what it needs to know about the materials.
 
 `python3 models.py OUT_DIR` writes every model (for `gltf-validator`, a development check)."""
+import argparse
 import math
 import os
-import sys
 
 import numpy as np
 
@@ -380,6 +380,6 @@ def all_models(folder):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    all_models(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("out", help="the folder the models are written to")
+    all_models(parser.parse_args().out)

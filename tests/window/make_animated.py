@@ -13,6 +13,7 @@ two animations and two cameras, two scenes:
 The same command always writes the same bytes (numpy and the standard library only; the writer is
 tests/animation/gltf_file.py).
 """
+import argparse
 import math
 import os
 import sys
@@ -98,9 +99,9 @@ def build():
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    build().write(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("out", help="the .gltf to write")
+    build().write(parser.parse_args().out)
 
 
 if __name__ == "__main__":

@@ -43,6 +43,22 @@ install(FILES quatview-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packag
 install(FILES quatview.thumbnailer DESTINATION ${CMAKE_INSTALL_DATADIR}/thumbnailers)
 install(FILES ${ICON} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
 
+# The documents --help and the man page point to, and the licence: LICENSE as it is, and Debian's
+# machine-readable copyright file made from it (its text is LICENSE's, not a second copy in the tree).
+file(READ ${PROJECT_SOURCE_DIR}/LICENSE license_text)
+string(REGEX MATCH "Copyright \\(c\\) ([^\n]*)" license_holder "${license_text}")
+set(license_holder ${CMAKE_MATCH_1})
+string(REGEX REPLACE "^MIT License\n\n(Copyright [^\n]*)\n\n" "" license_body "${license_text}")
+string(REGEX REPLACE "\n\n" "\n.\n" license_body "${license_body}")
+string(REGEX REPLACE "\n([^.\n])" "\n \\1" license_body "\n${license_body}")
+set(COPYRIGHT ${GENERATED_SHARE}/doc/quatview/copyright)
+file(WRITE ${COPYRIGHT} "Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/\n"
+     "Upstream-Name: quatview\n\nFiles: *\nCopyright: ${license_holder}\nLicense: Expat${license_body}")
+install(FILES ${COPYRIGHT} ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
+              ${PROJECT_SOURCE_DIR}/docs/CLI.md ${PROJECT_SOURCE_DIR}/docs/TESTING.md
+              ${PROJECT_SOURCE_DIR}/docs/CONVENTIONS.md ${PROJECT_SOURCE_DIR}/docs/QUATERNIONS.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 # cpack -G DEB: the dependencies are what dpkg-shlibdeps finds the binary and the window module linked
 # against, and the two GL libraries the hosts open on first use (src/host/shared_library.h), which no
 # DT_NEEDED names; Mesa's EGL vendor library is what libEGL needs to make a context.
@@ -57,4 +73,5 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6 (>= 22.3), libegl1, libegl-mesa0")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "shared-mime-info, desktop-file-utils")
 set(CPACK_STRIP_FILES ON)
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 include(CPack)

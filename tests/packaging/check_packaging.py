@@ -93,7 +93,8 @@ def check_install(args):
                 "share/bash-completion/completions/quatview", "share/zsh/vendor-completions/_quatview",
                 "share/fish/vendor_completions.d/quatview.fish", "share/applications/quatview.desktop",
                 "share/mime/packages/quatview.xml", "share/thumbnailers/quatview.thumbnailer",
-                "share/icons/hicolor/256x256/apps/quatview.png"]
+                "share/icons/hicolor/256x256/apps/quatview.png", "share/doc/quatview/copyright",
+                "share/doc/quatview/LICENSE", "share/doc/quatview/CLI.md", "share/doc/quatview/TESTING.md"]
     missing = [f for f in expected if not os.path.isfile(os.path.join(prefix, f))]
     if missing:
         raise CheckFailed("not installed: " + ", ".join(missing))

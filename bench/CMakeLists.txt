@@ -1,7 +1,7 @@
 # Benchmark helpers, never part of the default build: `cmake --build build --target tinygltf_parse`.
 add_executable(tinygltf_parse EXCLUDE_FROM_ALL tinygltf_parse.cpp)
 target_link_libraries(tinygltf_parse PRIVATE TinyGLTF::TinyGLTF quatview_warnings)
-# The least an OSMesa snapshot costs (docs/PERFORMANCE.md, "Issue 11 on a quiet machine"): libOSMesa,
+# The least an OSMesa snapshot costs (docs/PERFORMANCE.md, "Snapshot start-up against the OSMesa floor"): libOSMesa,
 # libpng, tinygltf and GLM only, nothing of quatview's.
 add_executable(osmesa_floor EXCLUDE_FROM_ALL osmesa_floor.cpp)
 target_link_libraries(osmesa_floor PRIVATE PkgConfig::OSMESA PNG::PNG TinyGLTF::TinyGLTF glm::glm)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark: what skinning and the file's animation cost a frame (issue 10, "Cost"), in one run.
+"""Benchmark: what skinning and the file's animation cost a frame, in one run.
 
   bench/animation_cost.py --quatview build/quatview [--frames 120] [--runs 5]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark: what image-based light costs a snapshot (issue 9, "Cost"), side by side in one run.
+"""Benchmark: what image-based light costs a snapshot, side by side in one run.
 
   bench/light_cost.py --quatview build/quatview [--baseline OLD/quatview] [--runs 11]
 

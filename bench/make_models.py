@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Big benchmark models for issue 11 (loader speed, large models, scaling), as .glb files.
+"""Big benchmark models for the loader, large-model and scaling benchmarks, as .glb files.
 
   make_models.py surface OUT.glb [--triangles N] [--layout packed|interleaved] [--materials K]
                                  [--texture-size S]
@@ -9,7 +9,7 @@
       splits the torus into K bands, each its own primitive and material; --texture-size S gives
       every material a generated S x S base-colour PNG and normal-map PNG (2K images to decode).
   make_models.py engine OUT.glb
-      A "many parts" model with the statistics of the 2CylinderEngine sample the issue quotes
+      A "many parts" model with the statistics of the 2CylinderEngine sample model
       (which cannot be copied here): 80 meshes, 30 materials, ~120k triangles, a node hierarchy
       four levels deep, ~2 MB.
   make_models.py all OUTDIR

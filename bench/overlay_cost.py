@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark: what the ground grid and the wireframe overlay cost a frame (issue 12, item 6), side by side.
+"""Benchmark: what the ground grid and the wireframe overlay cost a frame, side by side.
 
   bench/overlay_cost.py --quatview build/quatview [--runs 7] [--frames 24] [--size 512x512] [--model FILE]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark: how quatview and f3d scale with triangles, image size and frame count (issue 11, item 7).
+"""Benchmark: how quatview and f3d scale with triangles, image size and frame count.
 
 Three sweeps, each point timed side by side (quatview, f3d, quatview, f3d, ... in one run):
   triangles  the bumpy torus of bench/make_models.py at 10k, 30k, 100k, 300k, 1M and 4M triangles,

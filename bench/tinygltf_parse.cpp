@@ -1,7 +1,7 @@
-// The reference for `quatview info`'s speed (issue 11): a bare tinygltf parse of a .glb or .gltf in its
+// The reference for `quatview info`'s speed and memory: a bare tinygltf parse of a .glb or .gltf in its
 // own process, with tinygltf's own image loader (stb_image) and file access, nothing checked or
 // converted. Prints what it read so the work cannot be skipped. Built by `cmake --build build --target
-// tinygltf_parse`; run by bench/scaling.py --loader.
+// tinygltf_parse`; run by bench/scaling.py and bench/goals.sh.
 #include <cstdio>
 #include <string>
 

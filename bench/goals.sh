@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Every goal of issue 11 side by side, one after another, for a quiet machine (docs/PERFORMANCE.md,
-# "Issue 11 on a quiet machine"): bench/issue11_goals.sh [BUILD_DIR] [OUT_DIR]. Each step's output is a
-# file of OUT_DIR (default /tmp/issue11-goals); nothing else should run meanwhile (`uptime` is recorded
-# before and after). Needs f3d, xvfb and python3-numpy (bench/run installs the first two).
+# The snapshot, info, window, sequence and batch goals one after another, for a quiet machine
+# (docs/PERFORMANCE.md; "Goals at a glance" lists them): bench/goals.sh [BUILD_DIR] [OUT_DIR].
+# It runs render_vs_f3d.py on the engine stand-in and the 1M-triangle surface, quatview against the
+# OSMesa floor, info against the bare tinygltf parse, window_frames.py, the sequence rate and batch.py.
+# Each step's output is a file of OUT_DIR (default /tmp/quatview-goals); nothing else should run
+# meanwhile (`uptime` is recorded before and after). Needs f3d, xvfb and python3-numpy (bench/run
+# installs the first two).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build=${1:-build}
-out=${2:-/tmp/issue11-goals}
+out=${2:-/tmp/quatview-goals}
 models=$out/models
 mkdir -p "$out" "$models" "$out/sequence"
 cmake --build "$build" -j2 --target quatview tinygltf_parse osmesa_floor sequence_rate_bench >/dev/null
@@ -35,4 +38,4 @@ python3 bench/window_frames.py --quatview "$q" --runs 3 >"$out/05_window.txt" 2>
 "$build/tests/batch/sequence_rate_bench" "$build/tests/models/bench_100k.glb" 60 512 "$out/sequence" 3 >"$out/06_sequence.txt" 2>&1
 python3 bench/batch.py --quatview "$q" --runs 1 >"$out/07_batch.txt" 2>&1
 uptime >>"$out/00_uptime.txt"
-echo "issue 11 goals: $out" >&2
+echo "goals: $out" >&2

@@ -22,7 +22,7 @@
 #include "ibl/environment_hdr.h"
 #include "ibl/environment_packing.h"
 #include "ibl/environment_studio.h"
-#include "image/image.h"
+#include "image/png.h"
 
 namespace quatview {
 namespace {

@@ -22,7 +22,8 @@
 
 #include "core/error.h"
 #include "image/float_image.h"
-#include "image/image.h"
+#include "image/pfm.h"
+#include "image/png.h"
 #include "test_files.h"
 
 namespace quatview {

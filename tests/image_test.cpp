@@ -15,12 +15,16 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "image/compare.h"
-#include "image/image.h"
+#include "image/image_sink.h"
+#include "image/pfm.h"
+#include "image/png.h"
+#include "image/png_write_queue.h"
 #include "test_files.h"
 
 namespace quatview {
@@ -94,6 +98,33 @@ std::string readErrorWithBudget(const std::string& path, std::uint64_t maxBytes)
 }
 
 std::string readError(const std::string& path) { return readErrorWithBudget(path, kDefaultMaxImageBytes); }
+
+// The file's PNG decoded twice, by readPng and from its bytes in memory (decodePngRgba8, the textures'
+// path): one reader, so the two must agree to the byte.
+Image readBoth(const std::string& path) {
+  const Image image = readPng(path);
+  const Bytes bytes = readFile(path);
+  Image fromMemory;
+  decodePngRgba8(bytes.data(), bytes.size(), kDefaultMaxImageBytes, fromMemory.width, fromMemory.height,
+                 fromMemory.rgba);
+  EXPECT_EQ(fromMemory.width, image.width) << path;
+  EXPECT_EQ(fromMemory.height, image.height) << path;
+  EXPECT_EQ(fromMemory.rgba, image.rgba) << path;
+  return image;
+}
+
+// decodePngRgba8's error; `allocated` tells whether it had sized its output by then.
+std::string memoryError(const Bytes& bytes, std::uint64_t maxBytes = kDefaultMaxImageBytes, bool* allocated = nullptr) {
+  int width = 0, height = 0;
+  std::vector<unsigned char> out;
+  try {
+    decodePngRgba8(bytes.data(), bytes.size(), maxBytes, width, height, out);
+  } catch (const ImageError& e) {
+    if (allocated) *allocated = !out.empty();
+    return e.what();
+  }
+  return "(no exception)";
+}
 
 Bytes px(const Image& image, int x, int y) { return Bytes(image.pixel(x, y), image.pixel(x, y) + 4); }
 
@@ -169,26 +200,26 @@ TEST(PngTest, WriteIsDeterministicWithOnlyCriticalChunks) {
 
 TEST(PngTest, ReadsGrayAndGrayAlphaAsRgba) {
   writeRawPng(outputPath("gray8.png"), 3, 1, 8, PNG_COLOR_TYPE_GRAY, {0, 128, 255});
-  Image image = readPng(outputPath("gray8.png"));
+  Image image = readBoth(outputPath("gray8.png"));
   ASSERT_EQ(image.width, 3);
   EXPECT_EQ(image.rgba, (Bytes{0, 0, 0, 255, 128, 128, 128, 255, 255, 255, 255, 255}));
 
   writeRawPng(outputPath("gray4.png"), 4, 1, 4, PNG_COLOR_TYPE_GRAY, {0x8F, 0x30});  // 4-bit: x * 17
-  image = readPng(outputPath("gray4.png"));
+  image = readBoth(outputPath("gray4.png"));
   EXPECT_EQ(image.rgba, (Bytes{136, 136, 136, 255, 255, 255, 255, 255, 51, 51, 51, 255, 0, 0, 0, 255}));
 
   writeRawPng(outputPath("gray1.png"), 3, 1, 1, PNG_COLOR_TYPE_GRAY, {0xA0});  // bits 1 0 1
-  image = readPng(outputPath("gray1.png"));
+  image = readBoth(outputPath("gray1.png"));
   EXPECT_EQ(image.rgba, (Bytes{255, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255}));
 
   writeRawPng(outputPath("grayalpha.png"), 2, 1, 8, PNG_COLOR_TYPE_GRAY_ALPHA, {200, 1, 100, 128});
-  image = readPng(outputPath("grayalpha.png"));
+  image = readBoth(outputPath("grayalpha.png"));
   EXPECT_EQ(image.rgba, (Bytes{200, 200, 200, 1, 100, 100, 100, 128}));
 }
 
 TEST(PngTest, ReadsRgbAndRgbTransparencyKeyAsRgba) {
   writeRawPng(outputPath("rgb.png"), 2, 2, 8, PNG_COLOR_TYPE_RGB, {1, 2, 3, 40, 50, 60, 200, 150, 100, 255, 0, 7});
-  Image image = readPng(outputPath("rgb.png"));
+  Image image = readBoth(outputPath("rgb.png"));
   ASSERT_EQ(image.height, 2);
   EXPECT_EQ(image.rgba, (Bytes{1, 2, 3, 255, 40, 50, 60, 255, 200, 150, 100, 255, 255, 0, 7, 255}));
 
@@ -201,7 +232,7 @@ TEST(PngTest, ReadsRgbAndRgbTransparencyKeyAsRgba) {
                 key.blue = 3;
                 png_set_tRNS(p, i, nullptr, 0, &key);
               });
-  image = readPng(outputPath("rgbkey.png"));
+  image = readBoth(outputPath("rgbkey.png"));
   EXPECT_EQ(image.rgba, (Bytes{1, 2, 3, 0, 4, 5, 6, 255}));
 }
 
@@ -212,14 +243,14 @@ TEST(PngTest, ReadsPaletteWithTransparencyAsRgba) {
     png_byte alpha[2] = {255, 77};  // entries past the tRNS list are opaque
     png_set_tRNS(p, i, alpha, 2, nullptr);
   });
-  Image image = readPng(outputPath("palette8.png"));
+  Image image = readBoth(outputPath("palette8.png"));
   EXPECT_EQ(image.rgba, (Bytes{255, 0, 128, 255, 10, 20, 30, 255, 200, 150, 100, 77}));
 
   writeRawPng(outputPath("palette2.png"), 4, 1, 2, PNG_COLOR_TYPE_PALETTE, {0x1B}, [](png_structp p, png_infop i) {
     png_color palette[4] = {{10, 20, 30}, {200, 150, 100}, {255, 0, 128}, {1, 2, 3}};
     png_set_PLTE(p, i, palette, 4);
   });
-  image = readPng(outputPath("palette2.png"));  // indices 0 1 2 3
+  image = readBoth(outputPath("palette2.png"));  // indices 0 1 2 3
   EXPECT_EQ(image.rgba, (Bytes{10, 20, 30, 255, 200, 150, 100, 255, 255, 0, 128, 255, 1, 2, 3, 255}));
 }
 
@@ -227,15 +258,15 @@ TEST(PngTest, Reads16BitByScalingWithoutGammaChange) {
   // 0xC8C8 / 257 = 200 exactly; an untagged 16-bit file must not be treated as linear light.
   writeRawPng(outputPath("rgba16.png"), 2, 1, 16, PNG_COLOR_TYPE_RGB_ALPHA,
               {0xC8, 0xC8, 0x80, 0x80, 0x10, 0x10, 0x01, 0x01, 0x80, 0x80, 0x40, 0x40, 0x20, 0x20, 0xFF, 0xFF});
-  Image image = readPng(outputPath("rgba16.png"));
+  Image image = readBoth(outputPath("rgba16.png"));
   EXPECT_EQ(image.rgba, (Bytes{200, 128, 16, 1, 128, 64, 32, 255}));
 
   writeRawPng(outputPath("gray16.png"), 3, 1, 16, PNG_COLOR_TYPE_GRAY, {0x80, 0x80, 0x00, 0x00, 0xFF, 0xFF});
-  image = readPng(outputPath("gray16.png"));
+  image = readBoth(outputPath("gray16.png"));
   EXPECT_EQ(image.rgba, (Bytes{128, 128, 128, 255, 0, 0, 0, 255, 255, 255, 255, 255}));
 
   writeRawPng(outputPath("rgb16.png"), 1, 1, 16, PNG_COLOR_TYPE_RGB, {0x40, 0x40, 0x00, 0x00, 0xFF, 0xFF});
-  image = readPng(outputPath("rgb16.png"));
+  image = readBoth(outputPath("rgb16.png"));
   EXPECT_EQ(image.rgba, (Bytes{64, 0, 255, 255}));
 }
 
@@ -395,6 +426,101 @@ TEST(PngTest, WriteErrorMidFileThrowsAndRemovesThePartialFile) {
   const std::size_t folder = std::string(QUATVIEW_TEST_OUTPUT_DIR).size() + 1;
   for (const char* name : {"kept.png", "big.png"})
     EXPECT_TRUE(entriesStartingWith("." + outputPath(name).substr(folder) + ".").empty()) << "a temporary was left";
+}
+
+TEST(PngTest, MemoryDecodeChecksTheSignatureAndTheBudgetFirst) {
+  writePng(outputPath("memory.png"), makePattern(64, 32));
+  const Bytes png = readFile(outputPath("memory.png"));
+  EXPECT_EQ(memoryError(png, std::uint64_t{64} * 32 * 4), "(no exception)");  // exactly the budget: decoded
+  bool allocated = true;
+  EXPECT_EQ(memoryError(png, std::uint64_t{64} * 32 * 4 - 1, &allocated),
+            "image too large: 64x32 decodes to 8192 bytes, more than the limit of 8191 (--max-image-bytes)");
+  EXPECT_FALSE(allocated) << "the output was sized before the budget was checked";
+  EXPECT_EQ(memoryError(Bytes{'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd'}), "not a PNG file");
+  EXPECT_EQ(memoryError(Bytes{}), "not a PNG file");
+  EXPECT_EQ(memoryError(Bytes(png.begin(), png.begin() + 4)), "corrupt PNG: unexpected end of file");
+  EXPECT_EQ(memoryError(Bytes(png.begin(), png.begin() + static_cast<std::ptrdiff_t>(png.size() / 2))).rfind(
+                "corrupt PNG: ", 0),
+            0u);
+}
+
+// ---- The image sink ----
+
+TEST(ImageSinkTest, FormatFollowsTheExtension) {
+  EXPECT_EQ(imageFormat("a.pfm"), ImageFormat::Pfm);
+  EXPECT_EQ(imageFormat("dir.png/A.PFM"), ImageFormat::Pfm);
+  EXPECT_EQ(imageFormat(".pfm"), ImageFormat::Pfm);
+  EXPECT_EQ(imageFormat("a.png"), ImageFormat::Png);
+  EXPECT_EQ(imageFormat("pfm"), ImageFormat::Png);
+  EXPECT_EQ(imageFormat("a.pfm.png"), ImageFormat::Png);
+  EXPECT_EQ(imageFormat("-"), ImageFormat::Png);
+}
+
+// Each path gets the bytes of its format's writer: the sink chooses, it does not encode differently.
+TEST(ImageSinkTest, WritesTheFormatOfThePath) {
+  const Image rgba = makePattern(5, 3);
+  writeImage(outputPath("sink8.png"), rgba);
+  writePng(outputPath("direct8.png"), rgba);
+  EXPECT_EQ(readFile(outputPath("sink8.png")), readFile(outputPath("direct8.png")));
+
+  FloatImage rgb(4, 2, 3);
+  for (std::size_t i = 0; i < rgb.data.size(); ++i) rgb.data[i] = static_cast<float>(i) / 23.0f;
+  writeImage(outputPath("sink.pfm"), rgb);
+  writePfm(outputPath("direct.pfm"), rgb);
+  EXPECT_EQ(readFile(outputPath("sink.pfm")), readFile(outputPath("direct.pfm")));
+  writeImage(outputPath("sink16.png"), rgb);
+  writePng16(outputPath("direct16.png"), rgb);
+  EXPECT_EQ(readFile(outputPath("sink16.png")), readFile(outputPath("direct16.png")));
+  EXPECT_THROW(writeImage(outputPath("four.pfm"), FloatImage(2, 2, 4)), std::invalid_argument);
+}
+
+// An encoder's failure is the system's, with the path: "PATH: cannot write: <reason>"; a target that is
+// not a regular file stays the input's error (InputError), as AtomicFile reports it.
+TEST(ImageSinkTest, FailuresNameThePath) {
+  const std::string empty = outputPath("sink_empty.png");
+  try {
+    writeImage(empty, Image());
+    ADD_FAILURE() << "no exception";
+  } catch (const SystemError& e) {
+    EXPECT_EQ(std::string(e.what()), empty + ": cannot write: invalid image: size 0x0 (PNG needs 1x1 to 16384x16384)");
+  }
+  const std::string pfm = outputPath("sink_empty.pfm");
+  try {
+    writeImage(pfm, FloatImage(0, 0, 1));
+    ADD_FAILURE() << "no exception";
+  } catch (const SystemError& e) {
+    EXPECT_EQ(std::string(e.what()), pfm + ": cannot write: invalid image: size 0x0 (PFM needs 1x1 to 16384x16384)");
+  }
+  EXPECT_THROW(writeImage(std::string(QUATVIEW_TEST_OUTPUT_DIR), makePattern(2, 2)), InputError);
+  EXPECT_FALSE(fileExists(empty));
+  EXPECT_FALSE(fileExists(pfm));
+}
+
+TEST(ImageSinkTest, TheQueueReportsFailuresAsTheSinkDoes) {
+  PngWriteQueue queue(1);
+  const std::string good = outputPath("queued.png"), bad = outputPath("queued_empty.png");
+  queue.push(good, makePattern(3, 3), "first", 7);
+  queue.push(bad, Image(), "second", 8);
+  const std::vector<PngWriteQueue::Written> written = queue.takeWritten(true);
+  ASSERT_EQ(written.size(), 2u);
+  EXPECT_EQ(written[0].line, "first");
+  EXPECT_EQ(written[0].tag, 7u);
+  EXPECT_FALSE(written[0].error);
+  EXPECT_EQ(readPng(good).rgba, makePattern(3, 3).rgba);
+  ASSERT_TRUE(written[1].error);
+  try {
+    std::rethrow_exception(written[1].error);
+  } catch (const SystemError& e) {
+    EXPECT_EQ(std::string(e.what()), bad + ": cannot write: invalid image: size 0x0 (PNG needs 1x1 to 16384x16384)");
+  } catch (...) {
+    ADD_FAILURE() << "not a SystemError";
+  }
+}
+
+TEST(ImageSinkTest, StandardOutputTakesOneImage) {
+  EXPECT_EQ(oneImageOnStandardOutput(3),
+            "- (standard output) takes one image, and this sequence has 3 frames; give a pattern such as "
+            "frame_%04d.png");
 }
 
 // ---- compareImages ----

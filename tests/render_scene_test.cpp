@@ -16,7 +16,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "host/offscreen_host.h"
-#include "image/image.h"
+#include "image/png.h"
 #include "render/draft_mesh.h"
 #include "render/renderer.h"
 #include "render/view_camera.h"

@@ -1,9 +1,8 @@
-// What the commands share: loading a model with its warnings, writing a PNG.
+// What the commands share: loading a model with its warnings.
 #include "commands/commands.h"
 
 #include "core/error.h"
 #include "core/files.h"
-#include "image/image.h"
 #include "scene/gltf_loader.h"
 
 namespace quatview {
@@ -19,17 +18,6 @@ LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& op
              " materials, " + std::to_string(s.textures.size()) + " textures, " + std::to_string(s.animations.size()) +
              " animations");
   return loaded;
-}
-
-void writeImageOrThrow(const std::string& path, const Image& image) {
-  try {
-    if (path == kStandardStream)
-      writeStandardOutput(encodePng(image));  // SystemError when the write fails
-    else
-      writePng(path, image);
-  } catch (const ImageError& e) {
-    throw SystemError(path + ": cannot write: " + e.what());  // exit 3
-  }
 }
 
 }  // namespace quatview

@@ -3,7 +3,6 @@
 #include "cli/messages.h"
 #include "cli/options.h"
 #include "commands/resources.h"
-#include "image/image.h"
 #include "scene/gltf_loader.h"
 
 namespace quatview {
@@ -21,8 +20,5 @@ int runThumbnail(const ThumbnailOptions& options);     // thumbnail_command.cpp
 
 // Loads a model and prints its warnings (with --verbose, what it holds and the time); throws InputError.
 LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& options = {});
-
-// Writes a PNG; throws SystemError (exit 3) when it cannot.
-void writeImageOrThrow(const std::string& path, const Image& image);
 
 }  // namespace quatview

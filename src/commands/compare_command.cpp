@@ -7,7 +7,8 @@
 #include "commands/commands.h"
 #include "core/error.h"
 #include "image/compare.h"
-#include "image/image.h"
+#include "image/image_sink.h"
+#include "image/png.h"
 
 namespace quatview {
 namespace {
@@ -31,7 +32,7 @@ int runCompare(const CompareCommandOptions& options) {
                          " differs from the reference's " + std::to_string(reference.width) + "x" +
                          std::to_string(reference.height) + " (" + options.reference + ")");
   const CompareResult result = compareImages(actual, reference, options.compare);
-  if (!options.diff.empty()) writeImageOrThrow(options.diff, makeDiffImage(actual, reference, options.compare));
+  if (!options.diff.empty()) writeImage(options.diff, makeDiffImage(actual, reference, options.compare));
   if (options.json) {
     nlohmann::ordered_json j;
     j["differingPixels"] = result.differingPixels;

@@ -1,7 +1,6 @@
 #include "commands/render_session.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <future>
 #include <iostream>
@@ -17,41 +16,30 @@
 #include "core/keyframe_file.h"
 #include "core/rotation.h"
 #include "image/float_image.h"
+#include "image/image_sink.h"
 #include "scene/animation.h"
 #include "scene/pose.h"
 
 namespace quatview {
 namespace {
 
-// Float images go to PFM or 16-bit PNG; a failure to write is the system's (exit 3).
-template <typename Write>
-void writeOrThrow(const std::string& path, Write write) {
-  try {
-    write();
-  } catch (const ImageError& e) {
-    throw SystemError(path + ": cannot write: " + e.what());
-  }
-}
-
-// The float pass (coordinates, or normals) as an image file: PFM (RGB floats, NaN where empty), 16-bit or
-// 8-bit PNG (RGBA); "-" a PNG on standard output.
+// The float pass (coordinates, or normals) by its path and --bits: a PFM holds RGB floats, NaN where
+// empty; a PNG (or "-") the RGBA values, in 16 or 8 bits.
 void writeCoordinates(const std::string& path, const FloatImage& coordinates, int bits) {
-  if (path == kStandardStream && bits == 16) {
-    writeOrThrow(path, [&] { writeStandardOutput(encodePng16(coordinates)); });
-  } else if (isPfmPath(path)) {
+  if (imageFormat(path) == ImageFormat::Pfm) {
     FloatImage rgb(coordinates.width, coordinates.height, 3);
     for (std::size_t i = 0; i < static_cast<std::size_t>(coordinates.width) * coordinates.height; ++i)
       for (int c = 0; c < 3; ++c)
         rgb.data[i * 3 + c] =
             coordinates.data[i * 4 + 3] > 0 ? coordinates.data[i * 4 + c] : std::numeric_limits<float>::quiet_NaN();
-    writeOrThrow(path, [&] { writePfm(path, rgb); });
+    writeImage(path, rgb);
   } else if (bits == 16) {
-    writeOrThrow(path, [&] { writePng16(path, coordinates); });
+    writeImage(path, coordinates);
   } else {
     Image image(coordinates.width, coordinates.height);
     for (std::size_t i = 0; i < coordinates.data.size(); ++i)
       image.rgba[i] = static_cast<std::uint8_t>(std::lround(std::clamp(coordinates.data[i], 0.0f, 1.0f) * 255.0f));
-    writeImageOrThrow(path, image);
+    writeImage(path, image);
   }
 }
 
@@ -64,13 +52,6 @@ std::string frameLine(const std::string& path, const glm::quat& orientation, con
 }
 
 }  // namespace
-
-bool isPfmPath(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string extension = path.substr(path.size() - 4);
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension == ".pfm";
-}
 
 std::unique_ptr<OffscreenHost> createRenderHost(Backend backend) {
   const StepTimer timer;
@@ -89,16 +70,6 @@ void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, i
                      std::to_string(width) + "x" + std::to_string(height) +
                          " is larger than this OpenGL implementation draws (at most " + std::to_string(maxWidth) + "x" +
                          std::to_string(maxHeight) + ")");
-}
-
-std::exception_ptr writeFailure(const PngWriteQueue::Written& written) {
-  try {
-    std::rethrow_exception(written.error);
-  } catch (const ImageError& e) {
-    return std::make_exception_ptr(SystemError(written.path + ": cannot write: " + e.what()));
-  } catch (...) {
-    return std::current_exception();
-  }
 }
 
 // The context and what the renderer holds now: a job drawing the same scene and light as the last one
@@ -197,9 +168,7 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
   // Frame k+1 draws while frame k is encoded on the other core; the first failed frame stops the sequence.
   if (options.output == kStandardStream) {  // the parser let a sequence of one frame through (or one of --fps)
     if (count != 1)
-      throw InputError("", "-o",
-                       "- (standard output) takes one image, and this sequence has " + std::to_string(count) +
-                           " frames; give a pattern such as frame_%04d.png");
+      throw InputError("", "-o", oneImageOnStandardOutput(count));
     view.orientation = orientations[0];
     if (played) renderer.setPose(poseAt(scene, animation, times[0]));
     printVerbose("frame 0: " + frameLine("-", orientations[0], played ? &times[0] : nullptr));
@@ -241,7 +210,7 @@ void RenderSession::writeSingle(const RenderOptions& options, const ViewSettings
     const MeasuredFrame frame = renderer.renderMeasured(view, options.width, options.height, shading);
     timer.done("drew the float pass, " + std::to_string(options.width) + "x" + std::to_string(options.height));
     if (floatPass) writeCoordinates(options.output, frame.coordinates, options.bits);
-    if (!options.depth.empty()) writeOrThrow(options.depth, [&] { writePfm(options.depth, frame.depth); });
+    if (!options.depth.empty()) writeImage(options.depth, frame.depth);
     if (!options.depth.empty()) printVerbose("wrote " + options.depth);
     if (floatPass) {
       printVerbose("wrote " + (toStdout ? std::string("the PNG to standard output") : options.output));
@@ -256,7 +225,7 @@ void RenderSession::writeSingle(const RenderOptions& options, const ViewSettings
   if (toStdout) {  // encoded whole in memory, then written: complete or not at all, and nothing else on stdout
     collectInto(true);
     const StepTimer writing;
-    writeImageOrThrow(options.output, pixels);
+    writeImage(options.output, pixels);
     writing.done("wrote the PNG to standard output");
     return;
   }
@@ -267,7 +236,7 @@ void RenderSession::collectInto(bool all) {
   bool printed = false;
   for (const PngWriteQueue::Written& written : queue_.takeWritten(all)) {
     if (written.error) {
-      failures_.push_back({written.tag, writeFailure(written)});
+      failures_.push_back({written.tag, written.error});
     } else {
       printVerbose("wrote " + written.path);
       if (written.line.empty()) continue;

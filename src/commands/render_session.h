@@ -21,9 +21,6 @@ namespace quatview {
 // choice for `--backend`.
 std::unique_ptr<OffscreenHost> createRenderHost(Backend backend);
 
-// Whether the output is a PFM (the option parser checked the extension, in any case).
-bool isPfmPath(const std::string& path);
-
 // The size asked for against what the context can draw (known only once it exists): InputError (exit 2)
 // naming the maximum, rather than an incomplete framebuffer.
 void requireSupportedSize(const OffscreenHost& host, const Renderer& renderer, int width, int height);
@@ -73,8 +70,5 @@ class RenderSession {
   PngWriteQueue queue_;
   std::vector<Failure> failures_;
 };
-
-// A write failure as the error to report: an ImageError becomes SystemError "PATH: cannot write: reason".
-std::exception_ptr writeFailure(const PngWriteQueue::Written& written);
 
 }  // namespace quatview

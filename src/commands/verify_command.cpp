@@ -9,6 +9,9 @@
 #include "core/error.h"
 #include "core/rotation.h"
 #include "image/float_image.h"
+#include "image/image_sink.h"
+#include "image/pfm.h"
+#include "image/png.h"
 #include "render/renderer.h"
 #include "render/view_camera.h"
 #include "commands/render_session.h"
@@ -24,7 +27,7 @@ LoadedScene loadModel(const std::string& model, const LoadOptions& load) {
 
 FloatImage readFloatImage(const std::string& path, std::uint64_t maxBytes) {
   try {
-    return isPfmPath(path) ? readPfm(path, maxBytes) : readPngFloat(path, maxBytes);
+    return imageFormat(path) == ImageFormat::Pfm ? readPfm(path, maxBytes) : readPngFloat(path, maxBytes);
   } catch (const ImageError& e) {
     throw InputError(path, "", e.what());
   }

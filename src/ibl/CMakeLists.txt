@@ -5,7 +5,7 @@
 add_library(quatview_ibl_objects OBJECT environment.cpp environment_mapping.cpp ibl_brdf_lut.cpp environment_hdr.cpp
                                         environment_studio.cpp environment_packing.cpp environment_cache.cpp)
 target_include_directories(quatview_ibl_objects PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(quatview_ibl_objects PUBLIC quatview_core Threads::Threads PRIVATE quatview_warnings)
+target_link_libraries(quatview_ibl_objects PUBLIC quatview_image quatview_core Threads::Threads PRIVATE quatview_warnings)
 add_executable(quatview_bake_environment bake_environment.cpp)
 target_link_libraries(quatview_bake_environment PRIVATE quatview_ibl_objects quatview_warnings)
 set(ENVIRONMENT_BAKED ${CMAKE_CURRENT_BINARY_DIR}/generated/ibl/environment_baked.cpp)
@@ -17,4 +17,4 @@ add_custom_command(
   COMMENT "Baking the studio environment and the BRDF table"
   VERBATIM)
 quatview_layer(ibl SOURCES $<TARGET_OBJECTS:quatview_ibl_objects> environment_load.cpp ${ENVIRONMENT_BAKED}
-               DEPENDS core PUBLIC Threads::Threads)
+               DEPENDS image core PUBLIC Threads::Threads)

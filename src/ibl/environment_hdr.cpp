@@ -8,14 +8,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
-
-// stb_image for Radiance files only, private to this file (static functions: no clash with the copy
-// in the scene loader).
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_HDR
-#define STBI_NO_STDIO
-#include <stb/stb_image.h>
+#include "image/stb_decode.h"
 
 namespace quatview {
 
@@ -139,15 +132,13 @@ EnvironmentMap decodeRadianceHdr(const std::string& bytes, const std::string& pa
   if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     throw InputError(path, "", "file too large");
   }
-  int width = 0, height = 0, channels = 0;
-  const std::unique_ptr<float, void (*)(void*)> pixels(
-      stbi_loadf_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width,
-                             &height, &channels, 3),
-      stbi_image_free);
-  if (!pixels) throw InputError(path, "", std::string("cannot decode: ") + stbi_failure_reason());
-  if (width != header.width || height != header.height) throw InputError(path, "", "decoded size differs from header");
-  EnvironmentMap map{width, height, {}};
-  map.rgb.assign(pixels.get(), pixels.get() + static_cast<std::size_t>(width) * height * 3);
+  EnvironmentMap map;
+  if (const std::string why = decodeStbRadiance(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
+                                                map.width, map.height, map.rgb);
+      !why.empty())
+    throw InputError(path, "", "cannot decode: " + why);
+  if (map.width != header.width || map.height != header.height)
+    throw InputError(path, "", "decoded size differs from header");
   for (float& v : map.rgb) v = std::isfinite(v) ? std::clamp(v, 0.0f, kMaxRadiance) : 0.0f;
   return map;
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Radiance .hdr (RGBE) images as equirectangular environment maps. The header is parsed here and the
 // size checked against a budget, and the scanlines are walked once to prove they are complete and
-// well-formed, all before stb_image decodes (its decoder reads past the end as zeros, and loops forever
-// on a run count of 0).
+// well-formed, all before stb_image (image/stb_decode.h) decodes: its decoder reads past the end as
+// zeros, and loops forever on a run count of 0.
 #include <cstdint>
 #include <string>
 

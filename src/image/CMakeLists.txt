@@ -1,4 +1,12 @@
-# quatview_image: RGBA8 and float images, PNG and PFM I/O (libpng) and image comparison. On core for safe
-# files (core/files.h).
-quatview_layer(image SOURCES image.cpp compare.cpp png_write_queue.cpp float_image.cpp DEPENDS core
-               PUBLIC PNG::PNG Threads::Threads)
+# quatview_image: RGBA8 and float images, every image codec of the program (PNG and PFM files, the
+# textures' PNG, WebP and stb_image formats, the pixels of Radiance .hdr), where an image goes by its path
+# (image_sink.h), and image comparison. On core for safe files (core/files.h). libwebp is Debian's
+# libwebp-dev, stb_image the libstb-dev header.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
+quatview_layer(image
+  SOURCES image.cpp float_image.cpp png.cpp pfm.cpp stb_decode.cpp image_decode.cpp image_sink.cpp png_write_queue.cpp
+          compare.cpp
+  DEPENDS core
+  PUBLIC PNG::PNG Threads::Threads
+  PRIVATE PkgConfig::WEBP)

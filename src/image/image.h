@@ -1,4 +1,4 @@
-// RGBA8 images and PNG file I/O.
+// RGBA8 images and the error of every image reader and writer (their files: png.h, pfm.h, image_sink.h).
 #pragma once
 
 #include <cstddef>
@@ -9,7 +9,7 @@
 
 namespace quatview {
 
-// Largest width or height readPng accepts (pixels); bounds the allocation for a hostile file to 1 GiB.
+// Largest width or height the image readers accept (pixels); bounds the allocation for a hostile file to 1 GiB.
 inline constexpr int kMaxImageDimension = 16384;
 
 // Default budget of the image readers: the bytes a decoded image may take (width*height*channels*bytes per
@@ -38,27 +38,6 @@ struct Image {
 struct ImageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-// Reads any PNG (gray, palette, RGB, with or without alpha/tRNS, 1-16 bits) as RGBA8. 16-bit samples are
-// scaled to 8 bits; files without gAMA/sRGB are taken as sRGB, a non-sRGB gAMA is converted to sRGB.
-// Opened only if it is a regular file (openRegularFileStream: a FIFO or device is refused, never blocks).
-// Throws ImageError "cannot open: <reason>", "not a PNG file", "corrupt PNG: <detail>",
-// "image too large: WxH (limit 16384x16384)" or, when width*height*4 > maxBytes (checked before
-// allocating), "image too large: WxH decodes to N bytes, more than the limit of M (--max-image-bytes)".
-Image readPng(const std::string& path, std::uint64_t maxBytes = kDefaultMaxImageBytes);
-
-// Writes image as an RGBA8 PNG (IHDR/IDAT/IEND only, so identical pixels give identical bytes), tuned for
-// speed over size (zlib level 1, Up filter), through an AtomicFile (core/files.h): a temporary in the
-// target's folder renamed over the target only when complete, so on any failure the previous file stays as
-// it was and only the temporary is removed. Throws ImageError "invalid image: <detail>" or
-// "write failed: <detail>"; InputError when the target exists and is not a regular file (a device, FIFO or
-// directory is never written through or unlinked) or its folder does not exist; SystemError when the
-// temporary cannot be made or renamed (e.g. a read-only folder).
-void writePng(const std::string& path, const Image& image);
-
-// The bytes writePng would write, in memory (for standard output, which is written complete or not at
-// all). Throws ImageError "invalid image: <detail>" or "encode failed: <detail>".
-std::string encodePng(const Image& image);
 
 // Reverses the row order in place (turns OpenGL's bottom-row-first readback into top-row-first);
 // throws ImageError "invalid image: ..." if rgba.size() != width*height*4.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "image/image_sink.h"
+
 namespace quatview {
 
 PngWriteQueue::PngWriteQueue(std::size_t depth) : depth_(depth ? depth : 1), worker_([this] { run(); }) {}
@@ -47,8 +49,8 @@ void PngWriteQueue::run() {
     lock.unlock();
     std::exception_ptr failure;
     try {
-      writePng(job.path, job.image);
-    } catch (...) {  // ImageError, InputError (a target that is not a regular file), SystemError, bad_alloc
+      writeImage(job.path, job.image);
+    } catch (...) {  // SystemError, InputError (a target that is not a regular file), bad_alloc
       failure = std::current_exception();
     }
     job.image = Image();  // the pixels are freed before the lock is taken again

@@ -18,8 +18,9 @@ namespace quatview {
 
 class PngWriteQueue {
  public:
-  // One image's outcome: the caller's tag and line as pushed, and writePng's failure as thrown (ImageError,
-  // InputError for a target that is not a regular file, SystemError), or nullptr when the file was written.
+  // One image's outcome: the caller's tag and line as pushed, and writeImage's failure as thrown
+  // (image_sink.h: SystemError "PATH: cannot write: <reason>", InputError for a target that is not a
+  // regular file), or nullptr when the file was written.
   struct Written {
     std::string path, line;
     std::size_t tag = 0;
@@ -31,8 +32,8 @@ class PngWriteQueue {
   PngWriteQueue(const PngWriteQueue&) = delete;
   PngWriteQueue& operator=(const PngWriteQueue&) = delete;
 
-  // Queues `image` for `path` (written through writePng, so through an AtomicFile); waits while `depth`
-  // images are queued. `line` and `tag` come back with the outcome.
+  // Queues `image` for `path`, a file (written by writeImage, image_sink.h, so as a PNG through an
+  // AtomicFile); waits while `depth` images are queued. `line` and `tag` come back with the outcome.
   void push(std::string path, Image image, std::string line = "", std::size_t tag = 0);
   // The outcomes finished since the last call, in push order; with `all`, waits for every queued image.
   std::vector<Written> takeWritten(bool all = false);

@@ -30,7 +30,7 @@
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_builder.h"
 #include "scene/gltf_checks.h"
-#include "scene/image_decode.h"
+#include "image/image_decode.h"
 #include "scene/model_source.h"
 
 namespace quatview {

@@ -17,7 +17,7 @@
 #include "core/keyframe_file.h"
 #include "core/rotation.h"
 #include "ibl/environment.h"
-#include "image/image.h"
+#include "image/image_sink.h"
 #include "scene/gltf_loader.h"
 #include "scene/pose.h"
 #include "verify/pixel_orientation.h"
@@ -390,7 +390,7 @@ class ViewSession {
     writeFromWindow(
         [&] {
           const std::string path = nextScreenshotPath();
-          writeImageOrThrow(path, renderer_.readPixels());
+          writeImage(path, renderer_.readPixels());
           std::cout << "screenshot: " << path << std::endl;
         },
         shownError_);
@@ -511,7 +511,7 @@ int runView(const ViewOptions& options) {
   }
 
   if (!options.screenshot.empty()) {
-    writeImageOrThrow(options.screenshot, session.renderer().readPixels());
+    writeImage(options.screenshot, session.renderer().readPixels());
     std::cout << "screenshot: " << options.screenshot << "\n";
   }
   if (options.benchmark)

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "fuzz_input.h"
-#include "image/float_image.h"
+#include "image/pfm.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quatview;

@@ -4,8 +4,7 @@
 #include <string>
 
 #include "fuzz_input.h"
-#include "image/float_image.h"
-#include "image/image.h"
+#include "image/png.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quatview;

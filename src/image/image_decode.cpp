@@ -1,12 +1,6 @@
-#include "scene/image_decode.h"
+#include "image/image_decode.h"
 
 #include <webp/decode.h>
-
-// A private copy of stb_image (the libstb-dev header), for the formats neither libpng nor libwebp reads.
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_NO_STDIO
-#include <stb/stb_image.h>
 
 #include <algorithm>
 #include <atomic>
@@ -17,7 +11,8 @@
 #include <memory>
 #include <thread>
 
-#include "scene/png_decode.h"
+#include "image/png.h"
+#include "image/stb_decode.h"
 
 namespace quatview {
 namespace {
@@ -59,7 +54,6 @@ std::string pngChunkProblem(const unsigned char* bytes, std::size_t size) {
 std::string readImageHeader(const unsigned char* bytes, std::size_t size, ImageHeader& header) {
   if (bytes == nullptr || size == 0) return "has no image data";
   if (size > static_cast<std::size_t>(INT_MAX)) return "is larger than 2 GiB";
-  const int length = static_cast<int>(size);
   if (isWebp(bytes, size)) {
     header.format = "WebP";
     if (!WebPGetInfo(bytes, size, &header.width, &header.height)) return "is not a WebP image libwebp can read";
@@ -74,16 +68,11 @@ std::string readImageHeader(const unsigned char* bytes, std::size_t size, ImageH
     if (std::string problem = pngChunkProblem(bytes, size); !problem.empty()) return problem;
     header.format = "PNG";
   }
-  int channels = 0;
-  if (!stbi_info_from_memory(bytes, length, &header.width, &header.height, &channels)) {
-    const char* why = stbi_failure_reason();
-    return std::string("is not an image quatview can decode (PNG, JPEG, WebP, BMP, GIF, ...): ") +
-           (why ? why : "unknown format");
-  }
+  StbHeader stb;
+  if (const std::string why = readStbHeader(bytes, size, stb); !why.empty())
+    return "is not an image quatview can decode (PNG, JPEG, WebP, BMP, GIF, ...): " + why;
   if (header.format.empty()) header.format = "other";
-  header.bytesPerChannel = stbi_is_hdr_from_memory(bytes, length)      ? 4
-                           : stbi_is_16_bit_from_memory(bytes, length) ? 2
-                                                                       : 1;
+  header.width = stb.width, header.height = stb.height, header.bytesPerChannel = stb.bytesPerChannel;
   return "";
 }
 
@@ -100,26 +89,27 @@ std::string decodeImage(const unsigned char* bytes, std::size_t size, const Imag
     return "";
   }
   if (header.format == "KTX2") return "KTX2 (Basis Universal) images need a transcoder quatview does not have";
+  const std::uint64_t headerBytes = std::uint64_t(header.width) * std::uint64_t(header.height) * 4;
   if (header.format == "PNG" && header.bytesPerChannel == 1) {
+    // Within the size the caller checked from the header (libpng reads the same IHDR).
+    try {
+      decodePngRgba8(bytes, size, headerBytes, out.width, out.height, out.pixels);
+    } catch (const ImageError& e) {
+      out.pixels.clear();
+      return e.what();
+    }
     out.bits = 8;
-    return decodePngRgba8(bytes, size, out.width, out.height, out.pixels);
+    return "";
   }
   // The rest through stb_image, as tinygltf would: 16-bit PNGs keep 16 bits, everything else 8.
-  const int length = static_cast<int>(size);
-  int w = 0, h = 0, channels = 0;
   const bool sixteen = header.bytesPerChannel == 2;
-  std::unique_ptr<void, void (*)(void*)> data(
-      sixteen ? static_cast<void*>(stbi_load_16_from_memory(bytes, length, &w, &h, &channels, 4))
-              : static_cast<void*>(stbi_load_from_memory(bytes, length, &w, &h, &channels, 4)),
-      &stbi_image_free);
-  if (!data || w < 1 || h < 1) {
-    const char* why = stbi_failure_reason();
-    return std::string("corrupt image: ") + (why ? why : "unknown reason");
+  int w = 0, h = 0;
+  if (std::string problem = decodeStbRgba(bytes, size, sixteen, w, h, out.pixels); !problem.empty()) return problem;
+  if (w != header.width || h != header.height) {
+    out.pixels.clear();
+    return "its decoded size differs from its header";
   }
-  if (w != header.width || h != header.height) return "its decoded size differs from its header";
   out.width = w, out.height = h, out.bits = sixteen ? 16 : 8;
-  const auto* first = static_cast<const unsigned char*>(data.get());
-  out.pixels.assign(first, first + std::size_t(w) * std::size_t(h) * 4 * (sixteen ? 2 : 1));
   return "";
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Texture images decoded by format, chosen from their bytes: PNG by libpng (png_decode.h), WebP by
-// libwebp (EXT_texture_webp), JPEG and the rest stb_image reads by stb_image. The header is read
-// first, so the caller can check the size against its budget before anything is decoded.
+// Texture images decoded by format, chosen from their bytes: 8-bit PNG by libpng (png.h), WebP by
+// libwebp (EXT_texture_webp), JPEG, 16-bit PNG and the rest stb_image reads by stb_image (stb_decode.h).
+// The header is read first, so the caller can check the size against its budget before anything is
+// decoded.
 #include <cstddef>
 #include <string>
 #include <vector>

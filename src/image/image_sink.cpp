@@ -1,0 +1,57 @@
+#include "image/image_sink.h"
+
+#include <cctype>
+#include <functional>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "image/pfm.h"
+#include "image/png.h"
+
+namespace quatview {
+namespace {
+
+// The encoders' failures (ImageError) are the system's: the image was valid, the output refused it.
+void writeOrThrow(const std::string& path, const std::function<void()>& write) {
+  try {
+    write();
+  } catch (const ImageError& e) {
+    throw SystemError(path + ": cannot write: " + e.what());
+  }
+}
+
+}  // namespace
+
+ImageFormat imageFormat(const std::string& path) {
+  if (path.size() < 4) return ImageFormat::Png;
+  std::string extension = path.substr(path.size() - 4);
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".pfm" ? ImageFormat::Pfm : ImageFormat::Png;
+}
+
+void writeImage(const std::string& path, const Image& image) {
+  writeOrThrow(path, [&] {
+    if (path == kStandardStream)
+      writeStandardOutput(encodePng(image));  // SystemError when the write fails
+    else
+      writePng(path, image);
+  });
+}
+
+void writeImage(const std::string& path, const FloatImage& image) {
+  writeOrThrow(path, [&] {
+    if (path == kStandardStream)
+      writeStandardOutput(encodePng16(image));
+    else if (imageFormat(path) == ImageFormat::Pfm)
+      writePfm(path, image);
+    else
+      writePng16(path, image);
+  });
+}
+
+std::string oneImageOnStandardOutput(int frames) {
+  return "- (standard output) takes one image, and this sequence has " + std::to_string(frames) +
+         " frames; give a pattern such as frame_%04d.png";
+}
+
+}  // namespace quatview

@@ -1,6 +1,6 @@
 # libFuzzer targets (-DQUATVIEW_FUZZ=ON, clang only): fuzz_gltf_loader (quatview::loadGltf),
-# fuzz_keyframes (readKeyframes), fuzz_recording (readRecording), fuzz_png (readPng, readPngFloat) and
-# fuzz_pfm (readPfm). Build them in their own directory with the sanitizers on; README.md in this
+# fuzz_keyframes (readKeyframes), fuzz_recording (readRecording), fuzz_png (readPng, readPngFloat,
+# decodePngRgba8) and fuzz_pfm (readPfm). Build them in their own directory with the sanitizers on; README.md in this
 # directory has the exact commands, scripts/fuzz runs them all (scripts/test --sanitize does).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "QUATVIEW_FUZZ needs clang++ (libFuzzer); configure with CC=clang CXX=clang++")

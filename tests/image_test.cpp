@@ -102,7 +102,7 @@ std::string readError(const std::string& path) { return readErrorWithBudget(path
 // The file's PNG decoded twice, by readPng and from its bytes in memory (decodePngRgba8, the textures'
 // path): one reader, so the two must agree to the byte.
 Image readBoth(const std::string& path) {
-  const Image image = readPng(path);
+  Image image = readPng(path);
   const Bytes bytes = readFile(path);
   Image fromMemory;
   decodePngRgba8(bytes.data(), bytes.size(), kDefaultMaxImageBytes, fromMemory.width, fromMemory.height,
@@ -439,8 +439,8 @@ TEST(PngTest, MemoryDecodeChecksTheSignatureAndTheBudgetFirst) {
   EXPECT_EQ(memoryError(Bytes{'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd'}), "not a PNG file");
   EXPECT_EQ(memoryError(Bytes{}), "not a PNG file");
   EXPECT_EQ(memoryError(Bytes(png.begin(), png.begin() + 4)), "corrupt PNG: unexpected end of file");
-  EXPECT_EQ(memoryError(Bytes(png.begin(), png.begin() + static_cast<std::ptrdiff_t>(png.size() / 2))).rfind(
-                "corrupt PNG: ", 0),
+  EXPECT_EQ(memoryError(Bytes(png.begin(), png.begin() + static_cast<std::ptrdiff_t>(png.size() / 2)))
+                .rfind("corrupt PNG: ", 0),
             0u);
 }
 

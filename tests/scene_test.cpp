@@ -10,9 +10,9 @@
 
 #include "core/error.h"
 #include "core/rotation.h"
+#include "image/image_decode.h"
 #include "image/png.h"
 #include "scene/gltf_loader.h"
-#include "image/image_decode.h"
 #include "scene/pose.h"
 
 using namespace quatview;

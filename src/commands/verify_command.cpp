@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/commands.h"
+#include "commands/render_session.h"
 #include "commands/selector.h"
 #include "core/error.h"
 #include "core/rotation.h"
@@ -14,7 +15,6 @@
 #include "image/png.h"
 #include "render/renderer.h"
 #include "render/view_camera.h"
-#include "commands/render_session.h"
 #include "verify/horn.h"
 #include "verify/pixel_orientation.h"
 

@@ -185,7 +185,7 @@ FloatImage readPfm(const std::string& path, std::uint64_t maxBytes) {
   }
   if (following > dataBytes) throw ImageError("corrupt PFM: extra bytes after the pixel data");
   image_files::requireWithinBudget(static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height),
-                                    static_cast<std::uint64_t>(channels) * 4, maxBytes);
+                                   static_cast<std::uint64_t>(channels) * 4, maxBytes);
 
   FloatImage image(width, height, channels);
   const std::size_t rowFloats = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(channels);

@@ -26,11 +26,11 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rotation.h"
+#include "image/image_decode.h"
 #include "scene/compressed_data.h"
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_builder.h"
 #include "scene/gltf_checks.h"
-#include "image/image_decode.h"
 #include "scene/model_source.h"
 
 namespace quatview {

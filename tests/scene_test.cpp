@@ -342,7 +342,7 @@ TEST(Layouts, PackedAndInterleavedReadTheValuesWritten) {
   }
 }
 
-// The images of a file decode together on the machine's cores (scene/image_decode.h): each one to the
+// The images of a file decode together on the machine's cores (image/image_decode.h): each one to the
 // pixels it was encoded from, and a truncated one among them reported as itself, the others unharmed.
 TEST(ImageDecode, ImagesDecodedTogetherEachAsAlone) {
   std::vector<EncodedImage> images;

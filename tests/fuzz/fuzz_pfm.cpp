@@ -1,4 +1,4 @@
-// libFuzzer harness for quatview::readPfm (src/image/float_image.cpp; see README.md here): each input is
+// libFuzzer harness for quatview::readPfm (src/image/pfm.cpp; see README.md here): each input is
 // a file on tmpfs. Expected: ImageError for a bad file.
 #include <string>
 

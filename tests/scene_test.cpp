@@ -10,9 +10,9 @@
 
 #include "core/error.h"
 #include "core/rotation.h"
-#include "image/image.h"
+#include "image/image_decode.h"
+#include "image/png.h"
 #include "scene/gltf_loader.h"
-#include "scene/image_decode.h"
 #include "scene/pose.h"
 
 using namespace quatview;
@@ -342,7 +342,7 @@ TEST(Layouts, PackedAndInterleavedReadTheValuesWritten) {
   }
 }
 
-// The images of a file decode together on the machine's cores (scene/image_decode.h): each one to the
+// The images of a file decode together on the machine's cores (image/image_decode.h): each one to the
 // pixels it was encoded from, and a truncated one among them reported as itself, the others unharmed.
 TEST(ImageDecode, ImagesDecodedTogetherEachAsAlone) {
   std::vector<EncodedImage> images;

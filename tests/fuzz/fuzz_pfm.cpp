@@ -1,9 +1,9 @@
-// libFuzzer harness for quatview::readPfm (src/image/float_image.cpp; see README.md here): each input is
+// libFuzzer harness for quatview::readPfm (src/image/pfm.cpp; see README.md here): each input is
 // a file on tmpfs. Expected: ImageError for a bad file.
 #include <string>
 
 #include "fuzz_input.h"
-#include "image/float_image.h"
+#include "image/pfm.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quatview;

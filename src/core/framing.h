@@ -2,6 +2,7 @@
 // Camera framing shared by every host: the model turns about the centre of its
 // bounding sphere, the camera sits on +Z looking at -Z with +Y up, far enough that the sphere fits at
 // any orientation, so a rotation never changes the framing.
+#include <algorithm>
 #include <limits>
 
 #include <glm/glm.hpp>
@@ -39,6 +40,25 @@ struct Framing {
   Bounds bounds;
   BoundingSphere sphere;
 };
+
+// The framing of a set of points: their box, and the sphere about the box's centre that holds them all.
+// `forEachPoint(visit)` calls visit(const glm::vec3&) for every point, the same points each time (it is
+// called twice: for the box, then for the radius about its centre). No point at all: an empty box and
+// the unit sphere at the origin; a single point still gets radius 1, so the camera has a distance.
+template <typename ForEachPoint>
+Framing fitFraming(ForEachPoint&& forEachPoint) {
+  Framing framing;
+  forEachPoint([&](const glm::vec3& p) { framing.bounds.extend(p); });
+  if (framing.bounds.empty()) {
+    framing.sphere = {glm::vec3(0.0f), 1.0f};
+    return framing;
+  }
+  const glm::vec3 center = (framing.bounds.min + framing.bounds.max) * 0.5f;
+  float radius = 0.0f;
+  forEachPoint([&](const glm::vec3& p) { radius = std::max(radius, glm::length(p - center)); });
+  framing.sphere = {center, radius > 0.0f ? radius : 1.0f};
+  return framing;
+}
 
 // View and projection matrices plus the numbers that derive them.
 struct Camera {

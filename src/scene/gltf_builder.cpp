@@ -1,5 +1,5 @@
 // The asset's structure: nodes and their rest transforms, the drawn scene's traversal, skins, cameras,
-// lights, animations, the extensions named, and the rest framing.
+// lights, animations, the extensions named, and the rest framing (pose.h).
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +10,7 @@
 #include "scene/geometry.h"
 #include "scene/gltf_builder.h"
 #include "scene/gltf_checks.h"
+#include "scene/pose.h"
 
 namespace quatview {
 namespace {
@@ -403,41 +404,6 @@ void SceneBuilder::listExtensions(Scene& scene) {
   }
 }
 
-void SceneBuilder::computeFraming(Scene& scene) {
-  // The rest pose's world matrices, parents before children (pose.h computes the animated ones).
-  std::vector<glm::mat4> world(scene.nodes.size(), glm::mat4(1.0f));
-  for (int n : scene.traversal) {
-    const Node& node = scene.nodes[static_cast<std::size_t>(n)];
-    const glm::mat4 local = node.rest.toMatrix();
-    world[static_cast<std::size_t>(n)] =
-        node.parent >= 0 ? world[static_cast<std::size_t>(node.parent)] * local : local;
-  }
-  Bounds& bounds = scene.framing.bounds;
-  const auto forEachVertex = [&](auto visit) {
-    for (int n : scene.drawnNodes) {
-      const glm::mat4& m = world[static_cast<std::size_t>(n)];
-      for (const Primitive& p :
-           scene.meshes[static_cast<std::size_t>(scene.nodes[static_cast<std::size_t>(n)].mesh)].primitives) {
-        // POSITION is always VEC3 (checked when read): read the floats directly, this visits every vertex.
-        const std::vector<float>& xyz = p.positions().values;
-        for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
-          visit(glm::vec3(m * glm::vec4(xyz[i], xyz[i + 1], xyz[i + 2], 1.0f)));
-      }
-    }
-  };
-  forEachVertex([&](const glm::vec3& v) { bounds.extend(v); });
-  if (bounds.empty()) {
-    warn("scene", "nothing to draw: no vertices in the scene");
-    scene.framing.sphere = {glm::vec3(0), 1.0f};
-    return;
-  }
-  const glm::vec3 center = (bounds.min + bounds.max) * 0.5f;
-  float radius = 0;
-  forEachVertex([&](const glm::vec3& v) { radius = std::max(radius, glm::length(v - center)); });
-  // A single point or a flat, zero-size model still needs a camera distance.
-  scene.framing.sphere = {center, radius > 0 ? radius : 1.0f};
-}
-
 Scene SceneBuilder::build() {
   Scene scene;
   buildNodes(scene);
@@ -477,7 +443,8 @@ Scene SceneBuilder::build() {
   buildLights(scene);
   buildAnimations(scene);
   listExtensions(scene);
-  computeFraming(scene);
+  scene.framing = poseFraming(scene, restPose(scene));
+  if (scene.framing.bounds.empty()) warn("scene", "nothing to draw: no vertices in the scene");
   return scene;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Turns a validated tinygltf::Model into a Scene; every error names the file and the place. Private to
-// the loader: gltf_builder.cpp (nodes, scenes, skins, cameras, lights, animations, framing),
+// the loader: gltf_builder.cpp (nodes, scenes, skins, cameras, lights, animations; the rest framing from pose.h),
 // gltf_mesh.cpp (primitives: vertex streams, morph targets, modes) and gltf_material.cpp (materials,
 // textures and their extensions).
 #include <cstdint>
@@ -48,7 +48,6 @@ class SceneBuilder {
   void buildLights(Scene& scene);
   void buildAnimations(Scene& scene);
   void listExtensions(Scene& scene);
-  void computeFraming(Scene& scene);
 
   // gltf_mesh.cpp
   Mesh buildMesh(int meshIndex, SceneStats& stats);

@@ -41,7 +41,7 @@ void resetToRest(const Scene& scene, Pose& pose) {
   }
 }
 
-// ---- Vertices at a pose, for animationFraming ----------------------------------------------------
+// ---- Vertices at a pose, for the framings --------------------------------------------------------
 
 // What moves while `animation` plays: per node, whether its world matrix or its weights change.
 struct Motion {
@@ -61,52 +61,66 @@ Motion motionOf(const Scene& scene, const Animation& animation) {
   return motion;
 }
 
+// Whether the renderer draws `primitive` of `node` by the node's skin (renderer.cpp: the node has a skin
+// and the primitive JOINTS_0 and WEIGHTS_0), else by the node's world matrix.
+bool drawnBySkin(const Scene& scene, const Node& node, const Primitive& primitive) {
+  return node.skin >= 0 && static_cast<std::size_t>(node.skin) < scene.skins.size() &&
+         primitive.find(Attribute::Joints, 0) && primitive.find(Attribute::Weights, 0);
+}
+
 bool drawnNodeMoves(const Scene& scene, const Motion& motion, int n) {
   const Node& node = scene.nodes[n];
   if (motion.weights[n]) return true;
-  if (node.skin < 0 || static_cast<std::size_t>(node.skin) >= scene.skins.size()) return motion.transform[n] != 0;
-  // A skinned mesh follows its joints only; its own node's transform is ignored (glTF 3.7.3).
-  const std::vector<int>& joints = scene.skins[node.skin].joints;
-  return std::any_of(joints.begin(), joints.end(), [&](int joint) { return motion.transform[joint] != 0; });
+  for (const Primitive& primitive : scene.meshes[node.mesh].primitives) {
+    if (!drawnBySkin(scene, node, primitive)) {
+      if (motion.transform[n]) return true;
+      continue;
+    }
+    // A skinned mesh follows its joints only; its own node's transform is ignored (glTF 3.7.3).
+    const std::vector<int>& joints = scene.skins[node.skin].joints;
+    if (std::any_of(joints.begin(), joints.end(), [&](int joint) { return motion.transform[joint] != 0; }))
+      return true;
+  }
+  return false;
 }
 
-// Calls visit(position) for every vertex of drawn node n at `pose`, world space: morphed by the node's
-// weights, then skinned by its skin's joint matrices or moved by its world matrix.
+// Calls visit(position) for every vertex of drawn node n at `pose`, world space, as mesh.vert computes
+// it: morphed by the node's weights (a zero weight adds nothing), then moved by the weighted joint
+// matrices of JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1 (a missing stream reads as zeros) or, for a
+// primitive not drawn by its skin, by the node's world matrix.
 template <typename Visit>
 void visitPositions(const Scene& scene, const Pose& pose, int n, Visit&& visit) {
   const Node& node = scene.nodes[n];
-  const bool skinned = node.skin >= 0 && static_cast<std::size_t>(node.skin) < pose.joints.size();
   const std::vector<float>& weights = pose.weights[n];
   for (const Primitive& primitive : scene.meshes[node.mesh].primitives) {
     if (primitive.streams.empty()) continue;
     const VertexStream& positions = primitive.positions();
     const std::size_t width = static_cast<std::size_t>(positions.components), count = primitive.vertexCount();
     if (width < 3) continue;
-    // Joint and weight sets, both present, for skinning.
-    std::vector<std::pair<const VertexStream*, const VertexStream*>> sets;
-    if (skinned)
-      for (int set = 0;; ++set) {
-        const VertexStream* joints = primitive.find(Attribute::Joints, set);
-        const VertexStream* jointWeights = primitive.find(Attribute::Weights, set);
-        if (!joints || !jointWeights) break;
-        sets.emplace_back(joints, jointWeights);
-      }
+    const std::size_t targets = std::min(primitive.targets.size(), weights.size());
+    const bool skinned = drawnBySkin(scene, node, primitive) && static_cast<std::size_t>(node.skin) < pose.joints.size();
     const std::vector<glm::mat4>* jointMatrices = skinned ? &pose.joints[node.skin] : nullptr;
+    const VertexStream* jointSets[2] = {primitive.find(Attribute::Joints, 0), primitive.find(Attribute::Joints, 1)};
+    const VertexStream* weightSets[2] = {primitive.find(Attribute::Weights, 0), primitive.find(Attribute::Weights, 1)};
     for (std::size_t v = 0; v < count; ++v) {
       glm::vec3 p(positions.values[v * width], positions.values[v * width + 1], positions.values[v * width + 2]);
-      for (std::size_t k = 0; k < primitive.targets.size() && k < weights.size(); ++k)
-        if (v < primitive.targets[k].position.size()) p += weights[k] * primitive.targets[k].position[v];
+      for (std::size_t k = 0; k < targets; ++k)
+        if (weights[k] != 0.0f && v < primitive.targets[k].position.size())
+          p += weights[k] * primitive.targets[k].position[v];
       if (!skinned) {
         visit(glm::vec3(pose.world[n] * glm::vec4(p, 1.0f)));
         continue;
       }
       glm::mat4 skin(0.0f);
-      for (const auto& [joints, jointWeights] : sets) {
-        const auto jw = static_cast<std::size_t>(joints->components),
-                   ww = static_cast<std::size_t>(jointWeights->components);
-        for (std::size_t c = 0; c < jw && c < ww; ++c) {
+      for (int set = 0; set < 2; ++set) {
+        const VertexStream* jointWeights = weightSets[set];
+        if (!jointWeights) continue;
+        const VertexStream* joints = jointSets[set];
+        const auto ww = static_cast<std::size_t>(jointWeights->components);
+        const auto jw = joints ? static_cast<std::size_t>(joints->components) : 0;
+        for (std::size_t c = 0; c < ww && c < 4; ++c) {
           const float w = jointWeights->values[v * ww + c];
-          const auto j = static_cast<std::size_t>(joints->values[v * jw + c]);
+          const auto j = c < jw ? static_cast<std::size_t>(joints->values[v * jw + c] + 0.5f) : std::size_t{0};
           if (w != 0.0f && j < jointMatrices->size()) skin += w * (*jointMatrices)[j];
         }
       }
@@ -199,6 +213,13 @@ void poseAt(const Scene& scene, int animation, double time, Pose& pose) {
   updatePose(scene, pose);
 }
 
+Framing poseFraming(const Scene& scene, const Pose& pose) {
+  return fitFraming([&](auto&& visit) {
+    for (int n : scene.drawnNodes)
+      if (hasMesh(scene, scene.nodes[n])) visitPositions(scene, pose, n, visit);
+  });
+}
+
 Framing animationFraming(const Scene& scene, int animation) {
   if (animation < 0 || static_cast<std::size_t>(animation) >= scene.animations.size()) return scene.framing;
   const Animation& clip = scene.animations[animation];
@@ -216,10 +237,9 @@ Framing animationFraming(const Scene& scene, int animation) {
     }
   }
   const std::vector<double> times = framingTimes(clip, movingVertices);
-
-  // Every position, in two passes: the box (and its centre), then the radius about that centre.
+  // Every position at every sampled time; the parts that stay still once.
   Pose pose;
-  auto visitAll = [&](auto&& visit) {
+  return fitFraming([&](auto&& visit) {
     poseAt(scene, animation, times.front(), pose);
     for (int n : still) visitPositions(scene, pose, n, visit);
     if (moving.empty()) return;
@@ -227,18 +247,7 @@ Framing animationFraming(const Scene& scene, int animation) {
       poseAt(scene, animation, time, pose);
       for (int n : moving) visitPositions(scene, pose, n, visit);
     }
-  };
-  Framing framing;
-  visitAll([&](const glm::vec3& p) { framing.bounds.extend(p); });
-  if (framing.bounds.empty()) {
-    framing.sphere = {glm::vec3(0.0f), 1.0f};
-    return framing;
-  }
-  const glm::vec3 center = (framing.bounds.min + framing.bounds.max) * 0.5f;
-  float radius = 0.0f;
-  visitAll([&](const glm::vec3& p) { radius = std::max(radius, glm::length(p - center)); });
-  framing.sphere = {center, radius > 0.0f ? radius : 1.0f};  // a single point still needs a distance
-  return framing;
+  });
 }
 
 }  // namespace quatview

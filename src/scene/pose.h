@@ -32,8 +32,13 @@ void poseAt(const Scene& scene, int animation, double time, Pose& pose);
 // for another scene (other node count) starts from the rest transforms.
 void updatePose(const Scene& scene, Pose& pose);
 
-// The framing that holds every drawn vertex (skinned and morphed) over the whole of `animation`,
-// sampled at its keys and between them; the rest framing for -1. Parts the animation does not move
+// The framing (core/framing.h fitFraming) of every drawn vertex at `pose`, placed as the renderer draws
+// it: morphed by the pose's weights, then skinned by its joints or moved by its node's world matrix.
+// Scene::framing is poseFraming(scene, restPose(scene)).
+Framing poseFraming(const Scene& scene, const Pose& pose);
+
+// The framing that holds every drawn vertex, placed as poseFraming places it, over the whole of
+// `animation`, sampled at its keys and between them; scene.framing (the rest framing) for -1. Parts the animation does not move
 // are visited once. Bounded work: past about 2^24 moving vertex positions the samples between keys,
 // then keys themselves (evenly), are dropped.
 Framing animationFraming(const Scene& scene, int animation);

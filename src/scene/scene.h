@@ -264,7 +264,7 @@ struct Scene {
   std::vector<Animation> animations;
   std::vector<ExtensionUse> extensions;
   SceneStats stats;
-  Framing framing;  // of every drawn vertex at the rest pose, world space (pose.h widens it to an animation)
+  Framing framing;  // of the rest pose as drawn: poseFraming(restPose) (pose.h; animationFraming widens it)
 
   // Nodes of the drawn scene that carry a mesh, in traversal order; parents before children.
   std::vector<int> drawnNodes;

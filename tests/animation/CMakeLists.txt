@@ -28,7 +28,11 @@ add_test(NAME animation.skin_morph_baked
 add_test(NAME animation.frames_equal_times
          COMMAND ${ANIMATION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_frames.py $<TARGET_FILE:quatview>
                  ${ANIMATION_OUT}/frames)
-set_tests_properties(animation.skin_morph_baked animation.frames_equal_times PROPERTIES LABELS render)
+add_test(NAME animation.rest_framing_as_drawn
+         COMMAND ${ANIMATION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_rest_framing.py $<TARGET_FILE:quatview>
+                 ${ANIMATION_OUT}/rest_framing)
+set_tests_properties(animation.skin_morph_baked animation.frames_equal_times animation.rest_framing_as_drawn
+                     PROPERTIES LABELS render)
 
 # A benchmark, not a test (docs/PERFORMANCE.md): built on request only.
 add_executable(animation_sampling_bench EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/bench/animation_sampling.cpp)

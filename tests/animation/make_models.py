@@ -14,7 +14,13 @@
     skin3.gltf          the same with three joints and inverse bind matrices, a STEP rotation on the third.
     morph.gltf          a cube with two position targets under a turned node, mesh and node default
                         weights, animations "Morph" (CUBICSPLINE weights) and "MorphLinear" (LINEAR).
-Each model but interpolation.gltf has eight small static marker cubes at the corners of a box that
+    rest_skin.gltf      a strip of quads skinned to a root joint and its child (in the manner of the
+                        Khronos SimpleSkin, written here), no animation; the root joint's rest
+                        translation is (6, 0, 0) while the inverse bind matrices hold the bind pose at the
+                        origin, so the strip is drawn 6 units to the right of its vertices.
+    rest_morph.gltf     a quad with one position target (the top edge up by 3) and default mesh weight
+                        0.5 under a node with weights [1.0], no animation: drawn fully morphed.
+Each animated model but interpolation.gltf has eight small static marker cubes at the corners of a box that
 holds the whole motion, so its framing is the same at every pose and for a static copy.
 The same command always writes the same bytes (numpy and the standard library only).
 """
@@ -298,8 +304,55 @@ def morph_model(path):
     m.write(path)
 
 
+def strip(columns_y):
+    """A vertical strip of quads, x in [-0.5, 0.5], its vertex rows at heights columns_y (pairs left, right)."""
+    positions, indices = [], []
+    for r, y in enumerate(columns_y):
+        positions += [(-0.5, y, 0.0), (0.5, y, 0.0)]
+        if r:
+            a = 2 * (r - 1)
+            indices += [a, a + 1, a + 3, a, a + 3, a + 2]
+    return np.array(positions), np.array([(0.0, 0.0, 1.0)] * len(positions)), np.array(indices)
+
+
+def rest_skin_model(path):
+    m = Model()
+    heights = [0.0, 0.5, 1.0, 1.5, 2.0]
+    positions, normals, indices = strip(heights)
+    joint_index, joint_weight = [], []
+    for y in heights:
+        for _side in range(2):
+            upper = min(max(y - 0.5, 0.0), 1.0)  # the lower half follows the root, the upper the child
+            joint_index.append((0, 1, 0, 0))
+            joint_weight.append((1.0 - upper, upper, 0.0, 0.0))
+    extra = {"JOINTS_0": m.accessor(np.array(joint_index), "VEC4", UNSIGNED_SHORT, ARRAY_BUFFER),
+             "WEIGHTS_0": m.accessor(np.array(joint_weight), "VEC4", FLOAT, ARRAY_BUFFER)}
+    mesh = m.mesh("strip", positions, normals, indices, m.material("strip", (0.8, 0.5, 0.3), double_sided=True),
+                  extra=extra)
+    skinned = m.node("Strip", mesh=mesh)
+    root = m.node("Root", translation=np.array([6.0, 0.0, 0.0]))
+    child = m.node("Child", root, translation=np.array([0.0, 1.0, 0.0]), rotation=rot((0, 0, 1), 30))
+    bind = [np.eye(4), np.eye(4)]
+    bind[1][1, 3] = -1.0  # the child joint's bind pose is (0, 1, 0): its inverse moves down by 1
+    inverse_bind = m.accessor(np.array([b.T.reshape(-1) for b in bind]), "MAT4")  # column-major
+    m.doc["nodes"][skinned]["skin"] = m.add("skins", {"joints": [root, child], "inverseBindMatrices": inverse_bind})
+    m.write(path)
+
+
+def rest_morph_model(path):
+    m = Model()
+    positions, normals, indices = strip([0.0, 1.0])
+    up = np.zeros_like(positions)
+    up[positions[:, 1] > 0, 1] = 3.0
+    mesh = m.mesh("quad", positions, normals, indices, m.material("quad", (0.4, 0.6, 0.8), double_sided=True),
+                  targets=[up], weights=[0.5])
+    m.node("Quad", mesh=mesh, translation=np.array([1.0, 0.0, 0.0]), weights=[1.0])
+    m.write(path)
+
+
 GENERATORS = {"interpolation.gltf": interpolation_model, "skin2.gltf": lambda path: skin_model(path, 2),
-              "skin3.gltf": lambda path: skin_model(path, 3), "morph.gltf": morph_model}
+              "skin3.gltf": lambda path: skin_model(path, 3), "morph.gltf": morph_model,
+              "rest_skin.gltf": rest_skin_model, "rest_morph.gltf": rest_morph_model}
 
 
 def write(name, path):

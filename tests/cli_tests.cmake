@@ -119,8 +119,9 @@ quatview_cli_test(view_benchmark_needs_replay EXIT 2 ONE_LINE ARGS view --benchm
 # Files the fuzzer found (tests/fuzz/README.md): each is a clear error now, never a crash or a
 # runaway allocation.
 set(FUZZ ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
-quatview_cli_test(fuzz_png_idat_length EXIT 2 ONE_LINE ARGS info ${FUZZ}/png_idat_length.gltf
-  STDERR "images\\[0\\]: PNG chunk IDAT at byte 33 declares 603979908 bytes but only 0 follow")
+# An image that cannot be decoded is drawn without, with a warning (the validator reads only its header).
+quatview_cli_test(fuzz_png_idat_length EXIT 0 ARGS info ${FUZZ}/png_idat_length.gltf
+  STDERR "images\\[0\\]: could not be decoded \\(PNG chunk IDAT at byte 33 declares 603979908 bytes but only 0 follow\\)")
 quatview_cli_test(fuzz_image_bufferview_out_of_buffer EXIT 2 ONE_LINE ARGS info ${FUZZ}/image_bufferview_out_of_buffer.gltf
   STDERR "bufferViews\\[0\\]: bytes 65536 \\+ 4096 do not fit buffers\\[0\\] \\(4 bytes\\)")
 quatview_cli_test(fuzz_buffer_uri_directory EXIT 2 ONE_LINE ARGS info ${FUZZ}/buffer_uri_directory.gltf

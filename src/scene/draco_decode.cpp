@@ -109,11 +109,12 @@ std::string writeValues(const draco::PointCloud& cloud, const draco::PointAttrib
 std::string writeAttribute(const draco::PointCloud& cloud, const draco::PointAttribute& attribute, const Layout& layout,
                            unsigned char* out) {
   switch (layout.componentType) {
-    case 5120: return writeValues<std::int8_t>(cloud, attribute, layout, out);
-    case 5121: return writeValues<std::uint8_t>(cloud, attribute, layout, out);
-    case 5122: return writeValues<std::int16_t>(cloud, attribute, layout, out);
-    case 5123: return writeValues<std::uint16_t>(cloud, attribute, layout, out);
-    case 5125: return writeValues<std::uint32_t>(cloud, attribute, layout, out);
+    case componentNumber(ComponentType::Byte): return writeValues<std::int8_t>(cloud, attribute, layout, out);
+    case componentNumber(ComponentType::UnsignedByte): return writeValues<std::uint8_t>(cloud, attribute, layout, out);
+    case componentNumber(ComponentType::Short): return writeValues<std::int16_t>(cloud, attribute, layout, out);
+    case componentNumber(ComponentType::UnsignedShort):
+      return writeValues<std::uint16_t>(cloud, attribute, layout, out);
+    case componentNumber(ComponentType::UnsignedInt): return writeValues<std::uint32_t>(cloud, attribute, layout, out);
     default: return writeValues<float>(cloud, attribute, layout, out);
   }
 }

@@ -215,6 +215,14 @@ void AccessorReader::applySparse(const tinygltf::Accessor& accessor, int accesso
   }
 }
 
+int indicesAccessor(const tinygltf::Primitive& primitive) {
+  if (primitive.indices >= 0) return primitive.indices;
+  const auto it = primitive.extensions.find(kZeroIndicesExtension);
+  if (it == primitive.extensions.end()) return -1;
+  const tinygltf::Value& accessor = it->second.Get("accessor");
+  return accessor.IsNumber() ? accessor.GetNumberAsInt() : -1;
+}
+
 std::vector<std::uint32_t> AccessorReader::readIndices(int accessorIndex, const std::string& where) const {
   const tinygltf::Accessor& accessor = accessorAt(accessorIndex, where);
   const std::string name = indexed("accessors", accessorIndex);
@@ -225,8 +233,8 @@ std::vector<std::uint32_t> AccessorReader::readIndices(int accessorIndex, const 
       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
     fail(where, name + " has componentType " + componentTypeName(type) +
                     "; indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
-  if (accessor.bufferView < 0 || accessor.sparse.isSparse)
-    fail(where, name + ": index accessors must have a bufferView and no sparse storage");
+  if (accessor.sparse.isSparse) fail(where, name + ": index accessors cannot be sparse");
+  if (accessor.bufferView < 0) return std::vector<std::uint32_t>(accessor.count, 0);  // zeros (glTF 3.6.2.3)
   const std::size_t size =
       static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type)));
   const ElementSpan span =

@@ -15,6 +15,12 @@ std::string indexed(const char* array, int index);
 std::string componentTypeName(int type);  // "UNSIGNED_SHORT"
 std::string typeName(int type);           // "VEC3"
 
+// The extension the loader hands tinygltf a primitive's index accessor in when it has no bufferView
+// (tinygltf 2.7 refuses such a primitive): {"accessor": N}.
+inline constexpr const char* kZeroIndicesExtension = "QUATVIEW_indices_without_buffer_view";
+// The primitive's index accessor, wherever the loader left it; -1 for a primitive without indices.
+int indicesAccessor(const tinygltf::Primitive& primitive);
+
 class AccessorReader {
  public:
   AccessorReader(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}

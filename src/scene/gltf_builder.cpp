@@ -45,7 +45,8 @@ void SceneBuilder::chargeDrawing(const Scene& scene) {
       if (mode < 0 || mode > kTriangleFan) continue;
       const auto position = primitive.attributes.find("POSITION");
       if (position == primitive.attributes.end()) continue;
-      const int counted = primitive.indices >= 0 ? primitive.indices : position->second;
+      const int indices = indicesAccessor(primitive);
+      const int counted = indices >= 0 ? indices : position->second;
       if (counted < 0 || static_cast<std::size_t>(counted) >= model_.accessors.size()) continue;
       const std::string by = " (drawn by " + indexed("nodes", n) + ")";
       charge(drawCalls_, limits_.drawCalls, 1, "draw-calls", where, "drawing it" + by);
@@ -141,7 +142,9 @@ void SceneBuilder::buildNodes(Scene& scene) {
     node.mesh = reference(source.mesh, model_.meshes.size(), where + ".mesh", "mesh");
     node.skin = reference(source.skin, model_.skins.size(), where + ".skin", "skin");
     node.camera = reference(source.camera, model_.cameras.size(), where + ".camera", "camera");
-    if (const auto it = source.extensions.find("KHR_lights_punctual"); it != source.extensions.end()) {
+    // One that is not an object is drawn without (the pre-pass reports TYPE_MISMATCH).
+    if (const auto it = source.extensions.find("KHR_lights_punctual");
+        it != source.extensions.end() && it->second.IsObject()) {
       const tinygltf::Value& light = it->second.Get("light");
       const std::string at = where + ".extensions.KHR_lights_punctual.light";
       if (!light.IsNumber() || light.GetNumberAsDouble() != std::floor(light.GetNumberAsDouble()))
@@ -360,11 +363,20 @@ void SceneBuilder::buildAnimations(Scene& scene) {
       sampler.times = accessors_.readFloats(src.input, {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false,
                                             at + ".input");
       if (sampler.times.empty()) fail(at + ".input", "has no key times");
+      std::size_t unordered = 0;  // the first key not after the one before it; 0 for none
       for (std::size_t k = 0; k < sampler.times.size(); ++k) {
         if (!std::isfinite(sampler.times[k]) || sampler.times[k] < 0)
           fail(at + ".input", "key time " + std::to_string(k) + " is not a finite number >= 0");
-        if (k > 0 && !(sampler.times[k] > sampler.times[k - 1]))
-          fail(at + ".input", "key times must be strictly increasing (key " + std::to_string(k) + ")");
+        if (k > 0 && !(sampler.times[k] > sampler.times[k - 1]) && unordered == 0) unordered = k;
+      }
+      if (unordered > 0) {
+        // It cannot be sampled (glTF 3.11 needs increasing times; an accessor without a bufferView gives
+        // zeros): the file is drawn, and the animation keeps its index with nothing to play.
+        warn(at + ".input", "key times are not strictly increasing (key " + std::to_string(unordered) + "); " + where +
+                                " is left out");
+        animation = Animation();
+        animation.name = source.name;
+        break;
       }
       const bool rotation = paths[s] == AnimationPath::Rotation, weights = paths[s] == AnimationPath::Weights;
       const int type = weights ? TINYGLTF_TYPE_SCALAR : rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;

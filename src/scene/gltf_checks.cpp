@@ -5,6 +5,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <map>
 #include <set>
 #include <tuple>
 
@@ -16,6 +17,14 @@ namespace {
 using json = nlohmann::json;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();  // for number ranges (doubles)
+
+// glTF's componentType numbers by name, as the JSON has them.
+constexpr std::int64_t kByte = componentNumber(ComponentType::Byte);
+constexpr std::int64_t kUnsignedByte = componentNumber(ComponentType::UnsignedByte);
+constexpr std::int64_t kShort = componentNumber(ComponentType::Short);
+constexpr std::int64_t kUnsignedShort = componentNumber(ComponentType::UnsignedShort);
+constexpr std::int64_t kUnsignedInt = componentNumber(ComponentType::UnsignedInt);
+constexpr std::int64_t kFloat = componentNumber(ComponentType::Float);
 
 // An index path builder: "/meshes/0" + "primitives" -> "/meshes/0/primitives".
 std::string at(const std::string& pointer, const std::string& key) {
@@ -140,10 +149,14 @@ class Checker {
     }
     return i;
   }
-  // An index into the top-level array `target`: INVALID_INDEX when not a non-negative integer,
-  // UNRESOLVED_REFERENCE when past its end.
+  // An index into the top-level array `target`: TYPE_MISMATCH when not an integer, INVALID_INDEX when
+  // negative, UNRESOLVED_REFERENCE when past its end.
   std::optional<std::size_t> indexValue(const json& v, const std::string& pointer, const char* target) {
-    if (!isInteger(v) || asInt64(v) < 0) {
+    if (!isInteger(v)) {
+      refuse("TYPE_MISMATCH", pointer, shown(v) + " is not an integer index");
+      return std::nullopt;
+    }
+    if (asInt64(v) < 0) {
       refuse("INVALID_INDEX", pointer, shown(v) + " is not a valid index (a non-negative integer)");
       return std::nullopt;
     }
@@ -365,7 +378,7 @@ struct AccessorShape {
   bool valid = false;
 };
 
-void checkAccessors(Checker& c, std::vector<AccessorShape>& shapes) {
+void checkAccessors(Checker& c, const std::set<std::size_t>& referenced, std::vector<AccessorShape>& shapes) {
   shapes.assign(c.size("accessors"), {});
   c.forEach("accessors", [&](const json& a, const std::string& p, std::size_t i) {
     const auto view = c.index(a, p, "bufferView", "bufferViews");
@@ -385,10 +398,15 @@ void checkAccessors(Checker& c, std::vector<AccessorShape>& shapes) {
     const auto count = c.integer(a, p, "count", 1, std::numeric_limits<std::int64_t>::max(), true);
     const json* type = c.string(a, p, "type", true);
     const std::size_t components = type ? componentCount(type->get<std::string>()) : 0;
-    if (type && components == 0)
-      c.refuse("VALUE_NOT_IN_LIST", at(p, "type"), shown(*type) + " is not SCALAR, VEC2-4 or MAT2-4");
+    if (type && components == 0) {
+      // The validator's warning; an accessor something reads cannot be read.
+      if (referenced.count(i))
+        c.refuse("VALUE_NOT_IN_LIST", at(p, "type"), shown(*type) + " is not SCALAR, VEC2-4 or MAT2-4");
+      else
+        c.warn("VALUE_NOT_IN_LIST", at(p, "type"), shown(*type) + " is not SCALAR, VEC2-4 or MAT2-4 (unused)");
+    }
     if (const json* normalized = c.boolean(a, p, "normalized"))
-      if (normalized->get<bool>() && (componentType == 5125 || componentType == 5126))
+      if (normalized->get<bool>() && (componentType == kUnsignedInt || componentType == kFloat))
         c.refuse("ACCESSOR_NORMALIZED_INVALID", at(p, "normalized"),
                  "only (u)byte and (u)short accessors can be normalized");
     for (const char* bound : {"min", "max"})
@@ -449,7 +467,7 @@ void checkAccessors(Checker& c, std::vector<AccessorShape>& shapes) {
         c.index(*indices, ip, "bufferView", "bufferViews", true);
         c.integer(*indices, ip, "byteOffset", 0);
         if (const auto t = c.integer(*indices, ip, "componentType", 0, 1 << 20, true))
-          if (*t != 5121 && *t != 5123 && *t != 5125)
+          if (*t != kUnsignedByte && *t != kUnsignedShort && *t != kUnsignedInt)
             c.refuse("INVALID_GL_VALUE", at(ip, "componentType"),
                      "componentType " + std::to_string(*t) + " is not 5121, 5123 or 5125");
       }
@@ -500,7 +518,7 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
             c.refuse("MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", ap,
                      "accessors[" + std::to_string(*accessor) + "] has " + std::to_string(shape.count) +
                          " elements, another attribute " + std::to_string(vertexCount));
-          if (shape.componentType == 5125)
+          if (shape.componentType == kUnsignedInt)
             c.refuse("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_UNSIGNED_INT", ap, "vertex attributes cannot be UNSIGNED_INT");
           if (const json* a = c.element("accessors", *accessor)) {
             const auto bv = a->find("bufferView");
@@ -523,19 +541,15 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
       }
       if (const auto indices = c.index(prim, pp, "indices", "accessors")) {
         const AccessorShape& shape = shapes[*indices];
-        if (shape.valid && (shape.components != 1 || (shape.componentType != 5121 && shape.componentType != 5123 &&
-                                                      shape.componentType != 5125)))
+        if (shape.valid &&
+            (shape.components != 1 || (shape.componentType != kUnsignedByte && shape.componentType != kUnsignedShort &&
+                                       shape.componentType != kUnsignedInt)))
           c.refuse("MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT", at(pp, "indices"),
                    "indices must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
         if (const json* a = c.element("accessors", *indices)) {
+          // Without a bufferView the indices are zeros (glTF 3.6.2.3), as the builder reads them.
           const auto bv = a->find("bufferView");
-          const bool draco = prim.contains("extensions") && prim["extensions"].is_object() &&
-                             prim["extensions"].contains("KHR_draco_mesh_compression");
-          if (bv == a->end() && !draco)  // Draco's indices get a bufferView when decoded (draco_decode.cpp)
-            c.refuse("QUATVIEW_INDICES_WITHOUT_BUFFER_VIEW", at(pp, "indices"),
-                     "index accessors must have a bufferView (there is no KHR_draco_mesh_compression data here "
-                     "to decode them from)");
-          else if (bv != a->end() && isInteger(*bv)) {
+          if (bv != a->end() && isInteger(*bv)) {
             const auto view = static_cast<std::size_t>(asInt64(*bv));
             indexViews.insert(view);
             const json* v = c.element("bufferViews", view);
@@ -798,7 +812,9 @@ void checkCamerasSkinsAnimations(Checker& c) {
           continue;
         }
         if (const json* sampler = channel.contains("sampler") ? &channel["sampler"] : nullptr) {
-          if (!isInteger(*sampler) || asInt64(*sampler) < 0)
+          if (!isInteger(*sampler))
+            c.refuse("TYPE_MISMATCH", at(cp, "sampler"), shown(*sampler) + " is not an integer index");
+          else if (asInt64(*sampler) < 0)
             c.refuse("INVALID_INDEX", at(cp, "sampler"), shown(*sampler) + " is not a valid index");
           else if (static_cast<std::uint64_t>(asInt64(*sampler)) >= samplerCount)
             c.refuse("UNRESOLVED_REFERENCE", at(cp, "sampler"),
@@ -825,16 +841,233 @@ void checkCamerasSkinsAnimations(Checker& c) {
   });
 }
 
+// The integer at `key` of `object`, when it is one.
+std::optional<std::size_t> indexAt(const json& object, const char* key) {
+  const auto it = object.find(key);
+  if (it == object.end() || !isInteger(*it) || asInt64(*it) < 0) return std::nullopt;
+  return static_cast<std::size_t>(asInt64(*it));
+}
+
+// Calls each(primitive, attributes, pointer) for every primitive (an object with an attributes object)
+// of every mesh.
+template <typename Each>
+void forEachPrimitive(Checker& c, Each&& each) {
+  c.forEach("meshes", [&](const json& m, const std::string& p, std::size_t) {
+    const auto primitives = m.find("primitives");
+    if (primitives == m.end() || !primitives->is_array()) return;
+    for (std::size_t k = 0; k < primitives->size(); ++k) {
+      const json& prim = (*primitives)[k];
+      const auto attributes = prim.is_object() ? prim.find("attributes") : json::const_iterator();
+      if (prim.is_object() && attributes != prim.end() && attributes->is_object())
+        each(prim, *attributes, at(at(p, "primitives"), k));
+    }
+  });
+}
+
+// Accessors something reads: a primitive's attributes, indices and targets, a skin's inverse bind
+// matrices, an animation sampler's input and output.
+std::set<std::size_t> referencedAccessors(const json& root) {
+  std::set<std::size_t> out;
+  const auto each = [&](const char* name, auto&& visit) {
+    const auto items = root.find(name);
+    if (items != root.end() && items->is_array())
+      for (const json& item : *items)
+        if (item.is_object()) visit(item);
+  };
+  const auto values = [&](const json& object) {
+    if (object.is_object())
+      for (const json& v : object)
+        if (isInteger(v) && asInt64(v) >= 0) out.insert(static_cast<std::size_t>(asInt64(v)));
+  };
+  each("meshes", [&](const json& mesh) {
+    const auto primitives = mesh.find("primitives");
+    if (primitives == mesh.end() || !primitives->is_array()) return;
+    for (const json& primitive : *primitives) {
+      if (!primitive.is_object()) continue;
+      if (const auto attributes = primitive.find("attributes"); attributes != primitive.end()) values(*attributes);
+      if (const auto indices = indexAt(primitive, "indices")) out.insert(*indices);
+      if (const auto targets = primitive.find("targets"); targets != primitive.end() && targets->is_array())
+        for (const json& target : *targets) values(target);
+    }
+  });
+  each("skins", [&](const json& skin) {
+    if (const auto ibm = indexAt(skin, "inverseBindMatrices")) out.insert(*ibm);
+  });
+  each("animations", [&](const json& animation) {
+    const auto samplers = animation.find("samplers");
+    if (samplers == animation.end() || !samplers->is_array()) return;
+    for (const json& sampler : *samplers)
+      if (sampler.is_object())
+        for (const char* key : {"input", "output"})
+          if (const auto a = indexAt(sampler, key)) out.insert(*a);
+  });
+  return out;
+}
+
+// Every object's "name" is a string (the validator's TYPE_MISMATCH; quatview prints names, so it
+// reads them). Reported, not refused: a name changes nothing drawn.
+void checkNames(Checker& c) {
+  const auto check = [&](const json& object, const std::string& p) {
+    const auto name = object.find("name");
+    if (name != object.end() && !name->is_string())
+      c.tolerate("TYPE_MISMATCH", at(p, "name"), shown(*name) + " is not a string");
+  };
+  for (const char* array : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
+                            "meshes", "nodes", "samplers", "scenes", "skins", "textures"})
+    c.forEach(array, [&](const json& object, const std::string& p, std::size_t) { check(object, p); });
+  const json& root = c.root();
+  const auto extensions = root.find("extensions");
+  if (extensions == root.end() || !extensions->is_object()) return;
+  const auto lights = extensions->find("KHR_lights_punctual");
+  if (lights == extensions->end() || !lights->is_object()) return;
+  const auto list = lights->find("lights");
+  if (list == lights->end() || !list->is_array()) return;
+  for (std::size_t i = 0; i < list->size(); ++i)
+    if ((*list)[i].is_object()) check((*list)[i], at("/extensions/KHR_lights_punctual/lights", i));
+}
+
+// KHR_lights_punctual's lights: the JSON types of what the builder reads (its values are checked there).
+void checkLights(Checker& c) {
+  const json& root = c.root();
+  const auto extensions = root.find("extensions");
+  if (extensions == root.end() || !extensions->is_object()) return;
+  const auto punctual = extensions->find("KHR_lights_punctual");
+  if (punctual == extensions->end() || !punctual->is_object()) return;
+  const std::string lp = "/extensions/KHR_lights_punctual";
+  const json* lights = c.array(*punctual, lp, "lights", true);
+  if (!lights) return;
+  for (std::size_t i = 0; i < lights->size(); ++i) {
+    const std::string p = at(at(lp, "lights"), i);
+    const json& light = (*lights)[i];
+    if (!light.is_object()) {
+      c.refuse("TYPE_MISMATCH", p, shown(light) + " is not an object");
+      continue;
+    }
+    c.string(light, p, "type", true);
+    c.numbers(light, p, "color", 3);
+    c.number(light, p, "intensity");
+    c.number(light, p, "range");
+    if (const json* spot = c.object(light, p, "spot")) {
+      c.number(*spot, at(p, "spot"), "innerConeAngle");
+      c.number(*spot, at(p, "spot"), "outerConeAngle");
+    }
+  }
+}
+
+// Extensions whose objects quatview (or the validator) reads: the ones it draws, and these two.
+bool isReadExtension(const std::string& name) {
+  return isDrawnExtension(name) || name == "KHR_texture_basisu" || name == "KHR_animation_pointer";
+}
+
+// Every "extensions" member is an object, and so is each extension quatview reads inside it
+// (TYPE_MISMATCH, as the validator reports it). Refused for the decoded extensions, whose data is then
+// missing; the others are drawn without the extension. "extras" are never looked into.
+void checkExtensionTypes(Checker& c, const json& value, const std::string& pointer) {
+  if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) checkExtensionTypes(c, value[i], at(pointer, i));
+    return;
+  }
+  if (!value.is_object()) return;
+  for (auto it = value.begin(); it != value.end(); ++it) {
+    if (it.key() == "extras") continue;
+    const std::string p = at(pointer, it.key());
+    if (it.key() != "extensions") {
+      checkExtensionTypes(c, *it, p);
+      continue;
+    }
+    if (!it->is_object()) {
+      c.tolerate("TYPE_MISMATCH", p, shown(*it) + " is not an object");
+      continue;
+    }
+    for (auto e = it->begin(); e != it->end(); ++e) {
+      if (!isReadExtension(e.key())) continue;
+      if (!e->is_object()) {
+        const std::string message = shown(*e) + " is not an object";
+        if (isDecodedExtension(e.key()))
+          c.refuse("TYPE_MISMATCH", at(p, e.key()), message);
+        else
+          c.tolerate("TYPE_MISMATCH", at(p, e.key()), message);
+        continue;
+      }
+      checkExtensionTypes(c, *e, at(p, e.key()));
+    }
+  }
+}
+
+// A node's skin and weights against its mesh (NODE_SKIN_WITH_NON_SKINNED_MESH, NODE_WEIGHTS_INVALID),
+// and a skinned node's joints in the scenes that draw it (NODE_SKIN_NO_SCENE). Reported, not refused:
+// the mesh is drawn by the node's matrix, with the weights it has, by joints posed outside the scene.
+void checkSkinnedNodes(Checker& c) {
+  const auto primitivesOf = [&](const json& node) -> const json* {
+    const auto mesh = indexAt(node, "mesh");
+    const json* m = mesh ? c.element("meshes", *mesh) : nullptr;
+    const auto primitives = m ? m->find("primitives") : json::const_iterator();
+    return m && primitives != m->end() && primitives->is_array() ? &*primitives : nullptr;
+  };
+  c.forEach("nodes", [&](const json& node, const std::string& p, std::size_t) {
+    const json* primitives = primitivesOf(node);
+    if (!primitives) return;
+    if (const auto skin = indexAt(node, "skin"); skin && c.element("skins", *skin)) {
+      const bool jointsData = std::any_of(primitives->begin(), primitives->end(), [](const json& primitive) {
+        const auto attributes = primitive.is_object() ? primitive.find("attributes") : json::const_iterator();
+        return primitive.is_object() && attributes != primitive.end() && attributes->is_object() &&
+               attributes->contains("JOINTS_0") && attributes->contains("WEIGHTS_0");
+      });
+      if (!jointsData)
+        c.tolerate("NODE_SKIN_WITH_NON_SKINNED_MESH", p,
+                   "the node has skin " + std::to_string(*skin) + ", but its mesh has no JOINTS_0 and WEIGHTS_0");
+    }
+    const auto weights = node.find("weights");
+    if (weights == node.end() || !weights->is_array() || primitives->empty() || !(*primitives)[0].is_object()) return;
+    const auto targets = (*primitives)[0].find("targets");
+    const std::size_t count = targets != (*primitives)[0].end() && targets->is_array() ? targets->size() : 0;
+    if (weights->size() != count)
+      c.tolerate("NODE_WEIGHTS_INVALID", at(p, "weights"),
+                 "has " + std::to_string(weights->size()) + " weights; the mesh has " + std::to_string(count) +
+                     " morph targets");
+  });
+  c.forEach("scenes", [&](const json& scene, const std::string&, std::size_t) {
+    // The scene's nodes: its roots and their descendants (each once, so a loop ends).
+    std::set<std::size_t> inScene;
+    std::vector<std::size_t> open;
+    if (const auto roots = scene.find("nodes"); roots != scene.end() && roots->is_array())
+      for (const json& r : *roots)
+        if (isInteger(r) && asInt64(r) >= 0) open.push_back(static_cast<std::size_t>(asInt64(r)));
+    while (!open.empty()) {
+      const std::size_t n = open.back();
+      open.pop_back();
+      const json* node = c.element("nodes", n);
+      if (!node || !inScene.insert(n).second) continue;
+      if (const auto children = node->find("children"); children != node->end() && children->is_array())
+        for (const json& child : *children)
+          if (isInteger(child) && asInt64(child) >= 0) open.push_back(static_cast<std::size_t>(asInt64(child)));
+    }
+    for (const std::size_t n : inScene) {
+      const json& node = *c.element("nodes", n);
+      const auto skin = indexAt(node, "skin");
+      const json* s = skin ? c.element("skins", *skin) : nullptr;
+      const auto joints = s ? s->find("joints") : json::const_iterator();
+      if (!s || !node.contains("mesh") || joints == s->end() || !joints->is_array()) continue;
+      const bool allIn = std::all_of(joints->begin(), joints->end(), [&](const json& j) {
+        return !isInteger(j) || asInt64(j) < 0 || inScene.count(static_cast<std::size_t>(asInt64(j)));
+      });
+      if (!allIn)
+        c.tolerate("NODE_SKIN_NO_SCENE", at("/nodes", n),
+                   "the skinned node is in a scene that does not hold every joint of skin " + std::to_string(*skin));
+    }
+  });
+}
+
 }  // namespace
 
 std::size_t componentSize(std::int64_t type) {
   switch (type) {
-    case 5120:
-    case 5121: return 1;
-    case 5122:
-    case 5123: return 2;
-    case 5125:
-    case 5126: return 4;
+    case kByte:
+    case kUnsignedByte: return 1;
+    case kShort:
+    case kUnsignedShort: return 2;
+    case kUnsignedInt:
+    case kFloat: return 4;
     default: return 0;
   }
 }
@@ -889,9 +1122,13 @@ void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<
   checkBuffers(c, binary, hasBinChunk);
   checkBufferViews(c);
   std::vector<AccessorShape> shapes;
-  checkAccessors(c, shapes);
+  checkAccessors(c, referencedAccessors(root), shapes);
   checkMeshes(c, shapes);
   checkNodes(c);
+  checkSkinnedNodes(c);
+  checkNames(c);
+  checkLights(c);
+  checkExtensionTypes(c, root, "");
   checkMaterials(c);
   checkTexturesImagesSamplers(c);
   checkCamerasSkinsAnimations(c);
@@ -913,8 +1150,8 @@ std::string sniffImage(const Bytes& b) {
 
 std::uint32_t readIndex(const unsigned char* p, std::int64_t type) {
   switch (type) {
-    case 5121: return *p;
-    case 5123: return static_cast<std::uint32_t>(p[0] | p[1] << 8);
+    case kUnsignedByte: return *p;
+    case kUnsignedShort: return static_cast<std::uint32_t>(p[0] | p[1] << 8);
     default:
       return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
              static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
@@ -933,11 +1170,11 @@ void visitComponents(const unsigned char* data, std::int64_t count, std::int64_t
     }
   };
   switch (type) {
-    case 5120: loop(1, [](const unsigned char* q) { return static_cast<signed char>(*q); }); break;
-    case 5121: loop(1, [](const unsigned char* q) { return *q; }); break;
-    case 5122: loop(2, [](const unsigned char* q) { return static_cast<std::int16_t>(q[0] | q[1] << 8); }); break;
-    case 5123: loop(2, [](const unsigned char* q) { return q[0] | q[1] << 8; }); break;
-    case 5125: loop(4, [](const unsigned char* q) { return readIndex(q, 5125); }); break;
+    case kByte: loop(1, [](const unsigned char* q) { return static_cast<signed char>(*q); }); break;
+    case kUnsignedByte: loop(1, [](const unsigned char* q) { return *q; }); break;
+    case kShort: loop(2, [](const unsigned char* q) { return static_cast<std::int16_t>(q[0] | q[1] << 8); }); break;
+    case kUnsignedShort: loop(2, [](const unsigned char* q) { return q[0] | q[1] << 8; }); break;
+    case kUnsignedInt: loop(4, [](const unsigned char* q) { return readIndex(q, kUnsignedInt); }); break;
     default:
       loop(4, [](const unsigned char* q) {
         float f;
@@ -945,6 +1182,115 @@ void visitComponents(const unsigned char* data, std::int64_t count, std::int64_t
         return f;
       });
   }
+}
+
+}  // namespace
+
+namespace {
+
+// JOINTS_n/WEIGHTS_n of every primitive a skinned node draws, as the validator checks them: per vertex,
+// every set's joint below the skin's joint count (ACCESSOR_JOINTS_INDEX_OOB, refused: the draw would
+// read another skin's matrices), no joint twice with a non-zero weight (_DUPLICATE), no negative weight
+// (ACCESSOR_WEIGHTS_NEGATIVE) and the weights of the joints counted summing to 1 within 2e-7 each, in
+// float (_NON_NORMALIZED); a joint other than 0 with weight 0 is a warning. One issue per code and
+// attribute, naming the first vertex. `readComponents(accessor, raw, each)` is checkData's reader.
+template <typename ReadComponents>
+void checkJointsAndWeights(Checker& c, ReadComponents&& readComponents) {
+  std::set<std::pair<std::size_t, std::size_t>> checked;  // (mesh, joint count)
+  c.forEach("nodes", [&](const json& node, const std::string&, std::size_t) {
+    const auto mesh = indexAt(node, "mesh"), skin = indexAt(node, "skin");
+    const json* m = mesh ? c.element("meshes", *mesh) : nullptr;
+    const json* s = skin ? c.element("skins", *skin) : nullptr;
+    const auto jointList = s ? s->find("joints") : json::const_iterator();
+    if (!m || !s || jointList == s->end() || !jointList->is_array()) return;
+    const std::size_t jointCount = jointList->size();
+    const auto primitives = m->find("primitives");
+    if (primitives == m->end() || !primitives->is_array() || !checked.insert({*mesh, jointCount}).second) return;
+    for (std::size_t k = 0; k < primitives->size(); ++k) {
+      const json& prim = (*primitives)[k];
+      const auto attributes = prim.is_object() ? prim.find("attributes") : json::const_iterator();
+      if (!prim.is_object() || attributes == prim.end() || !attributes->is_object()) continue;
+      const std::string ap = at(at(at(at("/meshes", *mesh), "primitives"), k), "attributes");
+      // Each set's values, vertex-major (4 per vertex), weights mapped to 0-1 when normalized.
+      std::vector<std::vector<double>> joints, weights;
+      std::int64_t vertices = -1;
+      for (std::size_t set = 0;; ++set) {
+        const auto j = indexAt(*attributes, ("JOINTS_" + std::to_string(set)).c_str());
+        const auto w = indexAt(*attributes, ("WEIGHTS_" + std::to_string(set)).c_str());
+        const json* ja = j ? c.element("accessors", *j) : nullptr;
+        const json* wa = w ? c.element("accessors", *w) : nullptr;
+        const auto vec4 = [](const json* a) { return a && a->contains("type") && (*a)["type"] == "VEC4"; };
+        if (!vec4(ja) || !vec4(wa)) break;
+        const auto read = [&](const json& a, std::vector<double>& out) {
+          const auto type = a.find("componentType");
+          const bool normalized = a.contains("normalized") && a["normalized"] == true && type != a.end();
+          const double scale = !normalized               ? 1.0
+                               : *type == kUnsignedByte  ? 1.0 / 255
+                               : *type == kUnsignedShort ? 1.0 / 65535
+                                                         : 1.0;
+          return readComponents(a, true, [&](std::int64_t, std::size_t, double v) { out.push_back(v * scale); });
+        };
+        std::vector<double> jv, wv;
+        if (!read(*ja, jv) || !read(*wa, wv) || jv.size() != wv.size()) break;
+        if (vertices >= 0 && static_cast<std::int64_t>(jv.size() / 4) != vertices) break;
+        vertices = static_cast<std::int64_t>(jv.size() / 4);
+        joints.push_back(std::move(jv));
+        weights.push_back(std::move(wv));
+      }
+      std::map<std::string, std::pair<std::int64_t, std::int64_t>> found;  // code + set -> (first vertex, count)
+      const auto note = [&](const char* code, std::size_t set, std::int64_t vertex) {
+        auto& entry = found.emplace(std::string(code) + " " + std::to_string(set), std::pair{vertex, 0}).first->second;
+        ++entry.second;
+      };
+      for (std::int64_t v = 0; v < vertices; ++v) {
+        std::set<double> used;
+        float sum = 0;
+        double tolerance = 0;
+        for (std::size_t component = 0; component < 4; ++component)
+          for (std::size_t set = 0; set < joints.size(); ++set) {
+            const double joint = joints[set][v * 4 + component], weight = weights[set][v * 4 + component];
+            if (joint >= static_cast<double>(jointCount)) {
+              note("ACCESSOR_JOINTS_INDEX_OOB", set, v);
+              continue;
+            }
+            if (weight == 0) {
+              if (joint != 0) note("ACCESSOR_JOINTS_USED_ZERO_WEIGHT", set, v);
+              continue;
+            }
+            const bool first = used.insert(joint).second;
+            if (!first) note("ACCESSOR_JOINTS_INDEX_DUPLICATE", set, v);
+            if (weight < 0) {
+              note("ACCESSOR_WEIGHTS_NEGATIVE", set, v);
+            } else if (first) {
+              sum += static_cast<float>(weight);
+              tolerance += 2e-7;
+            }
+          }
+        if (std::abs(static_cast<double>(sum) - 1.0) > tolerance)
+          for (std::size_t set = 0; set < joints.size(); ++set) note("ACCESSOR_WEIGHTS_NON_NORMALIZED", set, v);
+      }
+      for (const auto& [key, where] : found) {
+        const std::string code = key.substr(0, key.find(' '));
+        const std::string set = key.substr(key.find(' ') + 1);
+        const bool joint = code.rfind("ACCESSOR_JOINTS", 0) == 0;
+        const std::string pointer = at(ap, (joint ? "JOINTS_" : "WEIGHTS_") + set);
+        const std::string what = code == "ACCESSOR_JOINTS_INDEX_OOB"
+                                     ? "a joint index not below the skin's " + std::to_string(jointCount) + " joints"
+                                 : code == "ACCESSOR_JOINTS_INDEX_DUPLICATE"  ? "a joint used twice"
+                                 : code == "ACCESSOR_JOINTS_USED_ZERO_WEIGHT" ? "a joint other than 0 with weight 0"
+                                 : code == "ACCESSOR_WEIGHTS_NEGATIVE"        ? "a negative weight"
+                                                                              : "weights that do not sum to 1";
+        const std::string message =
+            std::to_string(where.second) + " vertices (the first: " + std::to_string(where.first) + ") have " + what;
+        if (code == "ACCESSOR_JOINTS_INDEX_OOB")
+          c.refuse(code, pointer, message);
+        else if (code == "ACCESSOR_JOINTS_USED_ZERO_WEIGHT")
+          c.warn(code, pointer, message);
+        else
+          c.tolerate(code, pointer, message);
+      }
+    }
+  });
 }
 
 }  // namespace
@@ -989,7 +1335,7 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     if (bv == indices->end() || !isInteger(*bv) || ct == indices->end() || !isInteger(*ct)) return;
     const std::int64_t type = asInt64(*ct);
     const std::size_t size = componentSize(type);
-    if (size == 0 || (size == 4 && type != 5125)) return;
+    if (size == 0 || (size == 4 && type != kUnsignedInt)) return;
     std::size_t viewSize = 0;
     const unsigned char* data = viewBytes(static_cast<std::size_t>(asInt64(*bv)), viewSize);
     const std::int64_t offset = bo != indices->end() && isInteger(*bo) ? asInt64(*bo) : 0;
@@ -1017,13 +1363,14 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
       previous = value;
     }
   });
-  // Visits the float value of every component of a plain (not sparse, not normalized) accessor that
-  // lies inside its data: each(element, component, value). False when it cannot be read.
-  const auto eachComponent = [&](const json& a, auto&& each) {
+  // Visits the value of every component of a plain (not sparse; with `raw`, normalized too, its integers
+  // unmapped) accessor that lies inside its data: each(element, component, value). False when it cannot
+  // be read.
+  const auto eachStoredComponent = [&](const json& a, bool raw, auto&& each) {
     const auto bv = a.find("bufferView"), ct = a.find("componentType"), n = a.find("count"), t = a.find("type");
     if (bv == a.end() || !isInteger(*bv) || ct == a.end() || !isInteger(*ct) || n == a.end() || !isInteger(*n) ||
         t == a.end() || !t->is_string() || a.contains("sparse") ||
-        (a.contains("normalized") && a["normalized"] != false))
+        (!raw && a.contains("normalized") && a["normalized"] != false))
       return false;
     const std::int64_t type = asInt64(*ct), count = asInt64(*n);
     const std::size_t size = componentSize(type), components = componentCount(t->get<std::string>());
@@ -1043,6 +1390,7 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     visitComponents(data + offset, count, step, components, type, each);
     return true;
   };
+  const auto eachComponent = [&](const json& a, auto&& each) { return eachStoredComponent(a, false, each); };
   // Draco's accessors keep the bounds of the data before quantisation (KHR_draco_mesh_compression):
   // what it decodes to may lie a quantisation step away, so their min/max are not compared.
   std::set<std::size_t> dracoAccessors;
@@ -1061,17 +1409,27 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
   });
   c.forEach("accessors", [&](const json& a, const std::string& p, std::size_t i) {
     const auto mn = a.find("min"), mx = a.find("max");
-    if ((mn == a.end() && mx == a.end()) || dracoAccessors.count(i)) return;
+    const bool isFloat = a.contains("componentType") && a["componentType"] == kFloat;
+    const bool bounded = (mn != a.end() || mx != a.end()) && !dracoAccessors.count(i);
+    if (!bounded && !isFloat) return;
     // Sized before the walk (eachComponent visits exactly the type's components), so it stays a tight loop.
     const auto t = a.find("type");
     const std::size_t components = t != a.end() && t->is_string() ? componentCount(t->get<std::string>()) : 0;
     std::vector<double> low(components, kInfinity), high(components, -kInfinity);
-    const bool read = eachComponent(a, [&](std::int64_t, std::size_t k, double v) {
+    std::int64_t notFinite = -1;  // the first component (element * components + k) that is NaN or infinite
+    const bool read = eachComponent(a, [&](std::int64_t e, std::size_t k, double v) {
       low[k] = std::min(low[k], v);
       high[k] = std::max(high[k], v);
+      if (notFinite < 0 && !std::isfinite(v))
+        notFinite = e * static_cast<std::int64_t>(components) + static_cast<std::int64_t>(k);
     });
     if (!read) return;
-    const bool isFloat = a["componentType"] == 5126;
+    if (notFinite >= 0) {
+      c.refuse("ACCESSOR_INVALID_FLOAT", p,
+               "accessor element at index " + std::to_string(notFinite) + " is not finite");
+      return;
+    }
+    if (!bounded) return;
     for (const auto& [bound, actual, name] : {std::tuple{mn, &low, "min"}, std::tuple{mx, &high, "max"}}) {
       if (bound == a.end() || !bound->is_array()) continue;
       for (std::size_t k = 0; k < bound->size() && k < actual->size(); ++k) {
@@ -1091,30 +1449,42 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
       }
     }
   });
-  c.forEach("meshes", [&](const json& m, const std::string& p, std::size_t) {
-    const auto primitives = m.find("primitives");
-    if (primitives == m.end() || !primitives->is_array()) return;
-    for (std::size_t k = 0; k < primitives->size(); ++k) {
-      const json& prim = (*primitives)[k];
-      const auto attributes = prim.is_object() ? prim.find("attributes") : json::const_iterator();
-      if (!prim.is_object() || attributes == prim.end() || !attributes->is_object()) continue;
-      const auto normal = attributes->find("NORMAL");
-      if (normal == attributes->end() || !isInteger(*normal)) continue;
-      const json* a = c.element("accessors", static_cast<std::size_t>(asInt64(*normal)));
-      if (!a || !a->contains("componentType") || (*a)["componentType"] != 5126 || !a->contains("type") ||
-          (*a)["type"] != "VEC3")
-        continue;
-      double squared = 0;
-      std::int64_t bad = -1;
-      eachComponent(*a, [&](std::int64_t e, std::size_t component, double v) {
-        squared = component == 0 ? v * v : squared + v * v;
-        if (component == 2 && bad < 0 && std::abs(std::sqrt(squared) - 1.0) > 5e-4) bad = e;
-      });
-      if (bad >= 0)
-        c.tolerate("ACCESSOR_VECTOR3_NON_UNIT", at(at(at(at(p, "primitives"), k), "attributes"), "NORMAL"),
-                   "normal " + std::to_string(bad) + " is not of unit length (normalised)");
-    }
+  forEachPrimitive(c, [&](const json&, const json& attributes, const std::string& pp) {
+    const auto normal = attributes.find("NORMAL");
+    if (normal == attributes.end() || !isInteger(*normal)) return;
+    const json* a = c.element("accessors", static_cast<std::size_t>(asInt64(*normal)));
+    if (!a || !a->contains("componentType") || (*a)["componentType"] != kFloat || !a->contains("type") ||
+        (*a)["type"] != "VEC3")
+      return;
+    double squared = 0;
+    std::int64_t bad = -1;
+    eachComponent(*a, [&](std::int64_t e, std::size_t component, double v) {
+      squared = component == 0 ? v * v : squared + v * v;
+      if (component == 2 && bad < 0 && std::abs(std::sqrt(squared) - 1.0) > 5e-4) bad = e;
+    });
+    if (bad >= 0)
+      c.tolerate("ACCESSOR_VECTOR3_NON_UNIT", at(at(pp, "attributes"), "NORMAL"),
+                 "normal " + std::to_string(bad) + " is not of unit length (normalised)");
   });
+  // Every index of a primitive below its POSITION count (ACCESSOR_INDEX_OOB): the builder trusts this.
+  forEachPrimitive(c, [&](const json& prim, const json& attributes, const std::string& pp) {
+    const auto position = indexAt(attributes, "POSITION");
+    const auto indices = indexAt(prim, "indices");
+    const json* positions = position ? c.element("accessors", *position) : nullptr;
+    const json* a = indices ? c.element("accessors", *indices) : nullptr;
+    const auto vertices = positions ? indexAt(*positions, "count") : std::nullopt;
+    if (!a || !vertices) return;
+    std::int64_t bad = -1;
+    double value = 0;
+    eachComponent(*a, [&](std::int64_t e, std::size_t, double v) {
+      if (bad < 0 && v >= static_cast<double>(*vertices)) bad = e, value = v;
+    });
+    if (bad >= 0)
+      c.refuse("ACCESSOR_INDEX_OOB", at(pp, "indices"),
+               "index " + numberText(value) + " at position " + std::to_string(bad) +
+                   " is out of range (POSITION has " + std::to_string(*vertices) + " vertices)");
+  });
+  checkJointsAndWeights(c, eachStoredComponent);
   c.forEach("images", [&](const json& im, const std::string& p, std::size_t i) {
     const Bytes* bytes = i < images.size() && images[i] ? &*images[i] : nullptr;
     Bytes fromView;

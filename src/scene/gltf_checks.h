@@ -12,6 +12,7 @@
 
 #include "scene/issues.h"
 #include "scene/model_source.h"
+#include "scene/scene.h"
 
 namespace quatview {
 
@@ -23,6 +24,9 @@ void checkDocument(const nlohmann::json& root, bool binary, bool hasBinChunk, st
 // MIME types. `buffers[i]`/`images[i]` are the bytes of buffers[i]/images[i] where they could be read.
 void checkData(const nlohmann::json& root, const std::vector<std::optional<Bytes>>& buffers,
                const std::vector<std::optional<Bytes>>& images, std::vector<Issue>& issues);
+
+// A componentType as the glTF JSON writes it (ComponentType holds the glTF numbers).
+constexpr std::int64_t componentNumber(ComponentType type) { return static_cast<std::int64_t>(type); }
 
 // glTF 3.6.2's accessor tables: bytes per component of a componentType, components per element of a
 // type ("SCALAR" ... "MAT4"); 0 for a value glTF does not define.

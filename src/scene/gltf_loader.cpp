@@ -128,7 +128,8 @@ struct LoadContext {
   std::uint64_t decodedImageBytes = 0;
   std::vector<int> pendingIndices;    // images whose headers passed, decoded after the parse, in parallel
   std::vector<EncodedImage> pending;  // their bytes
-  std::string where, reason;          // the first image failure
+  std::string where, reason;          // the first image failure that refuses the file (a budget)
+  std::vector<std::pair<int, std::string>> notDecoded;  // images drawn without: (index, why)
 
   bool fail(const std::string& at, const std::string& why, std::string* err) {
     if (where.empty() && reason.empty()) {
@@ -179,8 +180,10 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
   }
   const std::size_t length = size > 0 ? static_cast<std::size_t>(size) : 0;
   ImageHeader header;
-  if (const std::string problem = readImageHeader(bytes, length, header); !problem.empty())
-    return context.fail(where, problem, err);
+  if (const std::string problem = readImageHeader(bytes, length, header); !problem.empty()) {
+    context.notDecoded.emplace_back(index, problem);
+    return true;
+  }
   if (header.format == "KTX2") return true;  // KHR_texture_basisu: its textures are drawn from their fallback
   const int w = header.width, h = header.height;
   if (w > kMaxImageSide || h > kMaxImageSide)
@@ -205,7 +208,7 @@ bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err,
 }
 
 // The images the parse set aside, decoded together on the machine's cores (their sizes were checked
-// against the budgets from their headers); the first failure in image order is the error.
+// against the budgets from their headers); one that fails is left without pixels.
 void decodePendingImages(LoadContext& context, tinygltf::Model& model) {
   std::vector<DecodedImage> decoded;
   std::vector<std::string> problems;
@@ -213,9 +216,8 @@ void decodePendingImages(LoadContext& context, tinygltf::Model& model) {
   for (std::size_t i = 0; i < decoded.size(); ++i) {
     const int index = context.pendingIndices[i];
     if (!problems[i].empty()) {
-      context.fail(indexed("images", index),
-                   "could not be decoded (" + context.pending[i].header.format + "): " + problems[i], nullptr);
-      return;
+      context.notDecoded.emplace_back(index, context.pending[i].header.format + ": " + problems[i]);
+      continue;
     }
     tinygltf::Image& image = model.images[static_cast<std::size_t>(index)];
     image.image = std::move(decoded[i].pixels);
@@ -435,6 +437,25 @@ std::optional<LoadedScene> Loader::runSteps() {
         resources[key] = std::move(*images_[i]);
         (*images)[i]["uri"] = key;
       }
+  // tinygltf 2.7 refuses index accessors without a bufferView (zeros, glTF 3.6.2.3): the index is handed
+  // over in an extension of quatview's own name (gltf_accessors.h indicesAccessor reads it back).
+  if (auto meshes = root_.find("meshes"); meshes != root_.end())
+    for (auto& mesh : *meshes)
+      for (auto& primitive : mesh["primitives"]) {
+        const auto indices = primitive.find("indices");
+        if (indices == primitive.end()) continue;
+        const nlohmann::json& accessor = root_["accessors"][indices->get<std::size_t>()];
+        if (accessor.contains("bufferView")) continue;
+        primitive["extensions"][kZeroIndicesExtension] = {{"accessor", *indices}};
+        primitive.erase(indices);
+      }
+  // An accessor of a type glTF does not define is read by nothing here (the pre-pass refuses one that is
+  // read), and tinygltf 2.7 refuses the file for it.
+  if (auto accessors = root_.find("accessors"); accessors != root_.end())
+    for (auto& accessor : *accessors)
+      if (const auto type = accessor.find("type");
+          type != accessor.end() && type->is_string() && componentCount(type->get<std::string>()) == 0)
+        *type = "SCALAR";
   if (auto animations = root_.find("animations"); animations != root_.end())
     for (auto& animation : *animations) {
       auto& channels = animation["channels"];
@@ -468,6 +489,15 @@ std::optional<LoadedScene> Loader::runSteps() {
   if (!ok) {
     refuse("QUATVIEW_TINYGLTF", "", "tinygltf could not read it: " + shortened(oneLine(error), 200));
     return std::nullopt;
+  }
+  // An image that cannot be decoded is drawn without (the validator reads only its header): one warning
+  // each, unless the pre-pass has one already (IMAGE_UNRECOGNIZED_FORMAT).
+  std::sort(context.notDecoded.begin(), context.notDecoded.end());
+  for (const auto& [index, why] : context.notDecoded) {
+    const std::string pointer = "/images/" + std::to_string(index);
+    if (std::none_of(issues_.begin(), issues_.end(), [&](const Issue& i) { return i.pointer == pointer; }))
+      issues_.push_back({Severity::Warning, "QUATVIEW_IMAGE_NOT_DECODED", pointer,
+                         "could not be decoded (" + why + "); the textures using it are drawn without it", false});
   }
   LoadedScene loaded;
   for (const Issue& i : issues_)

@@ -197,6 +197,7 @@ Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built)
     texture.rgba = first.rgba;
     return texture;
   }
+  if (image.image.empty()) return texture;  // not decoded (the loader warned, naming the image): drawn without
   const int channels = image.component;
   const int bytesPerChannel = image.bits == 16 ? 2 : 1;
   if (image.width <= 0 || image.height <= 0 || channels < 1 || channels > 4 || (image.bits != 8 && image.bits != 16))

@@ -151,15 +151,11 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
   }
   out.targets = readTargets(source, vertexCount, where);
 
-  if (source.indices >= 0) {
+  if (const int indices = indicesAccessor(source); indices >= 0) {
     const std::string indicesWhere = where + ".indices";
-    const std::uint64_t count = accessors_.accessorAt(source.indices, indicesWhere).count;
+    const std::uint64_t count = accessors_.accessorAt(indices, indicesWhere).count;
     charge(indices_, limits_.indices, count, "indices", indicesWhere, "its " + std::to_string(count) + " indices");
-    out.indices = accessors_.readIndices(source.indices, indicesWhere);
-    for (std::size_t i = 0; i < out.indices.size(); ++i)
-      if (out.indices[i] >= vertexCount)
-        fail(indicesWhere, "index " + std::to_string(out.indices[i]) + " at position " + std::to_string(i) +
-                               " is out of range (POSITION has " + std::to_string(vertexCount) + " vertices)");
+    out.indices = accessors_.readIndices(indices, indicesWhere);  // each < vertexCount (checkData)
   }
   if (mode < kTriangles) {  // points and lines are drawn as the file has them
     out.mode = static_cast<PrimitiveMode>(mode);

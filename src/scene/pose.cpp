@@ -78,8 +78,7 @@ bool drawnNodeMoves(const Scene& scene, const Motion& motion, int n) {
     }
     // A skinned mesh follows its joints only; its own node's transform is ignored (glTF 3.7.3).
     const std::vector<int>& joints = scene.skins[node.skin].joints;
-    if (std::any_of(joints.begin(), joints.end(), [&](int joint) { return motion.transform[joint] != 0; }))
-      return true;
+    if (std::any_of(joints.begin(), joints.end(), [&](int joint) { return motion.transform[joint] != 0; })) return true;
   }
   return false;
 }
@@ -98,7 +97,8 @@ void visitPositions(const Scene& scene, const Pose& pose, int n, Visit&& visit) 
     const std::size_t width = static_cast<std::size_t>(positions.components), count = primitive.vertexCount();
     if (width < 3) continue;
     const std::size_t targets = std::min(primitive.targets.size(), weights.size());
-    const bool skinned = drawnBySkin(scene, node, primitive) && static_cast<std::size_t>(node.skin) < pose.joints.size();
+    const bool skinned =
+        drawnBySkin(scene, node, primitive) && static_cast<std::size_t>(node.skin) < pose.joints.size();
     const std::vector<glm::mat4>* jointMatrices = skinned ? &pose.joints[node.skin] : nullptr;
     const VertexStream* jointSets[2] = {primitive.find(Attribute::Joints, 0), primitive.find(Attribute::Joints, 1)};
     const VertexStream* weightSets[2] = {primitive.find(Attribute::Weights, 0), primitive.find(Attribute::Weights, 1)};

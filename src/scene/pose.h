@@ -38,9 +38,9 @@ void updatePose(const Scene& scene, Pose& pose);
 Framing poseFraming(const Scene& scene, const Pose& pose);
 
 // The framing that holds every drawn vertex, placed as poseFraming places it, over the whole of
-// `animation`, sampled at its keys and between them; scene.framing (the rest framing) for -1. Parts the animation does not move
-// are visited once. Bounded work: past about 2^24 moving vertex positions the samples between keys,
-// then keys themselves (evenly), are dropped.
+// `animation`, sampled at its keys and between them; scene.framing (the rest framing) for -1. Parts the animation does
+// not move are visited once. Bounded work: past about 2^24 moving vertex positions the samples between keys, then keys
+// themselves (evenly), are dropped.
 Framing animationFraming(const Scene& scene, int animation);
 
 }  // namespace quatview

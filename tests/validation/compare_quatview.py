@@ -34,6 +34,8 @@ check_expected.py; the validator itself is not needed here). A file agrees when:
      or "refused".
  Always: no run may crash (exit other than 0-3, or a signal) or hang (--timeout, default 30 s).
 
+ (d) Codes. For the validator codes in SAME_CODES below, each validator error of such a code must be
+     matched by a quatview error of the same code at a matching pointer (as in (b)).
  Follow-on errors (FOLLOW_ON below): a validator error caused by another error of the file, which
  quatview does not repeat, is exempt from (b); each is listed with why.
  Exceptions (QUATVIEW_REFUSES below): a file the validator calls valid that quatview refuses on
@@ -75,6 +77,15 @@ QUATVIEW_REFUSES = {
 # quatview stops at the type error, which it reports at the same accessor.
 FOLLOW_ON = {
     "json_string_for_number.gltf": {"/meshes/0/primitives/0/indices"},
+}
+
+
+# Rule (d): the validator's codes quatview reports by the same name (docs/CLI.md, "validate"): each such
+# validator error needs a quatview error of that code at a matching pointer (rule (b)'s match).
+SAME_CODES = {
+    "TYPE_MISMATCH", "ACCESSOR_INDEX_OOB", "ACCESSOR_INVALID_FLOAT", "ACCESSOR_JOINTS_INDEX_DUPLICATE",
+    "ACCESSOR_JOINTS_INDEX_OOB", "ACCESSOR_WEIGHTS_NEGATIVE", "ACCESSOR_WEIGHTS_NON_NORMALIZED",
+    "NODE_SKIN_WITH_NON_SKINNED_MESH", "NODE_WEIGHTS_INVALID", "NODE_SKIN_NO_SCENE",
 }
 
 
@@ -152,6 +163,12 @@ def check_validate(binary, path, entry, timeout):
                 problems.append("(b) no quatview error at or around %s (%s); quatview's: %s"
                                 % (p or '""', ", ".join(codes),
                                    ", ".join(sorted({q or '""' for q in ours})) or "none"))
+        for m in entry["messages"]:
+            if m["severity"] != 0 or m["code"] not in SAME_CODES or m["pointer"] in FOLLOW_ON.get(
+                    path.rsplit("/", 1)[-1], set()):
+                continue
+            if not any(i["code"] == m["code"] and pointer_matches(m["pointer"], i.get("pointer", "")) for i in errors):
+                problems.append("(d) no quatview %s error at or around %s" % (m["code"], m["pointer"] or '""'))
     summary = "exit %s, %dE %dW" % (code, len(errors), len(warnings))
     return problems, summary
 

@@ -283,28 +283,7 @@ case("valid_asset_only.gltf",
 @case("valid_skin_without_inverse_bind_matrices.gltf",
       "skin without inverseBindMatrices (the spec: identity matrices); JOINTS_0/WEIGHTS_0 on the triangle, joint = nodes[1]")
 def _():
-    doc, _unused = base()
-    b = Blob()
-    pos = b.add(TRI_POSITIONS)
-    idx = b.add(TRI_INDICES)
-    joints = b.add(bytes([0, 0, 0, 0] * 3))
-    weights = b.add(f32(*([1, 0, 0, 0] * 3)))
-    doc["bufferViews"] = [
-        {"buffer": 0, "byteOffset": pos, "byteLength": 36, "target": ARRAY_BUFFER},
-        {"buffer": 0, "byteOffset": idx, "byteLength": 6, "target": ELEMENT_ARRAY_BUFFER},
-        {"buffer": 0, "byteOffset": joints, "byteLength": 12, "target": ARRAY_BUFFER},
-        {"buffer": 0, "byteOffset": weights, "byteLength": 48, "target": ARRAY_BUFFER},
-    ]
-    doc["accessors"] += [
-        {"bufferView": 2, "componentType": UBYTE, "count": 3, "type": "VEC4"},
-        {"bufferView": 3, "componentType": FLOAT, "count": 3, "type": "VEC4"},
-    ]
-    doc["meshes"][0]["primitives"][0]["attributes"].update({"JOINTS_0": 2, "WEIGHTS_0": 3})
-    doc["scenes"][0]["nodes"] = [0, 1]
-    doc["nodes"] = [{"mesh": 0, "skin": 0}, {"name": "joint"}]
-    doc["skins"] = [{"joints": [1]}]
-    doc["buffers"] = [{"byteLength": len(b.data)}]
-    return gltf_bytes(doc, b.data)
+    return gltf_bytes(*skinned([0, 0, 0, 0], [1, 0, 0, 0], joint_count=1))
 
 
 @case("valid_accessor_without_buffer_view.gltf",
@@ -731,6 +710,203 @@ case("attribute_counts_differ.gltf", "NORMAL has count 2 (unit normals), POSITIO
      "/meshes/0/primitives/0/attributes/NORMAL")(_with_normals(f32(0, 0, 1, 0, 0, 1), 2))
 case("normal_not_unit_length.gltf", "NORMAL is (0,0,2) on the three vertices",
      "/meshes/0/primitives/0/attributes/NORMAL")(_with_normals(f32(0, 0, 2, 0, 0, 2, 0, 0, 2), 3))
+
+
+# ---- unused or undecodable objects (the validator calls these files valid) -------------------
+
+case("valid_unused_accessor_unknown_type.gltf",
+     "accessors[2] (no bufferView, used by nothing) has type \"VEC5\", which glTF does not define")(
+    edit(lambda d: d["accessors"].append({"componentType": FLOAT, "count": 1, "type": "VEC5"})))
+
+
+@case("valid_unused_image_unrecognised_format.gltf",
+      "images[0] (image/png, in a bufferView, used by no texture) holds 16 bytes that are no image format")
+def _():
+    doc, blob = base()
+    doc, blob = with_image(doc, blob, b"not an image!!!!", "image/png")
+    del doc["textures"]
+    return gltf_bytes(doc, blob)
+
+
+def _unused_mesh_indices_without_view(d):
+    d["accessors"].append({"componentType": USHORT, "count": 3, "type": "SCALAR"})
+    d["meshes"].append({"primitives": [{"attributes": {"POSITION": 0}, "indices": 2}]})
+
+
+case("valid_unused_mesh_indices_without_buffer_view.gltf",
+     "meshes[1] (used by no node) has indices accessors[2] without a bufferView (all zeros)")(
+    edit(_unused_mesh_indices_without_view))
+
+
+def png_undecodable():
+    """A 1x1 PNG whose header is right and whose IDAT is not zlib data."""
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    ihdr = struct.pack(">IIBBBBB", 1, 1, 8, 2, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", b"\x01\x02\x03\x04") + chunk(b"IEND", b"")
+
+
+@case("valid_texture_image_not_decodable.gltf",
+      "the base colour texture's images[0] is a PNG with a right header and IDAT bytes that are not zlib data")
+def _():
+    doc, blob = base()
+    doc, blob = with_image(doc, blob, png_undecodable(), "image/png")
+    doc["accessors"].append({"componentType": FLOAT, "count": 3, "type": "VEC2"})
+    doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 2
+    doc["meshes"][0]["primitives"][0]["material"] = 0
+    doc["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+    return gltf_bytes(doc, blob)
+
+
+def _animation_times_without_view(d):
+    d["accessors"] += [{"componentType": FLOAT, "count": 2, "type": "SCALAR", "min": [0], "max": [0]},
+                       {"componentType": FLOAT, "count": 2, "type": "VEC3"}]
+    d["animations"] = [{"channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}}],
+                        "samplers": [{"input": 2, "output": 3}]}]
+
+
+case("valid_animation_times_without_buffer_view.gltf",
+     "animations[0]'s key times are accessors[2] without a bufferView (0, 0: not increasing, so not sampled)")(
+    edit(_animation_times_without_view))
+
+# ---- JSON types of what quatview reads ------------------------------------------------------
+
+case("json_name_not_string.gltf", "scenes[0].name is the number 42", "/scenes/0/name")(
+    edit(lambda d: d["scenes"][0].update(name=42)))
+
+
+def _extension_not_object(d):
+    d["accessors"].append({"componentType": FLOAT, "count": 3, "type": "VEC2"})
+    d["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 2
+    d["meshes"][0]["primitives"][0]["material"] = 0
+    d["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {
+        "index": 0, "extensions": {"KHR_texture_transform": "Not an object"}}}}]
+    d["extensionsUsed"] = ["KHR_texture_transform"]
+
+
+@case("extension_not_object.gltf",
+      "the base colour texture's extensions.KHR_texture_transform is the string \"Not an object\"",
+      "/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform")
+def _():
+    doc, blob = base()
+    doc, blob = with_image(doc, blob, png_1x1(), "image/png")
+    _extension_not_object(doc)
+    return gltf_bytes(doc, blob)
+
+def _light_intensity_string(d):
+    d["extensionsUsed"] = ["KHR_lights_punctual"]
+    d["extensions"] = {"KHR_lights_punctual": {"lights": [{"type": "point", "intensity": "bright"}]}}
+    d["nodes"].append({"extensions": {"KHR_lights_punctual": {"light": 0}}})
+    d["scenes"][0]["nodes"].append(1)
+
+
+case("json_light_intensity_string.gltf", "KHR_lights_punctual lights[0].intensity is the string \"bright\"",
+     "/extensions/KHR_lights_punctual/lights/0/intensity")(edit(_light_intensity_string))
+
+# ---- skins and morph weights ----------------------------------------------------------------
+
+
+def skinned(joints, weights, joint_count=2):
+    """The base triangle skinned: JOINTS_0 (UNSIGNED_BYTE) and WEIGHTS_0 (FLOAT) of every vertex as
+    given, a skin of `joint_count` joint nodes."""
+    doc, _unused = base()
+    b = Blob()
+    pos = b.add(TRI_POSITIONS)
+    idx = b.add(TRI_INDICES)
+    j = b.add(bytes(joints * 3))
+    w = b.add(f32(*(weights * 3)))
+    doc["bufferViews"] = [
+        {"buffer": 0, "byteOffset": pos, "byteLength": 36, "target": ARRAY_BUFFER},
+        {"buffer": 0, "byteOffset": idx, "byteLength": 6, "target": ELEMENT_ARRAY_BUFFER},
+        {"buffer": 0, "byteOffset": j, "byteLength": 12, "target": ARRAY_BUFFER},
+        {"buffer": 0, "byteOffset": w, "byteLength": 48, "target": ARRAY_BUFFER},
+    ]
+    doc["accessors"] += [
+        {"bufferView": 2, "componentType": UBYTE, "count": 3, "type": "VEC4"},
+        {"bufferView": 3, "componentType": FLOAT, "count": 3, "type": "VEC4"},
+    ]
+    doc["meshes"][0]["primitives"][0]["attributes"].update({"JOINTS_0": 2, "WEIGHTS_0": 3})
+    # The joints a chain (nodes[1] the root, each the parent of the next): a skin's joints need a common root.
+    doc["nodes"] = [{"mesh": 0, "skin": 0}] + [{"name": "joint%d" % i} for i in range(joint_count)]
+    for i in range(1, joint_count):
+        doc["nodes"][i]["children"] = [i + 1]
+    doc["scenes"][0]["nodes"] = [0, 1]
+    doc["skins"] = [{"joints": list(range(1, joint_count + 1))}]
+    doc["buffers"] = [{"byteLength": len(b.data)}]
+    return doc, b.data
+
+
+@case("valid_skin_two_joints.gltf", "positive control: every vertex 0.75 joint 0, 0.25 joint 1 (two joints)")
+def _():
+    return gltf_bytes(*skinned([0, 1, 0, 0], [0.75, 0.25, 0, 0]))
+
+
+@case("joints_index_duplicate.gltf", "JOINTS_0 is (1, 1, 0, 0) with weights (0.5, 0.5, 0, 0): joint 1 twice",
+      "/meshes/0/primitives/0/attributes/JOINTS_0")
+def _():
+    return gltf_bytes(*skinned([1, 1, 0, 0], [0.5, 0.5, 0, 0]))
+
+
+@case("joints_index_out_of_range.gltf", "JOINTS_0 is (2, 0, 0, 0) with weight 1; the skin has joints 0 and 1",
+      "/meshes/0/primitives/0/attributes/JOINTS_0")
+def _():
+    return gltf_bytes(*skinned([2, 0, 0, 0], [1, 0, 0, 0]))
+
+
+@case("weights_negative.gltf", "WEIGHTS_0 is (1.5, -0.5, 0, 0): a negative weight",
+      "/meshes/0/primitives/0/attributes/WEIGHTS_0")
+def _():
+    return gltf_bytes(*skinned([0, 1, 0, 0], [1.5, -0.5, 0, 0]))
+
+
+@case("weights_not_normalized.gltf", "WEIGHTS_0 is (0.5, 0.25, 0, 0): the sum is 0.75, not 1",
+      "/meshes/0/primitives/0/attributes/WEIGHTS_0")
+def _():
+    return gltf_bytes(*skinned([0, 1, 0, 0], [0.5, 0.25, 0, 0]))
+
+
+def _skin_without_joints_data(d):
+    d["nodes"] = [{"mesh": 0, "skin": 0}, {"name": "joint"}]
+    d["scenes"][0]["nodes"] = [0, 1]
+    d["skins"] = [{"joints": [1]}]
+
+
+case("node_skin_with_non_skinned_mesh.gltf",
+     "nodes[0] has skin 0, but its mesh has no JOINTS_0 or WEIGHTS_0", "/nodes/0")(edit(_skin_without_joints_data))
+
+
+@case("node_skin_no_scene.gltf",
+      "the skinned nodes[0] is in scenes[0]; its skin's joint nodes[1] is in no scene", "/nodes/0")
+def _():
+    doc, blob = skinned([0, 0, 0, 0], [1, 0, 0, 0], joint_count=1)
+    doc["scenes"][0]["nodes"] = [0]
+    return gltf_bytes(doc, blob)
+
+
+def _node_weights_invalid(d):
+    d["nodes"][0]["weights"] = [0.5]
+
+
+case("node_weights_invalid.gltf", "nodes[0].weights is [0.5]; its mesh has no morph targets",
+     "/nodes/0/weights")(edit(_node_weights_invalid))
+
+# ---- index and vertex data ------------------------------------------------------------------
+
+
+@case("index_equal_to_vertex_count.gltf", "the index data is 0, 1, 3; POSITION has 3 vertices (0-2)",
+      "/meshes/0/primitives/0/indices")
+def _():
+    doc, blob = base(TRI_POSITIONS, u16(0, 1, 3))
+    return gltf_bytes(doc, blob)
+
+
+@case("vertex_not_finite.gltf", "POSITION's second vertex is (NaN, 0, 0); min and max are those of the others",
+      "/accessors/0")
+def _():
+    doc, blob = base(f32(0, 0, 0, float("nan"), 0, 0, 0, 1, 0))
+    doc["accessors"][0]["max"] = [0, 1, 0]
+    return gltf_bytes(doc, blob)
 
 
 # --------------------------------------------------------------------------------------------

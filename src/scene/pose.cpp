@@ -120,7 +120,7 @@ void visitPositions(const Scene& scene, const Pose& pose, int n, Visit&& visit) 
         const auto jw = joints ? static_cast<std::size_t>(joints->components) : 0;
         for (std::size_t c = 0; c < ww && c < 4; ++c) {
           const float w = jointWeights->values[v * ww + c];
-          const auto j = c < jw ? static_cast<std::size_t>(joints->values[v * jw + c] + 0.5f) : std::size_t{0};
+          const auto j = c < jw ? static_cast<std::size_t>(joints->values[v * jw + c]) : std::size_t{0};
           if (w != 0.0f && j < jointMatrices->size()) skin += w * (*jointMatrices)[j];
         }
       }

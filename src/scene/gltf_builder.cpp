@@ -1,5 +1,5 @@
 // The asset's structure: nodes and their rest transforms, the drawn scene's traversal, skins, cameras,
-// lights, animations, the extensions named, and the rest framing.
+// lights, animations, the extensions named, and the rest framing (pose.h).
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +10,7 @@
 #include "scene/geometry.h"
 #include "scene/gltf_builder.h"
 #include "scene/gltf_checks.h"
+#include "scene/pose.h"
 
 namespace quatview {
 namespace {
@@ -44,7 +45,8 @@ void SceneBuilder::chargeDrawing(const Scene& scene) {
       if (mode < 0 || mode > kTriangleFan) continue;
       const auto position = primitive.attributes.find("POSITION");
       if (position == primitive.attributes.end()) continue;
-      const int counted = primitive.indices >= 0 ? primitive.indices : position->second;
+      const int indices = indicesAccessor(primitive);
+      const int counted = indices >= 0 ? indices : position->second;
       if (counted < 0 || static_cast<std::size_t>(counted) >= model_.accessors.size()) continue;
       const std::string by = " (drawn by " + indexed("nodes", n) + ")";
       charge(drawCalls_, limits_.drawCalls, 1, "draw-calls", where, "drawing it" + by);
@@ -140,7 +142,9 @@ void SceneBuilder::buildNodes(Scene& scene) {
     node.mesh = reference(source.mesh, model_.meshes.size(), where + ".mesh", "mesh");
     node.skin = reference(source.skin, model_.skins.size(), where + ".skin", "skin");
     node.camera = reference(source.camera, model_.cameras.size(), where + ".camera", "camera");
-    if (const auto it = source.extensions.find("KHR_lights_punctual"); it != source.extensions.end()) {
+    // One that is not an object is drawn without (the pre-pass reports TYPE_MISMATCH).
+    if (const auto it = source.extensions.find("KHR_lights_punctual");
+        it != source.extensions.end() && it->second.IsObject()) {
       const tinygltf::Value& light = it->second.Get("light");
       const std::string at = where + ".extensions.KHR_lights_punctual.light";
       if (!light.IsNumber() || light.GetNumberAsDouble() != std::floor(light.GetNumberAsDouble()))
@@ -359,11 +363,20 @@ void SceneBuilder::buildAnimations(Scene& scene) {
       sampler.times = accessors_.readFloats(src.input, {TINYGLTF_TYPE_SCALAR}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false,
                                             at + ".input");
       if (sampler.times.empty()) fail(at + ".input", "has no key times");
+      std::size_t unordered = 0;  // the first key not after the one before it; 0 for none
       for (std::size_t k = 0; k < sampler.times.size(); ++k) {
         if (!std::isfinite(sampler.times[k]) || sampler.times[k] < 0)
           fail(at + ".input", "key time " + std::to_string(k) + " is not a finite number >= 0");
-        if (k > 0 && !(sampler.times[k] > sampler.times[k - 1]))
-          fail(at + ".input", "key times must be strictly increasing (key " + std::to_string(k) + ")");
+        if (k > 0 && !(sampler.times[k] > sampler.times[k - 1]) && unordered == 0) unordered = k;
+      }
+      if (unordered > 0) {
+        // It cannot be sampled (glTF 3.11 needs increasing times; an accessor without a bufferView gives
+        // zeros): the file is drawn, and the animation keeps its index with nothing to play.
+        warn(at + ".input", "key times are not strictly increasing (key " + std::to_string(unordered) + "); " + where +
+                                " is left out");
+        animation = Animation();
+        animation.name = source.name;
+        break;
       }
       const bool rotation = paths[s] == AnimationPath::Rotation, weights = paths[s] == AnimationPath::Weights;
       const int type = weights ? TINYGLTF_TYPE_SCALAR : rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;
@@ -401,41 +414,6 @@ void SceneBuilder::listExtensions(Scene& scene) {
       warn("extensionsUsed", "the file uses " + name + ", which quatview does not draw; drawn without it");
     scene.extensions.push_back(std::move(use));
   }
-}
-
-void SceneBuilder::computeFraming(Scene& scene) {
-  // The rest pose's world matrices, parents before children (pose.h computes the animated ones).
-  std::vector<glm::mat4> world(scene.nodes.size(), glm::mat4(1.0f));
-  for (int n : scene.traversal) {
-    const Node& node = scene.nodes[static_cast<std::size_t>(n)];
-    const glm::mat4 local = node.rest.toMatrix();
-    world[static_cast<std::size_t>(n)] =
-        node.parent >= 0 ? world[static_cast<std::size_t>(node.parent)] * local : local;
-  }
-  Bounds& bounds = scene.framing.bounds;
-  const auto forEachVertex = [&](auto visit) {
-    for (int n : scene.drawnNodes) {
-      const glm::mat4& m = world[static_cast<std::size_t>(n)];
-      for (const Primitive& p :
-           scene.meshes[static_cast<std::size_t>(scene.nodes[static_cast<std::size_t>(n)].mesh)].primitives) {
-        // POSITION is always VEC3 (checked when read): read the floats directly, this visits every vertex.
-        const std::vector<float>& xyz = p.positions().values;
-        for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
-          visit(glm::vec3(m * glm::vec4(xyz[i], xyz[i + 1], xyz[i + 2], 1.0f)));
-      }
-    }
-  };
-  forEachVertex([&](const glm::vec3& v) { bounds.extend(v); });
-  if (bounds.empty()) {
-    warn("scene", "nothing to draw: no vertices in the scene");
-    scene.framing.sphere = {glm::vec3(0), 1.0f};
-    return;
-  }
-  const glm::vec3 center = (bounds.min + bounds.max) * 0.5f;
-  float radius = 0;
-  forEachVertex([&](const glm::vec3& v) { radius = std::max(radius, glm::length(v - center)); });
-  // A single point or a flat, zero-size model still needs a camera distance.
-  scene.framing.sphere = {center, radius > 0 ? radius : 1.0f};
 }
 
 Scene SceneBuilder::build() {
@@ -477,7 +455,8 @@ Scene SceneBuilder::build() {
   buildLights(scene);
   buildAnimations(scene);
   listExtensions(scene);
-  computeFraming(scene);
+  scene.framing = poseFraming(scene, restPose(scene));
+  if (scene.framing.bounds.empty()) warn("scene", "nothing to draw: no vertices in the scene");
   return scene;
 }
 

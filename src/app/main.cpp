@@ -2,6 +2,7 @@
 #include <iostream>
 #include <new>
 #include <stdexcept>
+#include <variant>
 
 #include "cli/options.h"
 #include "commands/batch.h"
@@ -12,28 +13,32 @@
 int main(int argc, char** argv) {
   using namespace quatview;
   try {
-    const Command command = parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
-    setVerbosity(command.verbosity);
-    for (const std::string& w : command.warnings) printWarning("", w);
-    switch (command.kind) {
-      case CommandKind::Help: std::cout << helpText(command.helpTopic); return kExitOk;
-      case CommandKind::Version: std::cout << "quatview " << QUATVIEW_VERSION << "\n"; return kExitOk;
-      case CommandKind::View: return runViewModule(command.viewer);  // GLFW, ImGui, X11 for `view` only
-      case CommandKind::Render:
-        return command.render.batch.empty() ? runRender(command.render)
-                                            : runBatch(command.render.batch, command.batchDefaults);
-      case CommandKind::Compare: return runCompare(command.compare);
-      case CommandKind::Info: return runInfo(command.info);
-      case CommandKind::Verify: return runVerify(command.verify);
-      case CommandKind::Validate: return runValidate(command.validate);
-      case CommandKind::Animate: return runAnimate(command.animate);
-      case CommandKind::Thumbnail: return runThumbnail(command.thumbnail);
-    }
+    const CommandLine line =
+        parseCommandLine(std::vector<std::string>(argv + 1, argv + argc), defaultModelPath());
+    setVerbosity(line.verbosity);
+    for (const std::string& w : line.warnings) printWarning("", w);
+    struct Run {
+      int operator()(const HelpCommand& c) const {
+        std::cout << helpText(c.topic);
+        return kExitOk;
+      }
+      int operator()(const VersionCommand&) const {
+        std::cout << "quatview " << QUATVIEW_VERSION << "\n";
+        return kExitOk;
+      }
+      int operator()(const ViewOptions& o) const { return runViewModule(o); }  // GLFW, ImGui, X11 for `view` only
+      int operator()(const RenderOptions& o) const { return runRender(o); }
+      int operator()(const BatchCommand& o) const { return runBatch(o); }
+      int operator()(const CompareCommandOptions& o) const { return runCompare(o); }
+      int operator()(const InfoOptions& o) const { return runInfo(o); }
+      int operator()(const VerifyOptions& o) const { return runVerify(o); }
+      int operator()(const ValidateOptions& o) const { return runValidate(o); }
+      int operator()(const AnimateOptions& o) const { return runAnimate(o); }
+      int operator()(const ThumbnailOptions& o) const { return runThumbnail(o); }
+    };
+    return std::visit(Run{}, line.command);
   } catch (const InputError& e) {
-    // "-" named alone would read as a typo: say which stream it is.
-    const std::string text =
-        e.path() == "-" ? InputError(shownInput(e.path()), e.where(), e.reason()).what() : e.what();
-    std::cerr << messageLine("quatview: error: ", text) << "\n";
+    std::cerr << inputErrorLine(e) << "\n";
     return kExitBadInput;
   } catch (const SystemError& e) {
     std::cerr << messageLine("quatview: error: ", e.what()) << "\n";
@@ -47,5 +52,4 @@ int main(int argc, char** argv) {
     std::cerr << messageLine("quatview: error: internal error: ", e.what()) << "\n";
     return kExitSystem;
   }
-  return kExitSystem;
 }

@@ -41,4 +41,11 @@ void StepTimer::done(const std::string& text) const {
   printVerbose(text + time);
 }
 
+std::string inputErrorLine(const InputError& error) {
+  // "-" named alone would read as a typo: say which stream it is.
+  const std::string text =
+      error.path() == "-" ? InputError(shownInput(error.path()), error.where(), error.reason()).what() : error.what();
+  return messageLine("quatview: error: ", text);
+}
+
 }  // namespace quatview

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <string>
 
+#include "core/error.h"
+
 namespace quatview {
 
 enum class Verbosity { Quiet, Normal, Verbose };
@@ -15,6 +17,10 @@ Verbosity verbosity();
 
 // A file name as messages show it: "-" is "- (standard input)" (or standard output, for an output).
 std::string shownInput(const std::string& path);
+
+// The line main() prints for a bad flag or file: "quatview: error: PATH: where: reason" (standard input
+// named as such).
+std::string inputErrorLine(const InputError& error);
 
 // "quatview: warning: PATH: text" (PATH left out when empty), unless --quiet.
 void printWarning(const std::string& path, const std::string& text);

@@ -12,25 +12,6 @@ namespace quatview {
 namespace {
 
 constexpr const char* kSummary = "a glTF 2.0 viewer whose rotations are quaternions done right";
-constexpr const char* kModelPattern = "*.@(gltf|glb|GLTF|GLB)";
-
-std::vector<std::string> splitAlternatives(const std::string& text) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (std::size_t bar; (bar = text.find('|', start)) != std::string::npos; start = bar + 1)
-    parts.push_back(text.substr(start, bar - start));
-  parts.push_back(text.substr(start));
-  return parts;
-}
-
-bool isLiteralWord(const std::string& word) {
-  if (word.empty()) return false;
-  for (char c : word)
-    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-'))
-      return false;
-  return true;
-}
-
 // roff: a backslash is \e, a hyphen in a flag \-, and a line may not start with . or '.
 std::string roff(const std::string& text) {
   std::string out;
@@ -93,20 +74,6 @@ std::string commandNames() { return joined(commandWords(), " "); }
 
 }  // namespace
 
-ValueCompletion valueCompletion(const char* value) {
-  ValueCompletion completion;
-  if (!value) return completion;
-  for (const std::string& part : splitAlternatives(value)) {
-    if (isLiteralWord(part))
-      completion.words.push_back(part);
-    else if (part == "DIR")
-      completion.directory = true;
-    else if (part.find('.') != std::string::npos)  // OUT.png, FILE.hdr, KEYS.json, JOBS.jsonl
-      completion.file = true;
-  }
-  return completion;
-}
-
 std::string manPage(const std::string& version) {
   std::ostringstream out;
   out << ".\\\" Generated from quatview's option table (src/cli/option_docs.cpp). Do not edit.\n"
@@ -143,6 +110,80 @@ std::string manPage(const std::string& version) {
   return out.str();
 }
 
+namespace {
+
+// The shell patterns of a file kind: bash's extglob "*.@(png|PNG)", zsh's "*.(png|PNG)", "" for any file.
+std::string extensionAlternatives(const ValueKind& kind) {
+  std::vector<std::string> names;
+  for (const std::string& e : kind.extensions) names.push_back(e.substr(1));
+  for (const std::string& e : kind.extensions) {
+    std::string upper = e.substr(1);
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    names.push_back(upper);
+  }
+  return joined(names, "|");
+}
+std::string bashPattern(const ValueKind& kind) {
+  return kind.extensions.empty() ? "" : "*.@(" + extensionAlternatives(kind) + ")";
+}
+std::string zshPattern(const ValueKind& kind) {
+  return kind.extensions.empty() ? "*" : "*.(" + extensionAlternatives(kind) + ")";
+}
+
+bool prefixWords(const ValueKind& kind) {
+  return std::any_of(kind.words.begin(), kind.words.end(), [](const std::string& w) { return w.back() == '='; });
+}
+
+// COMPREPLY's words for a value of this kind (bash): its words, files (of its extensions, and folders to
+// reach them) or folders.
+std::string bashReply(const ValueKind& kind) {
+  std::string out;
+  if (!kind.words.empty()) out += "$(compgen -W " + shellQuoted(joined(kind.words, " ")) + " -- \"$cur\") ";
+  if (kind.file && kind.extensions.empty()) out += "$(compgen -f -- \"$cur\") ";
+  if (kind.file && !kind.extensions.empty())
+    out += "$(compgen -f -X '!" + bashPattern(kind) + "' -- \"$cur\") $(compgen -d -- \"$cur\") ";
+  if (kind.folder) out += "$(compgen -d -- \"$cur\") ";
+  return out;
+}
+
+// The _arguments action of a value (zsh).
+std::string zshAction(const ValueKind& kind) {
+  if (kind.folder) return "_files -/";
+  if (kind.file) {
+    if (kind.words.empty()) return kind.extensions.empty() ? "_files" : "_files -g \"" + zshPattern(kind) + "(-.)\"";
+    return "{_alternative 'words:word:(" + joined(kind.words, " ") + ")' 'files:file:_files" +
+           (kind.extensions.empty() ? "" : " -g \"" + zshPattern(kind) + "(-.)\"") + "'}";
+  }
+  if (kind.words.empty()) return " ";
+  if (prefixWords(kind)) return "{compadd -S '' -- " + joined(kind.words, " ") + "}";
+  return "(" + joined(kind.words, " ") + ")";
+}
+
+// fish: the files of the kind's extensions, as an argument of -a.
+std::string fishSuffixes(const ValueKind& kind) {
+  std::string calls;
+  for (const std::string& e : kind.extensions) calls += (calls.empty() ? "" : "; ") + std::string("__fish_complete_suffix ") + e;
+  return shellQuoted("(" + calls + ")");
+}
+
+// fish: the arguments after the flag's spelling: a value's words and files, or none.
+std::string fishValue(const ValueKind& kind) {
+  std::string out = " -r";
+  if (kind.folder) return out + " -F -a '(__fish_complete_directories)'";
+  if (kind.file) {
+    out += " -F";
+    if (!kind.extensions.empty()) out += " -a " + fishSuffixes(kind);
+  } else {
+    out += " -f";
+  }
+  if (!kind.words.empty()) out += " -a " + shellQuoted(joined(kind.words, " "));
+  return out;
+}
+
+ValueKind models() { return {{}, true, {".gltf", ".glb"}, false}; }
+
+}  // namespace
+
 std::string bashCompletion() {
   std::ostringstream out;
   out << "# bash completion for quatview. Generated from its option table (src/cli/option_docs.cpp).\n"
@@ -159,29 +200,25 @@ std::string bashCompletion() {
          "  done\n"
          "  if [ \"$COMP_CWORD\" -eq 1 ] && [[ $cur != -* ]]; then\n"
          "    COMPREPLY=($(compgen -W "
-      << shellQuoted(commandNames()) << " -- \"$cur\") $(compgen -f -X '!" << kModelPattern
-      << "' -- \"$cur\") $(compgen -d -- \"$cur\"))\n"
+      << shellQuoted(commandNames()) << " -- \"$cur\") " << bashReply(models())
+      << ")\n"
          "    return\n"
          "  fi\n"
          "  case $command:$prev in\n";
   for (const CommandSpec& spec : commandSpecs())
     for (const OptionSpec& o : spec.options) {
       if (!o.value) continue;
-      const ValueCompletion c = valueCompletion(o.value);
       out << "    " << spec.name << ":" << o.name;
       if (o.alias) out << "|" << spec.name << ":" << o.alias;
-      out << ") COMPREPLY=(";
-      if (!c.words.empty()) out << "$(compgen -W " << shellQuoted(joined(c.words, " ")) << " -- \"$cur\") ";
-      if (c.file) out << "$(compgen -f -- \"$cur\") ";
-      if (c.directory) out << "$(compgen -d -- \"$cur\") ";
-      out << "); return ;;\n";
+      out << ") ";
+      if (prefixWords(o.kind)) out << "compopt -o nospace; ";  // NAME= is followed by its number
+      out << "COMPREPLY=(" << bashReply(o.kind) << "); return ;;\n";
     }
   out << "  esac\n"
          "  case $command in\n";
   for (const CommandSpec& spec : commandSpecs())
     out << "    " << spec.name << ") [[ $cur == -* ]] && COMPREPLY=($(compgen -W " << shellQuoted(flagList(spec))
-        << " -- \"$cur\")) || COMPREPLY=($(compgen -f -X '!" << kModelPattern
-        << "' -- \"$cur\") $(compgen -d -- \"$cur\")) ;;\n";
+        << " -- \"$cur\")) || COMPREPLY=(" << bashReply(spec.operands) << ") ;;\n";
   out << "    help) COMPREPLY=($(compgen -W " << shellQuoted(commandNames()) << " -- \"$cur\")) ;;\n"
       << "  esac\n"
          "}\n"
@@ -199,7 +236,9 @@ std::string zshCompletion() {
   out << "    'help:print the help of a command'\n  )\n"
          "  if (( CURRENT == 2 )) && [[ $words[2] != -* ]]; then\n"
          "    _describe -t commands 'quatview command' commands\n"
-         "    _files -g '*.(gltf|glb)(-.)'\n"
+         "    _files -g \""
+      << zshPattern(models())
+      << "(-.)\"\n"
          "    return\n"
          "  fi\n"
          "  local command=view\n"
@@ -211,17 +250,13 @@ std::string zshCompletion() {
       for (const char* spelling : {o.name, o.alias}) {
         if (!spelling) continue;
         const std::string help = replaced(replaced(replaced(o.help, ':', ';'), '[', '('), ']', ')');
-        // Repeatable flags (rotations, folders, limits) may come again: '*' before each.
-        std::string argument = "*" + std::string(spelling) + "[" + help + "]";
-        if (o.value) {
-          const ValueCompletion c = valueCompletion(o.value);
-          std::string action = c.directory ? "_files -/" : c.file ? "_files" : "";
-          if (!c.words.empty() && !c.file && !c.directory) action = "(" + joined(c.words, " ") + ")";
-          argument += ":" + replaced(o.value, ':', ';') + ":" + action;
-        }
+        // A flag of one value is offered once; a repeatable one ('*') again after each use.
+        std::string argument = std::string(o.repeat == Repeat::Many || !o.value ? "*" : "") + spelling + "[" + help + "]";
+        if (o.value) argument += ":" + replaced(o.value, ':', ';') + ":" + zshAction(o.kind);
         out << " \\\n        " << shellQuoted(argument);
       }
-    out << " \\\n        '*:model:_files -g \"*.(gltf|glb)(-.)\"' ;;\n";
+    const std::string operand = zshAction(spec.operands);
+    out << " \\\n        " << shellQuoted("*:file:" + operand) << " ;;\n";
   }
   out << "    help) _describe -t commands 'quatview command' commands ;;\n  esac\n}\n\n_quatview \"$@\"\n";
   return out.str();
@@ -237,23 +272,20 @@ std::string fishCompletion() {
   }
   out << "complete -c quatview -n " << none << " -a help -d 'print the help of a command'\n"
       << "complete -c quatview -n " << none << " -l help -d 'print the help'\n"
-      << "complete -c quatview -n " << none << " -l version -d 'print the version'\n"
-      << "complete -c quatview -k -a '(__fish_complete_suffix .gltf; __fish_complete_suffix .glb)'\n";
+      << "complete -c quatview -n " << none << " -l version -d 'print the version'\n";
   for (const CommandSpec& spec : commandSpecs()) {
     const std::string when = std::string(spec.name) == "view"
                                  ? "'not __fish_seen_subcommand_from " + commandNames() + "'"
                                  : "'__fish_seen_subcommand_from " + std::string(spec.name) + "'";
+    // The operands: files of the command's kind (models, images; any file for thumbnail's output).
+    out << "complete -c quatview -n " << when
+        << (spec.operands.extensions.empty() ? " -F" : " -k -a " + fishSuffixes(spec.operands)) << "\n";
     for (const OptionSpec& o : spec.options) {
       const std::string name = o.name;
       out << "complete -c quatview -n " << when << " "
           << (name.rfind("--", 0) == 0 ? "-l " + name.substr(2) : "-s " + name.substr(1));
       if (o.alias) out << " -l " << std::string(o.alias).substr(2);
-      if (o.value) {
-        const ValueCompletion c = valueCompletion(o.value);
-        out << " -r";
-        if (c.file || c.directory) out << " -F";
-        if (!c.words.empty()) out << " -a " << shellQuoted(joined(c.words, " "));
-      }
+      if (o.value) out << fishValue(o.kind);
       out << " -d " << shellQuoted(o.help) << "\n";
     }
   }

@@ -8,16 +8,6 @@
 
 namespace quatview {
 
-// What a flag's value can be completed with, read from its value text in the table: the literal
-// words among "a|b|c" (lower case), and whether a file or folder name is also possible (a
-// placeholder such as OUT.png, FILE.hdr or DIR).
-struct ValueCompletion {
-  std::vector<std::string> words;
-  bool file = false;
-  bool directory = false;
-};
-ValueCompletion valueCompletion(const char* value);
-
 std::string manPage(const std::string& version);  // roff, man(7)
 std::string bashCompletion();
 std::string zshCompletion();

@@ -1,9 +1,12 @@
 #pragma once
-// Command-line parsing, apart from the work: argv -> a Command with every value checked. Defaults
-// live in one place (the structs below); the help text is generated from the same option table.
+// Command-line parsing, apart from the work: argv -> one command's options with every value checked.
+// Defaults live in one place (the structs below); the help text is generated from the same option table
+// (option_table.h). The parser's parts: values.h (one value), option_table.cpp (the flags), checks.h (what
+// the flags of one command must agree on, and its files), help.cpp (the help text).
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -18,8 +21,6 @@
 #include "scene/load_options.h"
 
 namespace quatview {
-
-enum class CommandKind { Help, Version, View, Render, Compare, Info, Verify, Validate, Animate, Thumbnail };
 
 // The light a lit picture is made with: `--environment FILE.hdr|none` (default: the bundled studio).
 struct LightOptions {
@@ -36,8 +37,9 @@ struct MotionOptions {
   std::string camera;  // --camera N|NAME: look through the file's camera
 };
 
+// Every model path below is a path: the parser puts the bundled default model where none is given.
 struct RenderOptions {
-  std::string model;   // "" for the bundled default model
+  std::string model;
   std::string output;  // PNG path, required; for a sequence a printf pattern with one integer (frame_%04d.png);
                        // "-" standard output (one image)
   int width = 512, height = 512;     // pixels, 1-16384
@@ -52,7 +54,6 @@ struct RenderOptions {
   LightOptions light;
   MotionOptions motion;                                 // --animation with --frames K or --fps F renders the animation
   std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes (render/renderer.h: frameBytes)
-  std::string batch;  // --batch JOBS.jsonl|-: render these jobs instead (Command::batchDefaults: the other flags)
   Backend backend = Backend::Auto;  // --backend osmesa|egl|auto
   // A sequence: a keyframe track, a turntable, or the file's animation over --frames K or --fps F.
   bool sequence() const {
@@ -61,7 +62,7 @@ struct RenderOptions {
 };
 
 struct VerifyOptions {
-  std::string model;              // "" for the bundled default model
+  std::string model;
   int width = 512, height = 512;  // of the measuring render
   ViewSettings view;              // the requested orientation and projection
   double maxErrorDegrees = 0.05;  // exit 1 above this
@@ -75,7 +76,7 @@ struct VerifyOptions {
 };
 
 struct ViewOptions {
-  std::string model;               // "" for the bundled default model
+  std::string model;
   int width = 1280, height = 720;  // window size in screen coordinates, 1-16384
   ViewSettings view;               // the start orientation, projection and background (R returns here)
   bool hud = true;                 // --no-hud hides the stats panel and the gizmo
@@ -100,8 +101,9 @@ struct CompareCommandOptions {
   bool json = false;                                    // --json: one JSON object on stdout instead of the text
 };
 
+// info MODEL...: each model described in turn (with --json one object per line, JSON Lines).
 struct InfoOptions {
-  std::string model;  // "" for the bundled default model
+  std::vector<std::string> models;  // at least one
   bool json = false;
   LoadOptions load;
 };
@@ -117,9 +119,10 @@ struct AnimateOptions {
   LoadOptions load;
 };
 
+// validate MODEL...: each model's report in turn (with --json one object per line, JSON Lines).
 struct ValidateOptions {
-  std::string model;  // required
-  bool json = false;  // print the report as JSON
+  std::vector<std::string> models;  // at least one
+  bool json = false;                // print the reports as JSON
   LoadOptions load;
 };
 
@@ -132,57 +135,42 @@ struct ThumbnailOptions {
 
 // `render --batch`: what the command line gives besides --batch, every job's defaults.
 struct BatchDefaults {
-  std::string model;                                         // "" for none
+  std::string model;                                         // the bundled model when none is given
   std::vector<std::pair<std::string, std::string>> options;  // (flag, value) in order; "" for a switch
 };
 
-// One option of a batch job as its JSON line gives it: "model", "output", or a render option's long name
-// without the dashes ("size", "axis-angle").
-struct JobOption {
-  enum class Kind { Value, List, True, False };
-  std::string name;
-  Kind kind = Kind::Value;
-  std::vector<std::string> values;  // one for Value, any number for List, none for True and False
+// `render --batch JOBS.jsonl|-`: a job per line (commands/batch.h), the other flags their defaults.
+struct BatchCommand {
+  std::string jobs;  // the file, or "-" for standard input
+  BatchDefaults defaults;
 };
 
-struct Command {
-  CommandKind kind = CommandKind::Help;
-  std::string helpTopic;                    // for Help: "" or a command name
-  Verbosity verbosity = Verbosity::Normal;  // --quiet, --verbose (every command)
-  ViewOptions viewer;
-  RenderOptions render;
-  CompareCommandOptions compare;
-  InfoOptions info;
-  VerifyOptions verify;
-  ValidateOptions validate;
-  AnimateOptions animate;
-  ThumbnailOptions thumbnail;
-  BatchDefaults batchDefaults;        // for render --batch
-  std::vector<std::string> warnings;  // e.g. a non-unit quaternion that was normalised
+struct HelpCommand {
+  std::string topic;  // "" for the overview, else a command name
+};
+struct VersionCommand {};
+
+// One command's options: what main() runs (std::visit).
+using Command = std::variant<HelpCommand, VersionCommand, ViewOptions, RenderOptions, BatchCommand,
+                             CompareCommandOptions, InfoOptions, VerifyOptions, ValidateOptions, AnimateOptions,
+                             ThumbnailOptions>;
+
+// What the parser returns: the command, and what every command shares.
+struct CommandLine {
+  Command command;
+  Verbosity verbosity = Verbosity::Normal;  // --quiet, --verbose
+  std::vector<std::string> warnings;        // e.g. a non-unit quaternion that was normalised
 };
 
 // Parses argv (without the program name), then checks the command's files before any work: every image
 // output ends in an extension its mode writes (.png, or .pfm where floats are written), exists as a regular
 // file or is a new name in an existing folder, and names no input of the command nor another output
-// (sameFile: symlinks and ./ resolved; for a sequence every frame path). Throws InputError (where = the
-// flag) on bad usage.
-Command parseCommandLine(const std::vector<std::string>& args);
-
-// A batch job as the command line it stands for, parsed and checked by parseCommandLine as that command
-// line would be: `render [MODEL] DEFAULTS... JOB...`, where a default is dropped when the job names the
-// same option, and every default rotation flag is dropped when the job has one (the job's rotation flags
-// compose among themselves; they replace the defaults' instead of composing with them). A switch is true
-// (given) or false (not given, and the default's dropped); a list repeats a repeatable option. Throws
-// InputError (where: the flag, or the job's JSON pointer for a value of the wrong type).
-Command parseBatchJob(const BatchDefaults& defaults, const std::vector<JobOption>& job);
+// (PathIdentity: symlinks and ./ resolved; for a sequence every frame path). `defaultModel` is the model
+// of a command given none. Throws InputError (where = the flag) on bad usage.
+CommandLine parseCommandLine(const std::vector<std::string>& args, const std::string& defaultModel);
 
 // The help text: the overview for "", or one command's options.
 std::string helpText(const std::string& topic);
-
-// "W,X,Y,Z" -> quaternion, normalised; a warning is added when it was not unit. Throws InputError.
-glm::quat parseOrientation(const std::string& flag, const std::string& text, std::vector<std::string>& warnings);
-// "X,Y,Z,DEG" -> rotation quaternion (half-angle form). Throws InputError.
-glm::quat parseAxisAngle(const std::string& flag, const std::string& text);
 
 // How many frames a sequence has: --frames N, --turntable N, or with --fps F the frames that fit in the
 // animation's `duration` (floor(duration * F) + 1); 0 for a single render.

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <climits>
 #include <cstring>
 #include <iostream>
 #include <map>
@@ -13,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/checks.h"
+#include "cli/option_table.h"
 #include "commands/commands.h"
 #include "commands/render_session.h"
 #include "commands/sequence.h"
@@ -78,55 +79,35 @@ class LineReader {
   bool eof_ = false;
 };
 
-// A file's name as the batch compares them: the absolute path with symlinks resolved (for a file not made
-// yet, its folder's), so ./a.png and a.png are one file.
-std::string resolvedPath(const std::string& path) {
-  char buffer[PATH_MAX];
-  if (::realpath(path.c_str(), buffer)) return buffer;
-  const auto slash = path.find_last_of('/');
-  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return (::realpath(folder.c_str(), buffer) ? std::string(buffer) : folder) + "/" + name;
-}
-
 // What every job read and wrote so far: a job may not write what an earlier job wrote or read, nor read
-// what an earlier job writes (its PNG may still be on its way).
+// what an earlier job writes (its PNG may still be on its way). A file is known by its resolved path
+// (it may not exist yet: an earlier job's output) and, once it exists, by its FileId (a hard link).
 class BatchFiles {
  public:
   explicit BatchFiles(const std::string& jobs) {
-    if (jobs != "-") files_[resolvedPath(jobs)] = {"the jobs file", 0, false};
+    if (jobs != kStandardStream) remember(PathIdentity::of(jobs), {"the jobs file", 0, false});
   }
 
   void claim(const RenderOptions& o, std::size_t line) {
-    std::vector<std::pair<std::string, std::string>> inputs, outputs;  // (what, path)
-    inputs.emplace_back("MODEL", o.model.empty() ? defaultModelPath() : o.model);
-    if (!o.keyframes.empty()) inputs.emplace_back("--keyframes", o.keyframes);
-    if (!o.light.environment.empty() && !o.light.none()) inputs.emplace_back("--environment", o.light.environment);
-    if (o.sequence()) {
-      const int frames = o.motion.fps > 0 ? 1 : sequenceFrameCount(o);  // with --fps: the first frame stands for all
-      for (int k = 0; k < frames; ++k) outputs.emplace_back("-o", framePath(o.output, k));
-    } else {
-      outputs.emplace_back("-o", o.output);
-    }
-    if (!o.depth.empty()) outputs.emplace_back("--depth", o.depth);
-    if (files_.size() + inputs.size() + outputs.size() > kMaxBatchFiles)
+    const RenderFiles files = renderFiles(o);
+    if (byPath_.size() + files.inputs.size() + files.outputs.size() > kMaxBatchFiles)
       throw InputError("", "", "the batch names more than " + std::to_string(kMaxBatchFiles) + " files");
-    std::vector<std::pair<std::string, Use>> claimed;
-    for (const auto& [what, path] : inputs) {
-      const std::string key = resolvedPath(path);
-      const auto found = files_.find(key);
-      if (found != files_.end() && found->second.written)
-        throw InputError("", what, "\"" + path + "\" is " + describe(found->second) + "; refusing to read it");
-      claimed.push_back({key, {what, line, false}});
+    std::vector<std::pair<PathIdentity, Use>> claimed;
+    for (const NamedFile& input : files.inputs) {
+      PathIdentity id = PathIdentity::of(input.path);
+      const Use* found = find(id);
+      if (found && found->written)
+        throw InputError("", input.what, "\"" + input.path + "\" is " + describe(*found) + "; refusing to read it");
+      claimed.push_back({std::move(id), {input.what, line, false}});
     }
-    for (const auto& [what, path] : outputs) {
-      const std::string key = resolvedPath(path);
-      const auto found = files_.find(key);
-      if (found != files_.end())
-        throw InputError("", what, "\"" + path + "\" is " + describe(found->second) + "; refusing to overwrite it");
-      claimed.push_back({key, {what, line, true}});
+    for (const NamedFile& output : files.outputs) {
+      PathIdentity id = PathIdentity::of(output.path);
+      if (const Use* found = find(id))
+        throw InputError("", output.what,
+                         "\"" + output.path + "\" is " + describe(*found) + "; refusing to overwrite it");
+      claimed.push_back({std::move(id), {output.what, line, true}});
     }
-    for (auto& [key, use] : claimed) files_.emplace(key, use);  // an input read again keeps its first use
+    for (const auto& [id, use] : claimed) remember(id, use);  // an input read again keeps its first use
   }
 
  private:
@@ -140,8 +121,21 @@ class BatchFiles {
     return "the " + std::string(use.written ? "output" : "input") + " " + use.what + " of line " +
            std::to_string(use.line);
   }
-  std::map<std::string, Use> files_;
+  const Use* find(const PathIdentity& id) const {
+    if (const auto named = byPath_.find(id.resolved); named != byPath_.end()) return &named->second;
+    if (!id.id) return nullptr;
+    const auto linked = byId_.find(*id.id);
+    return linked == byId_.end() ? nullptr : &linked->second;
+  }
+  void remember(const PathIdentity& id, const Use& use) {
+    byPath_.emplace(id.resolved, use);
+    if (id.id) byId_.emplace(*id.id, use);
+  }
+  std::map<std::string, Use> byPath_;
+  std::map<FileId, Use> byId_;
 };
+
+bool isRotationFlag(const std::string& flag) { return flag == "--orientation" || flag == "--axis-angle"; }
 
 }  // namespace
 
@@ -182,8 +176,67 @@ std::vector<JobOption> parseJobLine(const std::string& line) {
   return options;
 }
 
-int runBatch(const std::string& jobs, const BatchDefaults& defaults) {
-  const bool fromStdin = jobs == "-";
+CommandLine parseBatchJob(const BatchDefaults& defaults, const std::vector<JobOption>& job) {
+  const CommandSpec& spec = *findCommand("render");
+  const auto specOf = [&spec](const std::string& flag) -> const OptionSpec* {
+    for (const OptionSpec& o : spec.options)
+      if (flag == o.name) return &o;
+    return nullptr;
+  };
+  std::string model = defaults.model;
+  std::vector<std::string> named, jobArgs;
+  bool jobRotates = false;
+  for (const JobOption& option : job) {
+    const std::string pointer = "/" + option.name;
+    const bool single = option.kind == JobOption::Kind::Value;
+    if (option.name == "model") {
+      if (!single) throw InputError("", pointer, "needs a file name");
+      model = option.values[0];
+      if (model == kStandardStream)
+        throw InputError("", pointer, "a batch reads its models from files; - (standard input) can be read only once");
+      continue;
+    }
+    if (option.name == "batch") throw InputError("", pointer, "a job cannot name another batch");
+    if (option.name == "quiet" || option.name == "verbose")
+      throw InputError("", pointer, "is the whole batch's: give --" + option.name + " with --batch");
+    if (option.name == "output" && single && option.values[0] == kStandardStream)
+      throw InputError("", pointer, "a batch writes its images to files (its standard output lists them), not to -");
+    const std::string flag = option.name == "output" ? "-o" : "--" + option.name;
+    const OptionSpec* found = option.name == "o" ? nullptr : specOf(flag);
+    if (!found) unknownOption(flag, spec);
+    if (!found->value && (option.kind == JobOption::Kind::Value || option.kind == JobOption::Kind::List))
+      throw InputError("", pointer, "is a switch: true or false");
+    if (found->value && (option.kind == JobOption::Kind::True || option.kind == JobOption::Kind::False))
+      throw InputError("", pointer, std::string("needs a value: ") + found->value);
+    if (option.kind == JobOption::Kind::List && found->repeat != Repeat::Many)
+      throw InputError("", pointer, "takes one value, not a list (lists are for repeatable options)");
+    if (option.kind == JobOption::Kind::True) jobArgs.push_back(flag);
+    for (const std::string& value : option.values) {
+      jobArgs.push_back(flag);
+      jobArgs.push_back(value);
+    }
+    named.push_back(flag);
+    jobRotates = jobRotates || isRotationFlag(flag);
+  }
+  std::vector<std::string> args{"render"};
+  // A model named "-x" would read as a flag.
+  args.push_back(!model.empty() && model[0] == '-' ? "./" + model : model);
+  for (const auto& [flag, value] : defaults.options) {
+    if (std::find(named.begin(), named.end(), flag) != named.end() || (jobRotates && isRotationFlag(flag))) continue;
+    args.push_back(flag);
+    if (specOf(flag)->value) args.push_back(value);
+  }
+  args.insert(args.end(), jobArgs.begin(), jobArgs.end());
+  CommandLine parsed = parseCommandLine(args, defaults.model);
+  // A value such as "--help" is taken as the flag by the first look at the arguments.
+  if (!std::holds_alternative<RenderOptions>(parsed.command))
+    throw InputError("", "", "is not a render job (a value reads as --help)");
+  return parsed;
+}
+
+int runBatch(const BatchCommand& batch) {
+  const std::string& jobs = batch.jobs;
+  const bool fromStdin = jobs == kStandardStream;
   const std::string shown = fromStdin ? "<stdin>" : jobs;
   const int fd = fromStdin ? STDIN_FILENO : openRegularFile(jobs);
   struct Closer {
@@ -232,11 +285,12 @@ int runBatch(const std::string& jobs, const BatchDefaults& defaults) {
     try {
       if (tooLong)
         throw InputError("", "", "a job's line is longer than " + std::to_string(kMaxJobLineBytes) + " bytes");
-      const Command command = parseBatchJob(defaults, parseJobLine(text));
+      const CommandLine parsed = parseBatchJob(batch.defaults, parseJobLine(text));
+      const RenderOptions& render = std::get<RenderOptions>(parsed.command);
       if (verbosity() != Verbosity::Quiet)
-        for (const std::string& w : command.warnings) report(lineNumber, "warning", w);
-      files.claim(command.render, lineNumber);
-      session.renderJob(command.render, lineNumber);
+        for (const std::string& w : parsed.warnings) report(lineNumber, "warning", w);
+      files.claim(render, lineNumber);
+      session.renderJob(render, lineNumber);
     } catch (const InputError& e) {
       badJob = true;
       report(lineNumber, "error", e.what());

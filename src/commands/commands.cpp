@@ -1,6 +1,9 @@
 // What the commands share: loading a model with its warnings, writing a PNG.
 #include "commands/commands.h"
 
+#include <algorithm>
+#include <iostream>
+
 #include "core/error.h"
 #include "core/files.h"
 #include "image/image.h"
@@ -30,6 +33,23 @@ void writeImageOrThrow(const std::string& path, const Image& image) {
   } catch (const ImageError& e) {
     throw SystemError(path + ": cannot write: " + e.what());  // exit 3
   }
+}
+
+int forEachModel(const std::vector<std::string>& models, const std::function<int(const std::string&)>& run) {
+  if (models.size() == 1) return run(models[0]);
+  int worst = kExitOk;
+  for (const std::string& model : models) {
+    int code = kExitOk;
+    try {
+      code = run(model);
+    } catch (const InputError& e) {
+      std::cout.flush();  // the reports before come first
+      std::cerr << inputErrorLine(e) << "\n";
+      code = kExitBadInput;
+    }
+    worst = std::max(worst, code);
+  }
+  return worst;
 }
 
 }  // namespace quatview

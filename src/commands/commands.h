@@ -1,5 +1,9 @@
 #pragma once
 // The work behind each command (one file each); each returns the process exit code.
+#include <functional>
+#include <string>
+#include <vector>
+
 #include "cli/messages.h"
 #include "cli/options.h"
 #include "commands/resources.h"
@@ -18,6 +22,11 @@ int runVerify(const VerifyOptions& options);           // verify_command.cpp
 int runValidate(const ValidateOptions& options);       // validate_command.cpp
 int runAnimate(const AnimateOptions& options);         // animate_command.cpp
 int runThumbnail(const ThumbnailOptions& options);     // thumbnail_command.cpp
+
+// Runs `run` on each model (info, validate) and returns the worst exit code. With one model its
+// InputError goes to main(); with several, each failure is printed as main() prints it and the next
+// model follows.
+int forEachModel(const std::vector<std::string>& models, const std::function<int(const std::string&)>& run);
 
 // Loads a model and prints its warnings (with --verbose, what it holds and the time); throws InputError.
 LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& options = {});

@@ -156,14 +156,19 @@ void printText(const Json& j) {
 }  // namespace
 
 int runInfo(const InfoOptions& options) {
-  const std::string path = options.model.empty() ? defaultModelPath() : options.model;
-  const LoadedScene loaded = loadModelWithWarnings(path, options.load);
-  const Json j = describe(path, loaded.scene);
-  if (options.json)
-    std::cout << j.dump(2) << "\n";
-  else
-    printText(j);
-  return kExitOk;
+  bool first = true;
+  return forEachModel(options.models, [&](const std::string& path) {
+    const LoadedScene loaded = loadModelWithWarnings(path, options.load);
+    const Json j = describe(path, loaded.scene);
+    if (options.json) {
+      std::cout << j.dump() << "\n";  // JSON Lines: one model's object per line
+    } else {
+      if (!first) std::cout << "\n";  // a blank line between two models' reports
+      printText(j);
+    }
+    first = false;
+    return kExitOk;
+  });
 }
 
 }  // namespace quatview

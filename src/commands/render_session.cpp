@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/checks.h"
 #include "commands/commands.h"
 #include "commands/selector.h"
 #include "commands/sequence.h"
@@ -119,7 +120,7 @@ RenderSession::RenderSession(Jobs jobs) : jobs_(jobs) {}
 RenderSession::~RenderSession() = default;
 
 void RenderSession::prepare(const RenderOptions& options) {
-  const std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
+  const std::string& modelPath = options.model;
   std::shared_ptr<const LoadedScene> loaded;
   std::shared_ptr<const PrefilteredEnvironment> light;
   if (!gl_) {
@@ -170,7 +171,7 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
   prepare(options);
   Renderer& renderer = gl_->renderer;
   const Scene& scene = gl_->scene->scene;
-  const std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
+  const std::string& modelPath = options.model;
   ViewSettings view = options.view;
   if (!options.motion.camera.empty())
     view.camera = resolveSelector(modelPath, "--camera", options.motion.camera, namesOf(scene.cameras), "camera");
@@ -197,9 +198,7 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
   // Frame k+1 draws while frame k is encoded on the other core; the first failed frame stops the sequence.
   if (options.output == kStandardStream) {  // the parser let a sequence of one frame through (or one of --fps)
     if (count != 1)
-      throw InputError("", "-o",
-                       "- (standard output) takes one image, and this sequence has " + std::to_string(count) +
-                           " frames; give a pattern such as frame_%04d.png");
+      throw InputError("", "-o", standardOutputSequenceMessage(count));
     view.orientation = orientations[0];
     if (played) renderer.setPose(poseAt(scene, animation, times[0]));
     printVerbose("frame 0: " + frameLine("-", orientations[0], played ? &times[0] : nullptr));

@@ -1,21 +1,20 @@
 #include "commands/scene_cache.h"
 
-#include <sys/stat.h>
-
 #include <climits>
 #include <cstdlib>
 
 #include "commands/commands.h"
+#include "core/files.h"
 
 namespace quatview {
 
 std::string fileIdentityKey(const std::string& path) {
-  struct stat status {};
+  const std::optional<FileVersion> version = FileVersion::ofPath(path);
   char canonical[PATH_MAX];
-  if (::stat(path.c_str(), &status) != 0 || !::realpath(path.c_str(), canonical)) return "";
-  return std::string(canonical) + '\n' + std::to_string(status.st_dev) + ':' + std::to_string(status.st_ino) + ':' +
-         std::to_string(status.st_size) + ':' + std::to_string(status.st_mtim.tv_sec) + '.' +
-         std::to_string(status.st_mtim.tv_nsec);
+  if (!version || !::realpath(path.c_str(), canonical)) return "";
+  return std::string(canonical) + '\n' + std::to_string(version->id.device) + ':' +
+         std::to_string(version->id.inode) + ':' + std::to_string(version->size) + ':' +
+         std::to_string(version->modifiedNs);
 }
 
 std::uint64_t approximateBytes(const Scene& scene) {

@@ -18,10 +18,6 @@
 namespace quatview {
 namespace {
 
-LoadedScene loadModel(const std::string& model, const LoadOptions& load) {
-  return loadModelWithWarnings(model.empty() ? defaultModelPath() : model, load);
-}
-
 FloatImage readFloatImage(const std::string& path, std::uint64_t maxBytes) {
   try {
     return isPfmPath(path) ? readPfm(path, maxBytes) : readPngFloat(path, maxBytes);
@@ -36,12 +32,11 @@ nlohmann::ordered_json wxyz(const glm::quat& q) { return {q.w, q.x, q.y, q.z}; }
 }  // namespace
 
 int runVerify(const VerifyOptions& options) {
-  const LoadedScene loaded = loadModel(options.model, options.load);
+  const LoadedScene loaded = loadModelWithWarnings(options.model, options.load);
   const Scene& scene = loaded.scene;
   ViewSettings view = options.view;
   if (!options.camera.empty())
-    view.camera = resolveSelector(options.model.empty() ? defaultModelPath() : options.model, "--camera",
-                                  options.camera, namesOf(scene.cameras), "camera");
+    view.camera = resolveSelector(options.model, "--camera", options.camera, namesOf(scene.cameras), "camera");
   FloatImage coordinates, depth;
   std::string drawnBy;  // the host's description, when verify renders
   if (!options.image.empty()) {

@@ -194,13 +194,29 @@ std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, con
   return bytes;
 }
 
-bool sameFile(const std::string& a, const std::string& b) {
-  struct stat sa {
-  }, sb{};
-  if (::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0)
-    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
-  return resolvedPath(a) == resolvedPath(b);
+std::optional<FileId> FileId::ofPath(const std::string& path) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) != 0) return std::nullopt;
+  return FileId{status.st_dev, status.st_ino};
 }
+
+std::optional<FileId> FileId::ofDescriptor(int fd) {
+  struct stat status {};
+  if (::fstat(fd, &status) != 0) return std::nullopt;
+  return FileId{status.st_dev, status.st_ino};
+}
+
+std::optional<FileVersion> FileVersion::ofPath(const std::string& path) {
+  struct stat status {};
+  if (::stat(path.c_str(), &status) != 0) return std::nullopt;
+  return FileVersion{{status.st_dev, status.st_ino},
+                     status.st_size,
+                     static_cast<long long>(status.st_mtim.tv_sec) * 1000000000LL + status.st_mtim.tv_nsec};
+}
+
+PathIdentity PathIdentity::of(const std::string& path) { return {FileId::ofPath(path), resolvedPath(path)}; }
+
+bool sameFile(const std::string& a, const std::string& b) { return PathIdentity::of(a).sameFileAs(PathIdentity::of(b)); }
 
 void requireOutputPath(const std::string& path) {
   if (path.empty()) throw InputError("", "", "an output path is empty");

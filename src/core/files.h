@@ -4,7 +4,10 @@
 // to a temporary file beside the target and renamed over it only when complete, so a failure, a kill or a
 // full disk never leaves the target lost or half-written.
 #include <cstdint>
+#include <sys/types.h>
+
 #include <cstdio>
+#include <optional>
 #include <string>
 
 namespace quatview {
@@ -21,8 +24,44 @@ std::FILE* openRegularFileStream(const std::string& path);
 // (InputError naming the limit and `limitName`, e.g. "--max-file-bytes").
 std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, const std::string& limitName = "");
 
-// True when `a` and `b` name the same file: the same device and inode when both exist, else the same
-// absolute path once the existing part of each is resolved (symlinks followed).
+// Which file a path or descriptor names: its device and inode, the same through hard links, symlinks and ./.
+struct FileId {
+  dev_t device = 0;
+  ino_t inode = 0;
+  // The file's identity, or nullopt when there is none (no such file, or stat fails). stat only: a FIFO
+  // named here is never opened.
+  static std::optional<FileId> ofPath(const std::string& path);
+  static std::optional<FileId> ofDescriptor(int fd);
+  bool operator==(const FileId& o) const { return device == o.device && inode == o.inode; }
+  bool operator!=(const FileId& o) const { return !(*this == o); }
+  bool operator<(const FileId& o) const { return device != o.device ? device < o.device : inode < o.inode; }
+};
+
+// A file's identity and the version of its contents (size, modification time to the nanosecond): what
+// tells a changed file from the one seen before (the caches, view --watch). A file replaced by rename is
+// another identity, so it is a change too.
+struct FileVersion {
+  FileId id;
+  off_t size = 0;
+  long long modifiedNs = 0;
+  static std::optional<FileVersion> ofPath(const std::string& path);  // stat only
+  bool operator==(const FileVersion& o) const {
+    return id == o.id && size == o.size && modifiedNs == o.modifiedNs;
+  }
+  bool operator!=(const FileVersion& o) const { return !(*this == o); }
+};
+
+// A path as the checks of a command's files compare them: the FileId of an existing file, and the
+// absolute path with the existing part resolved (symlinks followed), which names a file still to be made.
+struct PathIdentity {
+  std::optional<FileId> id;
+  std::string resolved;
+  static PathIdentity of(const std::string& path);
+  // The same file: one FileId when both exist, else one resolved path.
+  bool sameFileAs(const PathIdentity& o) const { return id && o.id ? *id == *o.id : resolved == o.resolved; }
+};
+
+// True when `a` and `b` name the same file (PathIdentity::sameFileAs).
 bool sameFile(const std::string& a, const std::string& b);
 
 // Throws InputError(path, "", reason) unless `path` can be an output: it exists and is a regular file, or

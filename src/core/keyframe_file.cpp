@@ -16,13 +16,11 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/json_input.h"
+#include "core/number_text.h"
 #include "core/rotation.h"
 
 namespace quatview {
 namespace {
-
-// Shortest-round-trip text of a double, as nlohmann writes it (e.g. "2.0").
-std::string numberText(double value) { return Json(value).dump(); }
 
 std::string index(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
 

@@ -9,6 +9,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "core/number_text.h"
 #include "core/rotation.h"
 
 namespace quatview {
@@ -76,12 +77,6 @@ glm::dquat expPure(const glm::dvec3& v) {
 }
 
 std::string keyText(std::size_t index) { return "KeyframeTrack: key " + std::to_string(index) + ": "; }
-
-std::string numberText(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.9g", value);
-  return text;
-}
 
 }  // namespace
 

@@ -30,14 +30,7 @@ BackendClaim::~BackendClaim() {
   --claimCount;
 }
 
-const char* backendName(Backend backend) {
-  switch (backend) {
-    case Backend::Osmesa: return "osmesa";
-    case Backend::Egl: return "egl";
-    case Backend::Auto: break;
-  }
-  return "auto";
-}
+const char* backendName(Backend backend) { return enumName(kBackendInfo, backend); }
 
 std::unique_ptr<OffscreenHost> createOffscreenHost(Backend backend) {
   switch (backend) {

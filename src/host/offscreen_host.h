@@ -5,12 +5,18 @@
 #include <memory>
 #include <string>
 
+#include "core/enum_info.h"
 #include "core/gl_loader.h"
 
 namespace quatview {
 
 // Auto: an EGL hardware device when one exists, else OSMesa.
 enum class Backend { Auto, Osmesa, Egl };
+inline constexpr EnumInfo<Backend> kBackendInfo[] = {
+    {"osmesa", Backend::Osmesa, "Mesa's llvmpipe in the process"},
+    {"egl", Backend::Egl, "a GPU through EGL, or Mesa's software device"},
+    {"auto", Backend::Auto, "EGL with a GPU if there is one, else OSMesa (the default)"},
+};
 
 class OffscreenHost {
  public:

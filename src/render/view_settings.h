@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/enum_info.h"
 #include "core/framing.h"
 
 namespace quatview {
@@ -40,6 +41,40 @@ enum class ToneMap : std::uint8_t {
 // What is behind the model. None: nothing, an image with straight alpha = coverage (a thumbnail, an
 // icon, a picture to composite); a window shows the colour instead.
 enum class BackgroundKind : std::uint8_t { Color, Environment, None };
+
+// The names the command line, the viewer and the docs give the values above.
+inline constexpr EnumInfo<Shading> kShadingInfo[] = {
+    {"lit", Shading::Lit, "glTF PBR under the image and punctual lights (the default)"},
+    {"unlit", Shading::Unlit, "base colour only"},
+    {"normals", Shading::Normals, "the view-space geometric normal as colour"},
+    {"silhouette", Shading::Silhouette, "white where the model is"},
+    {"coordinates", Shading::Coordinates, "the rest-pose position in the framing box (docs/TESTING.md)"},
+    {"base-color", Shading::BaseColor, "base colour factor x texture x COLOR_0"},
+    {"metallic", Shading::Metallic, "metallic as grey"},
+    {"roughness", Shading::Roughness, "roughness as grey"},
+    {"occlusion", Shading::Occlusion, "the occlusion texture as grey"},
+    {"emissive", Shading::Emissive, "emissive factor x texture x strength"},
+    {"shading-normal", Shading::ShadingNormal, "the view-space normal after the normal map"},
+    {"texcoord0", Shading::Texcoord0, "TEXCOORD_0 as red, green"},
+    {"texcoord1", Shading::Texcoord1, "TEXCOORD_1 as red, green"},
+    {"alpha", Shading::Alpha, "the base colour's alpha as grey"},
+};
+inline constexpr EnumInfo<ToneMap> kToneMapInfo[] = {
+    {"pbr-neutral", ToneMap::PbrNeutral, "Khronos PBR Neutral (the default, as the Sample Viewer)"},
+    {"aces", ToneMap::Aces, "ACES filmic (Stephen Hill's fit)"},
+    {"none", ToneMap::None, "linear, clamped to 1"},
+};
+// A colour background has no name: it is given as R,G,B.
+inline constexpr EnumInfo<BackgroundKind> kBackgroundInfo[] = {
+    {"environment", BackgroundKind::Environment, "the blurred environment"},
+    {"none", BackgroundKind::None, "nothing: RGBA with alpha = coverage"},
+};
+// "orthographic" is another spelling of "ortho"; enumName gives the first.
+inline constexpr EnumInfo<Projection> kProjectionInfo[] = {
+    {"perspective", Projection::Perspective, "perspective (the default)"},
+    {"ortho", Projection::Orthographic, "orthographic"},
+    {"orthographic", Projection::Orthographic, "orthographic"},
+};
 
 struct ViewSettings {
   glm::quat orientation{1, 0, 0, 0};  // unit; turns the model about its bounding sphere centre

@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "core/number_text.h"
+
 namespace quatview {
 namespace {
 
@@ -37,12 +39,6 @@ const char* kindName(json::value_t t) {
     case json::value_t::null: return "null";
     default: return "number";
   }
-}
-
-// A computed number, shortest: "1", "0.5", "8.828180325246348e-44".
-std::string numberText(double v) {
-  if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  return json(v).dump();
 }
 
 bool isInteger(const json& v) {

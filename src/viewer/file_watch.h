@@ -1,8 +1,10 @@
 #pragma once
 // `view --watch`: whether the model's file changed on disk since it was last looked at.
-#include <sys/types.h>
 #include <chrono>
+#include <optional>
 #include <string>
+
+#include "core/files.h"
 
 namespace quatview {
 
@@ -20,21 +22,8 @@ class FileWatch {
   const std::string& path() const { return path_; }
 
  private:
-  struct Stamp {
-    bool exists = false;
-    dev_t device = 0;
-    ino_t inode = 0;
-    off_t size = 0;
-    long long modifiedNs = 0;
-    bool operator==(const Stamp& o) const {
-      return exists == o.exists && device == o.device && inode == o.inode && size == o.size &&
-             modifiedNs == o.modifiedNs;
-    }
-  };
-  Stamp stampNow() const;
-
   std::string path_;
-  Stamp seen_;
+  std::optional<FileVersion> seen_;  // nullopt: no file
   std::chrono::steady_clock::time_point lastPoll_;
 };
 

@@ -1,0 +1,202 @@
+#include "cli/checks.h"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "render/renderer.h"
+#include "verify/horn.h"
+
+namespace quatview {
+namespace {
+
+// A frame over the memory budget is refused before any GL work (llvmpipe would fail or crash allocating it).
+void requireFrameBudget(int width, int height, std::uint64_t bytes, std::uint64_t budget) {
+  if (bytes > budget)
+    throw InputError("", "--size",
+                     std::to_string(width) + "x" + std::to_string(height) + " needs " + std::to_string(bytes) +
+                         " bytes of frame memory, more than the limit of " + std::to_string(budget) +
+                         " (--max-frame-bytes)");
+}
+
+// An image file must end in one of `allowed` (".png", ".pfm"): the format follows the extension.
+void requireExtension(const std::string& flag, const std::string& path, const std::vector<std::string>& allowed,
+                      const std::string& why = "", const char* verb = "writes") {
+  const std::string extension = lowerExtension(path);
+  if (std::find(allowed.begin(), allowed.end(), extension) != allowed.end()) return;
+  std::string formats, list;
+  for (std::size_t i = 0; i < allowed.size(); ++i) {
+    const char* separator = i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ";
+    std::string format = allowed[i].substr(1);
+    for (char& c : format) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    formats += separator + format;
+    list += separator + allowed[i];
+  }
+  throw InputError("", flag,
+                   std::string("quatview ") + verb + " " + formats + " here: \"" + path + "\" " +
+                       (extension.empty() ? "has no extension" : "has the extension " + extension) + " (give it " +
+                       list + why + ")");
+}
+
+// Outputs must be writable (a regular file or a new name in an existing folder) and name no input of the
+// command nor each other.
+void checkFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs) {
+  std::vector<std::pair<const NamedFile*, PathIdentity>> known;
+  for (const NamedFile& input : inputs)
+    if (!input.path.empty() && input.path != kStandardStream) known.emplace_back(&input, PathIdentity::of(input.path));
+  for (const NamedFile& output : outputs) {
+    if (output.path.empty() || output.path == kStandardStream) continue;  // "-": standard output (render -o only)
+    try {
+      requireOutputPath(output.path);
+    } catch (const InputError& e) {
+      throw InputError(e.path(), output.what, e.reason());
+    }
+    PathIdentity id = PathIdentity::of(output.path);
+    for (const auto& [other, otherId] : known)
+      if (id.sameFileAs(otherId))
+        throw InputError("", output.what,
+                         (output.frame ? "frame \"" : "\"") + output.path + "\" is the same file as " + other->what +
+                             " \"" + other->path + "\"; refusing to overwrite it");
+    // The frames of one pattern are distinct names; only a file of its own is compared with the frames.
+    if (!output.frame) known.emplace_back(&output, std::move(id));
+  }
+}
+
+// --bits 16 where the values are floats and the PNG is the float pass: coordinates and normals, single renders.
+void requireBits(const RenderOptions& o) {
+  if (o.bits != 16) return;
+  if (o.sequence()) throw InputError("", "--bits", "16 is for single renders; a sequence writes 8-bit PNG frames");
+  const Shading shading = o.view.shading;
+  if (shading == Shading::Coordinates && lowerExtension(o.output) == ".pfm")
+    throw InputError("", "--bits", "is the depth of a PNG's samples; -o " + o.output + " writes 32-bit floats");
+  if (shading == Shading::Coordinates || shading == Shading::Normals) return;
+  throw InputError("", "--bits",
+                   "16 is for --shading coordinates or normals, whose values are floats; --shading " +
+                       std::string(enumName(kShadingInfo, shading)) +
+                       (shading == Shading::Silhouette ? " is 0 or 1 per pixel, exact in 8 bits"
+                                                       : " is drawn as 8-bit sRGB colour"));
+}
+
+// `standardOutput`: -o may be "-" (render; a thumbnail's watchdog could cut a stream short).
+void checkRenderFiles(const RenderOptions& o, bool standardOutput) {
+  const RenderFiles files = renderFiles(o);
+  checkFiles(files.inputs, files.outputs);
+  if (!o.depth.empty()) requireExtension("--depth", o.depth, {".pfm"});
+  if (standardOutput && o.output == kStandardStream) return;  // runRender refuses a terminal
+  const bool coordinates = o.view.shading == Shading::Coordinates;
+  if (o.sequence())
+    requireExtension("-o", o.output, {".png"}, "; sequences write PNG frames");
+  else
+    requireExtension("-o", o.output,
+                     coordinates ? std::vector<std::string>{".png", ".pfm"} : std::vector<std::string>{".png"},
+                     coordinates ? "" : "; .pfm is for --shading coordinates");
+}
+
+}  // namespace
+
+RenderFiles renderFiles(const RenderOptions& o) {
+  RenderFiles files;
+  const auto input = [&](const char* what, const std::string& path) {
+    if (!path.empty() && path != kStandardStream) files.inputs.push_back({what, path});
+  };
+  input("MODEL", o.model);
+  input("--keyframes", o.keyframes);
+  if (!o.light.none()) input("--environment", o.light.environment);
+  if (o.output != kStandardStream && !o.output.empty()) {
+    if (o.sequence()) {
+      const int frames = o.motion.fps > 0 ? 1 : sequenceFrameCount(o);
+      for (int k = 0; k < frames; ++k) files.outputs.push_back({"-o", framePath(o.output, k), true});
+    } else {
+      files.outputs.push_back({"-o", o.output});
+    }
+  }
+  if (!o.depth.empty() && o.depth != kStandardStream) files.outputs.push_back({"--depth", o.depth});
+  return files;
+}
+
+std::string standardOutputSequenceMessage(int frames) {
+  return "- (standard output) takes one image, and this sequence has " + std::to_string(frames) +
+         " frames; give a pattern such as frame_%04d.png";
+}
+
+void checkCommand(RenderOptions& o, ParseState& state) {
+  if (o.output.empty()) throw InputError("", "-o", "render needs an output file: -o OUT.png");
+  if (!o.keyframes.empty() && o.turntable) throw InputError("", "--turntable", "cannot be combined with --keyframes");
+  if (!o.keyframes.empty() && state.rotated())
+    throw InputError("", "--keyframes", "the track sets the orientation; drop --orientation/--axis-angle");
+  const bool animated = !o.motion.animation.empty();
+  if (!o.keyframes.empty() && !o.frames && o.motion.fps <= 0) throw InputError("", "--keyframes", "needs --frames N");
+  if (o.frames && o.keyframes.empty() && !animated)
+    throw InputError("", "--frames", "needs --keyframes KEYS.json or --animation N");
+  if ((o.motion.timeGiven || o.motion.fps > 0) && !animated)
+    throw InputError("", o.motion.fps > 0 ? "--fps" : "--time", "needs --animation N|NAME");
+  if (o.motion.fps > 0 && (o.frames || o.turntable))
+    throw InputError("", "--fps", "sets the frame count from the animation; drop --frames/--turntable");
+  if (o.motion.timeGiven && o.sequence())
+    throw InputError("", "--time", "is for a single frame; a sequence samples the animation itself");
+  if (o.frames && o.turntable) throw InputError("", "--frames", "cannot be combined with --turntable N (N frames)");
+  if (state.has("--axis") && !o.turntable)
+    throw InputError("", "--axis", "is the --turntable axis; add --turntable N");
+  if (o.sequence() && !o.depth.empty()) throw InputError("", "--depth", "is for single renders, not sequences");
+  const bool measuring = o.view.shading == Shading::Coordinates;
+  requireFrameBudget(o.width, o.height,
+                     frameBytes(o.width, o.height, !measuring, measuring || !o.depth.empty(), kWantedSamples),
+                     o.maxFrameBytes);
+  const bool toStdout = o.output == kStandardStream;
+  if (o.sequence() && !toStdout && !isFramePattern(o.output))
+    throw InputError("", "-o",
+                     "\"" + o.output + "\" needs one frame number conversion for a sequence, e.g. frame_%04d.png");
+  // With --fps the count is known once the animation is loaded (RenderSession checks it then).
+  if (toStdout && o.sequence() && o.motion.fps <= 0 && sequenceFrameCount(o) > 1)
+    throw InputError("", "-o", standardOutputSequenceMessage(sequenceFrameCount(o)));
+  if (o.depth == kStandardStream)
+    throw InputError("", "--depth", "standard output takes -o's PNG only; give --depth a file, D.pfm");
+  requireBits(o);
+  checkRenderFiles(o, true);
+}
+
+void checkCommand(ThumbnailOptions& o, ParseState&) { checkRenderFiles(o.render, false); }
+
+void checkCommand(VerifyOptions& o, ParseState& state) {
+  if (!state.rotated())
+    throw InputError("", "verify", "needs the requested orientation: --orientation W,X,Y,Z or --axis-angle X,Y,Z,DEG");
+  if (o.image.empty() != o.depth.empty()) throw InputError("", "--image", "--image and --depth go together");
+  if (o.image.empty()) {  // the measuring frame and a point pair per pixel
+    const std::uint64_t pairs =
+        static_cast<std::uint64_t>(o.width) * static_cast<std::uint64_t>(o.height) * sizeof(PointPair);
+    requireFrameBudget(o.width, o.height, frameBytes(o.width, o.height, false, true) + pairs, o.maxFrameBytes);
+    return;
+  }
+  requireExtension("--image", o.image, {".png", ".pfm"}, "", "reads");
+  requireExtension("--depth", o.depth, {".pfm"}, "", "reads");
+  // No outputs; the coordinates and the depth are two different images.
+  if (sameFile(o.image, o.depth))
+    throw InputError("", "--depth", "\"" + o.depth + "\" is the same file as --image \"" + o.image + "\"");
+}
+
+void checkCommand(ViewOptions& o, ParseState& state) {
+  if (o.benchmark && o.replay.empty()) throw InputError("", "--benchmark", "needs --replay EVENTS.json to time");
+  if (o.view.backgroundKind == BackgroundKind::None) {
+    state.warnings.emplace_back("--background none: a window has no transparency; it shows the background colour");
+    o.view.backgroundKind = BackgroundKind::Color;
+  }
+  checkFiles({{"MODEL", o.model}, {"--keyframes", o.keyframes}, {"--replay", o.replay}},
+             {{"--record", o.record}, {"--screenshot", o.screenshot}});
+  if (!o.screenshot.empty()) requireExtension("--screenshot", o.screenshot, {".png"});
+}
+
+void checkCommand(CompareCommandOptions& o, ParseState&) {
+  checkFiles({{"ACTUAL", o.actual}, {"REFERENCE", o.reference}}, {{"--diff", o.diff}});
+  if (!o.diff.empty()) requireExtension("--diff", o.diff, {".png"});
+}
+
+void checkCommand(AnimateOptions& o, ParseState&) {
+  if (o.times.empty() == (o.frames == 0))
+    throw InputError("", "animate", "needs one of --times T1,T2,... or --frames K");
+}
+
+void checkCommand(InfoOptions&, ParseState&) {}
+void checkCommand(ValidateOptions&, ParseState&) {}
+
+}  // namespace quatview

@@ -46,7 +46,7 @@ quatview_cli_test(node_cycle EXIT 2 ONE_LINE ARGS info ${DATA}/node_cycle.gltf
 # and not drawn is refused naming it; info lists what is used and what is drawn.
 quatview_cli_test(extension_used_unknown EXIT 0 ARGS info ${DATA}/uses_unknown_extension.gltf --json
   STDERR "^quatview: warning: [^\n]*: extensionsUsed: the file uses EXT_quatview_test_unknown, which quatview does not draw; drawn without it\n$"
-  STDOUT "\"extensions\": \\[\n    {\n      \"name\": \"EXT_quatview_test_unknown\",\n      \"required\": false,\n      \"drawn\": false")
+  STDOUT "\"extensions\":\\[{\"name\":\"EXT_quatview_test_unknown\",\"required\":false,\"drawn\":false")
 quatview_cli_test(extension_required_unknown EXIT 2 ONE_LINE ARGS render ${DATA}/requires_unknown_extension.gltf -o ${OUT}/never.png
   STDERR "requires_unknown_extension.gltf: extensionsRequired\\[0\\]: the file requires \"EXT_quatview_test_unknown\", which quatview does not draw")
 # Valid by the spec (a primitive without POSITION is skipped), so a warning, not an error.
@@ -68,7 +68,7 @@ quatview_cli_test(bad_axis_angle EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png
 quatview_cli_test(nan_orientation EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --orientation 1,nan,0,0
   STDERR "--orientation: \"1,nan,0,0\" is not W,X,Y,Z")
 quatview_cli_test(render_bad_backend EXIT 2 ONE_LINE ARGS render -o ${OUT}/never.png --backend vulkan
-  STDERR "^quatview: error: --backend: \"vulkan\" is not osmesa, egl or auto\n$")
+  STDERR "^quatview: error: --backend: \"vulkan\" is not one of osmesa, egl, auto\n$")
 quatview_cli_test(render_needs_output EXIT 2 ONE_LINE ARGS render STDERR "-o: render needs an output file")
 quatview_cli_test(unknown_command EXIT 2 ONE_LINE ARGS rendr STDERR "rendr: no such command \\(did you mean render\\?\\)")
 # An output folder that does not exist is the flag's fault (2), found before any work; a write that fails
@@ -85,7 +85,7 @@ quatview_cli_test(version EXIT 0 ARGS --version STDOUT "^quatview [0-9]+\\.[0-9]
 quatview_cli_test(info_default EXIT 0 ARGS info
   STDOUT "scenes: 1.*meshes: 1\nprimitives: 9\nprimitiveModes: triangles 9\nskippedPrimitives: 0\nvertices: 144\ntriangles: 66\nmaterials: 9\ntextures: 0\nextensions: 0\nanimations: 0\n.*bounds: min \\(-0.5, -0.4, -0.3\\), max \\(1.4, 1.1, 0.8\\)")
 quatview_cli_test(info_json EXIT 0 ARGS info ${QUATVIEW_MODELS}/hierarchy_textured.gltf --json
-  STDOUT "\"scene\": {\n    \"index\": 1,.*\"scenes\": \\[\n    {\n      \"index\": 0,.*\"textures\": 1,")
+  STDOUT "^{[^\n]*\"scene\":{\"index\":1,.*\"scenes\":\\[{\"index\":0,.*\"textures\":1,[^\n]*}\n$")
 quatview_cli_test(info_glb EXIT 0 ARGS info ${QUATVIEW_MODELS}/letter_f.glb STDOUT "triangles: 36\n")
 
 # compare: 0 match, 1 differ, 2 unreadable or different sizes.
@@ -167,7 +167,7 @@ quatview_cli_test(tolerance_not_whole EXIT 2 ONE_LINE ARGS compare ${REFS}/axes_
   --tolerance 3.5 STDERR "^quatview: error: --tolerance: \"3.5\" is not a whole number from 0 to 255\n$")
 quatview_cli_test(diff_is_input EXIT 2 ONE_LINE ARGS compare ${REFS}/axes_identity.png ${REFS}/axes_yaw_90.png
   --diff ${REFS}/axes_yaw_90.png STDERR "--diff: \"[^\n]*axes_yaw_90.png\" is the same file as REFERENCE")
-quatview_cli_test(validate_help EXIT 0 ARGS help validate STDOUT "quatview validate MODEL \\[--json\\].*--limit NAME=N")
+quatview_cli_test(validate_help EXIT 0 ARGS help validate STDOUT "quatview validate MODEL\\.\\.\\. \\[--json\\].*--limit NAME=N")
 
 # What goes to stderr (docs/CLI.md, "What goes to stderr"): --quiet drops warnings but never the one line
 # of an error; --verbose adds what was loaded, the backend and each step's time; both together are refused.
@@ -201,3 +201,22 @@ add_test(NAME cli.bits16
 add_test(NAME cli.json
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/json_test.py $<TARGET_FILE:quatview> ${REFS} ${OUT})
 set_tests_properties(cli.standard_streams cli.bits16 cli.json PROPERTIES FIXTURES_REQUIRED models LABELS cli)
+# Several models (issue 19): one report each (--json: one object a line, JSON Lines), the exit status the
+# worst; an unreadable one is its error line and the next model follows.
+set(AXES ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf)
+quatview_cli_test(validate_several EXIT 1 ARGS validate ${AXES} ${DATA}/validation/accessor_max_wrong.gltf ${AXES}
+  STDOUT "quatview_axes.gltf: 0 errors, 0 warnings\n.*accessor_max_wrong.gltf: [1-9][0-9]* errors?, .*quatview_axes.gltf: 0 errors, 0 warnings\n$")
+quatview_cli_test(validate_several_json EXIT 1 ARGS validate ${AXES} ${DATA}/validation/accessor_max_wrong.gltf --json
+  STDOUT "^{\"file\":\"[^\n]*quatview_axes.gltf\",\"errors\":0,[^\n]*}\n{\"file\":\"[^\n]*accessor_max_wrong.gltf\",\"errors\":[1-9][^\n]*}\n$")
+quatview_cli_test(validate_several_unreadable EXIT 2 ONE_LINE ARGS validate ${DATA}/does_not_exist.gltf
+  ${DATA}/validation/accessor_max_wrong.gltf STDERR "does_not_exist.gltf: " STDOUT "accessor_max_wrong.gltf: ")
+quatview_cli_test(info_several_json EXIT 2 ONE_LINE ARGS info ${AXES} ${DATA}/node_cycle.gltf ${AXES} --json
+  STDERR "node_cycle.gltf: nodes\\[0\\]: node 0 is its own ancestor"
+  STDOUT "^{\"file\":[^\n]*}\n{\"file\":[^\n]*}\n$")
+# A flag of one value given twice names both; a tiny axis is a direction (it was exit 3, an internal error).
+quatview_cli_test(output_given_twice EXIT 2 ONE_LINE ARGS render -o ${OUT}/x.png -o ${OUT}/y.png
+  STDERR "^quatview: error: -o: is given twice \\(\"[^\"]*x.png\" and \"[^\"]*y.png\"\\); it takes one value\n$")
+quatview_cli_test(axis_angle_tiny_axis EXIT 0 ARGS render --axis-angle 1e-300,0,0,90 --size 32x32
+  -o ${OUT}/axis_tiny.png)
+quatview_cli_test(axis_angle_zero_axis EXIT 2 ONE_LINE ARGS render --axis-angle 0,0,0,90 -o ${OUT}/never.png
+  STDERR "^quatview: error: --axis-angle: \"0,0,0,90\" has a zero axis\n$")

@@ -664,8 +664,8 @@ TEST(KeyframeFile, NormalisesNonUnitOrientationsWithAWarning) {
   const KeyframeTrack track = readKeyframes(path, warnings);
   ASSERT_EQ(warnings.size(), 3u);
   EXPECT_EQ(warnings[0], "an earlier warning");
-  EXPECT_EQ(warnings[1], "keyframes[0].orientation: not a unit quaternion (norm 2.0), normalised");
-  EXPECT_EQ(warnings[2], "keyframes[2].orientation: not a unit quaternion (norm 5.0), normalised");
+  EXPECT_EQ(warnings[1], "keyframes[0].orientation: not a unit quaternion (norm 2), normalised");
+  EXPECT_EQ(warnings[2], "keyframes[2].orientation: not a unit quaternion (norm 5), normalised");
   expectIdentical(track.keys()[0].orientation, kIdentity);
   expectIdentical(track.keys()[2].orientation, glm::quat(0.0f, 0.6f, 0.0f, 0.8f));
   expectUnit(track.keys()[1].orientation);
@@ -709,14 +709,14 @@ const BadFile kBadFiles[] = {
     {"missing_time", R"({"keyframes": [{"time": 0, "orientation": [1,0,0,0]}, {"orientation": [1,0,0,0]}]})",
      "keyframes[1].time", "is missing"},
     {"equal_times", R"({"keyframes": [{"time": 2, "orientation": [1,0,0,0]}, {"time": 2, "orientation": [1,0,0,0]}]})",
-     "keyframes[1].time", "is 2.0, not greater than the previous key's time 2.0"},
+     "keyframes[1].time", "is 2, not greater than the previous key's time 2"},
     {"decreasing_times",
      R"({"keyframes": [{"time": 0, "orientation": [1,0,0,0]}, {"time": 1.5, "orientation": [1,0,0,0]},
        {"time": -0.25, "orientation": [1,0,0,0]}]})",
      "keyframes[2].time", "is -0.25, not greater than the previous key's time 1.5"},
     {"zero_quaternion",
      R"({"keyframes": [{"time": 0, "orientation": [1,0,0,0]}, {"time": 1, "orientation": [0,0,0,0]}]})",
-     "keyframes[1].orientation", "is a zero quaternion (norm 0.0), not a rotation"},
+     "keyframes[1].orientation", "is a zero quaternion (norm 0), not a rotation"},
     {"tiny_quaternion", R"({"keyframes": [{"time": 0, "orientation": [1e-13,0,0,0]}]})", "keyframes[0].orientation",
      "is a zero quaternion (norm 1e-13), not a rotation"},
     {"nan_string_time",

@@ -4,18 +4,28 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <map>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "cli/option_table.h"
 #include "cli/options.h"
 #include "core/error.h"
 #include "core/rotation.h"
+#include "host/offscreen_host.h"
+#include "render/view_settings.h"
 
 using namespace quatview;
 
 namespace {
-Command parse(const std::vector<std::string>& args) { return parseCommandLine(args); }
+// The model of a command given none; the parser never opens it.
+const std::string kBundledModel = "bundled.gltf";
+
+CommandLine parse(const std::vector<std::string>& args) { return parseCommandLine(args, kBundledModel); }
 
 std::string errorOf(const std::vector<std::string>& args) {
   try {
@@ -28,63 +38,63 @@ std::string errorOf(const std::vector<std::string>& args) {
 }  // namespace
 
 TEST(RenderOptions, Defaults) {
-  const Command c = parse({"render", "-o", "out.png"});
-  EXPECT_EQ(c.kind, CommandKind::Render);
-  EXPECT_EQ(c.render.model, "");
-  EXPECT_EQ(c.render.width, 512);
-  EXPECT_EQ(c.render.height, 512);
-  EXPECT_EQ(c.render.view.projection, Projection::Perspective);
-  EXPECT_TRUE(sameRotation(c.render.view.orientation, glm::quat(1, 0, 0, 0), 0));
+  const CommandLine c = parse({"render", "-o", "out.png"});
+  ASSERT_TRUE(std::holds_alternative<RenderOptions>(c.command));
+  EXPECT_EQ(c.as<RenderOptions>().model, kBundledModel);  // resolved by the parser, once
+  EXPECT_EQ(c.as<RenderOptions>().width, 512);
+  EXPECT_EQ(c.as<RenderOptions>().height, 512);
+  EXPECT_EQ(c.as<RenderOptions>().view.projection, Projection::Perspective);
+  EXPECT_TRUE(sameRotation(c.as<RenderOptions>().view.orientation, glm::quat(1, 0, 0, 0), 0));
 }
 
 TEST(RenderOptions, AxisAngleIsHalfAngleForm) {
-  const Command c = parse({"render", "m.gltf", "-o", "o.png", "--axis-angle", "0,0,2,90", "--size", "640x360"});
-  EXPECT_EQ(c.render.model, "m.gltf");
-  EXPECT_EQ(c.render.width, 640);
-  EXPECT_EQ(c.render.height, 360);
+  const CommandLine c = parse({"render", "m.gltf", "-o", "o.png", "--axis-angle", "0,0,2,90", "--size", "640x360"});
+  EXPECT_EQ(c.as<RenderOptions>().model, "m.gltf");
+  EXPECT_EQ(c.as<RenderOptions>().width, 640);
+  EXPECT_EQ(c.as<RenderOptions>().height, 360);
   const float h = std::sqrt(0.5f);
-  EXPECT_TRUE(sameRotation(c.render.view.orientation, glm::quat(h, 0, 0, h), 1e-6f));
+  EXPECT_TRUE(sameRotation(c.as<RenderOptions>().view.orientation, glm::quat(h, 0, 0, h), 1e-6f));
 }
 
 TEST(RenderOptions, RotationFlagsComposeInOrderAfterEachOther) {
   // 90 about Y, then 90 about X (both in view space): q = qx * qy. +Z goes to +X, then stays +X.
-  const Command c = parse({"render", "-o", "o.png", "--axis-angle", "0,1,0,90", "--axis-angle", "1,0,0,90"});
+  const CommandLine c = parse({"render", "-o", "o.png", "--axis-angle", "0,1,0,90", "--axis-angle", "1,0,0,90"});
   const glm::quat expected =
       rotationFromAxisAngle({1, 0, 0}, glm::radians(90.0f)) * rotationFromAxisAngle({0, 1, 0}, glm::radians(90.0f));
-  EXPECT_TRUE(sameRotation(c.render.view.orientation, expected, 1e-6f));
-  const glm::vec3 z = c.render.view.orientation * glm::vec3(0, 0, 1);
+  EXPECT_TRUE(sameRotation(c.as<RenderOptions>().view.orientation, expected, 1e-6f));
+  const glm::vec3 z = c.as<RenderOptions>().view.orientation * glm::vec3(0, 0, 1);
   EXPECT_NEAR(z.x, 1, 1e-6);
-  const glm::vec3 y = c.render.view.orientation * glm::vec3(0, 1, 0);
+  const glm::vec3 y = c.as<RenderOptions>().view.orientation * glm::vec3(0, 1, 0);
   EXPECT_NEAR(y.z, 1, 1e-6);  // +Y is untouched by the first turn, then tipped to +Z by the second
 }
 
 TEST(RenderOptions, OverlaysAreSwitchesAndTheGridFollowsUp) {
-  const Command plain = parse({"render", "-o", "o.png"});
-  EXPECT_FALSE(plain.render.view.grid);
-  EXPECT_FALSE(plain.render.view.wireframe);
-  EXPECT_EQ(plain.render.view.up, glm::vec3(0, 1, 0));
-  const Command c = parse({"render", "-o", "o.png", "--grid", "--wireframe", "--axis-angle", "0,1,0,30", "--up", "+Z"});
-  EXPECT_TRUE(c.render.view.grid);
-  EXPECT_TRUE(c.render.view.wireframe);
+  const CommandLine plain = parse({"render", "-o", "o.png"});
+  EXPECT_FALSE(plain.as<RenderOptions>().view.grid);
+  EXPECT_FALSE(plain.as<RenderOptions>().view.wireframe);
+  EXPECT_EQ(plain.as<RenderOptions>().view.up, glm::vec3(0, 1, 0));
+  const CommandLine c = parse({"render", "-o", "o.png", "--grid", "--wireframe", "--axis-angle", "0,1,0,30", "--up", "+Z"});
+  EXPECT_TRUE(c.as<RenderOptions>().view.grid);
+  EXPECT_TRUE(c.as<RenderOptions>().view.wireframe);
   // The scene axis the orientation puts on the screen's up (before the rotation flags): +Z.
-  const glm::vec3 up = c.render.view.up;
+  const glm::vec3 up = c.as<RenderOptions>().view.up;
   EXPECT_NEAR(up.z, 1, 1e-6);
   const glm::quat upTurn = rotationFromAxisAngle({1, 0, 0}, glm::radians(-90.0f));
   const glm::vec3 onScreen = upTurn * up;
   EXPECT_NEAR(onScreen.y, 1, 1e-6);
   // Two --up flags compose like the turns they are: the orientation still puts `up` on the screen's up.
-  const Command twice = parse({"render", "-o", "o.png", "--up", "+Z", "--up", "-X"});
-  const glm::vec3 y = twice.render.view.orientation * twice.render.view.up;
+  const CommandLine twice = parse({"render", "-o", "o.png", "--up", "+Z", "--up", "-X"});
+  const glm::vec3 y = twice.as<RenderOptions>().view.orientation * twice.as<RenderOptions>().view.up;
   EXPECT_NEAR(y.y, 1, 1e-6);
-  const Command view = parse({"view", "--wireframe", "--up", "-Y"});
-  EXPECT_TRUE(view.viewer.view.wireframe);
-  EXPECT_NEAR(view.viewer.view.up.y, -1, 1e-6);
+  const CommandLine view = parse({"view", "--wireframe", "--up", "-Y"});
+  EXPECT_TRUE(view.as<ViewOptions>().view.wireframe);
+  EXPECT_NEAR(view.as<ViewOptions>().view.up.y, -1, 1e-6);
   EXPECT_THROW(parse({"verify", "--axis-angle", "0,1,0,1", "--grid"}), InputError);  // measuring only
 }
 
 TEST(RenderOptions, OrientationIsScalarFirstAndNormalisedWithWarning) {
-  const Command c = parse({"render", "-o", "o.png", "--orientation", "0,0,3,0"});
-  EXPECT_TRUE(sameRotation(c.render.view.orientation, glm::quat(0, 0, 1, 0), 1e-6f));
+  const CommandLine c = parse({"render", "-o", "o.png", "--orientation", "0,0,3,0"});
+  EXPECT_TRUE(sameRotation(c.as<RenderOptions>().view.orientation, glm::quat(0, 0, 1, 0), 1e-6f));
   ASSERT_EQ(c.warnings.size(), 1u);
   EXPECT_EQ(c.warnings[0], "--orientation 0,0,3,0 has norm 3.000000; normalised to 0,0,1,0");
   EXPECT_TRUE(parse({"render", "-o", "o.png", "--orientation", "1,0,0,0"}).warnings.empty());
@@ -101,7 +111,7 @@ TEST(RenderOptions, ErrorsNameTheFlag) {
   EXPECT_EQ(errorOf({"render", "-o", "o.png", "--size", "20000x10"}),
             "--size: \"20000x10\" is not WxH with W and H whole numbers from 1 to 16384");
   EXPECT_EQ(errorOf({"render", "-o", "o.png", "--projection", "fisheye"}),
-            "--projection: \"fisheye\" is not perspective or ortho");
+            "--projection: \"fisheye\" is not one of perspective, ortho, orthographic");
   EXPECT_EQ(errorOf({"render", "-o", "o.png", "--background", "1,2,0"}),
             "--background: \"1,2,0\": each channel must be from 0 to 1");
   EXPECT_EQ(errorOf({"render", "-o"}), "-o: needs a value: OUT.png");
@@ -114,12 +124,12 @@ TEST(RenderOptions, ErrorsNameTheFlag) {
 }
 
 TEST(CompareOptions, TolerancesAndDefaults) {
-  const Command c = parse({"compare", "a.png", "b.png"});
-  EXPECT_EQ(c.compare.compare.channelTolerance, CompareOptions{}.channelTolerance);
-  const Command d = parse({"compare", "a.png", "b.png", "--tolerance=3", "--max-fraction", "0.5", "--diff", "d.png"});
-  EXPECT_EQ(d.compare.compare.channelTolerance, 3);
-  EXPECT_DOUBLE_EQ(d.compare.compare.maxDifferingFraction, 0.5);
-  EXPECT_EQ(d.compare.diff, "d.png");
+  const CommandLine c = parse({"compare", "a.png", "b.png"});
+  EXPECT_EQ(c.as<CompareCommandOptions>().compare.channelTolerance, CompareOptions{}.channelTolerance);
+  const CommandLine d = parse({"compare", "a.png", "b.png", "--tolerance=3", "--max-fraction", "0.5", "--diff", "d.png"});
+  EXPECT_EQ(d.as<CompareCommandOptions>().compare.channelTolerance, 3);
+  EXPECT_DOUBLE_EQ(d.as<CompareCommandOptions>().compare.maxDifferingFraction, 0.5);
+  EXPECT_EQ(d.as<CompareCommandOptions>().diff, "d.png");
   EXPECT_EQ(errorOf({"compare", "a.png"}), "compare: needs two images: quatview compare ACTUAL.png REFERENCE.png");
   EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--tolerance", "300"}),
             "--tolerance: \"300\" is not a whole number from 0 to 255");
@@ -131,8 +141,8 @@ TEST(CompareOptions, TolerancesAndDefaults) {
   // Bounds as a person writes them, not "0.000000 to 1.000000".
   EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--max-fraction", "2"}),
             "--max-fraction: 2 is out of range (0 to 1)");
-  EXPECT_EQ(parse({"compare", "a.png", "b.png", "--max-image-bytes", "1000"}).compare.maxImageBytes, 1000u);
-  EXPECT_EQ(parse({"compare", "a.png", "b.png"}).compare.maxImageBytes, kDefaultMaxImageBytes);
+  EXPECT_EQ(parse({"compare", "a.png", "b.png", "--max-image-bytes", "1000"}).as<CompareCommandOptions>().maxImageBytes, 1000u);
+  EXPECT_EQ(parse({"compare", "a.png", "b.png"}).as<CompareCommandOptions>().maxImageBytes, kDefaultMaxImageBytes);
   EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--max-image-bytes", "0x10"}),
             "--max-image-bytes: \"0x10\" is not a whole number from 1 to 9223372036854775807");
 }
@@ -144,7 +154,7 @@ TEST(Options, NumbersInMessagesAreQuotedAsWritten) {
             "--turntable: \"4294967297\" is not a whole number from 1 to 1000000");
   EXPECT_EQ(errorOf({"verify", "--axis-angle", "0,1,0,3", "--max-error-deg", "200"}),
             "--max-error-deg: 200 is out of range (0 to 180)");
-  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "00016384x0008"}).render.width, 16384);
+  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "00016384x0008"}).as<RenderOptions>().width, 16384);
 }
 
 TEST(Options, FrameMemoryIsBudgeted) {
@@ -152,9 +162,9 @@ TEST(Options, FrameMemoryIsBudgeted) {
             "--size: 12000x12000 needs 5760000000 bytes of frame memory, more than the limit of 1073741824 "
             "(--max-frame-bytes)");
   // The documented maximum: 16384 wide at 4x MSAA, 40 bytes a pixel, is 1638 rows.
-  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1638"}).render.height, 1638);
+  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1638"}).as<RenderOptions>().height, 1638);
   EXPECT_NE(errorOf({"render", "-o", "o.png", "--size", "16384x1639"}).find("more than the limit"), std::string::npos);
-  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1639", "--max-frame-bytes", "2000000000"}).render.height,
+  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1639", "--max-frame-bytes", "2000000000"}).as<RenderOptions>().height,
             1639);
   EXPECT_NE(errorOf({"verify", "--axis-angle", "0,1,0,3", "--size", "8000x8000"}).find("(--max-frame-bytes)"),
             std::string::npos);
@@ -167,12 +177,20 @@ TEST(Options, LoaderFlags) {
         ".",     "--strict", "--limit",        "vertices=20000000",      "--limit=image-bytes=5"};
     if (std::string(command) == "render") args.insert(args.end(), {"-o", "o.png"});
     if (std::string(command) == "verify") args.insert(args.end(), {"--axis-angle", "0,1,0,3"});
-    const Command c = parse(args);
-    const LoadOptions& load = c.kind == CommandKind::Render   ? c.render.load
-                              : c.kind == CommandKind::View   ? c.viewer.load
-                              : c.kind == CommandKind::Verify ? c.verify.load
-                              : c.kind == CommandKind::Info   ? c.info.load
-                                                              : c.validate.load;
+    const CommandLine c = parse(args);
+    const LoadOptions& load = std::visit(
+        [](const auto& options) -> const LoadOptions& {
+          if constexpr (std::is_same_v<std::decay_t<decltype(options)>, HelpCommand> ||
+                        std::is_same_v<std::decay_t<decltype(options)>, VersionCommand> ||
+                        std::is_same_v<std::decay_t<decltype(options)>, BatchCommand> ||
+                        std::is_same_v<std::decay_t<decltype(options)>, CompareCommandOptions>)
+            throw std::logic_error("no loader options");
+          else if constexpr (std::is_same_v<std::decay_t<decltype(options)>, ThumbnailOptions>)
+            return options.render.load;
+          else
+            return options.load;
+        },
+        c.command);
     EXPECT_EQ(load.resourceDirs, (std::vector<std::string>{QUATVIEW_TEST_OUTPUT_DIR, "."})) << command;
     EXPECT_TRUE(load.strict) << command;
     EXPECT_EQ(load.limits.vertices, 20000000u) << command;
@@ -193,11 +211,15 @@ TEST(Options, LoaderFlags) {
 }
 
 TEST(Options, ValidateCommand) {
-  const Command c = parse({"validate", "m.gltf", "--json"});
-  EXPECT_EQ(c.kind, CommandKind::Validate);
-  EXPECT_EQ(c.validate.model, "m.gltf");
-  EXPECT_TRUE(c.validate.json);
-  EXPECT_EQ(errorOf({"validate"}), "validate: needs a model: quatview validate MODEL");
+  const CommandLine c = parse({"validate", "m.gltf", "--json"});
+  EXPECT_EQ(c.as<ValidateOptions>().models, std::vector<std::string>{"m.gltf"});
+  EXPECT_TRUE(c.as<ValidateOptions>().json);
+  EXPECT_EQ(errorOf({"validate"}), "validate: needs a model: quatview validate MODEL...");
+  // Several models, as a CI's `validate *.glb` gives them.
+  EXPECT_EQ(parse({"validate", "a.glb", "b.gltf", "c.glb"}).as<ValidateOptions>().models,
+            (std::vector<std::string>{"a.glb", "b.gltf", "c.glb"}));
+  EXPECT_EQ(parse({"info", "a.glb", "b.gltf"}).as<InfoOptions>().models, (std::vector<std::string>{"a.glb", "b.gltf"}));
+  EXPECT_EQ(parse({"info"}).as<InfoOptions>().models, std::vector<std::string>{kBundledModel});
   EXPECT_NE(helpText("").find("quatview validate MODEL"), std::string::npos);
   EXPECT_NE(helpText("validate").find("--limit NAME=N"), std::string::npos);
 }
@@ -297,14 +319,14 @@ TEST(Options, AFifoBeforeTheCommandWordNeverBlocks) {
   ::unlink((d + "/rendr").c_str());
   ASSERT_EQ(::mkfifo((d + "/rendr").c_str(), 0600), 0);
   // An existing path is a model for the viewer, never a mistyped command; it is stat'ed, not opened.
-  const Command c = parse({d + "/rendr"});
-  EXPECT_EQ(c.kind, CommandKind::View);
-  EXPECT_EQ(c.viewer.model, d + "/rendr");
+  const CommandLine c = parse({d + "/rendr"});
+  ASSERT_TRUE(std::holds_alternative<ViewOptions>(c.command));
+  EXPECT_EQ(c.as<ViewOptions>().model, d + "/rendr");
   EXPECT_EQ(errorOf({"rendr"}), "rendr: no such command (did you mean render?)");
 }
 
-// Every row's handler writes to a part its command binds (a handler bound to a part the command lacks is
-// a std::logic_error, which escapes this loop and fails the test); a bad value is the user's InputError.
+// Every row applies to its command: a value it refuses is the user's InputError, and nothing else escapes
+// (a row bound to a field its command lacks does not compile).
 TEST(OptionTable, EveryRowAppliesToItsCommand) {
   const std::map<std::string, std::vector<std::string>> positionals = {{"compare", {"a.png", "b.png"}},
                                                                        {"thumbnail", {"m.glb", "t.png", "64"}},
@@ -319,7 +341,7 @@ TEST(OptionTable, EveryRowAppliesToItsCommand) {
       args.emplace_back(option.name);
       if (option.value) args.emplace_back("1");
       try {
-        parseCommandLine(args);
+        parse(args);
       } catch (const InputError&) {
       }
       ++applied;
@@ -332,6 +354,106 @@ TEST(Help, ListsEveryOption) {
   for (const char* flag : {"--size", "--orientation", "--axis-angle", "--projection", "--background", "--diff",
                            "--tolerance", "--max-fraction", "--json", "Exit codes"})
     EXPECT_NE(help.find(flag), std::string::npos) << flag;
-  EXPECT_EQ(parse({"render", "--help"}).kind, CommandKind::Help);
-  EXPECT_EQ(parse({"info", "--json"}).info.json, true);
+  EXPECT_TRUE(std::holds_alternative<HelpCommand>(parse({"render", "--help"}).command));
+  EXPECT_EQ(parse({"info", "--json"}).as<InfoOptions>().json, true);
+}
+
+// A flag of one value given twice is refused naming both values; a repeatable one (the table's Repeat::Many)
+// composes or adds up.
+TEST(Options, AFlagOfOneValueIsGivenOnce) {
+  EXPECT_EQ(errorOf({"render", "-o", "x.png", "-o", "y.png"}),
+            "-o: is given twice (\"x.png\" and \"y.png\"); it takes one value");
+  EXPECT_EQ(errorOf({"render", "-o", "x.png", "--output", "y.png"}),
+            "-o: is given twice (\"x.png\" and \"y.png\"); it takes one value");
+  EXPECT_EQ(errorOf({"render", "-o", "x.png", "--size", "1x1", "--size=2x2"}),
+            "--size: is given twice (\"1x1\" and \"2x2\"); it takes one value");
+  EXPECT_EQ(errorOf({"render", "--batch", "a.jsonl", "--batch", "b.jsonl"}),
+            "--batch: is given twice (\"a.jsonl\" and \"b.jsonl\"); it takes one value");
+  EXPECT_EQ(errorOf({"render", "-o", "x.png", "--axis-angle", "0,1,0,9", "--axis-angle", "1,0,0,9", "--limit",
+                     "vertices=9", "--limit", "indices=9"}),
+            "no error");
+  EXPECT_EQ(parse({"animate", "m.glb", "--times", "0,1", "--times", "2"}).as<AnimateOptions>().times,
+            (std::vector<double>{0, 1, 2}));
+  for (const CommandSpec& spec : commandSpecs())
+    for (const OptionSpec& o : spec.options)
+      if (o.repeat == Repeat::Many) {
+        EXPECT_NE(o.value, nullptr) << spec.name << " " << o.name;
+      }
+}
+
+// An axis is a direction however it is written: a tiny or a huge one is the unit axis (exit 2 only for
+// zero; "internal error" was exit 3).
+TEST(RenderOptions, AnAxisOfAnySizeIsADirection) {
+  const glm::quat unit = parse({"render", "-o", "o.png", "--axis-angle", "1,0,0,90"}).as<RenderOptions>().view.orientation;
+  for (const char* axis : {"1e-300,0,0,90", "5e-324,0,0,90", "1e300,0,0,90", "1.7e308,0,0,90", "2,0,0,90"}) {
+    const glm::quat q = parse({"render", "-o", "o.png", "--axis-angle", axis}).as<RenderOptions>().view.orientation;
+    EXPECT_EQ(q, unit) << axis;  // bit for bit: scaling by a power of two is exact
+  }
+  const glm::quat slanted =
+      parse({"render", "-o", "o.png", "--axis-angle", "1e-300,1e-300,0,90"}).as<RenderOptions>().view.orientation;
+  EXPECT_TRUE(sameRotation(slanted, rotationFromAxisAngle({1, 1, 0}, glm::radians(90.0f)), 1e-6f));
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--axis-angle", "0,0,-0,90"}),
+            "--axis-angle: \"0,0,-0,90\" has a zero axis");
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--axis-angle", "1,0,0,1e300"}),
+            "--axis-angle: \"1,0,0,1e300\": the angle is out of range (-1e30 to 1e30)");
+  const glm::vec3 axis = parse({"render", "-o", "f_%d.png", "--turntable", "2", "--axis", "0,1e-300,0"})
+                             .as<RenderOptions>()
+                             .turntableAxis;
+  EXPECT_EQ(axis, glm::vec3(0, 1, 0));
+  EXPECT_EQ(errorOf({"render", "-o", "f_%d.png", "--turntable", "2", "--axis", "0,0,0"}),
+            "--axis: \"0,0,0\" is a zero axis");
+}
+
+// `render --batch` is a command of its own: the jobs file and every job's defaults, the model resolved.
+TEST(Options, BatchIsItsOwnCommand) {
+  const CommandLine c = parse({"render", "--batch", "jobs.jsonl", "--size", "64x64", "--quiet"});
+  const BatchCommand& batch = c.as<BatchCommand>();
+  EXPECT_EQ(batch.jobs, "jobs.jsonl");
+  EXPECT_EQ(batch.defaults.model, kBundledModel);
+  EXPECT_EQ(batch.defaults.options, (std::vector<std::pair<std::string, std::string>>{{"--size", "64x64"}}));
+  EXPECT_EQ(c.verbosity, Verbosity::Quiet);
+  EXPECT_EQ(errorOf({"render", "--batch", "j.jsonl", "-o", "x.png"}), "-o: is each job's own \"output\" in a batch");
+}
+
+// --help is an overview: the commands, and each group of shared flags once; `help COMMAND` has the rest.
+TEST(Help, TheOverviewIsShortAndListsASharedFlagOnce) {
+  const std::string help = helpText("");
+  EXPECT_LT(std::count(help.begin(), help.end(), '\n'), 70);
+  for (const char* flag : {"--resource-dir", "--quiet", "--shading", "--fov"}) {
+    const std::size_t first = help.find(std::string(flag) + " ");
+    ASSERT_NE(first, std::string::npos) << flag;
+    EXPECT_EQ(help.find(std::string(flag) + " ", first + 1), std::string::npos) << flag << " is listed twice";
+  }
+  EXPECT_EQ(help.find("--hud-scale"), std::string::npos);  // view's own: in `help view`
+  EXPECT_NE(helpText("view").find("--hud-scale"), std::string::npos);
+  EXPECT_NE(helpText("view").find("--resource-dir"), std::string::npos);
+  EXPECT_NE(help.find("verify measured more than --max-error-deg"), std::string::npos);
+  EXPECT_NE(help.find("validate found an invalid file"), std::string::npos);
+}
+
+// A flag's value never runs into its help: two spaces at least after it, or the help on a line of its own.
+TEST(Help, AValueNeverRunsIntoItsHelp) {
+  for (const CommandSpec& spec : commandSpecs()) {
+    const std::string help = helpText(spec.name);
+    for (const OptionSpec& o : spec.options) {
+      const std::string left = "\n      " + std::string(o.name) + (o.alias ? std::string(", ") + o.alias : "") +
+                               (o.value ? std::string(" ") + o.value : "");
+      const std::size_t at = help.find(left);
+      ASSERT_NE(at, std::string::npos) << spec.name << " " << o.name;
+      const std::string after = help.substr(at + left.size(), 2);
+      EXPECT_TRUE(after == "  " || after[0] == '\n') << spec.name << " " << o.name << ": \"" << after << "\"";
+    }
+  }
+}
+
+// The names of an enum are one table (EnumInfo), used by the parser: each name parses to its value.
+TEST(OptionTable, EnumNamesAreTheTables) {
+  for (const auto& row : kShadingInfo)
+    EXPECT_EQ(parse({"render", "-o", "o.png", "--shading", row.name}).as<RenderOptions>().view.shading, row.value)
+        << row.name;
+  for (const auto& row : kToneMapInfo)
+    EXPECT_EQ(parse({"render", "-o", "o.png", "--tonemap", row.name}).as<RenderOptions>().view.toneMap, row.value);
+  for (const auto& row : kBackendInfo)
+    EXPECT_EQ(parse({"render", "-o", "o.png", "--backend", row.name}).as<RenderOptions>().backend, row.value);
+  EXPECT_STREQ(enumName(kShadingInfo, Shading::BaseColor), "base-color");
 }

@@ -151,19 +151,22 @@ std::string zshAction(const ValueKind& kind) {
   if (kind.folder) return "_files -/";
   if (kind.file) {
     if (kind.words.empty()) return kind.extensions.empty() ? "_files" : "_files -g \"" + zshPattern(kind) + "(-.)\"";
-    return "{_alternative 'words:word:(" + joined(kind.words, " ") + ")' 'files:file:_files" +
-           (kind.extensions.empty() ? "" : " -g \"" + zshPattern(kind) + "(-.)\"") + "'}";
+    // _arguments splits a spec at its colons: those of _alternative's arguments are escaped.
+    return "{_alternative \"words\\:word\\:(" + joined(kind.words, " ") + ")\" \"files\\:file\\:_files" +
+           (kind.extensions.empty() ? "" : " -g '" + zshPattern(kind) + "(-.)'") + "\"}";
   }
   if (kind.words.empty()) return " ";
   if (prefixWords(kind)) return "{compadd -S '' -- " + joined(kind.words, " ") + "}";
   return "(" + joined(kind.words, " ") + ")";
 }
 
-// fish: the files of the kind's extensions, as an argument of -a.
-std::string fishSuffixes(const ValueKind& kind) {
-  std::string calls;
-  for (const std::string& e : kind.extensions) calls += (calls.empty() ? "" : "; ") + std::string("__fish_complete_suffix ") + e;
-  return shellQuoted("(" + calls + ")");
+// fish: the files of the kind's extensions and the folders, as a command substitution for -a
+// (__fish_complete_suffix only puts them first; string match leaves the others out).
+std::string fishFiles(const ValueKind& kind) {
+  std::string names;
+  for (const std::string& e : kind.extensions) names += (names.empty() ? "" : "|") + e.substr(1);
+  return "(__fish_complete_suffix " + kind.extensions.front() + " | string match -ri -- \".*(?:/|\\.(?:" + names +
+         "))\\$\")";
 }
 
 // fish: the arguments after the flag's spelling: a value's words and files, or none.
@@ -171,11 +174,12 @@ std::string fishValue(const ValueKind& kind) {
   std::string out = " -r";
   if (kind.folder) return out + " -F -a '(__fish_complete_directories)'";
   if (kind.file) {
-    out += " -F";
-    if (!kind.extensions.empty()) out += " -a " + fishSuffixes(kind);
-  } else {
-    out += " -f";
+    if (kind.extensions.empty()) return out + " -F" + (kind.words.empty() ? "" : " -a " + shellQuoted(joined(kind.words, " ")));
+    std::vector<std::string> candidates = kind.words;
+    candidates.push_back(fishFiles(kind));
+    return out + " -f -a " + shellQuoted(joined(candidates, " "));  // one -a: fish keeps the last only
   }
+  out += " -f";
   if (!kind.words.empty()) out += " -a " + shellQuoted(joined(kind.words, " "));
   return out;
 }
@@ -279,7 +283,7 @@ std::string fishCompletion() {
                                  : "'__fish_seen_subcommand_from " + std::string(spec.name) + "'";
     // The operands: files of the command's kind (models, images; any file for thumbnail's output).
     out << "complete -c quatview -n " << when
-        << (spec.operands.extensions.empty() ? " -F" : " -k -a " + fishSuffixes(spec.operands)) << "\n";
+        << (spec.operands.extensions.empty() ? " -F" : " -k -a " + shellQuoted(fishFiles(spec.operands))) << "\n";
     for (const OptionSpec& o : spec.options) {
       const std::string name = o.name;
       out << "complete -c quatview -n " << when << " "

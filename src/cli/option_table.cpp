@@ -150,10 +150,10 @@ const OptionRows<ViewSettings>& framingRows() {
         }},
        {option("--zoom", "F", "magnification over the fitted view (default 1; 2 is twice as close)", kFree),
         set(&ViewSettings::zoom, numberIn<float>(0.01, 100))},
-       {option("--up", "AXIS",
-               "the model's up axis, +Y, -Y, +X, -X, +Z or -Z, turned to the screen's up before any rotation flag "
+       {option("--up", "+Y|-Y|+X|-X|+Z|-Z",
+               "the model's up axis, turned to the screen's up before any rotation flag "
                "(default +Y, as glTF; +Z for Z-up models)",
-               wordsOf(kUpAxisInfo)),
+               wordsOf(kUpAxisInfo), Repeat::Many),  // each --up turns further, as the rotation flags
         kUp}});
   return rows;
 }
@@ -179,8 +179,8 @@ OptionRows<Command> lookRows() {
       "Look (view, render)",
       {{option("--shading", "MODE", shadingHelp(), wordsOf(kShadingInfo)),
         on(&Command::view, set(&ViewSettings::shading, named(kShadingInfo)))},
-       {option("--background", "COLOUR",
-               "R,G,B (sRGB 0-1), environment (the blurred environment) or none (RGBA with alpha = coverage)",
+       {option("--background", "R,G,B|environment|none",
+               "background colour, sRGB 0-1, the blurred environment, or none: RGBA with alpha = coverage",
                wordsOf(kBackgroundInfo)),
         on(&Command::view, kBackground)},
        {option("--environment", "FILE.hdr|none",
@@ -194,7 +194,7 @@ OptionRows<Command> lookRows() {
         on(&Command::light, set(&LightOptions::environment, nonEmpty("FILE.hdr or none")))},
        {option("--exposure", "EV", "exposure in stops before tone mapping (default 0)", kFree),
         on(&Command::view, set(&ViewSettings::exposure, numberIn<float>(-20, 20)))},
-       {option("--tonemap", "NAME", "tone mapper: pbr-neutral (default, as the Khronos Sample Viewer), aces or none",
+       {option("--tonemap", "pbr-neutral|aces|none", "tone mapper (default pbr-neutral, as the Khronos Sample Viewer)",
                wordsOf(kToneMapInfo)),
         on(&Command::view, set(&ViewSettings::toneMap, named(kToneMapInfo)))},
        {option("--point-size", "PX", "size of POINTS primitives in pixels (default 1)", kFree),

@@ -160,6 +160,10 @@ struct CommandLine {
   Command command;
   Verbosity verbosity = Verbosity::Normal;  // --quiet, --verbose
   std::vector<std::string> warnings;        // e.g. a non-unit quaternion that was normalised
+  template <typename Options>
+  const Options& as() const {  // std::bad_variant_access for another command
+    return std::get<Options>(command);
+  }
 };
 
 // Parses argv (without the program name), then checks the command's files before any work: every image

@@ -22,6 +22,10 @@
 namespace quatview {
 namespace {
 
+// A number in the written file as the JSON library writes a double ("2.0", "0.70710677"): read back bit for
+// bit, and a float to the reader's eye.
+std::string jsonNumber(double value) { return Json(value).dump(); }
+
 std::string index(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
 
 void rejectUnknownFields(const Json& object, std::initializer_list<const char*> known, const std::string& path,
@@ -181,9 +185,9 @@ void writeKeyframes(const std::string& path, const KeyframeTrack& track) {
   const std::vector<Keyframe>& keys = track.keys();
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const glm::quat& q = keys[i].orientation;
-    text << "    {\"time\": " << numberText(keys[i].time) << ", \"orientation\": [";
+    text << "    {\"time\": " << jsonNumber(keys[i].time) << ", \"orientation\": [";
     const float wxyz[4] = {q.w, q.x, q.y, q.z};
-    for (int k = 0; k < 4; ++k) text << (k ? ", " : "") << numberText(shortestFloat(wxyz[k]));
+    for (int k = 0; k < 4; ++k) text << (k ? ", " : "") << jsonNumber(shortestFloat(wxyz[k]));
     text << "]}" << (i + 1 < keys.size() ? "," : "") << "\n";
   }
   text << "  ]\n}\n";

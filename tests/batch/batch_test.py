@@ -126,7 +126,8 @@ def case_identical():
     printed = result.stdout.split()
     check(printed == [j["output"] for j in jobs], f"identical: stdout lists {printed}")
     for job in jobs:
-        flags = ["--size", "128x128"] + job_flags(job)
+        # The batch's --size is the default: a job's own replaces it (a flag of one value is given once).
+        flags = ([] if "size" in job else ["--size", "128x128"]) + job_flags(job)
         single = job["output"] + ".single.png"
         flags[flags.index(job["output"])] = single
         code = run(["render"] + flags).returncode

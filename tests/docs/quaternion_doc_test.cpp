@@ -163,7 +163,7 @@ TEST(QuaternionDocExamples, RotationFlags) {
     std::istringstream flags(e->fields.count("flags") ? e->fields.at("flags") : "");
     for (std::string arg; flags >> arg;) args.push_back(arg);
     ASSERT_GT(args.size(), 1u) << "no flags";
-    const glm::quat q = parseCommandLine(args).verify.view.orientation;
+    const glm::quat q = parseCommandLine(args, "m.gltf").as<VerifyOptions>().view.orientation;
     expectQuat(q, *e, "quaternion");
     if (e->fields.count("axis-angle-of")) {
       const std::vector<double> aa = numbers(*e, "axis-angle-of", 4);

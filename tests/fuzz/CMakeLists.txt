@@ -1,6 +1,6 @@
 # libFuzzer targets (-DQUATVIEW_FUZZ=ON, clang only): fuzz_gltf_loader (quatview::loadGltf),
-# fuzz_keyframes (readKeyframes), fuzz_recording (readRecording), fuzz_png (readPng, readPngFloat) and
-# fuzz_pfm (readPfm). Build them in their own directory with the sanitizers on; README.md in this
+# fuzz_keyframes (readKeyframes), fuzz_recording (readRecording), fuzz_png (readPng, readPngFloat),
+# fuzz_pfm (readPfm) and fuzz_command_line (parseCommandLine). Build them in their own directory with the sanitizers on; README.md in this
 # directory has the exact commands, scripts/fuzz runs them all (scripts/test --sanitize does).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "QUATVIEW_FUZZ needs clang++ (libFuzzer); configure with CC=clang CXX=clang++")
@@ -14,7 +14,7 @@ option(QUATVIEW_FUZZ_TINYGLTF_FROM_SOURCE
   ON)
 
 # Coverage feedback from the code under test (the sanitizers come from QUATVIEW_SANITIZE).
-foreach(target quatview_core quatview_scene quatview_image)
+foreach(target quatview_core quatview_scene quatview_image quatview_cli)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -38,7 +38,7 @@ target_include_directories(fuzz_app_files PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fuzz_app_files PUBLIC quatview_core nlohmann_json::nlohmann_json PRIVATE quatview_warnings)
 target_compile_options(fuzz_app_files PRIVATE -fsanitize=fuzzer-no-link)
 
-foreach(harness keyframes recording png pfm)
+foreach(harness keyframes recording png pfm command_line)
   add_executable(fuzz_${harness} fuzz_${harness}.cpp)
   target_compile_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
@@ -47,3 +47,4 @@ target_link_libraries(fuzz_keyframes PRIVATE fuzz_app_files quatview_warnings)
 target_link_libraries(fuzz_recording PRIVATE fuzz_app_files quatview_warnings)
 target_link_libraries(fuzz_png PRIVATE quatview_image quatview_warnings)
 target_link_libraries(fuzz_pfm PRIVATE quatview_image quatview_warnings)
+target_link_libraries(fuzz_command_line PRIVATE quatview_cli quatview_warnings)

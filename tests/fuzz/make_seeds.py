@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Write the seed corpus of one fuzz harness into OUTDIR (outside the repository).
 
-  python3 tests/fuzz/make_seeds.py keyframes|recording|png|pfm OUTDIR
+  python3 tests/fuzz/make_seeds.py keyframes|recording|png|pfm|command_line OUTDIR
 
 (fuzz_gltf_loader's seeds come from make_corpus.py.) Seeds are small valid files of every form the
 reader accepts, plus the regression inputs of that harness (tests/fuzz/regressions/KIND/), so each run
@@ -85,7 +85,40 @@ def pfms():
     yield "gray_le_inf.pfm", b"Pf\n2 1\n-1\n" + struct.pack("<2f", float("inf"), float("nan"))
 
 
-SEEDS = {"keyframes": keyframes, "recording": recording, "png": pngs, "pfm": pfms}
+def command_lines():
+    """argv of every command, one word a line (fuzz_command_line), with most of each one's flags."""
+    lines = {
+        "view": ["view", "m.glb", "--size", "800x600", "--orientation", "1,0,0,0", "--axis-angle", "0,1,0,30",
+                 "--projection", "ortho", "--fov", "60", "--zoom", "2", "--up", "+Z", "--shading", "normals",
+                 "--background", "0.1,0.2,0.3", "--tonemap", "aces", "--exposure", "1", "--grid", "--wireframe",
+                 "--energy-compensation", "off", "--camera", "0", "--animation", "walk", "--no-hud",
+                 "--hud-scale", "2", "--watch", "--record", "e.json", "--keyframes", "k.json", "--limit",
+                 "vertices=10", "--resource-dir", ".", "--strict", "--scene", "1", "--verbose"],
+        "render": ["render", "m.gltf", "-o", "frame_%04d.png", "--turntable", "8", "--axis", "1,1,0", "--size",
+                   "64x64", "--background", "none", "--environment", "none", "--bits", "8", "--backend", "osmesa",
+                   "--max-frame-bytes", "100000000", "--point-size", "3", "--quiet"],
+        "render_animation": ["render", "m.glb", "--animation", "0", "--fps", "24", "-o", "a_%d.png"],
+        "render_keyframes": ["render", "--keyframes", "k.json", "--frames", "5", "-o", "k_%03d.png"],
+        "render_depth": ["render", "--shading", "coordinates", "-o", "c.pfm", "--depth", "d.pfm", "--time", "0.5",
+                         "--animation", "1"],
+        "render_stdout": ["render", "-o", "-", "--shading", "normals", "--bits", "16"],
+        "batch": ["render", "--batch", "jobs.jsonl", "--size", "32x32", "--axis-angle", "0,0,1,45"],
+        "compare": ["compare", "a.png", "b.png", "--diff", "d.png", "--tolerance", "3", "--max-fraction", "0.01",
+                    "--max-image-bytes", "1000", "--json"],
+        "verify": ["verify", "m.glb", "--axis-angle", "1,0,0,90", "--max-error-deg", "0.1", "--image", "c.png",
+                   "--depth", "d.pfm", "--camera", "cam", "--json"],
+        "info": ["info", "a.glb", "b.gltf", "--json", "--limit=image-bytes=5"],
+        "animate": ["animate", "m.glb", "--times", "0,0.5,1", "--animation", "0", "--json"],
+        "thumbnail": ["thumbnail", "m.glb", "t.png", "128", "--time-limit", "5"],
+        "validate": ["validate", "a.glb", "b.glb", "--strict", "--json"],
+        "help": ["help", "render"],
+        "version": ["--version"],
+    }
+    for name, words in lines.items():
+        yield name + ".txt", "\n".join(words).encode()
+
+
+SEEDS = {"keyframes": keyframes, "recording": recording, "png": pngs, "pfm": pfms, "command_line": command_lines}
 
 
 def main():

@@ -6,8 +6,9 @@
 CHECK is one of:
   install      install into DESTDIR/usr, move the tree elsewhere, and run the moved binary: --help,
                render of the default model (found under share/, not in the source tree), info, man -l
-  completion   the generated bash completion, driven as bash drives it, offers each command's flags and
-               a flag's literal values; zsh -n and fish -n accept the zsh and fish scripts
+  completion   the generated completions, driven in bash, fish (complete -C) and zsh (its line editor in
+               a pseudo-terminal), offer each command's flags, a flag's fixed values and the files of the
+               right kind (none for a number); zsh -n and fish -n accept the zsh and fish scripts
   desktop      desktop-file-validate accepts the .desktop file; update-mime-database maps *.gltf and
                *.glb (and a .glb by its magic) to the glTF MIME types
   thumbnailer  the installed .thumbnailer's Exec line, run as a file manager runs it, on every sample
@@ -124,15 +125,63 @@ def check_install(args):
           % len(expected))
 
 
-def bash_complete(script, words):
+def bash_complete(script, words, cwd=None):
     """COMPREPLY for the command line `words` (the last one being completed), as bash computes it."""
     line = " ".join(words)
-    program = ("source %s\nCOMP_WORDS=(%s)\nCOMP_CWORD=%d\nCOMP_LINE=%s\n_quatview\nprintf '%%s\\n' \"${COMPREPLY[@]}\"\n"
+    program = ("source %s\nCOMP_WORDS=(%s)\nCOMP_CWORD=%d\nCOMP_LINE=%s\n_quatview 2>/dev/null\n"
+               "printf '%%s\\n' \"${COMPREPLY[@]}\"\n"
                % (script, " ".join("'%s'" % w for w in words), len(words) - 1, "'%s'" % line))
-    r = run(["bash", "-c", program])
+    r = run(["bash", "-c", program], cwd=cwd)
     if r.returncode != 0:
         raise CheckFailed("the bash completion failed for %r: %s" % (line, r.stderr))
     return [w for w in r.stdout.split("\n") if w]
+
+
+def fish_complete(script, words, cwd):
+    """What fish offers for the command line `words` (the last one being completed): `complete -C`."""
+    line = " ".join(words)
+    r = run(["fish", "--no-config", "-c", "source %s; complete -C %s" % (script, shell_quote(line))], cwd=cwd)
+    if r.returncode != 0:
+        raise CheckFailed("the fish completion failed for %r: %s" % (line, r.stderr))
+    return [w.split("\t")[0] for w in r.stdout.split("\n") if w]
+
+
+# zsh completes only in its line editor: an interactive zsh in a pseudo-terminal (zpty) is given the line
+# and a Tab, with compadd wrapped to print every match between two NUL lines.
+ZSH_DRIVER = r"""
+zmodload zsh/zpty
+zpty z zsh -f -i
+zpty -w z 'PROMPT=; fpath=(%(fpath)s $fpath); autoload -U compinit; compinit -u -D'
+zpty -w z 'bindkey "^I" complete-word; null-line () { echo -E - $'"'"'\0'"'"' }'
+zpty -w z 'compprefuncs=( null-line ); comppostfuncs=( null-line exit )'
+zpty -w z 'zstyle ":completion:*" list-grouped false; zstyle ":completion:*" insert-tab false'
+zpty -w z 'compadd () { if [[ ${@[1,(i)(-|--)]} == *-(O|A|D)\ * ]]; then builtin compadd "$@"; return $?; fi; typeset -a hits; builtin compadd -A hits "$@"; (( $#hits )) || return 1; for h in $hits; do echo -E - "MATCH:$h"; done; builtin compadd "$@" }'
+zpty -w z 'cd %(cwd)s'
+zpty -w z %(line)s$'\t'
+integer seen=0
+while zpty -r z chunk; do
+  print -rn -- "$chunk"
+  [[ $chunk == *$'\0'*$'\0'* ]] && break
+done
+"""
+
+
+def shell_quote(text):
+    return "'" + text.replace("'", "'\\''") + "'"
+
+
+def zsh_complete(script_dir, words, cwd):
+    """What zsh's completion system offers for `words` (the last one being completed)."""
+    line = " ".join(words)
+    program = ZSH_DRIVER % {"fpath": shell_quote(script_dir), "cwd": shell_quote(cwd), "line": shell_quote(line)}
+    try:
+        r = run(["zsh", "-f", "-c", program], timeout=20)
+    except subprocess.TimeoutExpired:
+        raise CheckFailed("the zsh completion did not answer for %r" % line)
+    parts = r.stdout.split("\0")  # the matches are printed between the two NUL lines
+    if len(parts) < 3:
+        raise CheckFailed("the zsh completion printed no matches for %r: %r" % (line, r.stdout[-400:]))
+    return [l.split("MATCH:", 1)[1].strip("\r") for l in parts[1].split("\n") if l.startswith("MATCH:")]
 
 
 def check_completion(args):
@@ -157,8 +206,38 @@ def check_completion(args):
         r = run([shell, "-n", os.path.join(share, path)])
         if r.returncode != 0:
             raise CheckFailed("%s -n %s: %s" % (shell, path, r.stderr))
-        checked += 1
-    print("completion: %d bash cases and the zsh and fish scripts' syntax hold" % (checked - 2))
+    # Every shell, run for real in a folder of files of each kind: the values of a fixed set, the files a
+    # flag or an operand names (models, PNGs, any file), and nothing for a number.
+    folder = os.path.join(args.work, "completion")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(os.path.join(folder, "sub"))
+    for name in ("a.gltf", "b.png", "c.txt", "sky.hdr"):
+        open(os.path.join(folder, name), "w").close()
+    by_value = [
+        (["quatview", "render", "--shading", ""], {"lit", "base-color", "coordinates"}, {"a.gltf"}),
+        (["quatview", "render", "--up", ""], {"+Z", "-Y"}, {"a.gltf"}),
+        (["quatview", "render", "--projection", ""], {"perspective", "ortho"}, {"a.gltf"}),
+        (["quatview", "render", "--backend", ""], {"osmesa", "egl", "auto"}, {"a.gltf"}),
+        (["quatview", "render", "--tonemap", ""], {"pbr-neutral", "aces", "none"}, {"a.gltf"}),
+        (["quatview", "info", "--limit", ""], {"vertices=", "image-bytes="}, {"a.gltf"}),
+        (["quatview", "animate", "a.gltf", "--times", ""], set(), {"a.gltf", "b.png", "c.txt"}),
+        (["quatview", "render", "--environment", ""], {"sky.hdr", "none"}, {"a.gltf", "b.png"}),
+        (["quatview", "compare", ""], {"b.png"}, {"a.gltf", "c.txt"}),
+        (["quatview", "render", ""], {"a.gltf"}, {"b.png", "c.txt"}),
+        (["quatview", "thumbnail", "a.gltf", ""], {"c.txt", "b.png"}, set()),
+    ]
+    zsh_dir = os.path.join(share, "zsh/vendor-completions")
+    fish = os.path.join(share, "fish/vendor_completions.d/quatview.fish")
+    for shell, complete in (("bash", lambda w: bash_complete(bash, w, folder)),
+                            ("fish", lambda w: fish_complete(fish, w, folder)),
+                            ("zsh", lambda w: zsh_complete(zsh_dir, w, folder))):
+        for words, wanted, unwanted in by_value:
+            offered = {o.rstrip("/") for o in complete(words)}
+            if not wanted <= offered or offered & unwanted:
+                raise CheckFailed("%s completion of %r offered %s; wanted %s and none of %s"
+                                  % (shell, " ".join(words), sorted(offered), sorted(wanted), sorted(unwanted)))
+            checked += 1
+    print("completion: %d cases in bash, fish and zsh, and the zsh and fish scripts' syntax hold" % checked)
 
 
 def check_desktop(args):

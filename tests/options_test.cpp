@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <fstream>
-#include <sstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <type_traits>
 #include <variant>
@@ -73,7 +73,8 @@ TEST(RenderOptions, OverlaysAreSwitchesAndTheGridFollowsUp) {
   EXPECT_FALSE(plain.as<RenderOptions>().view.grid);
   EXPECT_FALSE(plain.as<RenderOptions>().view.wireframe);
   EXPECT_EQ(plain.as<RenderOptions>().view.up, glm::vec3(0, 1, 0));
-  const CommandLine c = parse({"render", "-o", "o.png", "--grid", "--wireframe", "--axis-angle", "0,1,0,30", "--up", "+Z"});
+  const CommandLine c =
+      parse({"render", "-o", "o.png", "--grid", "--wireframe", "--axis-angle", "0,1,0,30", "--up", "+Z"});
   EXPECT_TRUE(c.as<RenderOptions>().view.grid);
   EXPECT_TRUE(c.as<RenderOptions>().view.wireframe);
   // The scene axis the orientation puts on the screen's up (before the rotation flags): +Z.
@@ -126,7 +127,8 @@ TEST(RenderOptions, ErrorsNameTheFlag) {
 TEST(CompareOptions, TolerancesAndDefaults) {
   const CommandLine c = parse({"compare", "a.png", "b.png"});
   EXPECT_EQ(c.as<CompareCommandOptions>().compare.channelTolerance, CompareOptions{}.channelTolerance);
-  const CommandLine d = parse({"compare", "a.png", "b.png", "--tolerance=3", "--max-fraction", "0.5", "--diff", "d.png"});
+  const CommandLine d =
+      parse({"compare", "a.png", "b.png", "--tolerance=3", "--max-fraction", "0.5", "--diff", "d.png"});
   EXPECT_EQ(d.as<CompareCommandOptions>().compare.channelTolerance, 3);
   EXPECT_DOUBLE_EQ(d.as<CompareCommandOptions>().compare.maxDifferingFraction, 0.5);
   EXPECT_EQ(d.as<CompareCommandOptions>().diff, "d.png");
@@ -141,7 +143,8 @@ TEST(CompareOptions, TolerancesAndDefaults) {
   // Bounds as a person writes them, not "0.000000 to 1.000000".
   EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--max-fraction", "2"}),
             "--max-fraction: 2 is out of range (0 to 1)");
-  EXPECT_EQ(parse({"compare", "a.png", "b.png", "--max-image-bytes", "1000"}).as<CompareCommandOptions>().maxImageBytes, 1000u);
+  EXPECT_EQ(parse({"compare", "a.png", "b.png", "--max-image-bytes", "1000"}).as<CompareCommandOptions>().maxImageBytes,
+            1000u);
   EXPECT_EQ(parse({"compare", "a.png", "b.png"}).as<CompareCommandOptions>().maxImageBytes, kDefaultMaxImageBytes);
   EXPECT_EQ(errorOf({"compare", "a.png", "b.png", "--max-image-bytes", "0x10"}),
             "--max-image-bytes: \"0x10\" is not a whole number from 1 to 9223372036854775807");
@@ -164,7 +167,9 @@ TEST(Options, FrameMemoryIsBudgeted) {
   // The documented maximum: 16384 wide at 4x MSAA, 40 bytes a pixel, is 1638 rows.
   EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1638"}).as<RenderOptions>().height, 1638);
   EXPECT_NE(errorOf({"render", "-o", "o.png", "--size", "16384x1639"}).find("more than the limit"), std::string::npos);
-  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1639", "--max-frame-bytes", "2000000000"}).as<RenderOptions>().height,
+  EXPECT_EQ(parse({"render", "-o", "o.png", "--size", "16384x1639", "--max-frame-bytes", "2000000000"})
+                .as<RenderOptions>()
+                .height,
             1639);
   EXPECT_NE(errorOf({"verify", "--axis-angle", "0,1,0,3", "--size", "8000x8000"}).find("(--max-frame-bytes)"),
             std::string::npos);
@@ -350,10 +355,12 @@ TEST(OptionTable, EveryRowAppliesToItsCommand) {
 }
 
 TEST(Help, ListsEveryOption) {
-  const std::string help = helpText("");
-  for (const char* flag : {"--size", "--orientation", "--axis-angle", "--projection", "--background", "--diff",
-                           "--tolerance", "--max-fraction", "--json", "Exit codes"})
-    EXPECT_NE(help.find(flag), std::string::npos) << flag;
+  // `help COMMAND` lists every flag of the command, its own and the shared groups'.
+  for (const CommandSpec& spec : commandSpecs())
+    for (const OptionSpec& o : spec.options)
+      EXPECT_NE(helpText(spec.name).find(std::string(o.name) + (o.value ? " " : "")), std::string::npos)
+          << spec.name << " " << o.name;
+  EXPECT_NE(helpText("").find("Exit codes"), std::string::npos);
   EXPECT_TRUE(std::holds_alternative<HelpCommand>(parse({"render", "--help"}).command));
   EXPECT_EQ(parse({"info", "--json"}).as<InfoOptions>().json, true);
 }
@@ -384,7 +391,8 @@ TEST(Options, AFlagOfOneValueIsGivenOnce) {
 // An axis is a direction however it is written: a tiny or a huge one is the unit axis (exit 2 only for
 // zero; "internal error" was exit 3).
 TEST(RenderOptions, AnAxisOfAnySizeIsADirection) {
-  const glm::quat unit = parse({"render", "-o", "o.png", "--axis-angle", "1,0,0,90"}).as<RenderOptions>().view.orientation;
+  const glm::quat unit =
+      parse({"render", "-o", "o.png", "--axis-angle", "1,0,0,90"}).as<RenderOptions>().view.orientation;
   for (const char* axis : {"1e-300,0,0,90", "5e-324,0,0,90", "1e300,0,0,90", "1.7e308,0,0,90", "2,0,0,90"}) {
     const glm::quat q = parse({"render", "-o", "o.png", "--axis-angle", axis}).as<RenderOptions>().view.orientation;
     EXPECT_EQ(q, unit) << axis;  // bit for bit: scaling by a power of two is exact
@@ -396,9 +404,8 @@ TEST(RenderOptions, AnAxisOfAnySizeIsADirection) {
             "--axis-angle: \"0,0,-0,90\" has a zero axis");
   EXPECT_EQ(errorOf({"render", "-o", "o.png", "--axis-angle", "1,0,0,1e300"}),
             "--axis-angle: \"1,0,0,1e300\": the angle is out of range (-1e30 to 1e30)");
-  const glm::vec3 axis = parse({"render", "-o", "f_%d.png", "--turntable", "2", "--axis", "0,1e-300,0"})
-                             .as<RenderOptions>()
-                             .turntableAxis;
+  const glm::vec3 axis =
+      parse({"render", "-o", "f_%d.png", "--turntable", "2", "--axis", "0,1e-300,0"}).as<RenderOptions>().turntableAxis;
   EXPECT_EQ(axis, glm::vec3(0, 1, 0));
   EXPECT_EQ(errorOf({"render", "-o", "f_%d.png", "--turntable", "2", "--axis", "0,0,0"}),
             "--axis: \"0,0,0\" is a zero axis");

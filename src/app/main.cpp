@@ -13,8 +13,7 @@
 int main(int argc, char** argv) {
   using namespace quatview;
   try {
-    const CommandLine line =
-        parseCommandLine(std::vector<std::string>(argv + 1, argv + argc), defaultModelPath());
+    const CommandLine line = parseCommandLine(std::vector<std::string>(argv + 1, argv + argc), defaultModelPath());
     setVerbosity(line.verbosity);
     for (const std::string& w : line.warnings) printWarning("", w);
     struct Run {

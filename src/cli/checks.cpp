@@ -136,8 +136,7 @@ void checkCommand(RenderOptions& o, ParseState& state) {
   if (o.motion.timeGiven && o.sequence())
     throw InputError("", "--time", "is for a single frame; a sequence samples the animation itself");
   if (o.frames && o.turntable) throw InputError("", "--frames", "cannot be combined with --turntable N (N frames)");
-  if (state.has("--axis") && !o.turntable)
-    throw InputError("", "--axis", "is the --turntable axis; add --turntable N");
+  if (state.has("--axis") && !o.turntable) throw InputError("", "--axis", "is the --turntable axis; add --turntable N");
   if (o.sequence() && !o.depth.empty()) throw InputError("", "--depth", "is for single renders, not sequences");
   const bool measuring = o.view.shading == Shading::Coordinates;
   requireFrameBudget(o.width, o.height,

@@ -12,8 +12,8 @@ namespace {
 constexpr std::size_t kFlagColumn = 34;  // the help of a flag starts here, or on the next line
 
 void describeOption(std::ostringstream& out, const OptionSpec& o) {
-  const std::string left = std::string(o.name) + (o.alias ? std::string(", ") + o.alias : "") +
-                           (o.value ? std::string(" ") + o.value : "");
+  const std::string left =
+      std::string(o.name) + (o.alias ? std::string(", ") + o.alias : "") + (o.value ? std::string(" ") + o.value : "");
   out << "      " << left;
   if (left.size() + 2 > kFlagColumn)  // never run into the help: it starts on a line of its own
     out << "\n      " << std::string(kFlagColumn, ' ');

@@ -174,7 +174,8 @@ std::string fishValue(const ValueKind& kind) {
   std::string out = " -r";
   if (kind.folder) return out + " -F -a '(__fish_complete_directories)'";
   if (kind.file) {
-    if (kind.extensions.empty()) return out + " -F" + (kind.words.empty() ? "" : " -a " + shellQuoted(joined(kind.words, " ")));
+    if (kind.extensions.empty())
+      return out + " -F" + (kind.words.empty() ? "" : " -a " + shellQuoted(joined(kind.words, " ")));
     std::vector<std::string> candidates = kind.words;
     candidates.push_back(fishFiles(kind));
     return out + " -f -a " + shellQuoted(joined(candidates, " "));  // one -a: fish keeps the last only
@@ -255,7 +256,8 @@ std::string zshCompletion() {
         if (!spelling) continue;
         const std::string help = replaced(replaced(replaced(o.help, ':', ';'), '[', '('), ']', ')');
         // A flag of one value is offered once; a repeatable one ('*') again after each use.
-        std::string argument = std::string(o.repeat == Repeat::Many || !o.value ? "*" : "") + spelling + "[" + help + "]";
+        std::string argument =
+            std::string(o.repeat == Repeat::Many || !o.value ? "*" : "") + spelling + "[" + help + "]";
         if (o.value) argument += ":" + replaced(o.value, ':', ';') + ":" + zshAction(o.kind);
         out << " \\\n        " << shellQuoted(argument);
       }

@@ -85,8 +85,7 @@ const ValueKind kFree{};  // numbers, names: nothing to complete
 const ValueKind kSwitch{};
 ValueKind models() { return file({".gltf", ".glb"}); }
 
-OptionSpec option(const char* name, const char* value, const char* help, ValueKind kind,
-                  Repeat repeat = Repeat::Once) {
+OptionSpec option(const char* name, const char* value, const char* help, ValueKind kind, Repeat repeat = Repeat::Once) {
   return {name, value, help, std::move(kind), repeat};
 }
 OptionSpec flag(const char* name, const char* help) { return {name, nullptr, help, kSwitch}; }
@@ -160,15 +159,15 @@ const OptionRows<ViewSettings>& framingRows() {
 
 // The help of --shading: its names from the one table.
 const char* shadingHelp() {
-  static const std::string help = "lit (default), unlit, normals, silhouette, coordinates (docs/TESTING.md), or a PBR "
-                                  "input: " +
-                                  [] {
-                                    std::string inputs;
-                                    for (const auto& row : kShadingInfo)
-                                      if (row.value > Shading::Coordinates)
-                                        inputs += (inputs.empty() ? "" : ", ") + std::string(row.name);
-                                    return inputs;
-                                  }();
+  static const std::string help =
+      "lit (default), unlit, normals, silhouette, coordinates (docs/TESTING.md), or a PBR "
+      "input: " +
+      [] {
+        std::string inputs;
+        for (const auto& row : kShadingInfo)
+          if (row.value > Shading::Coordinates) inputs += (inputs.empty() ? "" : ", ") + std::string(row.name);
+        return inputs;
+      }();
   return help.c_str();
 }
 
@@ -230,13 +229,14 @@ const OptionRows<LoadOptions>& loadRows() {
        {flag("--strict", "refuse a model with warnings too"), setTrue(&LoadOptions::strict)},
        {option("--scene", "N|NAME", "the glTF scene to draw (default: the file's)", kFree),
         set(&LoadOptions::scene, selector("a scene index or name"))},
-       {option("--limit", "NAME=N", "raise or lower one of the loader's budgets (repeatable; docs/CLI.md)",
-               [] {
-                 ValueKind kind;
-                 for (const LoadLimit& l : loadLimitTable()) kind.words.push_back(std::string(l.name) + "=");
-                 return kind;
-               }(),
-               Repeat::Many),
+       {option(
+            "--limit", "NAME=N", "raise or lower one of the loader's budgets (repeatable; docs/CLI.md)",
+            [] {
+              ValueKind kind;
+              for (const LoadLimit& l : loadLimitTable()) kind.words.push_back(std::string(l.name) + "=");
+              return kind;
+            }(),
+            Repeat::Many),
         [](LoadOptions& load, ParseState&, Text flag, Text value) {
           const auto eq = value.find('=');
           const std::string name = value.substr(0, eq);
@@ -249,8 +249,8 @@ const OptionRows<LoadOptions>& loadRows() {
           if (eq == std::string::npos)
             throw InputError("", flag, "\"" + value + "\" is not NAME=N (NAME one of " + names + ")");
           if (!limit) throw InputError("", flag, "\"" + name + "\" is no limit; the limits are " + names);
-          load.limits.*(limit->field) = parseWhole(flag, value.substr(eq + 1), 0,
-                                                   std::numeric_limits<std::int64_t>::max(), name + "=N with N");
+          load.limits.*(limit->field) =
+              parseWhole(flag, value.substr(eq + 1), 0, std::numeric_limits<std::int64_t>::max(), name + "=N with N");
         }}});
   return rows;
 }
@@ -284,9 +284,10 @@ OptionRow<Command> jsonRow(const char* help) {
 }
 template <typename Command>
 OptionRow<Command> backendRow() {
-  return {option("--backend", "osmesa|egl|auto",
-                 "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)", wordsOf(kBackendInfo)),
-          set(&Command::backend, named(kBackendInfo))};
+  return {
+      option("--backend", "osmesa|egl|auto",
+             "OpenGL backend (default auto: a GPU through EGL if there is one, else OSMesa)", wordsOf(kBackendInfo)),
+      set(&Command::backend, named(kBackendInfo))};
 }
 template <typename Command>
 OptionRow<Command> maxImageBytesRow(const char* help) {
@@ -359,9 +360,10 @@ const CommandTable<RenderOptions>& commandTable<RenderOptions>() {
       "Render MODEL (default: the bundled model) offscreen (OSMesa or EGL) to a PNG. No display needed.", models(),
       joined<C>({
           {{[] {
-              OptionSpec spec = option(
-                  "-o", "OUT.png", "output PNG (required; - for standard output); same input and flags give the same bytes",
-                  file({".png", ".pfm"}));
+              OptionSpec spec =
+                  option("-o", "OUT.png",
+                         "output PNG (required; - for standard output); same input and flags give the same bytes",
+                         file({".png", ".pfm"}));
               spec.alias = "--output";
               return spec;
             }(),
@@ -376,9 +378,9 @@ const CommandTable<RenderOptions>& commandTable<RenderOptions>() {
             on(&C::motion, kAnimation)},
            {option("--time", "T", "with --animation: the time in seconds (default the animation's start)", kFree),
             on(&C::motion, Apply<MotionOptions>([](MotionOptions& motion, ParseState&, Text flag, Text value) {
-                 motion.time = parseNumberIn(flag, value, 0, 1e9);
-                 motion.timeGiven = true;
-               }))},
+              motion.time = parseNumberIn(flag, value, 0, 1e9);
+              motion.timeGiven = true;
+            }))},
            {option("--fps", "F", "with --animation: a sequence of frames 1/F s apart over the animation", kFree),
             on(&C::motion, set(&MotionOptions::fps, numberIn<double>(0.001, 10000)))},
            {option("--bits", "8|16",
@@ -396,8 +398,8 @@ const CommandTable<RenderOptions>& commandTable<RenderOptions>() {
            {option("--keyframes", "KEYS.json", "render a sequence sampled from this keyframe track (with --frames)",
                    file({".json"})),
             set(&C::keyframes, path)},
-           {option("--frames", "N", "frames evenly spaced over the keyframe track and/or the animation, both ends included",
-                   kFree),
+           {option("--frames", "N",
+                   "frames evenly spaced over the keyframe track and/or the animation, both ends included", kFree),
             set(&C::frames, count)},
            {option("--turntable", "N",
                    "render N frames of a full turn (no repeated last frame), after the orientation flags", kFree),
@@ -424,21 +426,20 @@ const CommandTable<CompareCommandOptions>& commandTable<CompareCommandOptions>()
       "compare", "quatview compare ACTUAL.png REFERENCE.png [options]",
       "Compare two PNGs; exit 0 when they match, 1 when they differ, 2 when unreadable or of different sizes.",
       file({".png"}),
-      joined<C>({{{option("--diff", "DIFF.png", "write an image that shows the differing pixels in magenta",
-                          file({".png"})),
-                   set(&C::diff, path)},
-                  {option("--tolerance", "LEVELS",
-                          "per-channel difference (0-255) a pixel may have and still match (default 8)", kFree),
-                   on(&C::compare, set(&CompareOptions::channelTolerance,
-                                       [](Text flag, Text value) {
-                                         return static_cast<int>(parseWhole(flag, value, 0, 255));
-                                       }))},
-                  {option("--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)",
-                          kFree),
-                   on(&C::compare, set(&CompareOptions::maxDifferingFraction, numberIn<double>(0, 1)))},
-                  maxImageBytesRow<C>("largest decoded size of each image in bytes (default 268435456)"),
-                  jsonRow<C>("print one JSON object instead of text (docs/CLI.md)")},
-                 messageRows<C>()})};
+      joined<C>(
+          {{{option("--diff", "DIFF.png", "write an image that shows the differing pixels in magenta", file({".png"})),
+             set(&C::diff, path)},
+            {option("--tolerance", "LEVELS",
+                    "per-channel difference (0-255) a pixel may have and still match (default 8)", kFree),
+             on(&C::compare,
+                set(&CompareOptions::channelTolerance,
+                    [](Text flag, Text value) { return static_cast<int>(parseWhole(flag, value, 0, 255)); }))},
+            {option("--max-fraction", "F", "fraction of pixels (0-1) allowed over the tolerance (default 0.001)",
+                    kFree),
+             on(&C::compare, set(&CompareOptions::maxDifferingFraction, numberIn<double>(0, 1)))},
+            maxImageBytesRow<C>("largest decoded size of each image in bytes (default 268435456)"),
+            jsonRow<C>("print one JSON object instead of text (docs/CLI.md)")},
+           messageRows<C>()})};
   return table;
 }
 
@@ -456,8 +457,8 @@ const CommandTable<VerifyOptions>& commandTable<VerifyOptions>() {
           {projectionRow<C>("camera projection (default perspective)")},
           lift(&C::view, framingRows()),
           {{option("--size", "WxH", "size of the measuring render (default 512x512)", kFree), size<C>()},
-           {option("--camera", "N|NAME", "measure through the file's camera (turns about the sphere centre in its axes)",
-                   kFree),
+           {option("--camera", "N|NAME",
+                   "measure through the file's camera (turns about the sphere centre in its axes)", kFree),
             set(&C::camera, selector("a camera index or name"))},
            {option("--max-error-deg", "DEG", "largest angle allowed between recovered and requested (default 0.05)",
                    kFree),
@@ -466,7 +467,8 @@ const CommandTable<VerifyOptions>& commandTable<VerifyOptions>() {
                    "measure this coordinates image (e.g. a window screenshot) instead of rendering",
                    file({".png", ".pfm"})),
             set(&C::image, path)},
-           {option("--depth", "D.pfm", "the linear depth that goes with --image", file({".pfm"})), set(&C::depth, path)},
+           {option("--depth", "D.pfm", "the linear depth that goes with --image", file({".pfm"})),
+            set(&C::depth, path)},
            maxImageBytesRow<C>("largest decoded size of --image and --depth in bytes (default 268435456)"),
            maxFrameBytesRow<C>("memory budget of the measuring frame in bytes (default 1073741824)"),
            backendRow<C>(),
@@ -497,24 +499,24 @@ const CommandTable<AnimateOptions>& commandTable<AnimateOptions>() {
       "Print, at each time, every node the file's animation moves: local translation, rotation (W,X,Y,Z), "
       "scale, morph weights and world matrix (docs/CLI.md).",
       models(),
-      joined<C>({{{option("--animation", "N|NAME", "the animation (default: the first)", kFree),
-                   set(&C::animation, selector("an animation index or name"))},
-                  {option("--times", "T1,T2,...", "sample at these times in seconds (repeatable: the lists add up)",
-                          kFree, Repeat::Many),
-                   [](C& c, ParseState&, Text flag, Text value) {
-                     std::size_t start = 0;
-                     while (start <= value.size()) {
-                       const std::size_t comma = std::min(value.find(',', start), value.size());
-                       c.times.push_back(parseNumberIn(flag, value.substr(start, comma - start), -1e9, 1e9));
-                       if (c.times.size() > 1000000) throw InputError("", flag, "has more than 1000000 times");
-                       start = comma + 1;
-                     }
-                   }},
-                  {option("--frames", "K", "sample at K times evenly spaced over the animation, both ends included",
-                          kFree),
-                   set(&C::frames, count)},
-                  jsonRow<C>("print JSON instead of text")},
-                 loadAndMessageRows<C>()})};
+      joined<C>(
+          {{{option("--animation", "N|NAME", "the animation (default: the first)", kFree),
+             set(&C::animation, selector("an animation index or name"))},
+            {option("--times", "T1,T2,...", "sample at these times in seconds (repeatable: the lists add up)", kFree,
+                    Repeat::Many),
+             [](C& c, ParseState&, Text flag, Text value) {
+               std::size_t start = 0;
+               while (start <= value.size()) {
+                 const std::size_t comma = std::min(value.find(',', start), value.size());
+                 c.times.push_back(parseNumberIn(flag, value.substr(start, comma - start), -1e9, 1e9));
+                 if (c.times.size() > 1000000) throw InputError("", flag, "has more than 1000000 times");
+                 start = comma + 1;
+               }
+             }},
+            {option("--frames", "K", "sample at K times evenly spaced over the animation, both ends included", kFree),
+             set(&C::frames, count)},
+            jsonRow<C>("print JSON instead of text")},
+           loadAndMessageRows<C>()})};
   return table;
 }
 
@@ -528,7 +530,8 @@ const CommandTable<ThumbnailOptions>& commandTable<ThumbnailOptions>() {
       file(),
       joined<C>({{{option("--time-limit", "SECONDS", "give up after this long (default 20)", kFree),
                    set(&C::timeLimitSeconds, numberIn<double>(0.001, 3600))}},
-                 lift(&C::render, lift(&RenderOptions::load, loadRows())), messageRows<C>()})};
+                 lift(&C::render, lift(&RenderOptions::load, loadRows())),
+                 messageRows<C>()})};
   return table;
 }
 
@@ -556,10 +559,10 @@ CommandSpec specOf(const CommandTable<Command>& table) {
 
 const std::vector<CommandSpec>& commandSpecs() {
   static const std::vector<CommandSpec> specs = {
-      specOf(commandTable<ViewOptions>()),     specOf(commandTable<RenderOptions>()),
+      specOf(commandTable<ViewOptions>()),           specOf(commandTable<RenderOptions>()),
       specOf(commandTable<CompareCommandOptions>()), specOf(commandTable<VerifyOptions>()),
-      specOf(commandTable<InfoOptions>()),     specOf(commandTable<AnimateOptions>()),
-      specOf(commandTable<ThumbnailOptions>()), specOf(commandTable<ValidateOptions>()),
+      specOf(commandTable<InfoOptions>()),           specOf(commandTable<AnimateOptions>()),
+      specOf(commandTable<ThumbnailOptions>()),      specOf(commandTable<ValidateOptions>()),
   };
   return specs;
 }

@@ -78,8 +78,8 @@ RawArgs split(const CommandSpec& spec, const std::vector<std::string>& args, std
       throw InputError("", arg, "takes no value");
     }
     if (option->value && option->repeat == Repeat::Once) {
-      const auto before = std::find_if(raw.options.begin(), raw.options.end(),
-                                       [&](const auto& given) { return given.first == arg; });
+      const auto before =
+          std::find_if(raw.options.begin(), raw.options.end(), [&](const auto& given) { return given.first == arg; });
       if (before != raw.options.end())
         throw InputError("", arg,
                          "is given twice (\"" + before->second + "\" and \"" + value + "\"); it takes one value");
@@ -189,13 +189,12 @@ BatchCommand parseBatch(const RawArgs& raw, const std::string& defaultModel, Par
   return batch;
 }
 
-Command parseCommand(const CommandSpec& spec, const RawArgs& raw, const std::string& defaultModel,
-                     ParseState& state) {
+Command parseCommand(const CommandSpec& spec, const RawArgs& raw, const std::string& defaultModel, ParseState& state) {
   const std::string name = spec.name;
   if (name == "view") return parseAs<ViewOptions>(raw, defaultModel, state);
   if (name == "render") {
-    const bool batch = std::any_of(raw.options.begin(), raw.options.end(),
-                                   [](const auto& given) { return given.first == "--batch"; });
+    const bool batch =
+        std::any_of(raw.options.begin(), raw.options.end(), [](const auto& given) { return given.first == "--batch"; });
     if (batch) return parseBatch(raw, defaultModel, state);
     return parseAs<RenderOptions>(raw, defaultModel, state);
   }
@@ -253,7 +252,8 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::st
     throw InputError("", args[0],
                      "no such command" + (best.empty() ? "; see quatview --help" : " (did you mean " + best + "?)"));
   }
-  if (std::find(args.begin() + 1, args.end(), "--help") != args.end()) return {HelpCommand{spec->name}, Verbosity::Normal, {}};
+  if (std::find(args.begin() + 1, args.end(), "--help") != args.end())
+    return {HelpCommand{spec->name}, Verbosity::Normal, {}};
   ParseState state;
   Command command = parseCommand(*spec, split(*spec, args, 1), defaultModel, state);
   return {std::move(command), state.verbosity, std::move(state.warnings)};

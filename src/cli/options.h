@@ -54,7 +54,7 @@ struct RenderOptions {
   LightOptions light;
   MotionOptions motion;                                 // --animation with --frames K or --fps F renders the animation
   std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes (render/renderer.h: frameBytes)
-  Backend backend = Backend::Auto;  // --backend osmesa|egl|auto
+  Backend backend = Backend::Auto;                      // --backend osmesa|egl|auto
   // A sequence: a keyframe track, a turntable, or the file's animation over --frames K or --fps F.
   bool sequence() const {
     return !keyframes.empty() || turntable > 0 || (!motion.animation.empty() && (frames > 0 || motion.fps > 0));
@@ -151,9 +151,9 @@ struct HelpCommand {
 struct VersionCommand {};
 
 // One command's options: what main() runs (std::visit).
-using Command = std::variant<HelpCommand, VersionCommand, ViewOptions, RenderOptions, BatchCommand,
-                             CompareCommandOptions, InfoOptions, VerifyOptions, ValidateOptions, AnimateOptions,
-                             ThumbnailOptions>;
+using Command =
+    std::variant<HelpCommand, VersionCommand, ViewOptions, RenderOptions, BatchCommand, CompareCommandOptions,
+                 InfoOptions, VerifyOptions, ValidateOptions, AnimateOptions, ThumbnailOptions>;
 
 // What the parser returns: the command, and what every command shares.
 struct CommandLine {

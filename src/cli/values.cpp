@@ -23,8 +23,9 @@ namespace {
 std::optional<glm::dvec3> scaledAxis(const std::vector<double>& v) {
   const double largest = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
   if (largest == 0) return std::nullopt;
-  const double scale = std::ldexp(1.0, -std::ilogb(largest));
-  return glm::dvec3(v[0] * scale, v[1] * scale, v[2] * scale);
+  // Each component by ldexp: 2^1074 (for a subnormal 5e-324) is past the largest double as a factor.
+  const int exponent = std::ilogb(largest);
+  return glm::dvec3(std::ldexp(v[0], -exponent), std::ldexp(v[1], -exponent), std::ldexp(v[2], -exponent));
 }
 
 }  // namespace
@@ -78,8 +79,7 @@ void parseSize(Text flag, Text text, int& width, int& height) {
         !item.empty() && std::all_of(item.begin(), item.end(), [](char c) { return c >= '0' && c <= '9'; });
     const std::size_t first = item.find_first_not_of('0');
     const std::string significant = first == std::string::npos ? "0" : item.substr(first);
-    if (!digits || significant.size() > 5 || std::stoi(significant) < 1 ||
-        std::stoi(significant) > kMaxImageDimension)
+    if (!digits || significant.size() > 5 || std::stoi(significant) < 1 || std::stoi(significant) > kMaxImageDimension)
       throw InputError(
           "", flag,
           "\"" + text + "\" is not WxH with W and H whole numbers from 1 to " + std::to_string(kMaxImageDimension));

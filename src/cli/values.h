@@ -21,8 +21,8 @@ std::vector<double> parseNumbers(Text flag, Text text, std::size_t count, const 
 double parseNumberIn(Text flag, Text text, double low, double high);
 // A whole number in decimal digits only (no sign, no spaces), from low to high.
 std::uint64_t parseWhole(Text flag, Text text, std::uint64_t low, std::uint64_t high, Text what = "");
-int parseCount(Text flag, Text text);                    // 1 to 1000000: frames, turntable steps
-std::uint64_t parseByteBudget(Text flag, Text text);     // 1 to 2^63 - 1
+int parseCount(Text flag, Text text);                           // 1 to 1000000: frames, turntable steps
+std::uint64_t parseByteBudget(Text flag, Text text);            // 1 to 2^63 - 1
 void parseSize(Text flag, Text text, int& width, int& height);  // WxH, each 1 to kMaxImageDimension
 
 // "W,X,Y,Z" -> quaternion, normalised; a warning is added when it was not unit.
@@ -36,10 +36,14 @@ glm::vec3 parseDirection(Text flag, Text text);
 // The up axis a model is authored with (--up): its value names, and the turn that puts it on the screen's up.
 enum class UpAxis { PlusY, MinusY, PlusX, MinusX, PlusZ, MinusZ };
 inline constexpr EnumInfo<UpAxis> kUpAxisInfo[] = {
-    {"+Y", UpAxis::PlusY, "glTF's up (the default)"}, {"-Y", UpAxis::MinusY, "upside down"},
-    {"+X", UpAxis::PlusX, "X up"},                    {"-X", UpAxis::MinusX, "-X up"},
-    {"+Z", UpAxis::PlusZ, "Z up (CAD, Blender's scenes)"}, {"-Z", UpAxis::MinusZ, "-Z up"},
-    {"Y", UpAxis::PlusY, "+Y"},                       {"X", UpAxis::PlusX, "+X"},
+    {"+Y", UpAxis::PlusY, "glTF's up (the default)"},
+    {"-Y", UpAxis::MinusY, "upside down"},
+    {"+X", UpAxis::PlusX, "X up"},
+    {"-X", UpAxis::MinusX, "-X up"},
+    {"+Z", UpAxis::PlusZ, "Z up (CAD, Blender's scenes)"},
+    {"-Z", UpAxis::MinusZ, "-Z up"},
+    {"Y", UpAxis::PlusY, "+Y"},
+    {"X", UpAxis::PlusX, "+X"},
     {"Z", UpAxis::PlusZ, "+Z"},
 };
 // The rotation that turns the up axis onto +Y, the screen's up, by the shortest turn (a half turn about

@@ -197,8 +197,7 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
   const std::vector<double> times = played ? sequenceTimes(options, *played, count) : std::vector<double>{};
   // Frame k+1 draws while frame k is encoded on the other core; the first failed frame stops the sequence.
   if (options.output == kStandardStream) {  // the parser let a sequence of one frame through (or one of --fps)
-    if (count != 1)
-      throw InputError("", "-o", standardOutputSequenceMessage(count));
+    if (count != 1) throw InputError("", "-o", standardOutputSequenceMessage(count));
     view.orientation = orientations[0];
     if (played) renderer.setPose(poseAt(scene, animation, times[0]));
     printVerbose("frame 0: " + frameLine("-", orientations[0], played ? &times[0] : nullptr));

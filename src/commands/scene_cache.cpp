@@ -12,9 +12,8 @@ std::string fileIdentityKey(const std::string& path) {
   const std::optional<FileVersion> version = FileVersion::ofPath(path);
   char canonical[PATH_MAX];
   if (!version || !::realpath(path.c_str(), canonical)) return "";
-  return std::string(canonical) + '\n' + std::to_string(version->id.device) + ':' +
-         std::to_string(version->id.inode) + ':' + std::to_string(version->size) + ':' +
-         std::to_string(version->modifiedNs);
+  return std::string(canonical) + '\n' + std::to_string(version->id.device) + ':' + std::to_string(version->id.inode) +
+         ':' + std::to_string(version->size) + ':' + std::to_string(version->modifiedNs);
 }
 
 std::uint64_t approximateBytes(const Scene& scene) {

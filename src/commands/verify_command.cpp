@@ -5,13 +5,13 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/commands.h"
+#include "commands/render_session.h"
 #include "commands/selector.h"
 #include "core/error.h"
 #include "core/rotation.h"
 #include "image/float_image.h"
 #include "render/renderer.h"
 #include "render/view_camera.h"
-#include "commands/render_session.h"
 #include "verify/horn.h"
 #include "verify/pixel_orientation.h"
 

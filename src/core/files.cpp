@@ -216,7 +216,9 @@ std::optional<FileVersion> FileVersion::ofPath(const std::string& path) {
 
 PathIdentity PathIdentity::of(const std::string& path) { return {FileId::ofPath(path), resolvedPath(path)}; }
 
-bool sameFile(const std::string& a, const std::string& b) { return PathIdentity::of(a).sameFileAs(PathIdentity::of(b)); }
+bool sameFile(const std::string& a, const std::string& b) {
+  return PathIdentity::of(a).sameFileAs(PathIdentity::of(b));
+}
 
 void requireOutputPath(const std::string& path) {
   if (path.empty()) throw InputError("", "", "an output path is empty");

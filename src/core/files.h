@@ -3,8 +3,8 @@
 // device named as input is refused before it is opened), bounded before they are read; outputs are written
 // to a temporary file beside the target and renamed over it only when complete, so a failure, a kill or a
 // full disk never leaves the target lost or half-written.
-#include <cstdint>
 #include <sys/types.h>
+#include <cstdint>
 
 #include <cstdio>
 #include <optional>
@@ -45,9 +45,7 @@ struct FileVersion {
   off_t size = 0;
   long long modifiedNs = 0;
   static std::optional<FileVersion> ofPath(const std::string& path);  // stat only
-  bool operator==(const FileVersion& o) const {
-    return id == o.id && size == o.size && modifiedNs == o.modifiedNs;
-  }
+  bool operator==(const FileVersion& o) const { return id == o.id && size == o.size && modifiedNs == o.modifiedNs; }
   bool operator!=(const FileVersion& o) const { return !(*this == o); }
 };
 

@@ -98,14 +98,14 @@ class BatchFiles {
       const Use* found = find(id);
       if (found && found->written)
         throw InputError("", input.what, "\"" + input.path + "\" is " + describe(*found) + "; refusing to read it");
-      claimed.push_back({std::move(id), {input.what, line, false}});
+      claimed.emplace_back(std::move(id), Use{input.what, line, false});
     }
     for (const NamedFile& output : files.outputs) {
       PathIdentity id = PathIdentity::of(output.path);
       if (const Use* found = find(id))
         throw InputError("", output.what,
                          "\"" + output.path + "\" is " + describe(*found) + "; refusing to overwrite it");
-      claimed.push_back({std::move(id), {output.what, line, true}});
+      claimed.emplace_back(std::move(id), Use{output.what, line, true});
     }
     for (const auto& [id, use] : claimed) remember(id, use);  // an input read again keeps its first use
   }

@@ -1,6 +1,9 @@
 // What the commands share: loading a model with its warnings.
 #include "commands/commands.h"
 
+#include <algorithm>
+#include <iostream>
+
 #include "core/error.h"
 #include "core/files.h"
 #include "scene/gltf_loader.h"
@@ -18,6 +21,23 @@ LoadedScene loadModelWithWarnings(const std::string& path, const LoadOptions& op
              " materials, " + std::to_string(s.textures.size()) + " textures, " + std::to_string(s.animations.size()) +
              " animations");
   return loaded;
+}
+
+int forEachModel(const std::vector<std::string>& models, const std::function<int(const std::string&)>& run) {
+  if (models.size() == 1) return run(models[0]);
+  int worst = kExitOk;
+  for (const std::string& model : models) {
+    int code = kExitOk;
+    try {
+      code = run(model);
+    } catch (const InputError& e) {
+      std::cout.flush();  // the reports before come first
+      std::cerr << inputErrorLine(e) << "\n";
+      code = kExitBadInput;
+    }
+    worst = std::max(worst, code);
+  }
+  return worst;
 }
 
 }  // namespace quatview

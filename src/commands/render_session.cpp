@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cli/checks.h"
 #include "commands/commands.h"
 #include "commands/selector.h"
 #include "commands/sequence.h"
@@ -90,7 +91,7 @@ RenderSession::RenderSession(Jobs jobs) : jobs_(jobs) {}
 RenderSession::~RenderSession() = default;
 
 void RenderSession::prepare(const RenderOptions& options) {
-  const std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
+  const std::string& modelPath = options.model;
   std::shared_ptr<const LoadedScene> loaded;
   std::shared_ptr<const PrefilteredEnvironment> light;
   if (!gl_) {
@@ -141,7 +142,7 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
   prepare(options);
   Renderer& renderer = gl_->renderer;
   const Scene& scene = gl_->scene->scene;
-  const std::string modelPath = options.model.empty() ? defaultModelPath() : options.model;
+  const std::string& modelPath = options.model;
   ViewSettings view = options.view;
   if (!options.motion.camera.empty())
     view.camera = resolveSelector(modelPath, "--camera", options.motion.camera, namesOf(scene.cameras), "camera");

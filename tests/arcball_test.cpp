@@ -560,6 +560,21 @@ TEST(State, DraggingFlagAndIdleOrientation) {
   EXPECT_EQ(angleBetween(ball.dragTo(kCentre), moved), 0.0f);
 }
 
+// orientationAt asks without moving the drag: where the drag ends (and where a resize re-bases it) is
+// the last cursor given to dragTo.
+TEST(State, OrientationAtMovesNothing) {
+  Arcball ball = makeBall();
+  ball.beginDrag(kCentre, kIdentity);
+  const glm::quat dragged = ball.dragTo(cursorAt(0.3f, 0.1f));
+  const glm::quat asked = ball.orientationAt(cursorAt(-0.6f, 0.4f));
+  EXPECT_GT(angleBetween(asked, dragged), 0.1f);
+  EXPECT_EQ(angleBetween(ball.orientationAt(cursorAt(-0.6f, 0.4f)), asked), 0.0f);  // a query, twice the same
+  ball.setViewport(kW / 2, kH);  // re-based at the last dragTo cursor: the resize turns nothing
+  EXPECT_TRUE(sameRotation(ball.orientationAt(cursorAt(0.3f, 0.1f)), dragged, kTol));
+  ball.endDrag();
+  EXPECT_TRUE(sameRotation(ball.orientationAt(kCentre), dragged, kTol));  // ended at the last dragTo cursor
+}
+
 TEST(State, BeginDragRejectsANonRotation) {
   Arcball ball = makeBall();
   EXPECT_THROW(ball.beginDrag(kCentre, glm::quat(0, 0, 0, 0)), std::invalid_argument);

@@ -56,7 +56,7 @@ void Arcball::setViewport(int width, int height) {
   if (dragging_) {
     // Re-base the drag where the cursor is: the orientation it has now becomes the start, and the
     // same cursor on the new ball becomes the press point, so the resize itself turns nothing.
-    startOrientation_ = dragTo(lastCursor_);
+    startOrientation_ = orientationAt(lastCursor_);
     width_ = width;
     height_ = height;
     startPoint_ = mapToSphere(lastCursor_);
@@ -96,11 +96,17 @@ void Arcball::beginDrag(glm::vec2 cursor, const glm::quat& orientation, ArcballC
   dragging_ = true;
 }
 
-glm::quat Arcball::dragTo(glm::vec2 cursor) const {
+glm::quat Arcball::dragTo(glm::vec2 cursor) {
+  if (dragging_) {
+    lastCursor_ = cursor;
+  }
+  return orientationAt(cursor);
+}
+
+glm::quat Arcball::orientationAt(glm::vec2 cursor) const {
   if (!dragging_) {
     return restOrientation_;
   }
-  lastCursor_ = cursor;
   const glm::quat drag = dragQuaternion(constrained(startPoint_), constrained(mapToSphere(cursor)));
   // Unit inputs make drag unit up to rounding; renormalising every time keeps |q| = 1 for ever.
   return normalizedRotation(drag * startOrientation_).value_or(startOrientation_);
@@ -108,7 +114,7 @@ glm::quat Arcball::dragTo(glm::vec2 cursor) const {
 
 void Arcball::endDrag() {
   if (dragging_) {
-    restOrientation_ = dragTo(lastCursor_);
+    restOrientation_ = orientationAt(lastCursor_);
   }
   dragging_ = false;
   axis_ = glm::vec3(0.0f);

@@ -39,11 +39,15 @@ class Arcball {
   void beginDrag(glm::vec2 cursor, const glm::quat& orientation,
                  ArcballConstraint constraint = ArcballConstraint::None);
 
-  // The orientation for the cursor now (window coordinates): q_drag * q_start, unit, never NaN.
-  // Depends only on the press point and `cursor` (it records `cursor` as the last one, for
-  // setViewport and endDrag). Outside a drag: the orientation the last drag ended at (identity
-  // before any drag); the cursor is ignored.
-  glm::quat dragTo(glm::vec2 cursor) const;
+  // Moves the drag to `cursor` (window coordinates) and returns orientationAt(cursor). The cursor is
+  // recorded as the last one: setViewport re-bases the drag there and endDrag ends it there. Outside a
+  // drag the cursor is ignored.
+  glm::quat dragTo(glm::vec2 cursor);
+
+  // The orientation a drag to `cursor` gives: q_drag * q_start, unit, never NaN. Depends only on the
+  // press point and `cursor`. Outside a drag: the orientation the last drag ended at (identity before
+  // any drag); the cursor is ignored.
+  glm::quat orientationAt(glm::vec2 cursor) const;
 
   // Ends the drag; its final orientation is that of the last cursor given to beginDrag/dragTo.
   void endDrag();
@@ -73,7 +77,7 @@ class Arcball {
   glm::vec3 startPoint_{0.0f, 0.0f, 1.0f};              // press point on the ball (unconstrained)
   glm::quat startOrientation_{1.0f, 0.0f, 0.0f, 0.0f};  // unit, at drag start
   glm::vec3 axis_{0.0f};                                // unit constraint axis, or zero
-  mutable glm::vec2 lastCursor_{0.0f};                  // last cursor given to beginDrag/dragTo
+  glm::vec2 lastCursor_{0.0f};                          // last cursor given to beginDrag/dragTo
   glm::quat restOrientation_{1.0f, 0.0f, 0.0f, 0.0f};   // where the last drag ended (unit)
 };
 

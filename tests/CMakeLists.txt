@@ -113,6 +113,7 @@ quatview_render_test(axes_yaw_30 MODEL ${AXES} ARGS --axis-angle 0,1,0,30)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 add_subdirectory(window)
+add_subdirectory(thumbnail)  # the watchdog leaves no temporary (tests/thumbnail/timeout_test.py)
 add_subdirectory(hostile)
 add_subdirectory(animation)  # sampling, poses, animate, skins and morphs (tests/animation/README.md)
 add_subdirectory(pbr)  # the PBR proofs (tests/pbr/CMakeLists.txt)

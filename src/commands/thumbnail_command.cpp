@@ -9,13 +9,15 @@
 
 #include "commands/commands.h"
 #include "core/error.h"
+#include "core/files.h"
 
 namespace quatview {
 
 int runThumbnail(const ThumbnailOptions& options) {
   // A watchdog, not a cooperative check: the time may go anywhere (a huge file's parse, a slow draw).
-  // Past the limit the process ends at once with exit 3; the PNG is written to a temporary file and
-  // renamed when complete, so no partial thumbnail is ever left under the output's name.
+  // Past the limit the process ends at once with exit 3. The PNG is written to a temporary file and
+  // renamed when complete, so no partial thumbnail is ever left under the output's name; _exit skips
+  // the temporary's own clean-up, so the watchdog removes it first (a timeout during the write).
   const auto limit = std::chrono::duration<double>(options.timeLimitSeconds);
   std::ostringstream text;
   text << options.render.model << ": the thumbnail took longer than " << options.timeLimitSeconds
@@ -25,6 +27,7 @@ int runThumbnail(const ThumbnailOptions& options) {
     std::this_thread::sleep_for(limit);
     if (write(STDERR_FILENO, line.data(), line.size()) < 0) {
     }
+    removeOpenTemporaries();
     _exit(kExitSystem);
   }).detach();
   return runRender(options.render);

@@ -43,7 +43,9 @@ std::mutex gTempMutex;
 std::atomic<bool> gDying{false};
 std::atomic<int> gCreating{0};
 
-extern "C" void removeTemporariesAndReraise(int signal) {
+}  // namespace
+
+void removeOpenTemporaries() {
   gDying.store(true);
   for (int i = 0; i < 200 && gCreating.load() > 0; ++i) {  // at most 0.2 s (never on the creating thread)
     const timespec pause{0, 1000000};
@@ -51,6 +53,12 @@ extern "C" void removeTemporariesAndReraise(int signal) {
   }
   for (TempSlot& slot : gTempSlots)
     if (slot.used.load()) ::unlink(slot.path);
+}
+
+namespace {
+
+extern "C" void removeTemporariesAndReraise(int signal) {
+  removeOpenTemporaries();
   std::signal(signal, SIG_DFL);
   std::raise(signal);
 }

@@ -57,6 +57,11 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Removes every AtomicFile temporary open now, and starts no new one after (a thread that tries waits
+// for ever), for a process about to end without unwinding: the signal handler, the thumbnailer's
+// watchdog before _exit. Async-signal-safe.
+void removeOpenTemporaries();
+
 // Writes `bytes` to `target` through an AtomicFile.
 void writeFileAtomically(const std::string& target, const std::string& bytes);
 

@@ -10,11 +10,10 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
-
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 
 #include "core/error.h"
 #include "core/rotation.h"
@@ -32,7 +31,7 @@ InputEvent cursor(double x, double y) {
   e.y = y;
   return e;
 }
-InputEvent button(int b, int action, double x, double y, int mods = 0) {
+InputEvent button(MouseButton b, ButtonAction action, double x, double y, int mods = 0) {
   InputEvent e;
   e.type = InputType::MouseButton;
   e.button = b;
@@ -42,7 +41,7 @@ InputEvent button(int b, int action, double x, double y, int mods = 0) {
   e.mods = mods;
   return e;
 }
-InputEvent key(int k, int action) {
+InputEvent key(Key k, ButtonAction action) {
   InputEvent e;
   e.type = InputType::Key;
   e.key = k;
@@ -57,12 +56,12 @@ InputEvent scroll(double y) {
 }
 
 void drag(ViewerController& v, glm::vec2 from, glm::vec2 to, int steps = 8) {
-  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, from.x, from.y));
+  v.handle(button(MouseButton::Left, ButtonAction::Press, from.x, from.y));
   for (int i = 1; i <= steps; ++i) {
     const glm::vec2 p = from + (to - from) * (static_cast<float>(i) / static_cast<float>(steps));
     v.handle(cursor(p.x, p.y));
   }
-  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, to.x, to.y));
+  v.handle(button(MouseButton::Left, ButtonAction::Release, to.x, to.y));
 }
 
 }  // namespace
@@ -87,9 +86,9 @@ TEST(Viewer, SecondDragStartsFromTheFirstsResult) {
 
 TEST(Viewer, HeldAxisKeyConstrainsTheDrag) {
   ViewerController v(ViewSettings{}, 800, 600);
-  v.handle(key(GLFW_KEY_X, GLFW_PRESS));
+  v.handle(key(Key::X, ButtonAction::Press));
   drag(v, {400, 300}, {520, 220});
-  v.handle(key(GLFW_KEY_X, GLFW_RELEASE));
+  v.handle(key(Key::X, ButtonAction::Release));
   const AxisAngle aa = toAxisAngle(v.view().orientation);
   EXPECT_NEAR(std::abs(aa.axis.x), 1.0f, 1e-5f);
   const glm::quat expected =
@@ -99,10 +98,10 @@ TEST(Viewer, HeldAxisKeyConstrainsTheDrag) {
 
 TEST(Viewer, ShiftSnapsToTheNearestAxis) {
   ViewerController w(ViewSettings{}, 800, 600);
-  w.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 400, 100, GLFW_MOD_SHIFT));
+  w.handle(button(MouseButton::Left, ButtonAction::Press, 400, 100, kModShift));
   w.handle(cursor(430, 60));
   EXPECT_NE(w.constraintAxis(), glm::vec3(0.0f));
-  w.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 430, 60));
+  w.handle(button(MouseButton::Left, ButtonAction::Release, 430, 60));
   const AxisAngle aa = toAxisAngle(w.view().orientation);
   const float largest = std::max({std::abs(aa.axis.x), std::abs(aa.axis.y), std::abs(aa.axis.z)});
   EXPECT_NEAR(largest, 1.0f, 1e-5f);
@@ -117,32 +116,32 @@ TEST(Viewer, ResetZoomPanProjectionAndRequests) {
   EXPECT_FLOAT_EQ(v.view().zoom, kMaxZoom);
   for (int i = 0; i < 200; ++i) v.handle(scroll(-1));
   EXPECT_FLOAT_EQ(v.view().zoom, kMinZoom);
-  v.handle(button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_PRESS, 400, 300));
+  v.handle(button(MouseButton::Right, ButtonAction::Press, 400, 300));
   v.handle(cursor(500, 300));
-  v.handle(button(GLFW_MOUSE_BUTTON_RIGHT, GLFW_RELEASE, 500, 300));
+  v.handle(button(MouseButton::Right, ButtonAction::Release, 500, 300));
   EXPECT_LT(v.view().pan.x, 0.0f);  // the camera moved left, so the model follows the cursor right
-  EXPECT_TRUE(v.handle(key(GLFW_KEY_O, GLFW_PRESS)));
+  EXPECT_TRUE(v.handle(key(Key::O, ButtonAction::Press)));
   EXPECT_EQ(v.view().projection, Projection::Orthographic);
-  EXPECT_TRUE(v.handle(key(GLFW_KEY_F, GLFW_PRESS)));
+  EXPECT_TRUE(v.handle(key(Key::F, ButtonAction::Press)));
   EXPECT_FLOAT_EQ(v.view().zoom, 1.0f);
   EXPECT_EQ(v.view().pan, glm::vec2(0.0f));
-  EXPECT_TRUE(v.handle(key(GLFW_KEY_R, GLFW_PRESS)));
+  EXPECT_TRUE(v.handle(key(Key::R, ButtonAction::Press)));
   EXPECT_LT(angleBetween(v.view().orientation, start.orientation), 1e-7f);
   EXPECT_EQ(v.view().projection, Projection::Perspective);
-  v.handle(key(GLFW_KEY_S, GLFW_PRESS));
+  v.handle(key(Key::S, ButtonAction::Press));
   EXPECT_TRUE(v.takeScreenshotRequest());
   EXPECT_FALSE(v.takeScreenshotRequest());
-  v.handle(key(GLFW_KEY_Q, GLFW_PRESS));
+  v.handle(key(Key::Q, ButtonAction::Press));
   EXPECT_TRUE(v.takeQuitRequest());
 }
 
 TEST(Viewer, HudKeepsTheMouseAndTheKeyboard) {
   ViewerController v(ViewSettings{}, 800, 600);
-  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 400, 300), /*hudWantsMouse=*/true);
+  v.handle(button(MouseButton::Left, ButtonAction::Press, 400, 300), /*hudWantsMouse=*/true);
   v.handle(cursor(600, 300));
-  EXPECT_FALSE(v.dragging());
+  EXPECT_EQ(v.pointer(), Pointer::Idle);
   EXPECT_LT(angleBetween(v.view().orientation, glm::quat(1, 0, 0, 0)), 1e-7f);
-  v.handle(key(GLFW_KEY_Q, GLFW_PRESS), false, /*hudWantsKeyboard=*/true);  // typing a q into a field
+  v.handle(key(Key::Q, ButtonAction::Press), false, /*hudWantsKeyboard=*/true);  // typing a q into a field
   EXPECT_FALSE(v.takeQuitRequest());
 }
 
@@ -174,8 +173,8 @@ TEST(Viewer, DropsAreQueuedForTheLoop) {
 TEST(Recording, RoundTripsEveryEventType) {
   InputRecording r{640, 480, {}};
   r.events.push_back(cursor(10.5, 20.25));
-  r.events.push_back(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 10.5, 20.25, GLFW_MOD_SHIFT));
-  r.events.push_back(key(GLFW_KEY_X, GLFW_PRESS));
+  r.events.push_back(button(MouseButton::Left, ButtonAction::Press, 10.5, 20.25, kModShift));
+  r.events.push_back(key(Key::X, ButtonAction::Press));
   r.events.push_back(scroll(-2));
   InputEvent resize;
   resize.type = InputType::Resize;
@@ -305,12 +304,12 @@ InputEvent tick(double seconds) {
 
 TEST(ViewerKeyframes, KAddsOneSecondApartAndSpacePlaysTheSlerp) {
   ViewerController v(ViewSettings{}, 800, 600);
-  v.handle(key(GLFW_KEY_K, GLFW_PRESS));  // identity at t = 0
+  v.handle(key(Key::K, ButtonAction::Press));  // identity at t = 0
   v.setOrientation(rotationFromAxisAngle({0, 0, 1}, glm::radians(90.0f)));
-  v.handle(key(GLFW_KEY_K, GLFW_PRESS));  // 90 degrees about z at t = 1
+  v.handle(key(Key::K, ButtonAction::Press));  // 90 degrees about z at t = 1
   ASSERT_EQ(v.track().size(), 2u);
   EXPECT_DOUBLE_EQ(v.track().keys()[1].time, 1.0);
-  v.handle(key(GLFW_KEY_SPACE, GLFW_PRESS));  // from the end: starts again at the first key
+  v.handle(key(Key::Space, ButtonAction::Press));  // from the end: starts again at the first key
   EXPECT_TRUE(v.playing());
   EXPECT_LT(angleBetween(v.view().orientation, glm::quat(1, 0, 0, 0)), 1e-7f);
   EXPECT_TRUE(v.handle(tick(0.5)));
@@ -323,36 +322,36 @@ TEST(ViewerKeyframes, KAddsOneSecondApartAndSpacePlaysTheSlerp) {
 
 TEST(ViewerKeyframes, LoopWrapsAndADragPauses) {
   ViewerController v(ViewSettings{}, 800, 600);
-  v.handle(key(GLFW_KEY_K, GLFW_PRESS));
+  v.handle(key(Key::K, ButtonAction::Press));
   v.setOrientation(rotationFromAxisAngle({0, 1, 0}, glm::radians(60.0f)));
-  v.handle(key(GLFW_KEY_K, GLFW_PRESS));
-  v.handle(key(GLFW_KEY_L, GLFW_PRESS));
+  v.handle(key(Key::K, ButtonAction::Press));
+  v.handle(key(Key::L, ButtonAction::Press));
   EXPECT_TRUE(v.track().loops());
-  v.handle(key(GLFW_KEY_SPACE, GLFW_PRESS));
+  v.handle(key(Key::Space, ButtonAction::Press));
   v.handle(tick(1.25));  // one period and a quarter
   EXPECT_TRUE(v.playing());
   EXPECT_NEAR(v.playTime(), 0.25, 1e-9);
   EXPECT_LT(angleBetween(v.view().orientation, rotationFromAxisAngle({0, 1, 0}, glm::radians(15.0f))), 1e-6f);
-  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 400, 300));
+  v.handle(button(MouseButton::Left, ButtonAction::Press, 400, 300));
   EXPECT_FALSE(v.playing());
-  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 400, 300));
+  v.handle(button(MouseButton::Left, ButtonAction::Release, 400, 300));
 }
 
 TEST(ViewerKeyframes, BackspaceJumpAndSaveRequest) {
   ViewerController v(ViewSettings{}, 800, 600);
-  EXPECT_FALSE(v.handle(key(GLFW_KEY_BACKSPACE, GLFW_PRESS)));  // nothing to remove
-  v.handle(key(GLFW_KEY_K, GLFW_PRESS));
+  EXPECT_FALSE(v.handle(key(Key::Backspace, ButtonAction::Press)));  // nothing to remove
+  v.handle(key(Key::K, ButtonAction::Press));
   const glm::quat turned = rotationFromAxisAngle({1, 0, 0}, glm::radians(30.0f));
   v.setOrientation(turned);
-  v.handle(key(GLFW_KEY_K, GLFW_PRESS));
+  v.handle(key(Key::K, ButtonAction::Press));
   v.jumpToKey(0);
   EXPECT_LT(angleBetween(v.view().orientation, glm::quat(1, 0, 0, 0)), 1e-7f);
   v.jumpToKey(1);
   EXPECT_LT(angleBetween(v.view().orientation, turned), 1e-7f);
-  EXPECT_TRUE(v.handle(key(GLFW_KEY_BACKSPACE, GLFW_PRESS)));
+  EXPECT_TRUE(v.handle(key(Key::Backspace, ButtonAction::Press)));
   EXPECT_EQ(v.track().size(), 1u);
-  InputEvent ctrlS = key(GLFW_KEY_S, GLFW_PRESS);
-  ctrlS.mods = GLFW_MOD_CONTROL;
+  InputEvent ctrlS = key(Key::S, ButtonAction::Press);
+  ctrlS.mods = kModControl;
   v.handle(ctrlS);
   EXPECT_TRUE(v.takeSaveKeyframesRequest());
   EXPECT_FALSE(v.takeScreenshotRequest());  // Ctrl+S saves keys, S alone takes a screenshot
@@ -394,8 +393,8 @@ TEST(TypedOrientation, BadValuesAreMessagesNotExceptions) {
 TEST(ViewerKeyframes, ManyKPresses) {
   ViewerController v(ViewSettings{}, 640, 480);
   for (int i = 0; i < 4000; ++i) {
-    v.handle(key(GLFW_KEY_K, GLFW_PRESS));
-    v.handle(key(GLFW_KEY_K, GLFW_RELEASE));
+    v.handle(key(Key::K, ButtonAction::Press));
+    v.handle(key(Key::K, ButtonAction::Release));
   }
   EXPECT_EQ(v.track().size(), 4000u);
   EXPECT_EQ(v.track().endTime(), 3999.0);
@@ -420,10 +419,10 @@ Scene fileWith(const std::vector<std::pair<float, float>>& ranges, int cameras =
   return s;
 }
 
-InputEvent press(int k) { return key(k, GLFW_PRESS); }
-InputEvent shiftPress(int k) {
+InputEvent press(Key k) { return key(k, ButtonAction::Press); }
+InputEvent shiftPress(Key k) {
   InputEvent e = press(k);
-  e.mods = GLFW_MOD_SHIFT;
+  e.mods = kModShift;
   return e;
 }
 
@@ -434,23 +433,23 @@ TEST(ViewerAnimation, TheFirstPlaysOnOpenAndTicksAdvanceItByTheSpeed) {
   EXPECT_FALSE(v.animating());
   v.openModel(fileWith({{1.0f, 4.0f}, {0.0f, 2.0f}}), 0);
   EXPECT_EQ(v.animation().index, 0);
-  EXPECT_TRUE(v.animation().playing);
+  EXPECT_TRUE(v.animation().playhead.playing);
   EXPECT_TRUE(v.animating());
-  EXPECT_EQ(v.animation().time, 1.0);  // from its own start
+  EXPECT_EQ(v.animation().playhead.time, 1.0);  // from its own start
   EXPECT_TRUE(v.handle(tick(0.5)));
-  EXPECT_EQ(v.animation().time, 1.5);
+  EXPECT_EQ(v.animation().playhead.time, 1.5);
   EXPECT_TRUE(v.handle(controlEvent(ViewerControl::AnimationSpeed, 2.0)));
   v.handle(tick(0.25));
-  EXPECT_EQ(v.animation().time, 2.0);
+  EXPECT_EQ(v.animation().playhead.time, 2.0);
   // Looping (the default): 2 + 2 * 1.5 = 5 wraps to 1 + (5 - 1) mod 3 = 2.
   v.handle(tick(1.5));
-  EXPECT_EQ(v.animation().time, 2.0);
-  EXPECT_TRUE(v.animation().playing);
+  EXPECT_EQ(v.animation().playhead.time, 2.0);
+  EXPECT_TRUE(v.animation().playhead.playing);
   // Speed stays within its range.
   v.handle(controlEvent(ViewerControl::AnimationSpeed, 100.0));
-  EXPECT_EQ(v.animation().speed, kMaxSpeed);
+  EXPECT_EQ(v.animation().playhead.speed, kMaxSpeed);
   v.handle(controlEvent(ViewerControl::AnimationSpeed, 0.0));
-  EXPECT_EQ(v.animation().speed, kMinSpeed);
+  EXPECT_EQ(v.animation().playhead.speed, kMinSpeed);
 }
 
 TEST(ViewerAnimation, WithoutLoopItStopsAtTheEndAndPRestartsIt) {
@@ -459,54 +458,54 @@ TEST(ViewerAnimation, WithoutLoopItStopsAtTheEndAndPRestartsIt) {
   EXPECT_TRUE(v.handle(controlEvent(ViewerControl::AnimationLoop, 0)));
   v.handle(tick(1.5));
   v.handle(tick(1.5));
-  EXPECT_EQ(v.animation().time, 2.0);  // held at the end
-  EXPECT_FALSE(v.animation().playing);
+  EXPECT_EQ(v.animation().playhead.time, 2.0);  // held at the end
+  EXPECT_FALSE(v.animation().playhead.playing);
   EXPECT_FALSE(v.animating());  // no more Tick events needed
   EXPECT_FALSE(v.handle(tick(0.5)));
-  v.handle(press(GLFW_KEY_P));  // from the end: again from the start
-  EXPECT_TRUE(v.animation().playing);
-  EXPECT_EQ(v.animation().time, 0.0);
+  v.handle(press(Key::P));  // from the end: again from the start
+  EXPECT_TRUE(v.animation().playhead.playing);
+  EXPECT_EQ(v.animation().playhead.time, 0.0);
   v.handle(tick(0.5));
-  v.handle(press(GLFW_KEY_P));  // pause: time stands still
-  EXPECT_FALSE(v.animation().playing);
+  v.handle(press(Key::P));  // pause: time stands still
+  EXPECT_FALSE(v.animation().playhead.playing);
   EXPECT_FALSE(v.handle(tick(0.5)));
-  EXPECT_EQ(v.animation().time, 0.5);
-  v.handle(press(GLFW_KEY_P));  // resume from where it was
+  EXPECT_EQ(v.animation().playhead.time, 0.5);
+  v.handle(press(Key::P));  // resume from where it was
   v.handle(tick(0.25));
-  EXPECT_EQ(v.animation().time, 0.75);
+  EXPECT_EQ(v.animation().playhead.time, 0.75);
 }
 
 TEST(ViewerAnimation, ScrubbingAndArrowsSeekAndPause) {
   ViewerController v(ViewSettings{}, 800, 600);
   v.openModel(fileWith({{0.5f, 3.0f}}), 0);
   EXPECT_TRUE(v.handle(controlEvent(ViewerControl::AnimationTime, 2.25)));
-  EXPECT_FALSE(v.animation().playing);
-  EXPECT_EQ(v.animation().time, 2.25);
-  v.handle(press(GLFW_KEY_RIGHT));
-  EXPECT_EQ(v.animation().time, 2.25 + kTimeStep);
-  v.handle(press(GLFW_KEY_LEFT));
-  v.handle(press(GLFW_KEY_LEFT));
-  EXPECT_DOUBLE_EQ(v.animation().time, 2.25 - kTimeStep);
+  EXPECT_FALSE(v.animation().playhead.playing);
+  EXPECT_EQ(v.animation().playhead.time, 2.25);
+  v.handle(press(Key::Right));
+  EXPECT_EQ(v.animation().playhead.time, 2.25 + kTimeStep);
+  v.handle(press(Key::Left));
+  v.handle(press(Key::Left));
+  EXPECT_DOUBLE_EQ(v.animation().playhead.time, 2.25 - kTimeStep);
   v.handle(controlEvent(ViewerControl::AnimationTime, 99.0));  // clamped to the animation
-  EXPECT_EQ(v.animation().time, 3.0);
+  EXPECT_EQ(v.animation().playhead.time, 3.0);
   v.handle(controlEvent(ViewerControl::AnimationTime, -99.0));
-  EXPECT_EQ(v.animation().time, 0.5);
+  EXPECT_EQ(v.animation().playhead.time, 0.5);
   v.handle(controlEvent(ViewerControl::AnimationPlaying, 1));
-  EXPECT_TRUE(v.animation().playing);
+  EXPECT_TRUE(v.animation().playhead.playing);
 }
 
 TEST(ViewerAnimation, NCyclesThroughTheAnimationsAndNone) {
   ViewerController v(ViewSettings{}, 800, 600);
   v.openModel(fileWith({{0.0f, 1.0f}, {2.0f, 5.0f}}), 0);
   v.handle(tick(0.5));
-  v.handle(press(GLFW_KEY_N));
+  v.handle(press(Key::N));
   EXPECT_EQ(v.animation().index, 1);
-  EXPECT_EQ(v.animation().time, 2.0);  // each from its own start, playing
-  EXPECT_TRUE(v.animation().playing);
-  v.handle(press(GLFW_KEY_N));
+  EXPECT_EQ(v.animation().playhead.time, 2.0);  // each from its own start, playing
+  EXPECT_TRUE(v.animation().playhead.playing);
+  v.handle(press(Key::N));
   EXPECT_EQ(v.animation().index, -1);  // none: the rest pose
   EXPECT_FALSE(v.animating());
-  v.handle(press(GLFW_KEY_N));
+  v.handle(press(Key::N));
   EXPECT_EQ(v.animation().index, 0);
   // The HUD's list chooses directly; an index the file does not have is ignored.
   EXPECT_TRUE(v.handle(controlEvent(ViewerControl::Animation, 1)));
@@ -517,56 +516,56 @@ TEST(ViewerAnimation, NCyclesThroughTheAnimationsAndNone) {
   // A file without animations: N does nothing; a one-key animation (no duration) does not play.
   v.openModel(fileWith({}), 0);
   EXPECT_EQ(v.animation().index, -1);
-  EXPECT_FALSE(v.handle(press(GLFW_KEY_N)));
+  EXPECT_FALSE(v.handle(press(Key::N)));
   v.openModel(fileWith({{1.0f, 1.0f}}), 0);
   EXPECT_EQ(v.animation().index, 0);
-  EXPECT_FALSE(v.animation().playing);
-  v.handle(press(GLFW_KEY_P));
-  EXPECT_FALSE(v.animation().playing);
+  EXPECT_FALSE(v.animation().playhead.playing);
+  v.handle(press(Key::P));
+  EXPECT_FALSE(v.animation().playhead.playing);
 }
 
 // Keyframes (Space) and the file's animation (P) are separate; one Tick advances both.
 TEST(ViewerAnimation, KeyframesAndTheFilesAnimationShareTheTicks) {
   ViewerController v(ViewSettings{}, 800, 600);
   v.openModel(fileWith({{0.0f, 10.0f}}), 0);
-  v.handle(press(GLFW_KEY_K));
+  v.handle(press(Key::K));
   v.setOrientation(rotationFromAxisAngle({0, 1, 0}, glm::radians(90.0f)));
-  v.handle(press(GLFW_KEY_K));
-  v.handle(press(GLFW_KEY_SPACE));
+  v.handle(press(Key::K));
+  v.handle(press(Key::Space));
   v.handle(tick(0.5));
   EXPECT_EQ(v.playTime(), 0.5);
-  EXPECT_EQ(v.animation().time, 0.5);
+  EXPECT_EQ(v.animation().playhead.time, 0.5);
   // A drag stops the keyframes, not the file's motion.
-  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_PRESS, 400, 300));
-  v.handle(button(GLFW_MOUSE_BUTTON_LEFT, GLFW_RELEASE, 400, 300));
+  v.handle(button(MouseButton::Left, ButtonAction::Press, 400, 300));
+  v.handle(button(MouseButton::Left, ButtonAction::Release, 400, 300));
   EXPECT_FALSE(v.playing());
-  EXPECT_TRUE(v.animation().playing);
+  EXPECT_TRUE(v.animation().playhead.playing);
 }
 
 TEST(ViewerCameras, CCyclesTheFilesCamerasThenTheFramingOne) {
   ViewerController v(ViewSettings{}, 800, 600);
   v.openModel(fileWith({}, 2), -1, 1);
   EXPECT_EQ(v.view().camera, 1);  // --camera 1
-  v.handle(press(GLFW_KEY_C));
+  v.handle(press(Key::C));
   EXPECT_EQ(v.view().camera, -1);
-  v.handle(press(GLFW_KEY_C));
+  v.handle(press(Key::C));
   EXPECT_EQ(v.view().camera, 0);
   EXPECT_TRUE(v.handle(controlEvent(ViewerControl::Camera, -1)));
   EXPECT_EQ(v.view().camera, -1);
   EXPECT_FALSE(v.handle(controlEvent(ViewerControl::Camera, 2)));
   v.openModel(fileWith({}, 0), -1, 1);  // a file without cameras: the framing camera
   EXPECT_EQ(v.view().camera, -1);
-  EXPECT_FALSE(v.handle(press(GLFW_KEY_C)));
+  EXPECT_FALSE(v.handle(press(Key::C)));
 }
 
 TEST(ViewerScenes, ShiftGRequestsTheNextSceneWhichTheLoopLoads) {
   ViewerController v(ViewSettings{}, 800, 600);
   v.openModel(fileWith({}, 0, 3, 0), -1);
-  v.handle(shiftPress(GLFW_KEY_G));
+  v.handle(shiftPress(Key::G));
   EXPECT_EQ(v.takeSceneRequest(), 1);
   EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
   v.openModel(fileWith({}, 0, 3, 2), -1);  // the loop loaded scene 2
-  v.handle(shiftPress(GLFW_KEY_G));
+  v.handle(shiftPress(Key::G));
   EXPECT_EQ(v.takeSceneRequest(), 0);  // wraps
   v.handle(controlEvent(ViewerControl::Scene, 1));
   EXPECT_EQ(v.takeSceneRequest(), 1);
@@ -575,9 +574,9 @@ TEST(ViewerScenes, ShiftGRequestsTheNextSceneWhichTheLoopLoads) {
   v.handle(controlEvent(ViewerControl::Scene, 3));
   EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
   v.openModel(fileWith({}, 0, 1, 0), -1);  // one scene: Shift+G does nothing
-  v.handle(shiftPress(GLFW_KEY_G));
+  v.handle(shiftPress(Key::G));
   EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
-  EXPECT_TRUE(v.handle(press(GLFW_KEY_G)));  // G alone is the grid, never a scene
+  EXPECT_TRUE(v.handle(press(Key::G)));  // G alone is the grid, never a scene
   EXPECT_EQ(v.takeSceneRequest(), std::nullopt);
 }
 
@@ -587,54 +586,54 @@ TEST(ViewerOverlays, GTogglesTheGridAndWTheWireframe) {
   ViewerController v(start, 800, 600);
   v.openModel(fileWith({}, 0, 3, 0), -1);
   EXPECT_FALSE(v.view().grid);
-  EXPECT_TRUE(v.handle(press(GLFW_KEY_G)));
+  EXPECT_TRUE(v.handle(press(Key::G)));
   EXPECT_TRUE(v.view().grid);
   EXPECT_FALSE(v.view().wireframe);
-  EXPECT_TRUE(v.handle(press(GLFW_KEY_W)));
+  EXPECT_TRUE(v.handle(press(Key::W)));
   EXPECT_TRUE(v.view().wireframe);
-  v.handle(key(GLFW_KEY_W, GLFW_RELEASE));  // a release toggles nothing
+  v.handle(key(Key::W, ButtonAction::Release));  // a release toggles nothing
   EXPECT_TRUE(v.view().wireframe);
-  v.handle(press(GLFW_KEY_G));
-  v.handle(press(GLFW_KEY_W));
+  v.handle(press(Key::G));
+  v.handle(press(Key::W));
   EXPECT_FALSE(v.view().grid);
   EXPECT_FALSE(v.view().wireframe);
-  EXPECT_EQ(v.view().up, glm::vec3(0, 0, 1));              // the grid stays across the model's up axis
-  EXPECT_FALSE(v.handle(press(GLFW_KEY_W), false, true));  // the HUD is typing: the letter is its
+  EXPECT_EQ(v.view().up, glm::vec3(0, 0, 1));          // the grid stays across the model's up axis
+  EXPECT_FALSE(v.handle(press(Key::W), false, true));  // the HUD is typing: the letter is its
   EXPECT_FALSE(v.view().wireframe);
 }
 
 TEST(ViewerLight, KeysToggleCycleAndStep) {
   ViewerController v(ViewSettings{}, 800, 600);
   EXPECT_TRUE(v.view().environmentLight);
-  v.handle(press(GLFW_KEY_E));
+  v.handle(press(Key::E));
   EXPECT_FALSE(v.view().environmentLight);
-  v.handle(press(GLFW_KEY_B));
+  v.handle(press(Key::B));
   EXPECT_EQ(v.view().backgroundKind, BackgroundKind::Environment);
-  v.handle(press(GLFW_KEY_B));
+  v.handle(press(Key::B));
   EXPECT_EQ(v.view().backgroundKind, BackgroundKind::Color);
   const ToneMap order[] = {ToneMap::Aces, ToneMap::None, ToneMap::PbrNeutral};
   for (const ToneMap expected : order) {
-    v.handle(press(GLFW_KEY_T));
+    v.handle(press(Key::T));
     EXPECT_EQ(v.view().toneMap, expected);
   }
-  v.handle(press(GLFW_KEY_RIGHT_BRACKET));
+  v.handle(press(Key::RightBracket));
   EXPECT_EQ(v.view().exposure, 0.5f);
-  v.handle(press(GLFW_KEY_LEFT_BRACKET));
-  v.handle(press(GLFW_KEY_LEFT_BRACKET));
+  v.handle(press(Key::LeftBracket));
+  v.handle(press(Key::LeftBracket));
   EXPECT_EQ(v.view().exposure, -0.5f);
-  for (int i = 0; i < 40; ++i) v.handle(press(GLFW_KEY_RIGHT_BRACKET));
+  for (int i = 0; i < 40; ++i) v.handle(press(Key::RightBracket));
   EXPECT_EQ(v.view().exposure, kMaxExposure);
   // M: lit, then every debug view of issue 9 in order, then lit again.
   const Shading cycle[] = {
       Shading::BaseColor,     Shading::Metallic,  Shading::Roughness, Shading::Occlusion, Shading::Emissive,
       Shading::ShadingNormal, Shading::Texcoord0, Shading::Texcoord1, Shading::Alpha,     Shading::Lit};
   for (const Shading expected : cycle) {
-    v.handle(press(GLFW_KEY_M));
+    v.handle(press(Key::M));
     EXPECT_EQ(v.view().shading, expected) << shadingLabel(expected);
   }
   // R turns the model back; the light and shading stay as chosen.
   drag(v, {400, 300}, {500, 300});
-  v.handle(press(GLFW_KEY_R));
+  v.handle(press(Key::R));
   EXPECT_EQ(v.view().orientation, glm::quat(1, 0, 0, 0));
   EXPECT_EQ(v.view().exposure, kMaxExposure);
   EXPECT_FALSE(v.view().environmentLight);
@@ -642,7 +641,7 @@ TEST(ViewerLight, KeysToggleCycleAndStep) {
   ViewSettings normals;
   normals.shading = Shading::Normals;
   ViewerController w(normals, 800, 600);
-  w.handle(press(GLFW_KEY_M));
+  w.handle(press(Key::M));
   EXPECT_EQ(w.view().shading, Shading::Lit);
 }
 
@@ -676,7 +675,7 @@ TEST(ViewerLight, ControlsSetValuesAndIgnoreOnesOutOfRange) {
   EXPECT_TRUE(v.handle(orientationEvent(turned)));
   EXPECT_LT(angleBetween(v.view().orientation, turned), 1e-7f);
   EXPECT_FALSE(v.handle(orientationEvent(glm::quat(0, 0, 0, 0))));
-  v.handle(press(GLFW_KEY_K));
+  v.handle(press(Key::K));
   EXPECT_FALSE(v.handle(controlEvent(ViewerControl::JumpToKey, 1)));
   v.setOrientation(glm::quat(1, 0, 0, 0));
   EXPECT_TRUE(v.handle(controlEvent(ViewerControl::JumpToKey, 0)));
@@ -745,7 +744,7 @@ TEST(Recording, APlayingAnimationReplaysToTheSameTime) {
     seconds = std::fmod(seconds * 1.618033988749895 + 0.003, 0.05);  // irregular, like a real clock
     InputEvent e = tick(seconds);
     if (frame == 200) e = controlEvent(ViewerControl::AnimationSpeed, 1.37);
-    if (frame == 300) e = press(GLFW_KEY_N);
+    if (frame == 300) e = press(Key::N);
     e.frame = frame;
     r.events.push_back(e);
     live.handle(e);
@@ -756,13 +755,114 @@ TEST(Recording, APlayingAnimationReplaysToTheSameTime) {
   replayed.openModel(file, 0);
   for (const InputEvent& e : readRecording(path).events) replayed.handle(e);
   EXPECT_EQ(replayed.animation().index, 1);
-  EXPECT_EQ(replayed.animation().time, live.animation().time);
-  EXPECT_EQ(replayed.animation().speed, 1.37);
+  EXPECT_EQ(replayed.animation().playhead.time, live.animation().playhead.time);
+  EXPECT_EQ(replayed.animation().playhead.speed, 1.37);
   // The check can fail: one tick a microsecond longer is a different time.
   ViewerController off(ViewSettings{}, 640, 480);
   off.openModel(file, 0);
   InputRecording changed = readRecording(path);
   changed.events[450].seconds += 1e-6;
   for (const InputEvent& e : changed.events) off.handle(e);
-  EXPECT_NE(off.animation().time, live.animation().time);
+  EXPECT_NE(off.animation().playhead.time, live.animation().playhead.time);
+}
+
+// ---- The key table (viewer/viewer_keys.h) ----
+
+TEST(ViewerKeys, TheBindingNeedingTheMostHeldModifiersWins) {
+  EXPECT_EQ(bindingFor(Key::S, 0)->command, KeyCommand::Screenshot);
+  EXPECT_EQ(bindingFor(Key::S, kModShift)->command, KeyCommand::Screenshot);  // Shift is not needed: still S
+  EXPECT_EQ(bindingFor(Key::S, kModControl)->command, KeyCommand::SaveKeyframes);
+  EXPECT_EQ(bindingFor(Key::S, kModControl | kModShift)->command, KeyCommand::SaveKeyframes);
+  EXPECT_EQ(bindingFor(Key::G, 0)->command, KeyCommand::Grid);
+  EXPECT_EQ(bindingFor(Key::G, kModControl)->command, KeyCommand::Grid);
+  EXPECT_EQ(bindingFor(Key::G, kModShift | kModControl)->command, KeyCommand::NextScene);
+  EXPECT_EQ(bindingFor(Key::X, 0), nullptr);   // held for a constrained drag, bound to no command
+  EXPECT_EQ(bindingFor(Key{65}, 0), nullptr);  // A: not bound
+  EXPECT_EQ(bindingFor(Key::Escape, 0)->command, KeyCommand::Quit);
+  EXPECT_EQ(bindingFor(Key::Q, 0)->command, KeyCommand::Quit);
+}
+
+TEST(ViewerKeys, EveryBindingIsInTheHelpUnderItsLabel) {
+  const std::string help = kViewerControls;
+  EXPECT_EQ(help, viewerControlsText());
+  for (const KeyBinding& b : kKeyBindings) {
+    const std::string label = keyLabel(b);
+    EXPECT_NE(help.find(label), std::string::npos) << label;
+    EXPECT_NE(help.find(b.help), std::string::npos) << b.help;
+  }
+  for (const PointerControl& p : kPointerControls) EXPECT_NE(help.find(p.help), std::string::npos) << p.help;
+  EXPECT_NE(help.find("Ctrl+S "), std::string::npos);
+  EXPECT_NE(help.find("Shift+G "), std::string::npos);
+  EXPECT_NE(help.find("Esc, Q "), std::string::npos);  // one command, one line
+  EXPECT_NE(help.find("Page Down "), std::string::npos);
+}
+
+// docs/CLI.md's list of the controls is the table's (the packaging.synopsis check does the same for the
+// option table): on a difference, the message holds the block to paste between the markers.
+TEST(ViewerKeys, TheDocsListIsTheTables) {
+  const std::string path = std::string(QUATVIEW_TEST_DATA_DIR) + "/../../docs/CLI.md";
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in) << path;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(withViewerControls(text), text)
+      << path << ": the viewer's controls differ from src/viewer/viewer_keys.h; between <!-- viewer-controls --> and "
+      << "<!-- /viewer-controls --> put:\n"
+      << viewerControlsMarkdown();
+  EXPECT_THROW(withViewerControls("no markers"), std::invalid_argument);
+}
+
+// ---- The pointer and the play heads ----
+
+TEST(Viewer, PointerIsOneStateAtATime) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  EXPECT_EQ(v.pointer(), Pointer::Idle);
+  v.handle(button(MouseButton::Left, ButtonAction::Press, 400, 300));
+  EXPECT_EQ(v.pointer(), Pointer::Rotating);
+  const Handled moved = v.handle(cursor(450, 300));
+  EXPECT_TRUE(moved.changed);
+  EXPECT_TRUE(moved.movedByPointer);
+  v.handle(button(MouseButton::Right, ButtonAction::Press, 450, 300));  // no pan while rotating
+  EXPECT_EQ(v.pointer(), Pointer::Rotating);
+  const Handled released = v.handle(button(MouseButton::Left, ButtonAction::Release, 450, 300));
+  EXPECT_TRUE(released.changed);
+  EXPECT_FALSE(released.movedByPointer);
+  EXPECT_EQ(v.pointer(), Pointer::Idle);
+  v.handle(button(MouseButton::Right, ButtonAction::Press, 400, 300));
+  EXPECT_EQ(v.pointer(), Pointer::Panning);
+  v.handle(button(MouseButton::Left, ButtonAction::Press, 400, 300));  // no rotation while panning
+  EXPECT_EQ(v.pointer(), Pointer::Panning);
+  EXPECT_TRUE(v.handle(cursor(420, 300)).movedByPointer);
+  v.handle(button(MouseButton::Right, ButtonAction::Release, 420, 300));
+  EXPECT_EQ(v.pointer(), Pointer::Idle);
+  const Handled idle = v.handle(cursor(500, 300));
+  EXPECT_FALSE(idle.changed);
+  EXPECT_FALSE(idle.movedByPointer);
+  // R ends a drag where it is.
+  v.handle(button(MouseButton::Left, ButtonAction::Press, 400, 300));
+  v.handle(key(Key::R, ButtonAction::Press));
+  EXPECT_EQ(v.pointer(), Pointer::Idle);
+  EXPECT_FALSE(v.handle(cursor(600, 300)).changed);
+}
+
+TEST(Playhead, AdvancesByItsSpeedWrapsWhenLoopingElseStops) {
+  Playhead head;
+  head.advance(1.0, 0, 2, true);
+  EXPECT_EQ(head.time, 0.0);  // paused: time stands
+  head.playing = true;
+  head.speed = 2;
+  head.advance(0.25, 1, 3, true);
+  EXPECT_EQ(head.time, 0.5);
+  head.time = 2.5;
+  head.advance(0.5, 1, 3, true);  // 3.5 wraps to 1.5
+  EXPECT_EQ(head.time, 1.5);
+  EXPECT_TRUE(head.playing);
+  head.advance(1.0, 1, 3, false);  // 3.5: held at the end
+  EXPECT_EQ(head.time, 3.0);
+  EXPECT_FALSE(head.playing);
+  Playhead still;  // a looping time line without length runs on
+  still.playing = true;
+  still.time = 1;
+  still.advance(0.5, 1, 1, true);
+  EXPECT_EQ(still.time, 1.5);
+  EXPECT_TRUE(still.playing);
 }

@@ -1,12 +1,69 @@
 #pragma once
 // Input events as the viewer sees them, whether they come live from the window or from a recording.
-// Key and button numbers are GLFW's (stable across GLFW versions), so recordings stay readable.
+// Key, button, action and modifier numbers are GLFW's (stable across GLFW versions, as sokol_app's
+// sapp_keycode keeps them), so recordings stay readable and the window host passes GLFW's numbers on
+// unchanged (window/window_host.cpp proves the values equal); nothing here includes GLFW.
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace quatview {
+
+// The keys the viewer binds (viewer/viewer_keys.h), by GLFW's GLFW_KEY_* numbers. An event may carry
+// any other key's number (it does nothing).
+enum class Key : int {
+  Space = 32,
+  LeftBracket = 91,
+  RightBracket = 93,
+  B = 66,
+  C = 67,
+  E = 69,
+  F = 70,
+  G = 71,
+  H = 72,
+  K = 75,
+  L = 76,
+  M = 77,
+  N = 78,
+  O = 79,
+  P = 80,
+  Q = 81,
+  R = 82,
+  S = 83,
+  T = 84,
+  W = 87,
+  X = 88,
+  Y = 89,
+  Z = 90,
+  Escape = 256,
+  Backspace = 259,
+  Right = 262,
+  Left = 263,
+  PageUp = 266,
+  PageDown = 267,
+  LeftShift = 340,
+  RightShift = 344,
+};
+// Every Key, for the tables that must cover them all (names, the host's GLFW check).
+inline constexpr Key kKeys[] = {Key::Space,     Key::LeftBracket, Key::RightBracket,
+                                Key::B,         Key::C,           Key::E,
+                                Key::F,         Key::G,           Key::H,
+                                Key::K,         Key::L,           Key::M,
+                                Key::N,         Key::O,           Key::P,
+                                Key::Q,         Key::R,           Key::S,
+                                Key::T,         Key::W,           Key::X,
+                                Key::Y,         Key::Z,           Key::Escape,
+                                Key::Backspace, Key::Right,       Key::Left,
+                                Key::PageUp,    Key::PageDown,    Key::LeftShift,
+                                Key::RightShift};
+
+// GLFW_MOUSE_BUTTON_*.
+enum class MouseButton : int { Left = 0, Right = 1, Middle = 2 };
+// GLFW_RELEASE, GLFW_PRESS, GLFW_REPEAT: what happened to a key or a button.
+enum class ButtonAction : int { Release = 0, Press = 1, Repeat = 2 };
+// GLFW_MOD_* bits of InputEvent::mods.
+inline constexpr int kModShift = 0x1, kModControl = 0x2, kModAlt = 0x4, kModSuper = 0x8;
 
 // Tick is not from a device: the time that passed before a frame while an animation plays, recorded
 // so that a replay of a playing animation is exact. Control is not from a device either: a HUD control
@@ -16,16 +73,16 @@ enum class InputType { CursorMove, MouseButton, Key, Scroll, Resize, Drop, Tick,
 struct InputEvent {
   std::uint64_t frame = 0;  // the frame before which the event was handled
   InputType type = InputType::CursorMove;
-  double x = 0, y = 0;             // CursorMove: window coordinates (y down); Scroll: offsets
-  int button = 0;                  // MouseButton: GLFW_MOUSE_BUTTON_*
-  int key = 0;                     // Key: GLFW_KEY_*
-  int action = 0;                  // MouseButton/Key: GLFW_PRESS (1), GLFW_RELEASE (0), GLFW_REPEAT (2)
-  int mods = 0;                    // MouseButton/Key: GLFW_MOD_* bits
-  int width = 0, height = 0;       // Resize: window size in screen coordinates
-  std::vector<std::string> paths;  // Drop
-  double seconds = 0;              // Tick: time since the previous frame
-  int control = 0;                 // Control: which one (viewer/viewer.h: ViewerControl)
-  std::array<double, 4> values{};  // Control: its value (how many: viewer/viewer.h: controlArity)
+  double x = 0, y = 0;                          // CursorMove: window coordinates (y down); Scroll: offsets
+  MouseButton button = MouseButton::Left;       // MouseButton
+  Key key = Key{0};                             // Key
+  ButtonAction action = ButtonAction::Release;  // MouseButton/Key
+  int mods = 0;                                 // MouseButton/Key: kMod* bits
+  int width = 0, height = 0;                    // Resize: window size in screen coordinates
+  std::vector<std::string> paths;               // Drop
+  double seconds = 0;                           // Tick: time since the previous frame
+  int control = 0;                              // Control: which one (viewer/viewer.h: ViewerControl)
+  std::array<double, 4> values{};               // Control: its value (how many: viewer/viewer.h: controlArity)
 };
 
 // A recorded session: the window size it started with and its events in order.

@@ -29,13 +29,13 @@ Json toJson(const InputEvent& e) {
     case InputType::MouseButton:
       j["x"] = e.x;  // where the press or release happened
       j["y"] = e.y;
-      j["button"] = e.button;
-      j["action"] = e.action;
+      j["button"] = static_cast<int>(e.button);
+      j["action"] = static_cast<int>(e.action);
       j["mods"] = e.mods;
       break;
     case InputType::Key:
-      j["key"] = e.key;
-      j["action"] = e.action;
+      j["key"] = static_cast<int>(e.key);
+      j["action"] = static_cast<int>(e.action);
       j["mods"] = e.mods;
       break;
     case InputType::Resize:
@@ -120,13 +120,13 @@ InputEvent fromJson(const Json& j, const std::string& where, const std::string& 
     case InputType::MouseButton:
       e.x = field<double>(j, "x", where, path);
       e.y = field<double>(j, "y", where, path);
-      e.button = field<int>(j, "button", where, path);
-      e.action = field<int>(j, "action", where, path);
+      e.button = static_cast<MouseButton>(field<int>(j, "button", where, path));
+      e.action = static_cast<ButtonAction>(field<int>(j, "action", where, path));
       e.mods = field<int>(j, "mods", where, path);
       break;
     case InputType::Key:
-      e.key = field<int>(j, "key", where, path);
-      e.action = field<int>(j, "action", where, path);
+      e.key = static_cast<Key>(field<int>(j, "key", where, path));
+      e.action = static_cast<ButtonAction>(field<int>(j, "action", where, path));
       e.mods = field<int>(j, "mods", where, path);
       break;
     case InputType::Resize:

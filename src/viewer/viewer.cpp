@@ -6,46 +6,10 @@
 #include <iterator>
 #include <stdexcept>
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>  // key and button numbers only
-
 #include "core/framing.h"
 #include "core/rotation.h"
 
 namespace quatview {
-
-const char* const kViewerControls =
-    "left drag       rotate (Shoemake arcball)\n"
-    "  + hold X/Y/Z  about the view's x, y or z axis only\n"
-    "  + hold Shift  about the nearest of the three\n"
-    "right/middle drag  pan\n"
-    "scroll          zoom (dolly)\n"
-    "R               reset orientation, zoom, pan and projection\n"
-    "F               frame the model (zoom and pan back)\n"
-    "O               orthographic / perspective\n"
-    "S               save a screenshot PNG (path printed)\n"
-    "K               add the orientation as a keyframe (1 s after the last)\n"
-    "Backspace       remove the last keyframe\n"
-    "Space           play / pause the keyframes (slerp)\n"
-    "L               loop the keyframes on / off\n"
-    "Ctrl+S          save the keyframes (--keyframes FILE, or quatview_keyframes.json)\n"
-    "P               play / pause the file's animation (the first plays on open)\n"
-    "N               next animation of the file (after the last: none, the rest pose)\n"
-    "Left / Right    the file's animation 0.1 s back / on (pauses it)\n"
-    "C               next camera of the file (after the last: the framing camera)\n"
-    "Shift+G         next scene of the file (reloads it)\n"
-    "G               ground grid on / off (under the model, across its up axis)\n"
-    "W               wireframe on / off (the triangles' edges over the model)\n"
-    "E               image-based light on / off\n"
-    "B               background: colour / blurred environment\n"
-    "T               next tone mapper (pbr-neutral, aces, none)\n"
-    "[ / ]           exposure -/+ 0.5 EV\n"
-    "M               next shading: lit, then the debug views (base-color ... alpha)\n"
-    "Page Down / Up  next / previous .gltf or .glb of the model's folder (name order)\n"
-    "H               this help\n"
-    "Esc, Q          quit\n"
-    "drop a .gltf/.glb on the window to open it\n"
-    "(a model that fails to load is shown as an error; the one before stays)\n";
 
 namespace {
 
@@ -96,13 +60,30 @@ TypedOrientation typedAxisAngleOrientation(const float xyzDegrees[4]) {
   }
 }
 
+void Playhead::advance(double seconds, double start, double end, bool loop) {
+  if (!playing) return;
+  time += seconds * speed;
+  if (time < end) return;
+  if (!loop) {
+    time = end;
+    playing = false;  // held at the end
+  } else if (end > start) {
+    time = start + std::fmod(time - start, end - start);
+  }
+}
+
 ViewerController::ViewerController(const ViewSettings& initial, int width, int height)
     : initial_(initial), view_(initial), width_(width), height_(height) {
   arcball_.setViewport(width, height);
 }
 
-void ViewerController::setOrientation(const glm::quat& orientation) {
+void ViewerController::stopPointer() {
   if (arcball_.dragging()) arcball_.endDrag();
+  pointer_ = Pointer::Idle;
+}
+
+void ViewerController::setOrientation(const glm::quat& orientation) {
+  if (pointer_ == Pointer::Rotating) stopPointer();
   view_.orientation = glm::normalize(orientation);
 }
 
@@ -113,29 +94,29 @@ void ViewerController::resetFraming() {
 
 void ViewerController::setTrack(KeyframeTrack track) {
   track_ = std::move(track);
-  playing_ = false;
+  keyframes_.playing = false;
   if (!track_.empty()) jumpToKey(0);
 }
 
 void ViewerController::jumpToKey(std::size_t index) {
   if (index >= track_.size()) return;
-  if (arcball_.dragging()) arcball_.endDrag();
-  playing_ = false;
-  playTime_ = track_.keys()[index].time;
+  if (pointer_ == Pointer::Rotating) stopPointer();
+  keyframes_.playing = false;
+  keyframes_.time = track_.keys()[index].time;
   view_.orientation = track_.keys()[index].orientation;
 }
 
 void ViewerController::togglePlay() {
   if (track_.empty()) return;
-  if (playing_) {
-    playing_ = false;
+  if (keyframes_.playing) {
+    keyframes_.playing = false;
     return;
   }
-  if (arcball_.dragging()) arcball_.endDrag();
+  if (pointer_ == Pointer::Rotating) stopPointer();
   // Playing from the end (or from outside the track) starts again at the first key.
-  if (playTime_ >= track_.endTime() || playTime_ < track_.startTime()) playTime_ = track_.startTime();
-  playing_ = true;
-  view_.orientation = track_.sample(playTime_);
+  if (keyframes_.time >= track_.endTime() || keyframes_.time < track_.startTime()) keyframes_.time = track_.startTime();
+  keyframes_.playing = true;
+  view_.orientation = track_.sample(keyframes_.time);
 }
 
 void ViewerController::openModel(const Scene& scene, int animation, int camera) {
@@ -145,11 +126,10 @@ void ViewerController::openModel(const Scene& scene, int animation, int camera) 
   scenes_ = static_cast<int>(scene.scenes.size());
   scene_ = scene.sceneIndex;
   view_.camera = camera >= 0 && camera < cameras_ ? camera : -1;
-  const double speed = animation_.speed;
-  const bool loop = animation_.loop;
-  animation_ = FileAnimation{};
-  animation_.speed = speed;  // the user's choices outlive the model
-  animation_.loop = loop;
+  FileAnimation next;
+  next.playhead.speed = animation_.playhead.speed;  // the user's choices outlive the model
+  next.loop = animation_.loop;
+  animation_ = next;
   selectAnimation(animation);
 }
 
@@ -164,206 +144,207 @@ double ViewerController::animationEnd() const {
 // has no duration: then there is nothing to play.
 void ViewerController::selectAnimation(int index) {
   animation_.index = index >= 0 && index < animationCount() ? index : -1;
-  animation_.time = animationStart();
-  animation_.playing = animationEnd() > animationStart();
+  animation_.playhead.time = animationStart();
+  animation_.playhead.playing = animationEnd() > animationStart();
 }
 
 void ViewerController::playAnimation(bool play) {
+  Playhead& head = animation_.playhead;
   if (!play || animationEnd() <= animationStart()) {
-    animation_.playing = false;
+    head.playing = false;
     return;
   }
-  if (!animation_.playing && animation_.time >= animationEnd()) animation_.time = animationStart();  // again
-  animation_.playing = true;
+  if (!head.playing && head.time >= animationEnd()) head.time = animationStart();  // again
+  head.playing = true;
 }
 
 void ViewerController::seekAnimation(double time) {
-  animation_.playing = false;
-  animation_.time = std::clamp(time, animationStart(), animationEnd());
+  animation_.playhead.playing = false;
+  animation_.playhead.time = std::clamp(time, animationStart(), animationEnd());
 }
 
-bool ViewerController::animating() const { return (playing_ && !track_.empty()) || animation_.playing; }
+bool ViewerController::animating() const {
+  return (keyframes_.playing && !track_.empty()) || animation_.playhead.playing;
+}
 
 ArcballConstraint ViewerController::heldConstraint() const {
-  if (keyX_) return ArcballConstraint::X;
-  if (keyY_) return ArcballConstraint::Y;
-  if (keyZ_) return ArcballConstraint::Z;
-  if (shift_) return ArcballConstraint::Nearest;
+  if (held(HeldKey::X)) return ArcballConstraint::X;
+  if (held(HeldKey::Y)) return ArcballConstraint::Y;
+  if (held(HeldKey::Z)) return ArcballConstraint::Z;
+  if (held(HeldKey::Shift)) return ArcballConstraint::Nearest;
   return ArcballConstraint::None;
 }
 
 // Pressing or releasing X, Y, Z or Shift mid-drag continues the drag from where it is, under the new
 // constraint, so the model never jumps.
 void ViewerController::restartDragIfConstraintChanged() {
-  if (!arcball_.dragging() || heldConstraint() == dragConstraint_) return;
+  if (pointer_ != Pointer::Rotating || heldConstraint() == dragConstraint_) return;
   dragConstraint_ = heldConstraint();
   const glm::vec2 cursor(cursor_);
   view_.orientation = arcball_.dragTo(cursor);
   arcball_.beginDrag(cursor, view_.orientation, dragConstraint_);
 }
 
-bool ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudWantsKeyboard) {
-  movedByPointer_ = false;
+Handled ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool hudWantsKeyboard) {
+  constexpr Handled kNothing{false, false}, kChanged{true, false}, kMoved{true, true};
   switch (e.type) {
     case InputType::CursorMove: {
       cursor_ = {e.x, e.y};
-      if (arcball_.dragging()) {
-        view_.orientation = arcball_.dragTo(glm::vec2(cursor_));
-        movedByPointer_ = true;
-        return true;
+      switch (pointer_) {
+        case Pointer::Rotating: view_.orientation = arcball_.dragTo(glm::vec2(cursor_)); return kMoved;
+        case Pointer::Panning: {
+          // In radii per screen unit: the fitted view spans 2 * 1.05 radii across the smaller side.
+          const double scale = 2.0 * kFramingMargin / std::min(width_, height_) / view_.zoom;
+          const glm::dvec2 delta = cursor_ - panStart_;
+          view_.pan =
+              panAtStart_ + glm::vec2(static_cast<float>(-delta.x * scale), static_cast<float>(delta.y * scale));
+          return kMoved;
+        }
+        case Pointer::Idle: return kNothing;
       }
-      if (panning_) {
-        // In radii per screen unit: the fitted view spans 2 * 1.05 radii across the smaller side.
-        const double scale = 2.0 * kFramingMargin / std::min(width_, height_) / view_.zoom;
-        const glm::dvec2 delta = cursor_ - panStart_;
-        view_.pan = panAtStart_ + glm::vec2(static_cast<float>(-delta.x * scale), static_cast<float>(delta.y * scale));
-        movedByPointer_ = true;
-        return true;
-      }
-      return false;
+      return kNothing;
     }
-    case InputType::MouseButton: {
-      cursor_ = {e.x, e.y};
-      const bool press = e.action == GLFW_PRESS;
-      if (e.button == GLFW_MOUSE_BUTTON_LEFT) {
-        if (press && !hudWantsMouse && !panning_) {
-          playing_ = false;  // a drag takes over from the keyframes (the file's animation plays on)
-          shift_ = shift_ || (e.mods & GLFW_MOD_SHIFT);
-          dragConstraint_ = heldConstraint();
-          arcball_.beginDrag(glm::vec2(cursor_), view_.orientation, dragConstraint_);
-          return false;
-        }
-        if (!press && arcball_.dragging()) {
-          view_.orientation = arcball_.dragTo(glm::vec2(cursor_));
-          arcball_.endDrag();
-          return true;
-        }
-      } else if (e.button == GLFW_MOUSE_BUTTON_RIGHT || e.button == GLFW_MOUSE_BUTTON_MIDDLE) {
-        if (press && !hudWantsMouse && !arcball_.dragging()) {
-          panning_ = true;
-          panStart_ = cursor_;
-          panAtStart_ = view_.pan;
-        } else if (!press) {
-          panning_ = false;
-        }
-      }
-      return false;
-    }
+    case InputType::MouseButton: return handleButton(e, hudWantsMouse);
     case InputType::Key: {
-      const bool down = e.action != GLFW_RELEASE;
+      const bool down = e.action != ButtonAction::Release;
       switch (e.key) {  // held keys are tracked even while the HUD types, so none stays stuck
-        case GLFW_KEY_X: keyX_ = down; break;
-        case GLFW_KEY_Y: keyY_ = down; break;
-        case GLFW_KEY_Z: keyZ_ = down; break;
-        case GLFW_KEY_LEFT_SHIFT:
-        case GLFW_KEY_RIGHT_SHIFT: shift_ = down; break;
+        case Key::X: heldKeys_[static_cast<std::size_t>(HeldKey::X)] = down; break;
+        case Key::Y: heldKeys_[static_cast<std::size_t>(HeldKey::Y)] = down; break;
+        case Key::Z: heldKeys_[static_cast<std::size_t>(HeldKey::Z)] = down; break;
+        case Key::LeftShift:
+        case Key::RightShift: heldKeys_[static_cast<std::size_t>(HeldKey::Shift)] = down; break;
         default: break;
       }
       restartDragIfConstraintChanged();
-      if (e.action != GLFW_PRESS || hudWantsKeyboard) return false;
-      return handleKey(e);
+      if (e.action != ButtonAction::Press || hudWantsKeyboard) return kNothing;
+      return handleKey(e) ? kChanged : kNothing;
     }
     case InputType::Scroll: {
-      if (hudWantsMouse || e.y == 0) return false;
+      if (hudWantsMouse || e.y == 0) return kNothing;
       view_.zoom = std::clamp(view_.zoom * std::pow(kZoomStep, static_cast<float>(e.y)), kMinZoom, kMaxZoom);
-      movedByPointer_ = true;
-      return true;
+      return kMoved;
     }
     case InputType::Resize: {
       width_ = e.width;
       height_ = e.height;
       arcball_.setViewport(width_, height_);
-      return true;
+      return kChanged;
     }
-    case InputType::Drop: dropped_.insert(dropped_.end(), e.paths.begin(), e.paths.end()); return false;
-    case InputType::Tick: return handleTick(e.seconds);
-    case InputType::Control: return handleControl(e);
+    case InputType::Drop: dropped_.insert(dropped_.end(), e.paths.begin(), e.paths.end()); return kNothing;
+    case InputType::Tick: return handleTick(e.seconds) ? kChanged : kNothing;
+    case InputType::Control: return handleControl(e) ? kChanged : kNothing;
   }
-  return false;
+  return kNothing;
 }
 
-// A key press (not a release or repeat) the HUD did not take.
+// A left press starts the arcball (not while panning), a right or middle press a pan (not while
+// rotating); a release ends them.
+Handled ViewerController::handleButton(const InputEvent& e, bool hudWantsMouse) {
+  cursor_ = {e.x, e.y};
+  const bool press = e.action == ButtonAction::Press;
+  if (e.button == MouseButton::Left) {
+    if (press && !hudWantsMouse && pointer_ != Pointer::Panning) {
+      keyframes_.playing = false;  // a drag takes over from the keyframes (the file's animation plays on)
+      if (e.mods & kModShift) heldKeys_[static_cast<std::size_t>(HeldKey::Shift)] = true;
+      dragConstraint_ = heldConstraint();
+      arcball_.beginDrag(glm::vec2(cursor_), view_.orientation, dragConstraint_);
+      pointer_ = Pointer::Rotating;
+      return {};
+    }
+    if (!press && pointer_ == Pointer::Rotating) {
+      view_.orientation = arcball_.dragTo(glm::vec2(cursor_));
+      stopPointer();
+      return {true, false};
+    }
+  } else if (e.button == MouseButton::Right || e.button == MouseButton::Middle) {
+    if (press && !hudWantsMouse && pointer_ != Pointer::Rotating) {
+      pointer_ = Pointer::Panning;
+      panStart_ = cursor_;
+      panAtStart_ = view_.pan;
+    } else if (!press && pointer_ == Pointer::Panning) {
+      pointer_ = Pointer::Idle;
+    }
+  }
+  return {};
+}
+
+// A key press (not a release or repeat) the HUD did not take: its binding's command.
 bool ViewerController::handleKey(const InputEvent& e) {
-  switch (e.key) {
-    case GLFW_KEY_R:
-      if (arcball_.dragging()) arcball_.endDrag();
-      panning_ = false;
+  const KeyBinding* binding = bindingFor(e.key, e.mods);
+  return binding && run(binding->command);
+}
+
+// True when the picture may have changed.
+bool ViewerController::run(KeyCommand command) {
+  switch (command) {
+    case KeyCommand::ResetView:
+      stopPointer();
       view_.orientation = initial_.orientation;
       view_.projection = initial_.projection;
       resetFraming();
       return true;
-    case GLFW_KEY_F: resetFraming(); return true;
-    case GLFW_KEY_O:
+    case KeyCommand::FrameModel: resetFraming(); return true;
+    case KeyCommand::ToggleProjection:
       view_.projection =
           view_.projection == Projection::Perspective ? Projection::Orthographic : Projection::Perspective;
       return true;
-    case GLFW_KEY_S:
-      if (e.mods & GLFW_MOD_CONTROL)
-        saveKeyframes_ = true;
-      else
-        screenshot_ = true;
-      return false;
-    case GLFW_KEY_K:
+    case KeyCommand::Screenshot: requests_.set(static_cast<std::size_t>(Request::Screenshot)); return false;
+    case KeyCommand::SaveKeyframes: requests_.set(static_cast<std::size_t>(Request::SaveKeyframes)); return false;
+    case KeyCommand::AddKeyframe:
       track_.add(track_.empty() ? 0.0 : track_.endTime() + 1.0, view_.orientation);
-      playTime_ = track_.endTime();
+      keyframes_.time = track_.endTime();
       return true;
-    case GLFW_KEY_BACKSPACE:
+    case KeyCommand::RemoveKeyframe:
       if (track_.empty()) return false;
       track_.removeLast();
-      playing_ = playing_ && !track_.empty();
+      keyframes_.playing = keyframes_.playing && !track_.empty();
       return true;
-    case GLFW_KEY_SPACE: togglePlay(); return true;
-    case GLFW_KEY_L: track_.setLoop(!track_.loops()); return true;
-    case GLFW_KEY_P: playAnimation(!animation_.playing); return true;
-    case GLFW_KEY_N:
+    case KeyCommand::PlayKeyframes: togglePlay(); return true;
+    case KeyCommand::LoopKeyframes: track_.setLoop(!track_.loops()); return true;
+    case KeyCommand::PlayAnimation: playAnimation(!animation_.playhead.playing); return true;
+    case KeyCommand::NextAnimation:
       if (animations_.empty()) return false;
       selectAnimation(animation_.index + 1 < animationCount() ? animation_.index + 1 : -1);
       return true;
-    case GLFW_KEY_LEFT: seekAnimation(animation_.time - kTimeStep); return true;
-    case GLFW_KEY_RIGHT: seekAnimation(animation_.time + kTimeStep); return true;
-    case GLFW_KEY_C:
+    case KeyCommand::AnimationBack: seekAnimation(animation_.playhead.time - kTimeStep); return true;
+    case KeyCommand::AnimationOn: seekAnimation(animation_.playhead.time + kTimeStep); return true;
+    case KeyCommand::NextCamera:
       if (cameras_ == 0) return false;
       view_.camera = view_.camera + 1 < cameras_ ? view_.camera + 1 : -1;
       return true;
-    case GLFW_KEY_G:
-      if (!(e.mods & GLFW_MOD_SHIFT)) {
-        view_.grid = !view_.grid;
-        return true;
-      }
-      if (scenes_ < 2) return false;
-      sceneRequest_ = (std::max(scene_, 0) + 1) % scenes_;
+    case KeyCommand::NextScene:
+      if (scenes_ >= 2) sceneRequest_ = (std::max(scene_, 0) + 1) % scenes_;
       return false;
-    case GLFW_KEY_W: view_.wireframe = !view_.wireframe; return true;
-    case GLFW_KEY_E: view_.environmentLight = !view_.environmentLight; return true;
-    case GLFW_KEY_B:
+    case KeyCommand::Grid: view_.grid = !view_.grid; return true;
+    case KeyCommand::Wireframe: view_.wireframe = !view_.wireframe; return true;
+    case KeyCommand::EnvironmentLight: view_.environmentLight = !view_.environmentLight; return true;
+    case KeyCommand::Background:
       view_.backgroundKind =
           view_.backgroundKind == BackgroundKind::Color ? BackgroundKind::Environment : BackgroundKind::Color;
       return true;
-    case GLFW_KEY_T:
+    case KeyCommand::ToneMap:
       view_.toneMap = static_cast<ToneMap>((static_cast<int>(view_.toneMap) + 1) % kToneMapCount);
       return true;
-    case GLFW_KEY_LEFT_BRACKET:
-    case GLFW_KEY_RIGHT_BRACKET: {
-      const float step = e.key == GLFW_KEY_LEFT_BRACKET ? -kExposureStep : kExposureStep;
+    case KeyCommand::ExposureDown:
+    case KeyCommand::ExposureUp: {
+      const float step = command == KeyCommand::ExposureDown ? -kExposureStep : kExposureStep;
       view_.exposure = std::clamp(view_.exposure + step, -kMaxExposure, kMaxExposure);
       return true;
     }
-    case GLFW_KEY_M: {
+    case KeyCommand::NextShading: {
       // The next mode of the cycle; from a mode outside it (--shading normals), back to lit.
       const auto* const current = std::find(std::begin(kShadingCycle), std::end(kShadingCycle), view_.shading);
       const bool last = current == std::end(kShadingCycle) || current + 1 == std::end(kShadingCycle);
       view_.shading = last ? kShadingCycle[0] : *(current + 1);
       return true;
     }
-    case GLFW_KEY_PAGE_DOWN:
-    case GLFW_KEY_PAGE_UP: folderStep_ = e.key == GLFW_KEY_PAGE_DOWN ? 1 : -1; return false;
-    case GLFW_KEY_H: helpVisible_ = !helpVisible_; return true;
-    case GLFW_KEY_ESCAPE:
-    case GLFW_KEY_Q: quit_ = true; return false;
-    default: return false;
+    case KeyCommand::NextModel: folderStep_ = 1; return false;
+    case KeyCommand::PreviousModel: folderStep_ = -1; return false;
+    case KeyCommand::Help: helpVisible_ = !helpVisible_; return true;
+    case KeyCommand::Quit: requests_.set(static_cast<std::size_t>(Request::Quit)); return false;
   }
+  return false;
 }
-
 bool ViewerController::handleControl(const InputEvent& e) {
   if (e.control < 0 || e.control >= kViewerControlCount) return false;
   for (const double value : e.values)
@@ -393,7 +374,7 @@ bool ViewerController::handleControl(const InputEvent& e) {
       return false;
     case ViewerControl::AnimationPlaying: playAnimation(on); return true;
     case ViewerControl::AnimationTime: seekAnimation(v); return true;
-    case ViewerControl::AnimationSpeed: animation_.speed = std::clamp(v, kMinSpeed, kMaxSpeed); return true;
+    case ViewerControl::AnimationSpeed: animation_.playhead.speed = std::clamp(v, kMinSpeed, kMaxSpeed); return true;
     case ViewerControl::AnimationLoop: animation_.loop = on; return true;
     case ViewerControl::Camera:
       if (const std::optional<int> i = indexValue(v, -1, cameras_)) {
@@ -433,26 +414,13 @@ bool ViewerController::handleControl(const InputEvent& e) {
 // Time passed: the keyframes and the file's animation, each if it plays.
 bool ViewerController::handleTick(double seconds) {
   bool changed = false;
-  if (playing_ && !track_.empty()) {
-    playTime_ += seconds;
-    if (!track_.loops() && playTime_ >= track_.endTime()) {
-      playTime_ = track_.endTime();
-      playing_ = false;  // clamped at the last key
-    } else if (track_.loops() && track_.duration() > 0) {
-      playTime_ = track_.startTime() + std::fmod(playTime_ - track_.startTime(), track_.duration());
-    }
-    view_.orientation = track_.sample(playTime_);
+  if (keyframes_.playing && !track_.empty()) {
+    keyframes_.advance(seconds, track_.startTime(), track_.endTime(), track_.loops());
+    view_.orientation = track_.sample(keyframes_.time);
     changed = true;
   }
-  if (animation_.playing) {
-    const double start = animationStart(), end = animationEnd();
-    animation_.time += seconds * animation_.speed;
-    if (animation_.time >= end && animation_.loop) {
-      animation_.time = start + std::fmod(animation_.time - start, end - start);  // playing: end > start
-    } else if (animation_.time >= end) {
-      animation_.time = end;
-      animation_.playing = false;  // held at the last key
-    }
+  if (animation_.playhead.playing) {
+    animation_.playhead.advance(seconds, animationStart(), animationEnd(), animation_.loop);
     changed = true;
   }
   return changed;

@@ -3,6 +3,7 @@
 // the HUD's controls, keyframe playback and the file's animation. Live events and replayed events go
 // through the same handle(), so a replay is exact: every state that changes the picture comes from an
 // event (time from Tick events, HUD use from Control events).
+#include <bitset>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,11 +16,9 @@
 #include "scene/scene.h"
 #include "viewer/input_event.h"
 #include "viewer/viewer_control.h"
+#include "viewer/viewer_keys.h"
 
 namespace quatview {
-
-// The controls, as listed by `quatview view --help` and the help overlay (H).
-extern const char* const kViewerControls;
 
 // How far scroll zooms and where it stops.
 inline constexpr float kZoomStep = 1.1f;  // per scroll notch
@@ -40,13 +39,36 @@ inline constexpr int kToneMapCount = static_cast<int>(ToneMap::None) + 1;   // e
 const char* shadingLabel(Shading shading);                                  // "base-color", as --shading names it
 const char* toneMapLabel(ToneMap toneMap);                                  // "pbr-neutral", as --tonemap names it
 
+// Where a time line is played: the keyframe track's and the file's animation's.
+struct Playhead {
+  double time = 0;  // seconds on the time line
+  bool playing = false;
+  double speed = 1;  // times real time
+  // `seconds` of real time pass: while playing, the time moves on by seconds * speed; at `end` it wraps
+  // round to `start` (loop; a time line without length has nothing to wrap, and runs on) or stops there.
+  void advance(double seconds, double start, double end, bool loop);
+};
+
 // The file's animation as the viewer plays it.
 struct FileAnimation {
-  int index = -1;  // into Scene::animations; -1 none (the rest pose)
-  bool playing = false;
-  double time = 0;   // seconds on the animation's own time line (start-end)
-  double speed = 1;  // times real time
-  bool loop = true;  // wraps at the end; else stops there
+  int index = -1;     // into Scene::animations; -1 none (the rest pose)
+  Playhead playhead;  // on the animation's own time line (start-end)
+  bool loop = true;   // wraps at the end; else stops there
+};
+
+// What the pointer is doing.
+enum class Pointer {
+  Idle,
+  Rotating,  // a left drag: the arcball
+  Panning,   // a right or middle drag
+};
+
+// What one event did: changed the picture (maybe), and whether the pointer moved the view (a step of a
+// drag, a pan or a scroll zoom: the window draws such frames as drafts while the pointer keeps moving).
+struct Handled {
+  bool changed = false;
+  bool movedByPointer = false;
+  explicit operator bool() const { return changed; }
 };
 
 // An orientation typed into the HUD: the rotation, or (rotation empty) why the numbers are none, for the
@@ -66,7 +88,7 @@ class ViewerController {
 
   // Applies one event; true when the picture may have changed. While the HUD has the mouse or the
   // keyboard (typing in a field), those events are left to it.
-  bool handle(const InputEvent& event, bool hudWantsMouse = false, bool hudWantsKeyboard = false);
+  Handled handle(const InputEvent& event, bool hudWantsMouse = false, bool hudWantsKeyboard = false);
 
   // A model was opened (at start, dropped, another scene): what it holds, the animation to play from
   // its start (-1 none; it plays when it has a duration) and the camera to look through (-1 the
@@ -83,35 +105,47 @@ class ViewerController {
   const ViewSettings& view() const { return view_; }
   void setOrientation(const glm::quat& orientation);  // unit; e.g. a --keyframes track's first key
   void resetFraming();                                // zoom 1, no pan (F, and after loading a model)
-  bool dragging() const { return arcball_.dragging(); }
-  // The last handle() moved the view by the pointer: a step of a drag, a pan or a scroll zoom (the
-  // window draws such frames as drafts while the pointer keeps moving).
-  bool movedByPointer() const { return movedByPointer_; }
+  Pointer pointer() const { return pointer_; }
   glm::vec3 constraintAxis() const { return arcball_.constraintAxis(); }
   bool helpVisible() const { return helpVisible_; }
 
   // Keyframes (K adds, Backspace removes the last, Space plays or pauses, L loops, Ctrl+S saves).
   const KeyframeTrack& track() const { return track_; }
-  void setTrack(KeyframeTrack track);  // e.g. loaded with --keyframes; shows its first key
-  bool playing() const { return playing_; }
-  double playTime() const { return playTime_; }  // seconds on the track's time line
-  void jumpToKey(std::size_t index);             // a key clicked in the HUD (a JumpToKey control)
-  bool takeSaveKeyframesRequest() { return std::exchange(saveKeyframes_, false); }
+  void setTrack(KeyframeTrack track);                              // e.g. loaded with --keyframes; shows its first key
+  const Playhead& keyframePlayhead() const { return keyframes_; }  // on the track's time line (speed 1)
+  bool playing() const { return keyframes_.playing; }
+  double playTime() const { return keyframes_.time; }
+  void jumpToKey(std::size_t index);  // a key clicked in the HUD (a JumpToKey control)
+  bool takeSaveKeyframesRequest() { return take(Request::SaveKeyframes); }
 
   // One-shot requests the loop acts on.
-  bool takeQuitRequest() { return std::exchange(quit_, false); }
-  bool screenshotRequested() const { return screenshot_; }
-  bool takeScreenshotRequest() { return std::exchange(screenshot_, false); }
+  bool takeQuitRequest() { return take(Request::Quit); }
+  bool screenshotRequested() const { return requests_[static_cast<std::size_t>(Request::Screenshot)]; }
+  bool takeScreenshotRequest() { return take(Request::Screenshot); }
   std::vector<std::string> takeDroppedPaths() { return std::exchange(dropped_, {}); }
   std::optional<int> takeSceneRequest() { return std::exchange(sceneRequest_, std::nullopt); }  // Shift+G, the HUD
   // Page Down (+1) / Page Up (-1): the next or previous model of the folder.
   std::optional<int> takeFolderStep() { return std::exchange(folderStep_, std::nullopt); }
 
  private:
+  // Requests of a key for the loop (several may wait at once).
+  enum class Request { Quit, Screenshot, SaveKeyframes, Count };
+  bool take(Request request) {
+    const bool asked = requests_[static_cast<std::size_t>(request)];
+    requests_.reset(static_cast<std::size_t>(request));
+    return asked;
+  }
+  // The keys that constrain a drag while held (X, Y, Z, Shift).
+  enum class HeldKey { X, Y, Z, Shift, Count };
+  bool held(HeldKey key) const { return heldKeys_[static_cast<std::size_t>(key)]; }
+
   ArcballConstraint heldConstraint() const;
   void togglePlay();
+  void stopPointer();  // ends a drag or a pan where it is
   void restartDragIfConstraintChanged();
+  Handled handleButton(const InputEvent& e, bool hudWantsMouse);
   bool handleKey(const InputEvent& e);
+  bool run(KeyCommand command);
   bool handleControl(const InputEvent& e);
   bool handleTick(double seconds);
   // The file's animation: choose one, play or pause, move its time (clamped; pauses).
@@ -125,17 +159,15 @@ class ViewerController {
   Arcball arcball_;
   int width_, height_;
   glm::dvec2 cursor_{0.0};
-  bool panning_ = false;
-  bool movedByPointer_ = false;
+  Pointer pointer_ = Pointer::Idle;
   glm::dvec2 panStart_{0.0};
   glm::vec2 panAtStart_{0.0f};
-  bool keyX_ = false, keyY_ = false, keyZ_ = false, shift_ = false;
+  std::bitset<static_cast<std::size_t>(HeldKey::Count)> heldKeys_;
   ArcballConstraint dragConstraint_ = ArcballConstraint::None;
   bool helpVisible_ = false;
-  bool quit_ = false, screenshot_ = false, saveKeyframes_ = false;
+  std::bitset<static_cast<std::size_t>(Request::Count)> requests_;
   KeyframeTrack track_;
-  bool playing_ = false;
-  double playTime_ = 0;
+  Playhead keyframes_;
   std::vector<std::string> dropped_;
   // The open model: each animation's start and end (seconds), its cameras and scenes.
   std::vector<std::pair<double, double>> animations_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -16,6 +17,23 @@
 #include "viewer/viewer.h"
 
 namespace quatview {
+namespace {
+
+// Copies what ImGui takes as input between ImGuiIO and Hud::Input (the same names).
+template <typename From, typename To>
+void copyInput(const From& from, To& to) {
+  static_assert(sizeof from.MouseDown == sizeof to.MouseDown && sizeof from.KeysDown == sizeof to.KeysDown,
+                "ImGui 1.86's input arrays");
+  to.MousePos = from.MousePos;
+  std::copy(std::begin(from.MouseDown), std::end(from.MouseDown), to.MouseDown);
+  std::copy(std::begin(from.KeysDown), std::end(from.KeysDown), to.KeysDown);
+  to.KeyCtrl = from.KeyCtrl;
+  to.KeyShift = from.KeyShift;
+  to.KeyAlt = from.KeyAlt;
+  to.KeySuper = from.KeySuper;
+}
+
+}  // namespace
 
 Hud::Hud(GLFWwindow* window) {
   IMGUI_CHECKVERSION();
@@ -24,6 +42,7 @@ Hud::Hud(GLFWwindow* window) {
   io.IniFilename = nullptr;  // no imgui.ini litter in the working folder
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  copyInput(io, shownInput_);  // ImGui's start: no button down, the pointer nowhere
 }
 
 Hud::~Hud() {
@@ -99,6 +118,8 @@ void Hud::endPanel(const char* name) {
 bool Hud::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool Hud::wantsKeyboard() const { return ImGui::GetIO().WantTextInput; }
 
+namespace {
+
 // The key nearest to `time` (the track is not empty): a binary search, O(log n).
 std::size_t nearestKey(const KeyframeTrack& track, double time) {
   const std::vector<Keyframe>& keys = track.keys();
@@ -110,18 +131,20 @@ std::size_t nearestKey(const KeyframeTrack& track, double time) {
   return time - keys[i - 1].time <= keys[i].time - time ? i - 1 : i;
 }
 
+}  // namespace
+
 // The keys as a list and a time line with the play head; a click on either jumps to that key. The cost
 // per frame does not grow with the number of keys (only the visible rows of the list are made, and the
 // time line draws one marker per few pixels that holds a key), so adding keys one by one stays linear.
-void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
-  const KeyframeTrack& track = *info.track;
+void Hud::drawKeyframes(const HudModel& model, HudActions& actions) {
+  const KeyframeTrack& track = model.track;
   if (!beginPanel("keyframes", PanelPlace::TopRight)) {
     endPanel("keyframes");
     return;
   }
   ImGui::Text("%zu keys, %.2f s, %s%s   t = %.2f s %s", track.size(), track.duration(),
               track.interpolation() == Interpolation::Squad ? "squad" : "slerp", track.loops() ? ", loop" : "",
-              info.playTime, info.playing ? "(playing)" : "");
+              model.keyframes.time, model.keyframes.playing ? "(playing)" : "");
   // Time line: markers at the keys, the play head as a line.
   const float width = std::min(ImGui::GetFontSize() * 24, ImGui::GetContentRegionAvail().x),
               height = ImGui::GetFontSize() * 1.4f;
@@ -153,7 +176,7 @@ void Hud::drawKeyframes(const HudInfo& info, HudActions& actions) {
     if (first != keys.end() && xOf(first->time) < origin.x + 6 + x + kSlot / 2) marker(xOf(first->time), false);
   }
   if (hovered) marker(xOf(keys[*hovered].time), true);
-  const float head = xOf(std::clamp(info.playTime, track.startTime(), track.endTime()));
+  const float head = xOf(std::clamp(model.keyframes.time, track.startTime(), track.endTime()));
   draw->AddLine(ImVec2(head, origin.y), ImVec2(head, origin.y + height), IM_COL32(120, 200, 255, 255), 2.0f);
   // The list: a scrolling child of at most 8 rows (fewer when the window is short); only the rows in view
   // are made (ImGuiListClipper).
@@ -204,30 +227,31 @@ void indexCombo(const char* title, int current, int count, const char* noneLabel
 }  // namespace
 
 // The file's animation: which one, play/pause, a time slider that scrubs, speed and loop.
-void Hud::drawAnimation(const HudInfo& info, HudActions& actions) {
-  const Scene& scene = *info.scene;
+void Hud::drawAnimation(const HudModel& model, HudActions& actions) {
+  const Scene& scene = model.scene;
   if (scene.animations.empty()) return;
   if (!ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const FileAnimation& a = *info.animation;
+  const FileAnimation& a = model.animation;
+  const Playhead& head = a.playhead;
   ImGui::PushItemWidth(fieldWidth(16, 9.5f));
   const auto name = [&](int i) { return itemLabel(i, scene.animations[static_cast<std::size_t>(i)].name); };
   indexCombo("animation (N)", a.index, static_cast<int>(scene.animations.size()), "none (rest pose)", name,
              ViewerControl::Animation, actions);
   if (a.index >= 0) {
     const Animation& played = scene.animations[static_cast<std::size_t>(a.index)];
-    if (ImGui::Button(a.playing ? "pause (P)" : "play (P)"))
-      actions.events.push_back(controlEvent(ViewerControl::AnimationPlaying, a.playing ? 0 : 1));
+    if (ImGui::Button(head.playing ? "pause (P)" : "play (P)"))
+      actions.events.push_back(controlEvent(ViewerControl::AnimationPlaying, head.playing ? 0 : 1));
     ImGui::SameLine();
     bool loop = a.loop;
     if (ImGui::Checkbox("loop", &loop)) actions.events.push_back(controlEvent(ViewerControl::AnimationLoop, loop));
     ImGui::SameLine();
-    ImGui::Text("   t = %.2f s (%.2f-%.2f s)", a.time, static_cast<double>(played.start),
+    ImGui::Text("   t = %.2f s (%.2f-%.2f s)", head.time, static_cast<double>(played.start),
                 static_cast<double>(played.end));
-    double time = a.time;
+    double time = head.time;
     const double start = played.start, end = played.end;
     if (ImGui::SliderScalar("time", ImGuiDataType_Double, &time, &start, &end, "%.3f s"))
       actions.events.push_back(controlEvent(ViewerControl::AnimationTime, time));
-    double speed = a.speed;
+    double speed = head.speed;
     if (ImGui::SliderScalar("speed", ImGuiDataType_Double, &speed, &kMinSpeed, &kMaxSpeed, "%.2fx",
                             ImGuiSliderFlags_Logarithmic))
       actions.events.push_back(controlEvent(ViewerControl::AnimationSpeed, speed));
@@ -235,14 +259,14 @@ void Hud::drawAnimation(const HudInfo& info, HudActions& actions) {
   ImGui::PopItemWidth();
 }
 
-void Hud::drawCamerasAndScenes(const HudInfo& info, HudActions& actions) {
-  const Scene& scene = *info.scene;
+void Hud::drawCamerasAndScenes(const HudModel& model, HudActions& actions) {
+  const Scene& scene = model.scene;
   if (scene.cameras.empty() && scene.scenes.size() < 2) return;
   if (!ImGui::CollapsingHeader("Cameras and scenes")) return;
   ImGui::PushItemWidth(fieldWidth(16, 9.5f));
   if (!scene.cameras.empty()) {
     const auto name = [&](int i) { return itemLabel(i, scene.cameras[static_cast<std::size_t>(i)].name); };
-    indexCombo("camera (C)", info.view->camera, static_cast<int>(scene.cameras.size()), "framing camera", name,
+    indexCombo("camera (C)", model.view.camera, static_cast<int>(scene.cameras.size()), "framing camera", name,
                ViewerControl::Camera, actions);
   }
   if (scene.scenes.size() >= 2) {
@@ -254,12 +278,12 @@ void Hud::drawCamerasAndScenes(const HudInfo& info, HudActions& actions) {
 }
 
 // The light and the look: image light, tone mapper, exposure, shading mode, background.
-void Hud::drawLight(const HudInfo& info, HudActions& actions) {
+void Hud::drawLight(const HudModel& model, HudActions& actions) {
   if (!ImGui::CollapsingHeader("Light")) return;
-  const ViewSettings& view = *info.view;
+  const ViewSettings& view = model.view;
   ImGui::PushItemWidth(fieldWidth(16, 9.5f));
   bool environment = view.environmentLight;
-  if (!info.environmentLoaded) {
+  if (!model.environmentLoaded) {
     ImGui::TextDisabled("no image light (--environment none)");
   } else if (ImGui::Checkbox("image-based light (E)", &environment)) {
     actions.events.push_back(controlEvent(ViewerControl::EnvironmentLight, environment));
@@ -288,10 +312,11 @@ void Hud::drawLight(const HudInfo& info, HudActions& actions) {
 }
 
 // The main panel's content: the model, the orientation, the self-check, typed orientations, the sections.
-void Hud::drawStats(const HudInfo& info, const glm::quat& orientation, HudActions& actions) {
+void Hud::drawStats(const HudModel& model, HudActions& actions) {
+  const glm::quat& orientation = model.orientation;
   std::optional<glm::quat> typed;
-  ImGui::Text("%s", info.modelName.c_str());
-  ImGui::Text("%zu triangles   %.2f ms/frame", info.triangles, info.frameMilliseconds);
+  ImGui::Text("%s", model.modelName.c_str());
+  ImGui::Text("%zu triangles   %.2f ms/frame", model.triangles, model.frameMilliseconds);
   ImGui::Separator();
   const AxisAngle aa = toAxisAngle(orientation);
   // Lines short enough for a panel beside the disc (34 characters); longer ones wrap at its edge.
@@ -299,20 +324,21 @@ void Hud::drawStats(const HudInfo& info, const glm::quat& orientation, HudAction
   ImGui::Text("q  %+.4f %+.4f %+.4f %+.4f", orientation.w, orientation.x, orientation.y, orientation.z);
   ImGui::Text("axis  %+.4f %+.4f %+.4f", aa.axis.x, aa.axis.y, aa.axis.z);
   ImGui::Text("angle %.3f deg", glm::degrees(aa.radians));
-  if (info.selfCheckPaused) {
+  const SelfCheck& check = model.selfCheck;
+  if (check.paused) {
     ImGui::TextDisabled("from pixels: measured at the rest pose only (N to none)");
-  } else if (info.recovered) {
+  } else if (check.recovered) {
     // The live self-check: what the pixels say, against what the arcball holds.
-    const glm::quat& r = *info.recovered;
+    const glm::quat& r = *check.recovered;
     ImGui::TextDisabled("from the pixels (Horn's method):");
     ImGui::Text("q  %+.4f %+.4f %+.4f %+.4f", r.w, r.x, r.y, r.z);
-    const bool good = info.recoveredErrorDegrees <= 0.05;
+    const bool good = check.errorDegrees <= 0.05;
     ImGui::TextColored(good ? ImVec4(0.5f, 0.9f, 0.5f, 1.0f) : ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "difference %.5f deg",
-                       info.recoveredErrorDegrees);
+                       check.errorDegrees);
   }
-  if (info.constraintAxis != glm::vec3(0.0f))
-    ImGui::Text("constrained to view axis %+.0f %+.0f %+.0f", info.constraintAxis.x, info.constraintAxis.y,
-                info.constraintAxis.z);
+  if (model.constraintAxis != glm::vec3(0.0f))
+    ImGui::Text("constrained to view axis %+.0f %+.0f %+.0f", model.constraintAxis.x, model.constraintAxis.y,
+                model.constraintAxis.z);
   ImGui::PopTextWrapPos();  // (the fields' labels never wrap)
   ImGui::Separator();
   // The fields follow the model until the user edits one; Enter applies it.
@@ -347,11 +373,9 @@ void Hud::drawStats(const HudInfo& info, const glm::quat& orientation, HudAction
   ImGui::TextDisabled("Enter applies a typed orientation.  H: help");
   ImGui::PopTextWrapPos();
   if (typed) actions.events.push_back(orientationEvent(*typed));
-  if (info.scene && info.animation && info.view) {
-    drawAnimation(info, actions);
-    drawCamerasAndScenes(info, actions);
-    drawLight(info, actions);
-  }
+  drawAnimation(model, actions);
+  drawCamerasAndScenes(model, actions);
+  drawLight(model, actions);
 }
 
 // The axes gizmo in the bottom-right corner: the model's x (red), y (green) and z (blue) axes turned by
@@ -382,27 +406,27 @@ void Hud::drawGizmo(const glm::quat& orientation) {
 }
 
 // One ImGui frame's panels (between NewFrame and Render or EndFrame).
-void Hud::build(const HudInfo& info, const glm::quat& orientation, HudActions& actions) {
+void Hud::build(const HudModel& model, HudActions& actions) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   layout_ = HudLayout{};
   layout_.displayWidth = display.x;
   layout_.displayHeight = display.y;
-  if (info.showStats) {
-    if (beginPanel("quatview", PanelPlace::TopLeft)) drawStats(info, orientation, actions);
+  if (model.showStats) {
+    if (beginPanel("quatview", PanelPlace::TopLeft)) drawStats(model, actions);
     endPanel("quatview");
-    drawGizmo(orientation);
+    drawGizmo(model.orientation);
   }
-  if (!info.error.empty()) {
+  if (!model.error.empty()) {
     const float margin = 10 * scale_;
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y - margin), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin), display.y));
     ImGui::Begin("error", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoTitleBar);
     ImGui::PushTextWrapPos(std::max(1.0f, display.x - 4 * margin));
-    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", info.error.c_str());
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", model.error.c_str());
     ImGui::PopTextWrapPos();
     endPanel("error");
   }
-  if (info.showHelp) {
+  if (model.showHelp) {
     const float margin = 10 * scale_;
     ImGui::SetNextWindowPos(ImVec2(display.x - margin, margin), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
     ImGui::SetNextWindowSizeConstraints(
@@ -411,42 +435,53 @@ void Hud::build(const HudInfo& info, const glm::quat& orientation, HudActions& a
     ImGui::TextUnformatted(kViewerControls);
     endPanel("controls");
   }
-  if (info.showStats && info.track && !info.track->empty()) drawKeyframes(info, actions);
+  if (model.showStats && !model.track.empty()) drawKeyframes(model, actions);
 }
 
-HudActions Hud::draw(const HudInfo& info, const glm::quat& orientation) {
-  setScale(info.scale);
+HudActions Hud::draw(const HudModel& model) {
+  setScale(model.scale);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
-  HudActions actions;
+  ImGuiIO& io = ImGui::GetIO();
   // ImGui sizes a window from what it held the frame before, and hides a new one for a frame: when the
-  // panels shown, opened or closed, or the display change, a layout pass first (built, not drawn), so that the frame
-  // shown (the very first one too) has every panel at its size.
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  // panels shown, opened or closed, or the display change, a layout pass first (built, not drawn), so
+  // that the frame shown (the very first one too) has every panel at its size.
+  const ImVec2 display = io.DisplaySize;
   char panels[96];
-  std::snprintf(panels, sizeof panels, "%d%d%d%d %.0fx%.0f %g", info.showStats, !info.error.empty(), info.showHelp,
-                info.track && !info.track->empty(), static_cast<double>(display.x), static_cast<double>(display.y),
+  std::snprintf(panels, sizeof panels, "%d%d%d%d %.0fx%.0f %g", model.showStats, !model.error.empty(), model.showHelp,
+                !model.track.empty(), static_cast<double>(display.x), static_cast<double>(display.y),
                 static_cast<double>(scale_));
   std::string shown = panels;
   for (const auto& [name, collapsed] : collapsed_) shown += collapsed ? 'c' : 'o';  // a panel opened or closed
-  // What ImGui saw this frame is in the io state after the first NewFrame only.
-  bool first = true;
-  const auto newFrame = [&] {
-    ImGui::NewFrame();
-    if (!std::exchange(first, false)) return;
-    const ImGuiIO& io = ImGui::GetIO();
-    for (int b = 0; b < IM_ARRAYSIZE(io.MouseDown); ++b) actions.settle |= io.MouseClicked[b] || io.MouseReleased[b];
-    for (const float held : io.KeysDownDuration) actions.settle |= held == 0.0f;  // pressed this frame
-    actions.settle |= !io.InputQueueCharacters.empty();
-  };
   if (shown != shownPanels_) {
     shownPanels_ = shown;
-    newFrame();
-    build(info, orientation, actions);
+    // The layout pass sees the input the last frame shown saw (no new click, key, character or
+    // scroll), so it acts on nothing: what it builds is discarded, and this frame's input goes to the
+    // frame shown, once.
+    Input input;
+    copyInput(io, input);
+    ImVector<ImWchar> characters;
+    characters.swap(io.InputQueueCharacters);
+    const float wheel = io.MouseWheel, wheelH = io.MouseWheelH;
+    io.MouseWheel = io.MouseWheelH = 0;
+    copyInput(shownInput_, io);
+    ImGui::NewFrame();
+    HudActions discarded;
+    build(model, discarded);
     ImGui::EndFrame();
+    copyInput(input, io);
+    io.InputQueueCharacters.swap(characters);
+    io.MouseWheel = wheel;
+    io.MouseWheelH = wheelH;
   }
-  newFrame();
-  build(info, orientation, actions);
+  copyInput(io, shownInput_);
+  ImGui::NewFrame();
+  HudActions actions;
+  // Draw one more frame when ImGui saw a click or a key in this one (see HudActions::settle).
+  for (int b = 0; b < IM_ARRAYSIZE(io.MouseDown); ++b) actions.settle |= io.MouseClicked[b] || io.MouseReleased[b];
+  for (const float held : io.KeysDownDuration) actions.settle |= held == 0.0f;  // pressed this frame
+  actions.settle |= !io.InputQueueCharacters.empty();
+  build(model, actions);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   return actions;

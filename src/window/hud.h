@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include <imgui.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -27,26 +28,35 @@ struct GLFWwindow;
 
 namespace quatview {
 
-struct HudInfo {
+// What the pixels say the orientation is: Horn's method on a small coordinates pass of the last full
+// frame (window/view_session.cpp measures it).
+struct SelfCheck {
+  std::optional<glm::quat> recovered;  // none before the first measure, or with nothing on screen
+  double errorDegrees = 0;             // its angle to the orientation the arcball holds
+  bool paused = false;                 // not measured: a posed model is not rigid (Horn's method assumes it)
+};
+
+// What the HUD shows in one frame, built anew by the loop each frame: values, and the two large things
+// the HUD lists (the open model's animations, cameras and scenes; the keyframe track) by reference.
+struct HudModel {
+  HudModel(const Scene& openScene, const KeyframeTrack& keyframeTrack) : scene(openScene), track(keyframeTrack) {}
+
+  const Scene& scene;          // the open model: its animations, cameras and scenes
+  const KeyframeTrack& track;  // listed with a time line when it has keys
   std::string modelName;
   std::size_t triangles = 0;
-  double frameMilliseconds = 0;    // mean of the recent frames
+  double frameMilliseconds = 0;  // mean of the recent frames
+  glm::quat orientation{1, 0, 0, 0};
   glm::vec3 constraintAxis{0.0f};  // non-zero while a drag is constrained
-  std::string error;               // the last failed load, shown until the next success
+  std::string error;               // the last failed load or write, shown until the next success
   bool showStats = true;           // false with --no-hud
   bool showHelp = false;
-  std::optional<glm::quat> recovered;    // the orientation read back from the last frame's pixels
-  double recoveredErrorDegrees = 0;      // its angle to the orientation the arcball holds
-  glm::quat measuredFor{1, 0, 0, 0};     // the orientation `recovered` was measured at
-  const KeyframeTrack* track = nullptr;  // listed with a time line when it has keys
-  double playTime = 0;                   // seconds, the play head
-  bool playing = false;
-  const Scene* scene = nullptr;              // the open model: its animations, cameras and scenes
-  const FileAnimation* animation = nullptr;  // the file's animation as it plays
-  const ViewSettings* view = nullptr;        // the light, shading, background and camera shown
-  bool environmentLoaded = false;            // an image light exists (not --environment none)
-  bool selfCheckPaused = false;              // the pixels' orientation is not measured (a posed model)
-  float scale = 1;                           // the content scale: font size and spacing (1 = 13 px text)
+  SelfCheck selfCheck;
+  Playhead keyframes;              // the track's play head
+  FileAnimation animation;         // the file's animation as it plays
+  ViewSettings view;               // the light, shading, background and camera shown
+  bool environmentLoaded = false;  // an image light exists (not --environment none)
+  float scale = 1;                 // the content scale: font size and spacing (1 = 13 px text)
 };
 
 // What the user did in the HUD this frame: Control events (viewer.h), for the loop to handle.
@@ -69,20 +79,20 @@ class Hud {
   bool wantsMouse() const;     // the pointer is over a HUD window
   bool wantsKeyboard() const;  // a HUD text field is being edited
   // Draws over the default framebuffer.
-  HudActions draw(const HudInfo& info, const glm::quat& orientation);
+  HudActions draw(const HudModel& model);
   // Where the last frame put each panel and the gizmo, in window pixels (for --hud-layout).
   const HudLayout& layout() const { return layout_; }
 
  private:
   void setScale(float scale);  // rebuilds the font at 13 * scale pixels and scales the style
-  void build(const HudInfo& info, const glm::quat& orientation, HudActions& actions);
+  void build(const HudModel& model, HudActions& actions);
   bool beginPanel(const char* name, PanelPlace place);  // ImGui::Begin at its place; endPanel always
   void endPanel(const char* name);                      // records where the panel is (layout()), then ImGui::End
   float fieldWidth(float fonts, float labelFonts) const;
   std::map<std::string, bool> collapsed_;  // each panel's state in the last frame
   float panelWidth_ = 0;                   // of the panel being built: its strip's width, 0 when it sizes itself
   void drawGizmo(const glm::quat& orientation);
-  void drawStats(const HudInfo& info, const glm::quat& orientation, HudActions& actions);
+  void drawStats(const HudModel& model, HudActions& actions);
   float scale_ = 0;          // of the font built; 0 before the first
   std::string shownPanels_;  // which panels the last frame had, and the display: a change is laid out first
   HudLayout layout_;
@@ -90,10 +100,20 @@ class Hud {
   float typedAxisAngle_[4] = {0, 1, 0, 0};                     // x, y, z, degrees
   bool editingQuaternion_ = false, editingAxisAngle_ = false;  // a field has the keyboard
   std::string typedError_;                                     // why the last typed value was not applied
-  void drawKeyframes(const HudInfo& info, HudActions& actions);
-  void drawAnimation(const HudInfo& info, HudActions& actions);
-  void drawCamerasAndScenes(const HudInfo& info, HudActions& actions);
-  void drawLight(const HudInfo& info, HudActions& actions);
+  void drawKeyframes(const HudModel& model, HudActions& actions);
+  void drawAnimation(const HudModel& model, HudActions& actions);
+  void drawCamerasAndScenes(const HudModel& model, HudActions& actions);
+  void drawLight(const HudModel& model, HudActions& actions);
+  // ImGui's input as the last frame saw it (ImGui 1.86 keeps it in ImGuiIO, under these names): the
+  // layout pass is given this, so it sees no new click, key or character, and only the frame shown acts
+  // on the input.
+  struct Input {
+    ImVec2 MousePos;
+    bool MouseDown[5] = {};
+    bool KeysDown[512] = {};
+    bool KeyCtrl = false, KeyShift = false, KeyAlt = false, KeySuper = false;
+  };
+  Input shownInput_;  // of the last frame shown
 };
 
 }  // namespace quatview

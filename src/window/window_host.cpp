@@ -1,6 +1,7 @@
 #include "window/window_host.h"
 
 #include <cstdlib>
+#include <iterator>
 #include <utility>
 
 #include <GLFW/glfw3.h>
@@ -17,6 +18,62 @@ std::string lastGlfwError() {
 }
 
 GlFunction glfwProc(const char* name) { return glfwGetProcAddress(name); }
+
+// The viewer's key, button, action and modifier numbers (viewer/input_event.h) are GLFW's, so the
+// callbacks pass GLFW's numbers on as they are; these tables prove every one equal.
+struct KeyNumber {
+  Key key;
+  int glfw;
+};
+constexpr KeyNumber kGlfwKeys[] = {{Key::Space, GLFW_KEY_SPACE},
+                                   {Key::LeftBracket, GLFW_KEY_LEFT_BRACKET},
+                                   {Key::RightBracket, GLFW_KEY_RIGHT_BRACKET},
+                                   {Key::B, GLFW_KEY_B},
+                                   {Key::C, GLFW_KEY_C},
+                                   {Key::E, GLFW_KEY_E},
+                                   {Key::F, GLFW_KEY_F},
+                                   {Key::G, GLFW_KEY_G},
+                                   {Key::H, GLFW_KEY_H},
+                                   {Key::K, GLFW_KEY_K},
+                                   {Key::L, GLFW_KEY_L},
+                                   {Key::M, GLFW_KEY_M},
+                                   {Key::N, GLFW_KEY_N},
+                                   {Key::O, GLFW_KEY_O},
+                                   {Key::P, GLFW_KEY_P},
+                                   {Key::Q, GLFW_KEY_Q},
+                                   {Key::R, GLFW_KEY_R},
+                                   {Key::S, GLFW_KEY_S},
+                                   {Key::T, GLFW_KEY_T},
+                                   {Key::W, GLFW_KEY_W},
+                                   {Key::X, GLFW_KEY_X},
+                                   {Key::Y, GLFW_KEY_Y},
+                                   {Key::Z, GLFW_KEY_Z},
+                                   {Key::Escape, GLFW_KEY_ESCAPE},
+                                   {Key::Backspace, GLFW_KEY_BACKSPACE},
+                                   {Key::Right, GLFW_KEY_RIGHT},
+                                   {Key::Left, GLFW_KEY_LEFT},
+                                   {Key::PageUp, GLFW_KEY_PAGE_UP},
+                                   {Key::PageDown, GLFW_KEY_PAGE_DOWN},
+                                   {Key::LeftShift, GLFW_KEY_LEFT_SHIFT},
+                                   {Key::RightShift, GLFW_KEY_RIGHT_SHIFT}};
+constexpr bool everyKeyIsGlfws() {
+  if (std::size(kGlfwKeys) != std::size(kKeys)) return false;
+  for (std::size_t i = 0; i < std::size(kKeys); ++i)
+    if (kGlfwKeys[i].key != kKeys[i] || static_cast<int>(kGlfwKeys[i].key) != kGlfwKeys[i].glfw) return false;
+  return true;
+}
+static_assert(everyKeyIsGlfws(), "every Key (in kKeys' order) has GLFW's number");
+static_assert(static_cast<int>(MouseButton::Left) == GLFW_MOUSE_BUTTON_LEFT &&
+                  static_cast<int>(MouseButton::Right) == GLFW_MOUSE_BUTTON_RIGHT &&
+                  static_cast<int>(MouseButton::Middle) == GLFW_MOUSE_BUTTON_MIDDLE,
+              "mouse buttons");
+static_assert(static_cast<int>(ButtonAction::Release) == GLFW_RELEASE &&
+                  static_cast<int>(ButtonAction::Press) == GLFW_PRESS &&
+                  static_cast<int>(ButtonAction::Repeat) == GLFW_REPEAT,
+              "actions");
+static_assert(kModShift == GLFW_MOD_SHIFT && kModControl == GLFW_MOD_CONTROL && kModAlt == GLFW_MOD_ALT &&
+                  kModSuper == GLFW_MOD_SUPER,
+              "modifiers");
 
 }  // namespace
 
@@ -37,8 +94,8 @@ struct WindowCallbacks {
   static void button(GLFWwindow* w, int button, int action, int mods) {
     InputEvent e;
     e.type = InputType::MouseButton;
-    e.button = button;
-    e.action = action;
+    e.button = static_cast<MouseButton>(button);  // GLFW's numbers (the tables above)
+    e.action = static_cast<ButtonAction>(action);
     e.mods = mods;
     // Where the press happened matters (the arcball starts there). GLFW does not say; the last
     // cursor event is where the pointer was in event order. Asking X now (glfwGetCursorPos) would
@@ -55,8 +112,8 @@ struct WindowCallbacks {
   static void key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
     InputEvent e;
     e.type = InputType::Key;
-    e.key = key;
-    e.action = action;
+    e.key = static_cast<Key>(key);  // any key's number: the viewer ignores those it does not bind
+    e.action = static_cast<ButtonAction>(action);
     e.mods = mods;
     push(w, e);
   }

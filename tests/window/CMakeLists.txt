@@ -96,8 +96,18 @@ quatview_window_test(model_folder)
 quatview_window_test(watch)
 # The ground grid (G) and the wireframe (W) against render --grid / --wireframe, byte for byte.
 quatview_window_test(overlays)
-# No Xvfb needed: the executable's libraries, and `view` without its module.
+# No Xvfb needed: the executable's libraries, `view` without its module, and with a module of another
+# interface version or of none (stale_module.cpp, loaded through the real loader).
 find_program(QUATVIEW_READELF readelf REQUIRED)
+foreach(kind stale unversioned)
+  add_library(quatview_test_${kind}_module MODULE stale_module.cpp)
+  target_include_directories(quatview_test_${kind}_module PRIVATE
+                             $<TARGET_PROPERTY:quatview_commands,INTERFACE_INCLUDE_DIRECTORIES>)
+  set_target_properties(quatview_test_${kind}_module PROPERTIES PREFIX "")
+endforeach()
+target_compile_definitions(quatview_test_stale_module PRIVATE QUATVIEW_STALE_INTERFACE)
 add_test(NAME window.module_split
          COMMAND ${CMAKE_COMMAND} -DQUATVIEW=$<TARGET_FILE:quatview> -DREADELF=${QUATVIEW_READELF}
+                 -DSTALE_MODULE=$<TARGET_FILE:quatview_test_stale_module>
+                 -DUNVERSIONED_MODULE=$<TARGET_FILE:quatview_test_unversioned_module>
                  -DWORKDIR=${QUATVIEW_TEST_OUTPUT_DIR}/window.module_split/bin -P ${CMAKE_CURRENT_SOURCE_DIR}/module_test.cmake)

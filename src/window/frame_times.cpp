@@ -1,0 +1,50 @@
+#include "window/frame_times.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+namespace quatview {
+namespace {
+
+double mean(const std::vector<double>& ms) {
+  return ms.empty() ? 0 : std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+}
+
+}  // namespace
+
+void FrameTimes::add(double ms, bool draft, std::size_t triangles) {
+  all_.push_back(ms);
+  if (draft) {
+    drafts_.push_back(ms);
+    draftTriangles_ = triangles;
+  } else {
+    fullTriangles_ = triangles;
+  }
+}
+
+double FrameTimes::recentMean() const {
+  const std::size_t n = std::min<std::size_t>(all_.size(), 60);
+  return n ? std::accumulate(all_.end() - static_cast<std::ptrdiff_t>(n), all_.end(), 0.0) / static_cast<double>(n) : 0;
+}
+
+std::string FrameTimes::summary() const {
+  if (all_.empty()) return "frames: 0";
+  std::vector<double> sorted = all_;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t p99 =
+      std::min(sorted.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size())));
+  char text[160];
+  std::snprintf(text, sizeof text, "frames: %zu, mean frame time: %.3f ms, 99th percentile: %.3f ms, max: %.3f ms",
+                sorted.size(), mean(sorted), sorted[p99], sorted.back());
+  return text;
+}
+
+std::string FrameTimes::draftSummary(int draftDivisor) const {
+  char text[200];
+  std::snprintf(text, sizeof text, "draft frames: %zu (1/%d size, 1 sample, %zu of %zu triangles), mean %.3f ms",
+                drafts_.size(), draftDivisor, draftTriangles_, fullTriangles_, mean(drafts_));
+  return text;
+}
+
+}  // namespace quatview

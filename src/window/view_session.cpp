@@ -1,0 +1,230 @@
+#include "window/view_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "commands/commands.h"
+#include "core/error.h"
+#include "core/keyframe_file.h"
+#include "core/rotation.h"
+#include "verify/pixel_orientation.h"
+#include "viewer/model_folder.h"
+
+namespace quatview {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string modelName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+// The first free quatview_screenshot_NNNN.png in the working folder.
+std::string nextScreenshotPath() {
+  for (int i = 1;; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "quatview_screenshot_%04d.png", i);
+    if (!std::filesystem::exists(name)) return name;
+  }
+}
+
+// Runs `write` (an output the user asked for from the window); a failure is shown, never ends the viewer.
+template <typename Write>
+void writeFromWindow(Write write, std::string& shownError) {
+  try {
+    write();
+  } catch (const std::exception& e) {  // InputError (no such folder), SystemError (a full disk)
+    shownError = e.what();
+    std::cerr << messageLine("quatview: error: ", shownError) << "\n";
+  }
+}
+
+}  // namespace
+
+ViewSession::ViewSession(const ViewOptions& options, LoadedScene loaded, std::string modelPath,
+                         const std::shared_ptr<const PrefilteredEnvironment>& environment, int width, int height)
+    : options_(options),
+      loaded_(std::move(loaded)),
+      modelPath_(std::move(modelPath)),
+      window_(width, height, "quatview - " + modelName(modelPath_), /*vsync=*/!options.benchmark),
+      renderer_(window_.loader()),
+      hud_(window_.handle()),
+      viewer_(options.view, window_.windowSize().x, window_.windowSize().y),
+      recording_{window_.windowSize().x, window_.windowSize().y, {}},
+      environmentLoaded_(environment != nullptr),
+      browsed_(modelPath_) {
+  if (options.watch) watch_.emplace(modelPath_);
+  renderer_.setEnvironment(environment);
+  renderer_.setScene(loaded_.scene);
+}
+
+bool ViewSession::handle(std::vector<InputEvent> events, bool live, Shown& shown) {
+  // A replay has the HUD's events in its recording: live ones (the pointer over a replay) are dropped.
+  if (live) events.insert(events.begin(), hudEvents_.begin(), hudEvents_.end());
+  hudEvents_.clear();
+  bool moved = false;
+  for (InputEvent& e : events) {
+    e.frame = frame_;
+    if (!options_.record.empty()) recording_.events.push_back(e);
+    const bool hudInput = live && e.type != InputType::Control && e.type != InputType::Tick;
+    const Handled handled = viewer_.handle(e, hudInput && hud_.wantsMouse(), hudInput && hud_.wantsKeyboard());
+    if (handled || live) shown = Shown::Stale;
+    moved = moved || handled.movedByPointer;
+  }
+  return moved;
+}
+
+bool ViewSession::serveRequests(Shown& shown) {
+  for (const std::string& path : viewer_.takeDroppedPaths()) {
+    LoadOptions load = options_.load;
+    load.scene.clear();  // --scene names a scene of the model given, not of a dropped file
+    reload(path, load, 0);
+    shown = Shown::Stale;
+  }
+  if (const std::optional<int> scene = viewer_.takeSceneRequest()) {
+    LoadOptions load = options_.load;
+    load.scene = std::to_string(*scene);
+    reload(modelPath_, load, viewer_.animation().index);
+    shown = Shown::Stale;
+  }
+  if (const std::optional<int> step = viewer_.takeFolderStep()) {
+    if (const std::optional<std::string> next = neighbourModel(browsed_, *step)) {
+      LoadOptions load = options_.load;
+      load.scene.clear();  // as for a dropped file
+      browsed_ = *next;    // a model that fails is stepped over by the next press, not tried again
+      reload(*next, load, 0);
+    } else {
+      shownError_ = "no other .gltf or .glb file in the folder of " + modelPath_;
+    }
+    shown = Shown::Stale;
+  }
+  if (watch_ && watch_->changed()) {  // the file changed on disk: the same model again, as it is now
+    reload(modelPath_, options_.load, viewer_.animation().index);
+    shown = Shown::Stale;
+  }
+  if (viewer_.takeSaveKeyframesRequest()) {
+    saveKeyframes();
+    shown = Shown::Stale;
+  }
+  return !viewer_.takeQuitRequest();
+}
+
+Shown ViewSession::draw(FrameQuality quality) {
+  const auto start = Clock::now();
+  const glm::ivec2 framebuffer = window_.framebufferSize();
+  const bool draft = quality == FrameQuality::Draft;
+  poseSync_.apply(renderer_, loaded_.scene, viewer_.animation());
+  if (draft)
+    renderer_.render(viewer_.view(), std::max(1, framebuffer.x / kDraftDivisor),
+                     std::max(1, framebuffer.y / kDraftDivisor), quality);
+  else
+    renderer_.render(viewer_.view(), framebuffer.x, framebuffer.y);
+  const std::size_t triangles = renderer_.stats().trianglesDrawn;  // before the self-check draws
+  renderer_.present(framebuffer.x, framebuffer.y);
+  // Horn's check assumes the model is rigid, as at the rest pose; a posed model is not measured.
+  selfCheck_.paused = viewer_.animation().index >= 0;
+  if (options_.hud && !options_.benchmark && !selfCheck_.paused && !draft) measureOrientation();
+  HudActions actions = hud_.draw(hudModel());
+  if (options_.hudLayout) printLayoutIfChanged();
+  hudEvents_ = std::move(actions.events);
+  window_.swapBuffers();
+  frameTimes_.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), draft, triangles);
+  ++frame_;
+  if (!hudEvents_.empty() || actions.settle) return Shown::Stale;
+  return draft ? Shown::Draft : Shown::Current;
+}
+
+HudModel ViewSession::hudModel() const {
+  HudModel model(loaded_.scene, viewer_.track());
+  model.modelName = modelName(modelPath_);
+  model.triangles = loaded_.scene.drawnTriangleCount();
+  model.frameMilliseconds = frameTimes_.recentMean();
+  model.orientation = viewer_.view().orientation;
+  model.constraintAxis = viewer_.constraintAxis();
+  model.error = shownError_;
+  model.showStats = options_.hud;
+  model.showHelp = viewer_.helpVisible();
+  model.selfCheck = selfCheck_;
+  model.keyframes = viewer_.keyframePlayhead();
+  model.animation = viewer_.animation();
+  model.view = viewer_.view();
+  model.environmentLoaded = environmentLoaded_;
+  model.scale = options_.hudScale > 0 ? options_.hudScale : window_.contentScale();
+  return model;
+}
+
+// A small coordinates pass, and Horn's method on its pixels, whenever the orientation changed since the
+// last one.
+void ViewSession::measureOrientation() {
+  constexpr int kSize = 128;
+  const ViewSettings& view = viewer_.view();
+  if (selfCheck_.recovered && measuredFor_ == view.orientation) return;
+  ViewSettings fitted = view;  // the pixels are read with the fitted camera
+  fitted.zoom = 1.0f;
+  fitted.pan = glm::vec2(0.0f);
+  const MeasuredFrame frame = renderer_.renderMeasured(fitted, kSize, kSize);
+  try {
+    const PixelCamera camera = framingPixelCamera(loaded_.scene.framing, kSize, kSize, view.projection);
+    const glm::quat recovered(orientationFromPixels(frame.coordinates, frame.depth, camera).rotation);
+    selfCheck_.recovered = recovered;
+    selfCheck_.errorDegrees = glm::degrees(static_cast<double>(angleBetween(recovered, view.orientation)));
+  } catch (const std::invalid_argument&) {  // nothing on screen to measure (an empty scene)
+    selfCheck_.recovered.reset();
+  }
+  measuredFor_ = view.orientation;
+}
+
+void ViewSession::writeScreenshot() {
+  writeFromWindow(
+      [&] {
+        const std::string path = nextScreenshotPath();
+        writeImageOrThrow(path, renderer_.readPixels());
+        std::cout << "screenshot: " << path << std::endl;
+      },
+      shownError_);
+}
+
+void ViewSession::printLayoutIfChanged() {
+  std::string layout = hud_.layout().describe();
+  if (layout == printedLayout_) return;
+  std::cout << "hud-layout: " << layout << std::endl;
+  printedLayout_ = std::move(layout);
+}
+
+void ViewSession::reload(const std::string& path, const LoadOptions& load, int startWith) {
+  try {
+    LoadedScene next = loadModelWithWarnings(path, load);
+    loaded_ = std::move(next);
+    renderer_.setScene(loaded_.scene);
+    poseSync_.reset();
+    modelPath_ = path;
+    // The framing camera: a file camera's node may not be in the scene now shown.
+    viewer_.openModel(loaded_.scene, startWith < static_cast<int>(loaded_.scene.animations.size()) ? startWith : -1);
+    viewer_.resetFraming();
+    selfCheck_.recovered.reset();  // measure the new model
+    window_.setTitle("quatview - " + modelName(modelPath_));
+    browsed_ = path;                                                        // Page Down goes on from a dropped file
+    if (watch_ && watch_->path() != modelPath_) watch_->watch(modelPath_);  // --watch follows the model shown
+    shownError_.clear();
+  } catch (const std::exception& e) {
+    shownError_ = e.what();
+    std::cerr << messageLine("quatview: error: ", shownError_) << "\n";
+  }
+}
+
+void ViewSession::saveKeyframes() {
+  if (viewer_.track().empty()) {
+    std::cerr << "quatview: warning: no keyframes to save (K adds one)\n";
+    return;
+  }
+  const std::string path = options_.keyframes.empty() ? "quatview_keyframes.json" : options_.keyframes;
+  writeFromWindow(
+      [&] {
+        writeKeyframes(path, viewer_.track());  // atomic: a failure keeps the previous file
+        std::cout << "keyframes: " << path << std::endl;
+      },
+      shownError_);
+}
+
+}  // namespace quatview

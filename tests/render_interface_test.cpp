@@ -1,16 +1,22 @@
 // The GL interface of the renderer: the uniform blocks' C++ mirrors have the offsets GL reports (std140),
-// the shader constants come from the C++ enums, and only the shader variants a scene uses are compiled.
+// the shader constants come from the C++ enums, a draw's variant key comes from its material, primitive
+// and pass, only the shader variants a scene uses are compiled, and GL names are owned, never copied.
 #include <gtest/gtest.h>
 
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <glad/gl.h>
 
 #include "host/offscreen_host.h"
+#include "render/frame_pass.h"
+#include "render/gl_object.h"
 #include "render/gpu_blocks.h"
+#include "render/gpu_scene.h"
+#include "render/render_targets.h"
 #include "render/renderer.h"
 #include "render/shader_interface.h"
 #include "render/shader_variants.h"
@@ -226,4 +232,76 @@ TEST(RenderInterface, OnlyTheUsedVariantsAreCompiled) {
   EXPECT_EQ(renderer.stats().programsCompiled, 3);
   renderer.render(ViewSettings{}, 16, 16, FrameQuality::Draft);  // the drag-time variant
   EXPECT_EQ(renderer.stats().programsCompiled, 4);
+}
+
+// Material::slots() lists each slot at its TextureSlot, the index of its texture unit and of
+// MaterialBlock::slots.
+TEST(RenderInterface, MaterialSlotsAreInTextureSlotOrder) {
+  Material m;
+  const std::pair<TextureRef*, TextureSlot> named[] = {{&m.baseColorTexture, TextureSlot::BaseColor},
+                                                       {&m.metallicRoughnessTexture, TextureSlot::MetallicRoughness},
+                                                       {&m.normalTexture, TextureSlot::Normal},
+                                                       {&m.occlusionTexture, TextureSlot::Occlusion},
+                                                       {&m.emissiveTexture, TextureSlot::Emissive},
+                                                       {&m.specularTexture, TextureSlot::Specular},
+                                                       {&m.specularColorTexture, TextureSlot::SpecularColor}};
+  ASSERT_EQ(std::size(named), static_cast<std::size_t>(kTextureSlotCount));
+  for (const auto& [ref, slot] : named) EXPECT_EQ(m.slots()[static_cast<std::size_t>(slot)], ref);
+  EXPECT_EQ(static_cast<int>(TextureUnit::SpecularColor), static_cast<int>(TextureSlot::SpecularColor));
+  m.occlusionTexture.texCoord = 1;
+  EXPECT_EQ(materialBlock(m).slots[static_cast<int>(TextureSlot::Occlusion)].row0.w, 1.0f);
+}
+
+// The key of a draw: the material's slots decide `textures` (any slot, even one whose image did not
+// decode), the primitive `morphed` and `colors`, the pass the rest; a measuring pass (and the
+// wireframe's edges) never loops over lights, shades a draft or has the debug views.
+TEST(RenderInterface, VariantKeyComesFromMaterialPrimitiveAndPass) {
+  Material plain, occluded;
+  occluded.occlusionTexture.texture = 3;
+  GpuPrimitive primitive;
+  FramePass lit;
+  EXPECT_EQ(variantKey(plain, primitive, false, lit).name(), "lit-textures-lights-colors");
+  EXPECT_EQ(variantKey(occluded, primitive, false, lit).name(), "lit-lights-colors");
+  primitive.morphTargets = 2;
+  primitive.presentLocations = 1u << static_cast<unsigned>(AttributeLocation::Color0);
+  EXPECT_EQ(variantKey(plain, primitive, true, lit).name(), "lit+skinned+morphed-textures-lights");
+
+  FramePass draft;
+  draft.lights.lights.resize(1);
+  draft.draftShading = true;
+  draft.debugViews = true;
+  EXPECT_EQ(variantKey(plain, primitive, false, draft).name(), "lit+morphed-textures+draft+debug");
+  EXPECT_EQ(variantKey(occluded, primitive, false, draft.edges()).name(), "measuring+morphed-lights");
+  FramePass measuring = draft;
+  measuring.measuring = true;
+  EXPECT_EQ(variantKey(plain, primitive, false, measuring).index(),
+            variantKey(plain, primitive, false, draft.edges()).index());
+}
+
+// Every owner of GL names is moved, never copied (a copy would delete its names twice), and deletes
+// what it owns: the names a destroyed owner held are no longer GL objects.
+TEST(RenderInterface, GlNamesAreOwnedNotCopied) {
+  static_assert(!std::is_copy_constructible_v<GlBuffer> && std::is_nothrow_move_constructible_v<GlBuffer>);
+  static_assert(!std::is_copy_constructible_v<Framebuffers> && !std::is_copy_assignable_v<Framebuffers>);
+  static_assert(!std::is_copy_constructible_v<MeasureTargets> && !std::is_copy_assignable_v<MeasureTargets>);
+  static_assert(!std::is_copy_constructible_v<GpuPrimitive> && std::is_move_constructible_v<GpuPrimitive>);
+  static_assert(!std::is_copy_constructible_v<BufferTexture> && !std::is_copy_constructible_v<GpuScene>);
+  Context::get();  // GL loaded
+  GLuint buffer = 0, framebuffer = 0;
+  {
+    GlBuffer owner = GlBuffer::make();
+    buffer = owner.get();
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);  // a name becomes an object when first bound
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    GlBuffer moved = std::move(owner);
+    EXPECT_FALSE(owner);
+    EXPECT_EQ(moved.get(), buffer);
+    EXPECT_TRUE(glIsBuffer(buffer));
+    Framebuffers targets;
+    targets.ensure(8, 8, 0);
+    framebuffer = targets.draw();
+    EXPECT_TRUE(glIsFramebuffer(framebuffer));
+  }
+  EXPECT_FALSE(glIsBuffer(buffer));
+  EXPECT_FALSE(glIsFramebuffer(framebuffer));
 }

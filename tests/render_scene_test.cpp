@@ -800,17 +800,39 @@ TEST(RenderDrafts, SmallMeshesAreDrawnWhole) {
   r.render(orthoView(), kSize, kSize, FrameQuality::Draft);
   EXPECT_EQ(r.stats().trianglesDrawn, scene.drawnTriangleCount());
 
-  Mesh both;
-  both.primitives = {sphere(160, 320), sphere(16, 32)};
-  Node node;
-  node.mesh = 0;
-  const Scene big = sceneOf({both}, {node});
-  const DraftIndices drafts = draftIndices(big);
-  ASSERT_EQ(drafts.size(), 1u);
-  ASSERT_EQ(drafts[0].size(), 2u);
-  EXPECT_TRUE(drafts[0][1].empty());  // kDraftMinTriangles: whole
-  ASSERT_FALSE(drafts[0][0].empty());
-  EXPECT_EQ(drafts[0][0].size() % 3, 0u);
-  const std::size_t vertices = big.meshes[0].primitives[0].vertexCount();
-  EXPECT_TRUE(std::all_of(drafts[0][0].begin(), drafts[0][0].end(), [&](std::uint32_t i) { return i < vertices; }));
+  const Primitive big = sphere(160, 320), small = sphere(16, 32);
+  const double share = draftShare(big.triangleCount() + small.triangleCount());
+  ASSERT_LT(share, 1.0);
+  EXPECT_EQ(draftShare(kDraftTriangleBudget), 1.0);
+  EXPECT_TRUE(draftIndices(big.positions().values, big.indices, 1.0).empty());
+  EXPECT_TRUE(draftIndices(small.positions().values, small.indices, share).empty());  // kDraftMinTriangles: whole
+  const std::vector<std::uint32_t> coarse = draftIndices(big.positions().values, big.indices, share);
+  ASSERT_FALSE(coarse.empty());
+  EXPECT_EQ(coarse.size() % 3, 0u);
+  EXPECT_LT(coarse.size(), big.indices.size());
+  const std::size_t vertices = big.vertexCount();
+  EXPECT_TRUE(std::all_of(coarse.begin(), coarse.end(), [&](std::uint32_t i) { return i < vertices; }));
+}
+
+// The renderer reads a scene's vertex data in setScene alone (the drafts come from the GL copy): a
+// scene whose arrays were released after the upload, as a lone render releases them, draws the same
+// draft, coarser lists and all, and the same full frame.
+TEST(RenderDrafts, AReleasedSceneDrawsTheSameDraft) {
+  const Scene scene = single(sphere(160, 320), Material{});
+  Renderer& r = *Offscreen::get().renderer;
+  const ViewSettings view = orthoView(Shading::Normals);
+  const Image full = render(scene, view, "draft_kept_full", 128);
+  r.render(view, 128, 128, FrameQuality::Draft);
+  const std::size_t drafted = r.stats().trianglesDrawn;
+  const Image draft = r.readPixels();
+  ASSERT_LT(drafted, scene.drawnTriangleCount());
+
+  Scene released = scene;
+  r.setScene(released);
+  releaseUploadedData(released);
+  r.render(view, 128, 128, FrameQuality::Draft);
+  EXPECT_EQ(r.stats().trianglesDrawn, drafted);
+  EXPECT_EQ(r.readPixels().rgba, draft.rgba);
+  r.render(view, 128, 128);
+  EXPECT_EQ(r.readPixels().rgba, full.rgba);
 }

@@ -25,7 +25,7 @@ add_custom_command(
 find_package(meshoptimizer REQUIRED CONFIG)  # the drafts' simplifier (draft_mesh.h)
 quatview_layer(render
   SOURCES renderer.cpp gpu_scene.cpp shader_program.cpp shader_interface.cpp shader_variants.cpp view_camera.cpp
-          frame_lights.cpp environment_gpu.cpp overlays.cpp ground_grid.cpp draft_mesh.cpp ${GLAD_DIR}/src/gl.c
+          frame_lights.cpp frame_pass.cpp environment_gpu.cpp overlays.cpp ground_grid.cpp draft_mesh.cpp ${GLAD_DIR}/src/gl.c
           ${SHADER_HEADER}
   DEPENDS scene image ibl
   PRIVATE meshoptimizer::meshoptimizer)

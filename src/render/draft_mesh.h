@@ -10,19 +10,22 @@
 #include <cstdint>
 #include <vector>
 
-#include "scene/scene.h"
-
 namespace quatview {
 
 constexpr std::size_t kDraftTriangleBudget = 12000;
 constexpr std::size_t kDraftMinTriangles = 1024;
 
-// Per mesh, per primitive: the draft's triangle list, or empty where the primitive is drawn whole.
-using DraftIndices = std::vector<std::vector<std::vector<std::uint32_t>>>;
+// The share of a big primitive's triangles a draft keeps, in a scene that draws `drawnTriangles` (a
+// mesh drawn by k nodes counts k times): 1 within kDraftTriangleBudget, where the draft draws it whole.
+double draftShare(std::size_t drawnTriangles);
 
-// Simplifies with meshoptimizer's sloppy simplifier (vertex clustering: fast, about 6 ms for 100k
-// triangles and 60-75 ms for 1M on this machine, once; blind to seams and topology, which a frame shown
-// while moving can afford). Needs the Scene's positions and indices (not released by releaseUploadedData).
-DraftIndices draftIndices(const Scene& scene);
+// The draft's triangle list of one triangle primitive: about `share` of its triangles (at least
+// kDraftMinTriangles / 2) into the same vertices, or empty where the primitive is drawn whole (`share`
+// 1, or at most kDraftMinTriangles triangles). `positions` is xyz per vertex, `indices` its triangle
+// list. Simplifies with meshoptimizer's sloppy simplifier (vertex clustering: fast, about 6 ms for
+// 100k triangles and 60-75 ms for 1M on this machine, once; blind to seams and topology, which a frame
+// shown while moving can afford).
+std::vector<std::uint32_t> draftIndices(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices,
+                                        double share);
 
 }  // namespace quatview

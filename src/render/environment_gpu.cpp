@@ -7,16 +7,11 @@
 
 namespace quatview {
 
-EnvironmentTextures::~EnvironmentTextures() {
-  if (cube_) glDeleteTextures(1, &cube_);
-  if (table_) glDeleteTextures(1, &table_);
-}
-
 void EnvironmentTextures::upload(const PrefilteredEnvironment& environment) {
   if (environment.size <= 0 || environment.levels.empty())
     throw SystemError("the prefiltered environment has no levels");
-  if (!cube_) glGenTextures(1, &cube_);
-  glBindTexture(GL_TEXTURE_CUBE_MAP, cube_);
+  if (!cube_) cube_ = GlTexture::make();
+  glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   levels_ = static_cast<int>(environment.levels.size());
   for (int level = 0; level < levels_; ++level) {
@@ -50,8 +45,8 @@ void EnvironmentTextures::upload(const PrefilteredEnvironment& environment) {
     table[3 * t + 1] = split[2 * t + 1];
     table[3 * t + 2] = diffuse[t % static_cast<std::size_t>(kBrdfLutSize)];
   }
-  glGenTextures(1, &table_);
-  glBindTexture(GL_TEXTURE_2D, table_);
+  table_ = GlTexture::make();
+  glBindTexture(GL_TEXTURE_2D, table_.get());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, kBrdfLutSize, kBrdfLutSize, 0, GL_RGB, GL_FLOAT, table.data());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);

@@ -4,24 +4,20 @@
 #include <glad/gl.h>
 
 #include "ibl/environment.h"
+#include "render/gl_object.h"
 
 namespace quatview {
 
 class EnvironmentTextures {
  public:
-  EnvironmentTextures() = default;
-  ~EnvironmentTextures();
-  EnvironmentTextures(const EnvironmentTextures&) = delete;
-  EnvironmentTextures& operator=(const EnvironmentTextures&) = delete;
-
   // Replaces the cube map; the table is computed the first time (it does not depend on the environment).
   void upload(const PrefilteredEnvironment& environment);
-  GLuint cube() const { return cube_; }
-  GLuint brdfTable() const { return table_; }
+  GLuint cube() const { return cube_.get(); }
+  GLuint brdfTable() const { return table_.get(); }
   int levels() const { return levels_; }
 
  private:
-  GLuint cube_ = 0, table_ = 0;
+  GlTexture cube_, table_;
   int levels_ = 0;
 };
 

@@ -1,26 +1,16 @@
 #pragma once
 // The uniform blocks the shaders read, as C++ structs laid out by std140 (GLSL 3.30, 7.6.2.2): every
 // vec4 and mat4 column on a 16-byte boundary, scalars packed in fours, arrays of structs at 16-byte
-// strides. shaders/common.glsl declares the same members in the same order; render_blocks_test checks
+// strides. shaders/blocks.glsl declares the same members in the same order; render_interface_test checks
 // that the offsets GL reports for each member equal offsetof here. Internal to the renderer.
 #include <cstddef>
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
-namespace quatview {
+#include "scene/scene.h"
 
-// The texture slots of a material, in the order of MaterialBlock::slots and of their texture units.
-enum class TextureSlot : std::uint8_t {
-  BaseColor,
-  MetallicRoughness,
-  Normal,
-  Occlusion,
-  Emissive,
-  Specular,
-  SpecularColor,
-};
-inline constexpr int kTextureSlotCount = 7;
+namespace quatview {
 
 // One texture slot: the KHR_texture_transform matrix's first two rows (uv' = rows * (u, v, 1)), the
 // TEXCOORD set in row0.w and 1 in row1.w when the slot has a texture.
@@ -39,12 +29,12 @@ struct MaterialBlock {
   float occlusionStrength = 1.0f;
   float alphaCutoff = 0.5f;
   float ior = 1.5f;
-  std::int32_t alphaMode = 0;  // AlphaMode
-  std::int32_t unlit = 0;      // KHR_materials_unlit
-  SlotBlock slots[kTextureSlotCount];
+  std::int32_t alphaMode = 0;          // AlphaMode
+  std::int32_t unlit = 0;              // KHR_materials_unlit
+  SlotBlock slots[kTextureSlotCount];  // in TextureSlot order (scene.h)
 };
 static_assert(offsetof(MaterialBlock, slots) == 80 && sizeof(MaterialBlock) == 80 + 32 * kTextureSlotCount,
-              "std140: MaterialBlock must match shaders/common.glsl");
+              "std140: MaterialBlock must match shaders/blocks.glsl");
 
 // The lights a frame can use at once (KHR_lights_punctual lights of the drawn scene beyond this are
 // not drawn; the renderer reports how many it dropped).
@@ -74,7 +64,7 @@ struct FrameBlock {
   LightBlock lights[kMaxLights];
 };
 static_assert(offsetof(FrameBlock, irradiance) == 128 && offsetof(FrameBlock, lights) == 272,
-              "std140: FrameBlock must match shaders/common.glsl");
+              "std140: FrameBlock must match shaders/blocks.glsl");
 
 // Uniform block binding points.
 inline constexpr unsigned kFrameBlockBinding = 0;

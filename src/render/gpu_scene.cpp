@@ -1,7 +1,9 @@
 #include "render/gpu_scene.h"
 
 #include <algorithm>
-#include <utility>
+#include <numeric>
+
+#include "render/draft_mesh.h"
 
 #include "render/shader_interface.h"
 
@@ -64,10 +66,12 @@ GpuPrimitive upload(const Primitive& p) {
   for (std::size_t v = 0; v < positions.vertexCount(); ++v) box.extend(glm::vec3(positions.at(v)));
   if (!box.empty()) gpu.center = (box.min + box.max) * 0.5f;
 
-  glGenVertexArrays(1, &gpu.vertexArray);
-  glBindVertexArray(gpu.vertexArray);
-  glGenBuffers(1, &gpu.vertexBuffer);
-  glBindBuffer(GL_ARRAY_BUFFER, gpu.vertexBuffer);
+  gpu.vertexCount = static_cast<GLsizei>(p.vertexCount());
+  gpu.positionComponents = positions.components;
+  gpu.vertexArray = GlVertexArray::make();
+  glBindVertexArray(gpu.vertexArray.get());
+  gpu.vertexBuffer = GlBuffer::make();
+  glBindBuffer(GL_ARRAY_BUFFER, gpu.vertexBuffer.get());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_STATIC_DRAW);
   for (const Placed& s : placed) {
     const std::vector<float>& values = s.stream->values;
@@ -78,8 +82,8 @@ GpuPrimitive upload(const Primitive& p) {
     glVertexAttribPointer(location, s.stream->components, GL_FLOAT, GL_FALSE, 0, bufferOffset(s.offset));
   }
   if (!p.indices.empty()) {
-    glGenBuffers(1, &gpu.indexBuffer);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer);
+    gpu.indexBuffer = GlBuffer::make();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indexBuffer.get());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(p.indices.size() * sizeof(std::uint32_t)),
                  p.indices.data(), GL_STATIC_DRAW);
     gpu.indexed = true;
@@ -97,10 +101,9 @@ GpuPrimitive upload(const Primitive& p) {
 
 bool usesMipmaps(int minFilter) { return minFilter != GL_NEAREST && minFilter != GL_LINEAR; }
 
-GLuint upload(const Texture& t, ColorSpace colorSpace) {
-  GLuint id = 0;
-  glGenTextures(1, &id);
-  glBindTexture(GL_TEXTURE_2D, id);
+GlTexture upload(const Texture& t, ColorSpace colorSpace) {
+  GlTexture id = GlTexture::make();
+  glBindTexture(GL_TEXTURE_2D, id.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   // glTF's first row is the top (uv 0,0 at the top left); GL's first row is at t = 0, so uploading
   // top-first rows as they are matches glTF's uv convention with no flip.
@@ -137,47 +140,25 @@ MaterialBlock materialBlock(const Material& m) {
   b.ior = m.ior;
   b.alphaMode = static_cast<std::int32_t>(m.alphaMode);
   b.unlit = m.unlit ? 1 : 0;
-  const TextureRef* refs[kTextureSlotCount] = {&m.baseColorTexture,    &m.metallicRoughnessTexture, &m.normalTexture,
-                                               &m.occlusionTexture,    &m.emissiveTexture,          &m.specularTexture,
-                                               &m.specularColorTexture};
-  for (int i = 0; i < kTextureSlotCount; ++i) b.slots[i] = slotBlock(*refs[i]);
+  const auto slots = m.slots();
+  for (std::size_t i = 0; i < slots.size(); ++i) b.slots[i] = slotBlock(*slots[i]);
   return b;
-}
-
-BufferTexture::~BufferTexture() { release(); }
-
-BufferTexture::BufferTexture(BufferTexture&& other) noexcept
-    : buffer_(std::exchange(other.buffer_, 0)), texture_(std::exchange(other.texture_, 0)) {}
-
-BufferTexture& BufferTexture::operator=(BufferTexture&& other) noexcept {
-  if (this != &other) {
-    release();
-    buffer_ = std::exchange(other.buffer_, 0);
-    texture_ = std::exchange(other.texture_, 0);
-  }
-  return *this;
 }
 
 void BufferTexture::upload(const std::vector<float>& values, GLenum internalFormat) {
   if (!buffer_) {
-    glGenBuffers(1, &buffer_);
-    glGenTextures(1, &texture_);
+    buffer_ = GlBuffer::make();
+    texture_ = GlTexture::make();
   }
   static const float kEmpty[4] = {0, 0, 0, 0};  // GL wants a non-empty store
-  glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer_.get());
   glBufferData(GL_TEXTURE_BUFFER,
                static_cast<GLsizeiptr>(values.empty() ? sizeof kEmpty : values.size() * sizeof(float)),
                values.empty() ? kEmpty : values.data(), GL_DYNAMIC_DRAW);
-  glBindTexture(GL_TEXTURE_BUFFER, texture_);
-  glTexBuffer(GL_TEXTURE_BUFFER, internalFormat, buffer_);
+  glBindTexture(GL_TEXTURE_BUFFER, texture_.get());
+  glTexBuffer(GL_TEXTURE_BUFFER, internalFormat, buffer_.get());
   glBindTexture(GL_TEXTURE_BUFFER, 0);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
-}
-
-void BufferTexture::release() {
-  if (texture_) glDeleteTextures(1, &texture_);
-  if (buffer_) glDeleteBuffers(1, &buffer_);
-  texture_ = buffer_ = 0;
 }
 
 GpuScene::GpuScene(const Scene& scene) {
@@ -187,23 +168,21 @@ GpuScene::GpuScene(const Scene& scene) {
 
   // Each texture in the spaces its slots read it in (one image may be sRGB colour in one material and
   // linear data in another).
-  srgbTextures_.assign(scene.textures.size(), 0);
-  linearTextures_.assign(scene.textures.size(), 0);
+  srgbTextures_.resize(scene.textures.size());
+  linearTextures_.resize(scene.textures.size());
   const auto need = [&](const TextureRef& ref) {
     if (!ref.present() || static_cast<std::size_t>(ref.texture) >= scene.textures.size()) return;
     const Texture& t = scene.textures[static_cast<std::size_t>(ref.texture)];
     if (t.rgba.empty()) return;
-    GLuint& id =
+    GlTexture& id =
         (ref.colorSpace == ColorSpace::Srgb ? srgbTextures_ : linearTextures_)[static_cast<std::size_t>(ref.texture)];
     if (!id) id = upload(t, ref.colorSpace);
   };
   for (const Material& m : scene.materials)
-    for (const TextureRef* ref : {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
-                                  &m.occlusionTexture, &m.emissiveTexture, &m.specularTexture, &m.specularColorTexture})
-      need(*ref);
+    for (const TextureRef* ref : m.slots()) need(*ref);
   const std::uint8_t white[4] = {255, 255, 255, 255};
-  glGenTextures(1, &white_);
-  glBindTexture(GL_TEXTURE_2D, white_);
+  white_ = GlTexture::make();
+  glBindTexture(GL_TEXTURE_2D, white_.get());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -211,58 +190,76 @@ GpuScene::GpuScene(const Scene& scene) {
   std::vector<MaterialBlock> blocks;
   for (const Material& m : scene.materials) blocks.push_back(materialBlock(m));
   blocks.push_back(materialBlock(Material{}));  // glTF's default: white, metal 1, rough 1, opaque, single-sided
-  materialBuffers_.resize(blocks.size());
-  glGenBuffers(static_cast<GLsizei>(blocks.size()), materialBuffers_.data());
-  for (std::size_t i = 0; i < blocks.size(); ++i) {
-    glBindBuffer(GL_UNIFORM_BUFFER, materialBuffers_[i]);
-    glBufferData(GL_UNIFORM_BUFFER, sizeof(MaterialBlock), &blocks[i], GL_STATIC_DRAW);
+  for (const MaterialBlock& block : blocks) {
+    materialBuffers_.push_back(GlBuffer::make());
+    glBindBuffer(GL_UNIFORM_BUFFER, materialBuffers_.back().get());
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(MaterialBlock), &block, GL_STATIC_DRAW);
   }
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
   uploadPose(scene, restPose(scene));
 }
 
-GpuScene::~GpuScene() {
-  for (const auto& mesh : meshes_)
-    for (const GpuPrimitive& p : mesh) {
-      glDeleteVertexArrays(1, &p.vertexArray);
-      glDeleteBuffers(1, &p.vertexBuffer);
-      if (p.indexBuffer) glDeleteBuffers(1, &p.indexBuffer);
-      if (p.draftIndexBuffer) glDeleteBuffers(1, &p.draftIndexBuffer);
-    }
-  for (const std::vector<GLuint>* textures : {&srgbTextures_, &linearTextures_})
-    for (GLuint t : *textures)
-      if (t) glDeleteTextures(1, &t);
-  glDeleteTextures(1, &white_);
-  glDeleteBuffers(static_cast<GLsizei>(materialBuffers_.size()), materialBuffers_.data());
+namespace {
+
+// What GL holds of a primitive's positions (xyz per vertex) and triangle list: the draft's input.
+std::vector<float> positionsOf(const GpuPrimitive& p) {
+  std::vector<float> positions(static_cast<std::size_t>(p.vertexCount) * 3);
+  glBindBuffer(GL_COPY_READ_BUFFER, p.vertexBuffer.get());  // POSITION at offset 0
+  glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(positions.size() * sizeof(float)),
+                     positions.data());
+  glBindBuffer(GL_COPY_READ_BUFFER, 0);
+  return positions;
 }
 
-void GpuScene::uploadDrafts(const DraftIndices& drafts) {
-  for (std::size_t m = 0; m < meshes_.size() && m < drafts.size(); ++m)
-    for (std::size_t i = 0; i < meshes_[m].size() && i < drafts[m].size(); ++i) {
-      const std::vector<std::uint32_t>& indices = drafts[m][i];
-      GpuPrimitive& p = meshes_[m][i];
-      if (indices.empty() || p.draftIndexBuffer) continue;
+std::vector<std::uint32_t> trianglesOf(const GpuPrimitive& p) {
+  std::vector<std::uint32_t> indices(static_cast<std::size_t>(p.count));
+  if (!p.indexed) {  // its vertices in order
+    std::iota(indices.begin(), indices.end(), 0u);
+    return indices;
+  }
+  glBindBuffer(GL_COPY_READ_BUFFER, p.indexBuffer.get());  // not the element binding: that is the vertex array's
+  glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                     indices.data());
+  glBindBuffer(GL_COPY_READ_BUFFER, 0);
+  return indices;
+}
+
+}  // namespace
+
+void GpuScene::makeDrafts(const Scene& scene) {
+  draftsMade_ = true;
+  std::size_t drawn = 0;  // a mesh drawn by k nodes counts k times
+  for (int n : scene.drawnNodes)
+    for (const GpuPrimitive& p : mesh(scene.nodes[static_cast<std::size_t>(n)].mesh))
+      if (p.mode == GL_TRIANGLES) drawn += static_cast<std::size_t>(p.count) / 3;
+  const double share = draftShare(drawn);
+  if (share >= 1.0) return;
+  for (std::vector<GpuPrimitive>& primitives : meshes_)
+    for (GpuPrimitive& p : primitives) {
+      if (p.mode != GL_TRIANGLES || p.vertexCount == 0 || p.positionComponents != 3) continue;
+      const std::vector<std::uint32_t> indices = draftIndices(positionsOf(p), trianglesOf(p), share);
+      if (indices.empty()) continue;
       // Not through the vertex array: its element buffer stays the full list (the draw binds the draft's).
       glBindVertexArray(0);
-      glGenBuffers(1, &p.draftIndexBuffer);
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.draftIndexBuffer);
+      p.draftIndexBuffer = GlBuffer::make();
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.draftIndexBuffer.get());
       glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
                    indices.data(), GL_STATIC_DRAW);
       glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
       p.draftCount = static_cast<GLsizei>(indices.size());
     }
-  draftsUploaded_ = true;
 }
 
 GLuint GpuScene::texture(int index, ColorSpace colorSpace) const {
-  if (index < 0 || static_cast<std::size_t>(index) >= srgbTextures_.size()) return white_;
-  const GLuint id = (colorSpace == ColorSpace::Srgb ? srgbTextures_ : linearTextures_)[static_cast<std::size_t>(index)];
-  return id ? id : white_;
+  if (index < 0 || static_cast<std::size_t>(index) >= srgbTextures_.size()) return white_.get();
+  const GlTexture& id =
+      (colorSpace == ColorSpace::Srgb ? srgbTextures_ : linearTextures_)[static_cast<std::size_t>(index)];
+  return id ? id.get() : white_.get();
 }
 
 GLuint GpuScene::materialBuffer(int index) const {
-  if (index < 0 || static_cast<std::size_t>(index) + 1 >= materialBuffers_.size()) return materialBuffers_.back();
-  return materialBuffers_[static_cast<std::size_t>(index)];
+  if (index < 0 || static_cast<std::size_t>(index) + 1 >= materialBuffers_.size()) return materialBuffers_.back().get();
+  return materialBuffers_[static_cast<std::size_t>(index)].get();
 }
 
 void GpuScene::uploadPose(const Scene& scene, const Pose& pose) {

@@ -9,7 +9,7 @@
 #include <glad/gl.h>
 #include <glm/glm.hpp>
 
-#include "render/draft_mesh.h"
+#include "render/gl_object.h"
 #include "render/gpu_blocks.h"
 #include "scene/pose.h"
 #include "scene/scene.h"
@@ -19,27 +19,24 @@ namespace quatview {
 // A buffer object seen by the shaders as a samplerBuffer of RGBA32F or R32F texels.
 class BufferTexture {
  public:
-  BufferTexture() = default;
-  ~BufferTexture();
-  BufferTexture(const BufferTexture&) = delete;
-  BufferTexture& operator=(const BufferTexture&) = delete;
-  BufferTexture(BufferTexture&& other) noexcept;
-  BufferTexture& operator=(BufferTexture&& other) noexcept;
-
   void upload(const std::vector<float>& values, GLenum internalFormat);  // GL_RGBA32F or GL_R32F
-  GLuint texture() const { return texture_; }
+  GLuint texture() const { return texture_.get(); }
 
  private:
-  void release();
-  GLuint buffer_ = 0, texture_ = 0;
+  GlBuffer buffer_;
+  GlTexture texture_;
 };
 
 struct GpuPrimitive {
-  GLuint vertexArray = 0, vertexBuffer = 0, indexBuffer = 0;
+  GlVertexArray vertexArray;
+  GlBuffer vertexBuffer;  // every stream one after the other, POSITION first
+  GlBuffer indexBuffer;
   GLenum mode = GL_TRIANGLES;
   GLsizei count = 0;  // indices, or vertices when not indexed
   bool indexed = false;
-  GLuint draftIndexBuffer = 0;  // the draft's coarser triangle list (draft_mesh.h), when it has one
+  GLsizei vertexCount = 0;
+  int positionComponents = 3;
+  GlBuffer draftIndexBuffer;  // the draft's coarser triangle list (draft_mesh.h), when it has one
   GLsizei draftCount = 0;
   int material = -1;
   unsigned presentLocations = 0;  // bit per AttributeLocation with a stream; the others get constants
@@ -49,10 +46,12 @@ struct GpuPrimitive {
   glm::vec3 center{0.0f};  // of the POSITION box, object space: where blending sorts it
 };
 
+// Every GL object it makes is owned by a member (gl_object.h), so a constructor that throws frees them.
 class GpuScene {
  public:
-  explicit GpuScene(const Scene& scene);  // the GL context must be current
-  ~GpuScene();
+  // Reads the scene's vertex data and texels; never again after it returns. The GL context must be
+  // current.
+  explicit GpuScene(const Scene& scene);
   GpuScene(const GpuScene&) = delete;
   GpuScene& operator=(const GpuScene&) = delete;
 
@@ -62,9 +61,10 @@ class GpuScene {
   // The uniform buffer of material `index` (-1: the glTF default material).
   GLuint materialBuffer(int index) const;
 
-  // The draft index lists (draft_mesh.h), uploaded the first time a draft is drawn.
-  void uploadDrafts(const DraftIndices& drafts);
-  bool hasDrafts() const { return draftsUploaded_; }
+  // The draft index lists (draft_mesh.h) of the scene's drawn nodes, made from the GL copy of the
+  // positions and indices the first time a draft is drawn.
+  void makeDrafts(const Scene& scene);
+  bool hasDrafts() const { return draftsMade_; }
 
   // Joint matrices and morph weights of `pose` into their buffer textures.
   void uploadPose(const Scene& scene, const Pose& pose);
@@ -75,12 +75,12 @@ class GpuScene {
 
  private:
   std::vector<std::vector<GpuPrimitive>> meshes_;
-  std::vector<GLuint> srgbTextures_, linearTextures_;  // 0 where not used in that space or no image
-  GLuint white_ = 0;
-  std::vector<GLuint> materialBuffers_;  // one per material, then the default material's
+  std::vector<GlTexture> srgbTextures_, linearTextures_;  // none where not used in that space or no image
+  GlTexture white_;
+  std::vector<GlBuffer> materialBuffers_;  // one per material, then the default material's
   BufferTexture joints_, weights_;
   std::vector<int> jointOffsets_, weightOffsets_;
-  bool draftsUploaded_ = false;
+  bool draftsMade_ = false;
 };
 
 // The uniform block of a material (factors, the alpha mode, each slot's uv transform and set).

@@ -8,10 +8,6 @@
 
 namespace quatview {
 
-GroundGrid::~GroundGrid() {
-  if (vertexArray_) glDeleteVertexArrays(1, &vertexArray_);
-}
-
 void GroundGrid::draw(const Framing& framing, const glm::vec3& up, const ViewCamera& camera, bool transparent) {
   if (framing.bounds.empty()) return;
   if (!program_) {
@@ -24,7 +20,7 @@ void GroundGrid::draw(const Framing& framing, const glm::vec3& up, const ViewCam
     extent_ = program_->uniform("uExtent");
     spacing_ = program_->uniform("uSpacing");
     color_ = program_->uniform("uColor");
-    glGenVertexArrays(1, &vertexArray_);
+    vertexArray_ = GlVertexArray::make();
   }
   const GroundGridPlane plane = groundGridPlane(framing, up);
   glUseProgram(program_->id());
@@ -46,7 +42,7 @@ void GroundGrid::draw(const Framing& framing, const glm::vec3& up, const ViewCam
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   else
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-  glBindVertexArray(vertexArray_);
+  glBindVertexArray(vertexArray_.get());
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   glBindVertexArray(0);
   glDisable(GL_DEPTH_CLAMP);

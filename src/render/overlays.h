@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "core/framing.h"
+#include "render/gl_object.h"
 #include "render/shader_program.h"
 #include "render/view_camera.h"
 
@@ -18,18 +19,13 @@ namespace quatview {
 // primitives still go over it.
 class GroundGrid {
  public:
-  GroundGrid() = default;
-  ~GroundGrid();
-  GroundGrid(const GroundGrid&) = delete;
-  GroundGrid& operator=(const GroundGrid&) = delete;
-
   // Into the framebuffer bound now. `transparent`: the target's alpha is coverage (--background none),
   // so the grid adds its own; else the target stays opaque. Nothing for empty bounds.
   void draw(const Framing& framing, const glm::vec3& up, const ViewCamera& camera, bool transparent);
 
  private:
   std::unique_ptr<ShaderProgram> program_;
-  GLuint vertexArray_ = 0;  // the square's corners come from gl_VertexID
+  GlVertexArray vertexArray_;  // the square's corners come from gl_VertexID
   GLint modelViewProjection_ = -1, center_ = -1, axisU_ = -1, axisV_ = -1, extent_ = -1, spacing_ = -1, color_ = -1;
 };
 

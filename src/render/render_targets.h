@@ -1,106 +1,113 @@
 #pragma once
 // The renderer's own framebuffers: the 4x MSAA draw target with its single-sampled resolve target, and
-// the measuring target (one float sample per pixel). Internal to the renderer.
+// the measuring target (one float sample per pixel). Each owns its GL objects (gl_object.h): moved,
+// never copied. Internal to the renderer.
 #include <string>
 
 #include <glad/gl.h>
 
 #include "core/error.h"
+#include "render/gl_object.h"
 
 namespace quatview {
 
-// A multisampled colour+depth target and the single-sample colour target it resolves into.
+// Throws SystemError naming `which` unless the framebuffer bound now is complete.
+inline void requireCompleteFramebuffer(const char* which) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw SystemError(std::string("the ") + which + " framebuffer is incomplete (status " + std::to_string(status) +
+                      ")");
+}
+
+// A multisampled colour+depth target and the single-sample colour target it resolves into, and
+// whether the resolve target holds what was drawn last.
 class Framebuffers {
  public:
-  ~Framebuffers() { release(); }
+  // Targets of width x height (reallocated only when a size or the sample count changes).
   void ensure(int width, int height, GLint samples) {
     if (width == width_ && height == height_ && samples == samples_) return;
-    release();
+    *this = Framebuffers();
+    drawColor_ = GlRenderbuffer::make();
+    drawDepth_ = GlRenderbuffer::make();
+    resolvedColor_ = GlRenderbuffer::make();
+    draw_ = GlFramebuffer::make();
+    resolved_ = GlFramebuffer::make();
+    // Draw target: multisampled when samples > 1.
+    glBindRenderbuffer(GL_RENDERBUFFER, drawColor_.get());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, drawDepth_.get());
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, drawColor_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, drawDepth_.get());
+    requireCompleteFramebuffer("draw");
+    // Resolve target.
+    glBindRenderbuffer(GL_RENDERBUFFER, resolvedColor_.get());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolved_.get());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolvedColor_.get());
+    requireCompleteFramebuffer("resolve");
     width_ = width;
     height_ = height;
     samples_ = samples;
-    glGenRenderbuffers(3, renderbuffers_);
-    glGenFramebuffers(2, framebuffers_);
-    // Draw target: multisampled when samples > 1.
-    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_[0]);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
-    check("draw");
-    // Resolve target.
-    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[2]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffers_[1]);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[2]);
-    check("resolve");
   }
-  GLuint draw() const { return framebuffers_[0]; }
-  GLuint resolved() const { return framebuffers_[1]; }
+  GLuint draw() const { return draw_.get(); }
+  GLuint resolved() const { return resolved_.get(); }
   int width() const { return width_; }
   int height() const { return height_; }
   GLint samples() const { return samples_; }  // as asked: 0 single-sampled
 
+  // A new frame is in the draw target; the resolve target is stale until resolve().
+  void drawn() { isResolved_ = false; }
+  bool isResolved() const { return isResolved_; }
+  // The draw target's samples into the resolve target, once per frame drawn.
+  void resolve() {
+    if (isResolved_) return;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved());
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    isResolved_ = true;
+  }
+
  private:
-  static void check(const char* which) {
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-      throw SystemError(std::string("the ") + which + " framebuffer is incomplete (status " + std::to_string(status) +
-                        ")");
-  }
-  void release() {
-    if (!width_) return;
-    glDeleteFramebuffers(2, framebuffers_);
-    glDeleteRenderbuffers(3, renderbuffers_);
-    width_ = height_ = 0;
-  }
-  GLuint framebuffers_[2] = {};
-  GLuint renderbuffers_[3] = {};
+  GlRenderbuffer drawColor_, drawDepth_, resolvedColor_;
+  GlFramebuffer draw_, resolved_;
   int width_ = 0, height_ = 0;
   GLint samples_ = 0;
+  bool isResolved_ = false;
 };
 
 // The measuring target: one sample per pixel (each pixel is one surface point), float colour and a
 // float linear-depth attachment, no blending.
 class MeasureTargets {
  public:
-  ~MeasureTargets() { release(); }
   void ensure(int width, int height) {
     if (width == width_ && height == height_) return;
-    release();
-    width_ = width;
-    height_ = height;
-    glGenRenderbuffers(3, renderbuffers_);
-    glGenFramebuffers(1, &framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    *this = MeasureTargets();
+    framebuffer_ = GlFramebuffer::make();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
     const GLenum formats[3] = {GL_RGBA32F, GL_R32F, GL_DEPTH_COMPONENT24};
     const GLenum attachments[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
     for (int i = 0; i < 3; ++i) {
-      glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[i]);
+      renderbuffers_[i] = GlRenderbuffer::make();
+      glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[i].get());
       glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[i], GL_RENDERBUFFER, renderbuffers_[i]);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[i], GL_RENDERBUFFER, renderbuffers_[i].get());
     }
     const GLenum drawBuffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glDrawBuffers(2, drawBuffers);
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-      throw SystemError("the measuring framebuffer is incomplete (status " + std::to_string(status) + ")");
+    requireCompleteFramebuffer("measuring");
+    width_ = width;
+    height_ = height;
   }
-  GLuint framebuffer() const { return framebuffer_; }
+  GLuint framebuffer() const { return framebuffer_.get(); }
   int width() const { return width_; }
   int height() const { return height_; }
 
  private:
-  void release() {
-    if (!width_) return;
-    glDeleteFramebuffers(1, &framebuffer_);
-    glDeleteRenderbuffers(3, renderbuffers_);
-    width_ = height_ = 0;
-  }
-  GLuint framebuffer_ = 0;
-  GLuint renderbuffers_[3] = {};
+  GlFramebuffer framebuffer_;
+  GlRenderbuffer renderbuffers_[3];
   int width_ = 0, height_ = 0;
 };
 

@@ -11,6 +11,8 @@
 #include "core/error.h"
 #include "render/environment_gpu.h"
 #include "render/frame_lights.h"
+#include "render/frame_pass.h"
+#include "render/gl_object.h"
 #include "render/gpu_blocks.h"
 #include "render/gpu_scene.h"
 #include "render/overlays.h"
@@ -54,7 +56,19 @@ struct DrawItem {
   int node = -1;
   const GpuPrimitive* primitive = nullptr;
   const Material* material = nullptr;
-  float viewDepth = 0;  // of the primitive's box centre; blended items are drawn far to near
+  bool skinned = false;  // its node's joints move it
+  float viewDepth = 0;   // of the primitive's box centre; blended items are drawn far to near
+};
+
+// A frame's primitives: the opaque and masked ones, then the blended ones far to near.
+struct DrawLists {
+  std::vector<DrawItem> opaque, blended;
+};
+
+// The frame render() drew last, for readPixels() and present().
+struct ShownFrame {
+  Framebuffers* target = nullptr;
+  bool transparent = false;  // drawn over nothing: its resolved edges are premultiplied
 };
 
 }  // namespace
@@ -63,36 +77,38 @@ struct Renderer::Impl {
   ShaderVariants variants;
   std::unique_ptr<ShaderProgram> background;
   GLint backgroundInverseProjection = -1, backgroundLevel = -1;
-  GLuint emptyVertexArray = 0;  // the background's full-screen triangle has no attributes
-  GLuint frameBuffer = 0;       // the Frame uniform block
+  GlVertexArray emptyVertexArray;  // the background's full-screen triangle has no attributes
+  GlBuffer frameBlock;             // the Frame uniform block
   const Scene* scene = nullptr;
   std::unique_ptr<GpuScene> gpu;
   Pose pose;
   std::optional<Framing> framing;  // replaces the scene's rest framing
   std::shared_ptr<const PrefilteredEnvironment> environment;
   EnvironmentTextures environmentTextures;
-  Framebuffers framebuffers;                  // FrameQuality::Full
-  Framebuffers draft;                         // FrameQuality::Draft: single-sampled
-  const Framebuffers* shown = &framebuffers;  // the last frame drawn
+  Framebuffers framebuffers;  // FrameQuality::Full
+  Framebuffers draft;         // FrameQuality::Draft: single-sampled
+  ShownFrame shown{&framebuffers};
   MeasureTargets measure;
   GroundGrid grid;
   GLint samples = 1;
   RenderLimits limits;
   RenderStats stats;
-  bool resolved = false;        // the resolve target holds the last frame
-  bool transparent = false;     // the last frame was drawn over nothing (BackgroundKind::None)
-  bool draftShading = false;    // the frame being drawn is a lit draft (the drag-time variant)
-  bool draftGeometry = false;   // the frame being drawn is a draft: coarser lists where a mesh has one
-  bool punctualLights = false;  // the frame being drawn has punctual lights
-  bool debugViews = false;      // the frame being drawn is in a mode other than Lit
 
   const Framing& currentFraming() const { return framing ? *framing : scene->framing; }
-  bool imageLight(const ViewSettings& view) const { return environment && view.environmentLight; }
-  void resolve();  // the draw target's samples into the resolve target, once per frame
-  void drawBackground(const ViewSettings& view, const ViewCamera& camera);
-  void uploadFrame(const ViewSettings& view, const ViewCamera& camera);
-  void drawScene(const ViewSettings& view, int width, int height, bool blending);
-  void draw(const DrawItem& item, const ViewCamera& camera, bool measuring, const MeshProgram*& bound);
+  FramePass framePass(const ViewSettings& view, int width, int height, std::optional<FrameQuality> quality) const;
+  void drawFrame(const ViewSettings& view, const FramePass& pass, int width, int height);
+  void uploadFrame(const ViewSettings& view, const FramePass& pass);
+  void drawBackground(const ViewCamera& camera);
+  void bindEnvironment() const;
+  DrawLists drawLists(const ViewCamera& camera) const;
+  void drawOpaque(const DrawLists& lists, const FramePass& pass, const MeshProgram*& bound);
+  void drawBlended(const DrawLists& lists, const FramePass& pass, const MeshProgram*& bound);
+  void drawEdges(const DrawLists& lists, const FramePass& pass, const MeshProgram*& bound);
+  void draw(const DrawItem& item, const FramePass& pass, const MeshProgram*& bound);
+  void setTransforms(const DrawItem& item, const MeshProgram& program, const ViewCamera& camera) const;
+  void bindDeformation(const DrawItem& item, const MeshProgram& program) const;
+  void bindMaterial(const DrawItem& item, const VariantKey& key) const;
+  void drawElements(const GpuPrimitive& p, const FramePass& pass);
 };
 
 Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
@@ -120,11 +136,11 @@ Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
   while (glGetError() != GL_NO_ERROR) {
   }
   impl_->limits = {width, height, impl_->samples};
-  glGenBuffers(1, &impl_->frameBuffer);
-  glBindBuffer(GL_UNIFORM_BUFFER, impl_->frameBuffer);
+  impl_->frameBlock = GlBuffer::make();
+  glBindBuffer(GL_UNIFORM_BUFFER, impl_->frameBlock.get());
   glBufferData(GL_UNIFORM_BUFFER, sizeof(FrameBlock), nullptr, GL_DYNAMIC_DRAW);
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
-  glGenVertexArrays(1, &impl_->emptyVertexArray);
+  impl_->emptyVertexArray = GlVertexArray::make();
   // The lit program of plain materials under the image light (the default light) now, while a host may
   // still be loading the model; every other variant when a frame first needs it.
   VariantKey first;
@@ -134,11 +150,7 @@ Renderer::Renderer(GlLoader load) : impl_(std::make_unique<Impl>()) {
   impl_->variants.get(first);
 }
 
-Renderer::~Renderer() {
-  impl_->gpu.reset();
-  glDeleteBuffers(1, &impl_->frameBuffer);
-  glDeleteVertexArrays(1, &impl_->emptyVertexArray);
-}
+Renderer::~Renderer() = default;
 
 void Renderer::setScene(const Scene& scene) {
   impl_->gpu.reset();
@@ -160,9 +172,32 @@ void Renderer::setEnvironment(std::shared_ptr<const PrefilteredEnvironment> envi
   impl_->environment = std::move(environment);
 }
 
-void Renderer::Impl::uploadFrame(const ViewSettings& view, const ViewCamera& camera) {
+// `quality`: a frame of render()'s framebuffers; none: the measuring target's (renderMeasured).
+FramePass Renderer::Impl::framePass(const ViewSettings& view, int width, int height,
+                                    std::optional<FrameQuality> quality) const {
+  FramePass pass;
+  pass.measuring = measuringShading(view.shading);
+  pass.debugViews = view.shading != Shading::Lit;
+  pass.imageLight = environment && view.environmentLight;
+  pass.background = !pass.measuring && view.backgroundKind == BackgroundKind::Environment && environment;
+  pass.blending = quality.has_value();
+  // Coordinates keep the background transparent, so coverage is the alpha channel; so does --background none.
+  pass.transparent = quality && view.backgroundKind == BackgroundKind::None && !pass.measuring;
+  // A lit draft shades with the drag-time variant; the debug views are cheap and stay as they are.
+  pass.draftShading = quality == FrameQuality::Draft && view.shading == Shading::Lit;
+  pass.draftGeometry = quality == FrameQuality::Draft;
+  pass.grid = view.grid && !pass.measuring;
+  pass.wireframe = view.wireframe && !pass.measuring;
+  if (scene) {
+    pass.camera = viewCamera(*scene, pose, currentFraming(), view, width, height);
+    pass.lights = frameLights(*scene, pose, pass.camera.modelView, pass.imageLight);
+  }
+  return pass;
+}
+
+void Renderer::Impl::uploadFrame(const ViewSettings& view, const FramePass& pass) {
   FrameBlock frame;
-  frame.projection = camera.projection;
+  frame.projection = pass.camera.projection;
   const Bounds& bounds = currentFraming().bounds;
   const glm::vec3 size = bounds.empty() ? glm::vec3(0.0f) : bounds.max - bounds.min;
   frame.boundsMin = glm::vec4(bounds.empty() ? glm::vec3(0.0f) : bounds.min, 0.0f);
@@ -171,27 +206,22 @@ void Renderer::Impl::uploadFrame(const ViewSettings& view, const ViewCamera& cam
   frame.shading = static_cast<std::int32_t>(view.shading);
   frame.toneMap = static_cast<std::int32_t>(view.toneMap);
   frame.exposure = std::exp2(view.exposure);
-  frame.orthographic = camera.orthographic ? 1 : 0;
+  frame.orthographic = pass.camera.orthographic ? 1 : 0;
   frame.energyCompensation = view.energyCompensation ? 1 : 0;
-  if (imageLight(view)) {
+  if (pass.imageLight) {
     frame.environment = 1;
     frame.environmentLevels = static_cast<float>(environmentTextures.levels());
     for (std::size_t i = 0; i < 9; ++i) frame.irradiance[i] = glm::vec4(environment->irradiance[i], 0.0f);
   }
-  const FrameLights lights = frameLights(*scene, pose, camera.modelView, imageLight(view));
-  frame.lightCount = static_cast<std::int32_t>(lights.lights.size());
-  std::copy(lights.lights.begin(), lights.lights.end(), frame.lights);
-  stats.lightsDrawn = frame.lightCount;
-  punctualLights = frame.lightCount > 0;
-  debugViews = view.shading != Shading::Lit;
-  stats.lightsDropped = lights.dropped;
-  glBindBuffer(GL_UNIFORM_BUFFER, frameBuffer);
+  frame.lightCount = static_cast<std::int32_t>(pass.lights.lights.size());
+  std::copy(pass.lights.lights.begin(), pass.lights.lights.end(), frame.lights);
+  glBindBuffer(GL_UNIFORM_BUFFER, frameBlock.get());
   glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof frame, &frame);
   glBindBuffer(GL_UNIFORM_BUFFER, 0);
-  glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frameBuffer);
+  glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBlockBinding, frameBlock.get());
 }
 
-void Renderer::Impl::drawBackground(const ViewSettings& view, const ViewCamera& camera) {
+void Renderer::Impl::drawBackground(const ViewCamera& camera) {
   if (!background) {
     const std::string prelude = shaderPrelude(VariantKey{}) + shaders::kBlocksGlsl + shaders::kShadingGlsl;
     background = std::make_unique<ShaderProgram>(prelude + shaders::kBackgroundVert, prelude + shaders::kBackgroundFrag,
@@ -208,53 +238,125 @@ void Renderer::Impl::drawBackground(const ViewSettings& view, const ViewCamera& 
   glBindTexture(GL_TEXTURE_CUBE_MAP, environmentTextures.cube());
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
-  glBindVertexArray(emptyVertexArray);
+  glBindVertexArray(emptyVertexArray.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glDepthMask(GL_TRUE);
-  (void)view;
 }
 
-void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool measuring, const MeshProgram*& bound) {
-  const Node& node = scene->nodes[static_cast<std::size_t>(item.node)];
-  const GpuPrimitive& p = *item.primitive;
-  const bool skinned = node.skin >= 0 && p.hasJoints && static_cast<std::size_t>(node.skin) < pose.joints.size();
-  const Material& m = *item.material;
-  const TextureRef* refs[kTextureSlotCount] = {&m.baseColorTexture,    &m.metallicRoughnessTexture, &m.normalTexture,
-                                               &m.occlusionTexture,    &m.emissiveTexture,          &m.specularTexture,
-                                               &m.specularColorTexture};
-  GLuint textures[kTextureSlotCount];
-  bool textured = false;  // the material has a texture slot (one without an image reads the white texture)
-  for (int i = 0; i < kTextureSlotCount; ++i) {
-    textures[i] = gpu->texture(refs[i]->texture, refs[i]->colorSpace);
-    textured = textured || refs[i]->present();
+void Renderer::Impl::bindEnvironment() const {
+  glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::Environment));
+  glBindTexture(GL_TEXTURE_CUBE_MAP, environmentTextures.cube());
+  glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::BrdfLut));
+  glBindTexture(GL_TEXTURE_2D, environmentTextures.brdfTable());
+}
+
+DrawLists Renderer::Impl::drawLists(const ViewCamera& camera) const {
+  static const Material kDefaultMaterial;  // glTF's default: white, opaque, single-sided
+  DrawLists lists;
+  for (int n : scene->drawnNodes) {
+    const Node& node = scene->nodes[static_cast<std::size_t>(n)];
+    const glm::mat4 modelView = camera.modelView * pose.world[static_cast<std::size_t>(n)];
+    const bool skinnedNode = node.skin >= 0 && static_cast<std::size_t>(node.skin) < pose.joints.size();
+    for (const GpuPrimitive& p : gpu->mesh(node.mesh)) {
+      const Material* m = p.material >= 0 ? &scene->materials[static_cast<std::size_t>(p.material)] : &kDefaultMaterial;
+      const float depth = -(modelView * glm::vec4(p.center, 1.0f)).z;
+      (m->alphaMode == AlphaMode::Blend ? lists.blended : lists.opaque)
+          .push_back({n, &p, m, skinnedNode && p.hasJoints, depth});
+    }
   }
-  VariantKey key;
-  key.measuring = measuring;
-  key.skinned = skinned;
-  key.morphed = p.morphTargets > 0;
-  key.textures = textured;
-  key.lights = punctualLights && !measuring;
-  key.draft = draftShading && !measuring;
-  key.debugViews = debugViews && !measuring;
-  key.colors = (p.presentLocations & (1u << static_cast<unsigned>(AttributeLocation::Color0))) != 0;
+  std::stable_sort(lists.blended.begin(), lists.blended.end(),
+                   [](const DrawItem& a, const DrawItem& b) { return a.viewDepth > b.viewDepth; });
+  return lists;
+}
+
+// Into the framebuffer bound now, cleared: the background, opaque and masked primitives, the grid,
+// then blended ones far to near over them without writing depth (when the pass blends), then the
+// wireframe over everything.
+void Renderer::Impl::drawFrame(const ViewSettings& view, const FramePass& pass, int width, int height) {
+  glViewport(0, 0, width, height);
+  if (!scene) return;
+  uploadFrame(view, pass);
+  stats.lightsDrawn = static_cast<int>(pass.lights.lights.size());
+  stats.lightsDropped = pass.lights.dropped;
+  if (pass.background) drawBackground(pass.camera);
+  if (pass.imageLight) bindEnvironment();
+  const DrawLists lists = drawLists(pass.camera);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glCullFace(GL_BACK);
+  glPointSize(view.pointSize);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  const MeshProgram* bound = nullptr;
+  drawOpaque(lists, pass, bound);
+  if (pass.grid) {  // overlays.h: under blended primitives, behind opaque ones
+    grid.draw(currentFraming(), view.up, pass.camera, pass.transparent);
+    bound = nullptr;
+  }
+  drawBlended(lists, pass, bound);
+  if (pass.wireframe) drawEdges(lists, pass.edges(), bound);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glBindVertexArray(0);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void Renderer::Impl::drawOpaque(const DrawLists& lists, const FramePass& pass, const MeshProgram*& bound) {
+  for (const DrawItem& item : lists.opaque) draw(item, pass, bound);
+}
+
+void Renderer::Impl::drawBlended(const DrawLists& lists, const FramePass& pass, const MeshProgram*& bound) {
+  if (pass.blending) {
+    glEnable(GL_BLEND);
+    if (pass.transparent)  // coverage accumulates: alpha over alpha (the colour stays premultiplied until read)
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    else
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // keep the target opaque
+    glDepthMask(GL_FALSE);
+  }
+  for (const DrawItem& item : lists.blended) draw(item, pass, bound);
+}
+
+// overlays.h: every triangle's edges over the picture, in `edges` (FramePass::edges()).
+void Renderer::Impl::drawEdges(const DrawLists& lists, const FramePass& edges, const MeshProgram*& bound) {
+  const WireframeState state;
+  for (const std::vector<DrawItem>* items : {&lists.opaque, &lists.blended})
+    for (const DrawItem& item : *items)
+      if (item.primitive->mode == GL_TRIANGLES) draw(item, edges, bound);
+}
+
+void Renderer::Impl::draw(const DrawItem& item, const FramePass& pass, const MeshProgram*& bound) {
+  const VariantKey key = variantKey(*item.material, *item.primitive, item.skinned, pass);
   const MeshProgram& program = variants.get(key);
   if (&program != bound) {
     glUseProgram(program.program->id());
     bound = &program;
   }
+  setTransforms(item, program, pass.camera);
+  bindDeformation(item, program);
+  bindMaterial(item, key);
+  drawElements(*item.primitive, pass);
+}
+
+void Renderer::Impl::setTransforms(const DrawItem& item, const MeshProgram& program, const ViewCamera& camera) const {
   const glm::mat4& world = pose.world[static_cast<std::size_t>(item.node)];
   // A skinned mesh's own node transform is ignored (glTF 3.7.3.3): its joints carry the world.
-  const glm::mat4 modelView = skinned ? camera.modelView : camera.modelView * world;
+  const glm::mat4 modelView = item.skinned ? camera.modelView : camera.modelView * world;
   const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
   // A mirroring transform flips the winding, so front faces are clockwise (glTF 2.0, 3.7.4).
-  glFrontFace(!skinned && glm::determinant(glm::mat3(world)) < 0 ? GL_CW : GL_CCW);
+  glFrontFace(!item.skinned && glm::determinant(glm::mat3(world)) < 0 ? GL_CW : GL_CCW);
   glUniformMatrix4fv(program.modelView, 1, GL_FALSE, glm::value_ptr(modelView));
   glUniformMatrix3fv(program.normalMatrix, 1, GL_FALSE, glm::value_ptr(normalMatrix));
   glUniformMatrix4fv(program.world, 1, GL_FALSE, glm::value_ptr(world));
-  glUniform1i(program.hasNormals, p.hasNormals ? 1 : 0);
-  glUniform1i(program.hasTangents, p.hasTangents ? 1 : 0);
-  if (key.morphed) {
+  glUniform1i(program.hasNormals, item.primitive->hasNormals ? 1 : 0);
+  glUniform1i(program.hasTangents, item.primitive->hasTangents ? 1 : 0);
+}
+
+// The morph targets' deltas and weights, and the joints.
+void Renderer::Impl::bindDeformation(const DrawItem& item, const MeshProgram& program) const {
+  const GpuPrimitive& p = *item.primitive;
+  if (p.morphTargets > 0) {
     glUniform1i(program.morphTargetCount, p.morphTargets);
     glUniform1i(program.morphWeightOffset, gpu->weightOffset(item.node));
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::MorphDeltas));
@@ -262,35 +364,46 @@ void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool m
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::MorphWeights));
     glBindTexture(GL_TEXTURE_BUFFER, gpu->weights());
   }
-  if (skinned) {
-    glUniform1i(program.jointOffset, gpu->jointOffset(node.skin));
+  if (item.skinned) {
+    glUniform1i(program.jointOffset, gpu->jointOffset(scene->nodes[static_cast<std::size_t>(item.node)].skin));
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::Joints));
     glBindTexture(GL_TEXTURE_BUFFER, gpu->joints());
   }
+}
+
+// Culling, the material's uniform block and the textures `key` samples.
+void Renderer::Impl::bindMaterial(const DrawItem& item, const VariantKey& key) const {
+  const Material& m = *item.material;
   if (m.doubleSided)
     glDisable(GL_CULL_FACE);
   else
     glEnable(GL_CULL_FACE);
-  glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialBlockBinding, gpu->materialBuffer(p.material));
+  glBindBufferBase(GL_UNIFORM_BUFFER, kMaterialBlockBinding, gpu->materialBuffer(item.primitive->material));
   // Measuring reads the base colour's alpha only; a variant without textures samples none.
-  const int slotsUsed = !textured ? 0 : measuring ? 1 : kTextureSlotCount;
-  for (int i = 0; i < slotsUsed; ++i) {
+  const auto slots = m.slots();
+  const std::size_t slotsUsed = !key.textures ? 0 : key.measuring ? 1 : slots.size();
+  for (std::size_t i = 0; i < slotsUsed; ++i) {
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::BaseColor) + static_cast<GLenum>(i));
-    glBindTexture(GL_TEXTURE_2D, textures[i]);
+    glBindTexture(GL_TEXTURE_2D, gpu->texture(slots[i]->texture, slots[i]->colorSpace));
   }
+}
+
+// The vertex array, the constants of its missing attributes, and the draw call (the draft's list
+// where the pass draws coarse geometry and the primitive has one).
+void Renderer::Impl::drawElements(const GpuPrimitive& p, const FramePass& pass) {
   // Generic attribute constants are context state, not vertex-array state: set them per draw.
   for (unsigned l = 0; l < kAttributeLocationCount; ++l)
     if (!(p.presentLocations & (1u << l))) {
       const glm::vec4 value = attributeDefault(static_cast<AttributeLocation>(l));
       glVertexAttrib4f(l, value.x, value.y, value.z, value.w);
     }
-  glBindVertexArray(p.vertexArray);
-  const bool coarse = draftGeometry && p.draftCount > 0;
+  glBindVertexArray(p.vertexArray.get());
+  const bool coarse = pass.draftGeometry && p.draftCount > 0;
   if (coarse) {
     // The vertex array's element buffer is its own state: the draft's list for this draw, then back.
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.draftIndexBuffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.draftIndexBuffer.get());
     glDrawElements(p.mode, p.draftCount, GL_UNSIGNED_INT, nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.indexBuffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.indexBuffer.get());
   } else if (p.indexed) {
     glDrawElements(p.mode, p.count, GL_UNSIGNED_INT, nullptr);
   } else {
@@ -299,98 +412,31 @@ void Renderer::Impl::draw(const DrawItem& item, const ViewCamera& camera, bool m
   if (p.mode == GL_TRIANGLES) stats.trianglesDrawn += static_cast<std::size_t>(coarse ? p.draftCount : p.count) / 3;
 }
 
-// Draws the scene into the framebuffer bound now: opaque and masked primitives, then blended ones far
-// to near over them without writing depth (when `blending`; the measuring pass draws them all opaque).
-void Renderer::Impl::drawScene(const ViewSettings& view, int width, int height, bool blending) {
-  glViewport(0, 0, width, height);
-  if (!scene) return;
-  const ViewCamera camera = viewCamera(*scene, pose, currentFraming(), view, width, height);
-  uploadFrame(view, camera);
-  const bool measuring = measuringShading(view.shading);
-  if (!measuring && view.backgroundKind == BackgroundKind::Environment && environment) drawBackground(view, camera);
-  if (imageLight(view)) {
-    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::Environment));
-    glBindTexture(GL_TEXTURE_CUBE_MAP, environmentTextures.cube());
-    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::BrdfLut));
-    glBindTexture(GL_TEXTURE_2D, environmentTextures.brdfTable());
-  }
-  static const Material kDefaultMaterial;  // glTF's default: white, opaque, single-sided
-  std::vector<DrawItem> opaque, blended;
-  for (int n : scene->drawnNodes) {
-    const Node& node = scene->nodes[static_cast<std::size_t>(n)];
-    const glm::mat4 modelView = camera.modelView * pose.world[static_cast<std::size_t>(n)];
-    for (const GpuPrimitive& p : gpu->mesh(node.mesh)) {
-      const Material* m = p.material >= 0 ? &scene->materials[static_cast<std::size_t>(p.material)] : &kDefaultMaterial;
-      const float depth = -(modelView * glm::vec4(p.center, 1.0f)).z;
-      (m->alphaMode == AlphaMode::Blend ? blended : opaque).push_back({n, &p, m, depth});
-    }
-  }
-  std::stable_sort(blended.begin(), blended.end(),
-                   [](const DrawItem& a, const DrawItem& b) { return a.viewDepth > b.viewDepth; });
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glCullFace(GL_BACK);
-  glPointSize(view.pointSize);
-  glDisable(GL_BLEND);
-  glDepthMask(GL_TRUE);
-  const MeshProgram* bound = nullptr;
-  for (const DrawItem& item : opaque) draw(item, camera, measuring, bound);
-  if (view.grid && !measuring) {  // overlays.h: under blended primitives, behind opaque ones
-    grid.draw(currentFraming(), view.up, camera, transparent);
-    bound = nullptr;
-  }
-  if (blending) {
-    glEnable(GL_BLEND);
-    if (transparent)  // coverage accumulates: alpha over alpha (the colour stays premultiplied until read)
-      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    else
-      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // keep the target opaque
-    glDepthMask(GL_FALSE);
-  }
-  for (const DrawItem& item : blended) draw(item, camera, measuring, bound);
-  if (view.wireframe && !measuring) {
-    // overlays.h: every triangle's edges over the picture; the measuring variant, whose fragment
-    // shader is the cheapest (the blend sets the colour), a third of the lit one's cost.
-    const WireframeState edges;
-    for (const std::vector<DrawItem>* items : {&opaque, &blended})
-      for (const DrawItem& item : *items)
-        if (item.primitive->mode == GL_TRIANGLES) draw(item, camera, true, bound);
-  }
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
-  glBindVertexArray(0);
-  glActiveTexture(GL_TEXTURE0);
-  stats.programsCompiled = variants.stats().programs;
-  stats.compileMilliseconds = variants.stats().milliseconds;
-}
-
 void Renderer::render(const ViewSettings& view, int width, int height, FrameQuality quality) {
   Impl& d = *impl_;
+  const FramePass pass = d.framePass(view, width, height, quality);
   // Samples 0, not 1: Mesa takes a request for 1 sample as multisampled (the smallest count it has, 4).
   Framebuffers& target = quality == FrameQuality::Full ? d.framebuffers : d.draft;
   target.ensure(width, height, quality == FrameQuality::Full ? d.samples : 0);
-  d.shown = &target;
   glBindFramebuffer(GL_FRAMEBUFFER, target.draw());
-  // Coordinates keep the background transparent, so coverage is the alpha channel; so does --background none.
-  d.transparent = view.backgroundKind == BackgroundKind::None && !measuringShading(view.shading);
-  if (view.shading == Shading::Coordinates || d.transparent)
+  if (view.shading == Shading::Coordinates || pass.transparent)
     glClearColor(0, 0, 0, 0);
   else
     glClearColor(view.background.r, view.background.g, view.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  // A lit draft shades with the drag-time variant; the debug views are cheap and stay as they are.
-  d.draftShading = quality == FrameQuality::Draft && view.shading == Shading::Lit;
-  d.draftGeometry = quality == FrameQuality::Draft;
-  if (d.draftGeometry && d.gpu && !d.gpu->hasDrafts()) d.gpu->uploadDrafts(draftIndices(*d.scene));
+  if (pass.draftGeometry && d.gpu && !d.gpu->hasDrafts()) d.gpu->makeDrafts(*d.scene);
   d.stats.trianglesDrawn = 0;
-  d.drawScene(view, width, height, true);
-  d.draftShading = d.draftGeometry = false;
+  d.drawFrame(view, pass, width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  d.resolved = false;  // resolved on demand: a window resolves straight onto its own framebuffer
+  target.drawn();  // resolved on demand: a window resolves straight onto its own framebuffer
+  d.shown = {&target, pass.transparent};
 }
 
 MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int height, Shading image) {
   Impl& d = *impl_;
+  ViewSettings coordinates = view;
+  coordinates.shading = image == Shading::Normals ? Shading::Normals : Shading::Coordinates;
+  const FramePass pass = d.framePass(coordinates, width, height, std::nullopt);
   d.stats.trianglesDrawn = 0;
   d.measure.ensure(width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, d.measure.framebuffer());
@@ -399,9 +445,7 @@ MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int 
   glClearBufferfv(GL_COLOR, 0, transparent);
   glClearBufferfv(GL_COLOR, 1, far);
   glClear(GL_DEPTH_BUFFER_BIT);
-  ViewSettings coordinates = view;
-  coordinates.shading = image == Shading::Normals ? Shading::Normals : Shading::Coordinates;
-  d.drawScene(coordinates, width, height, false);
+  d.drawFrame(coordinates, pass, width, height);
 
   MeasuredFrame frame{FloatImage(width, height, 4), FloatImage(width, height, 1)};
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -416,16 +460,6 @@ MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int 
   return frame;
 }
 
-void Renderer::Impl::resolve() {
-  if (resolved) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, shown->draw());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, shown->resolved());
-  glBlitFramebuffer(0, 0, shown->width(), shown->height(), 0, 0, shown->width(), shown->height(), GL_COLOR_BUFFER_BIT,
-                    GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  resolved = true;
-}
-
 const RenderLimits& Renderer::limits() const { return impl_->limits; }
 
 std::uint64_t frameBytes(int width, int height, bool lit, bool measuring, int samples) {
@@ -437,8 +471,8 @@ std::uint64_t frameBytes(int width, int height, bool lit, bool measuring, int sa
 }
 
 Image Renderer::readPixels() {
-  impl_->resolve();
-  const Framebuffers& f = *impl_->shown;
+  Framebuffers& f = *impl_->shown.target;
+  f.resolve();
   Image image(f.width(), f.height());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -447,7 +481,7 @@ Image Renderer::readPixels() {
   flipRows(image);  // GL's rows come bottom-up
   // Over nothing, a resolved edge pixel is colour x coverage (the empty samples are 0,0,0,0): PNG wants
   // straight alpha.
-  if (impl_->transparent)
+  if (impl_->shown.transparent)
     for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
       const unsigned alpha = image.rgba[i + 3];
       if (alpha == 0 || alpha == 255) continue;
@@ -457,12 +491,11 @@ Image Renderer::readPixels() {
   return image;
 }
 
-void Renderer::present(int framebufferWidth, int framebufferHeight) const {
-  Impl& d = *impl_;
-  const Framebuffers& f = *d.shown;
+void Renderer::present(int framebufferWidth, int framebufferHeight) {
+  Framebuffers& f = *impl_->shown.target;
   const bool sameSize = f.width() == framebufferWidth && f.height() == framebufferHeight;
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  if (!d.resolved && (sameSize || f.samples() <= 1)) {
+  if (!f.isResolved() && (sameSize || f.samples() <= 1)) {
     // One full-screen pass instead of two: resolve the samples straight onto the window, or scale a
     // single-sampled frame (a draft) straight up onto it.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, f.draw());
@@ -473,7 +506,7 @@ void Renderer::present(int framebufferWidth, int framebufferHeight) const {
       return;
     }
   }
-  d.resolve();  // a different size (or a driver that cannot resolve across formats): resolve, then scale
+  f.resolve();  // a different size (or a driver that cannot resolve across formats): resolve, then scale
   glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(0, 0, f.width(), f.height(), 0, 0, framebufferWidth, framebufferHeight, GL_COLOR_BUFFER_BIT,
@@ -489,10 +522,11 @@ std::string Renderer::description() const {
   return "OpenGL " + text(GL_VERSION) + ", " + text(GL_RENDERER) + ", " + std::to_string(impl_->samples) + "x MSAA";
 }
 
-const RenderStats& Renderer::stats() const {
-  impl_->stats.programsCompiled = impl_->variants.stats().programs;
-  impl_->stats.compileMilliseconds = impl_->variants.stats().milliseconds;
-  return impl_->stats;
+RenderStats Renderer::stats() const {
+  RenderStats stats = impl_->stats;
+  stats.programsCompiled = impl_->variants.stats().programs;
+  stats.compileMilliseconds = impl_->variants.stats().milliseconds;
+  return stats;
 }
 
 }  // namespace quatview

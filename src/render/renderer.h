@@ -77,7 +77,9 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Uploads `scene`, replacing any previous one, at its rest pose and framing. The scene must outlive
-  // the renderer's use of it.
+  // the renderer's use of it. Its vertex data and texels are read here alone (a draft's coarser lists
+  // are made from the GL copy): from then on the renderer reads the nodes, materials, skins, cameras,
+  // lights, morph target counts and framing, all of which releaseUploadedData (scene.h) keeps.
   void setScene(const Scene& scene);
   // Draws the scene at `pose` (from pose.h, for this scene) from now on; copied.
   void setPose(const Pose& pose);
@@ -97,10 +99,11 @@ class Renderer {
   const RenderLimits& limits() const;
   // Copies the last frame onto the context's default framebuffer (a window), scaled to fit
   // framebufferWidth x framebufferHeight pixels (bilinear when the sizes differ).
-  void present(int framebufferWidth, int framebufferHeight) const;
+  // Resolves the frame first where it cannot go straight onto the window.
+  void present(int framebufferWidth, int framebufferHeight);
   // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits), 4x MSAA"
   std::string description() const;
-  const RenderStats& stats() const;
+  RenderStats stats() const;
 
  private:
   struct Impl;

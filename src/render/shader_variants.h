@@ -1,7 +1,7 @@
 #pragma once
-// The mesh program's variants (shader_interface.h: measuring or lit, skinned, morphed), compiled the
-// first time a frame needs one and kept; each with its per-draw uniform locations looked up once, its
-// samplers on their texture units and its blocks on their binding points. Internal to the renderer.
+// The mesh program's variants (shader_interface.h, VariantKey), compiled the first time a frame needs
+// one and kept; each with its per-draw uniform locations looked up once, its samplers on their texture
+// units and its blocks on their binding points. Internal to the renderer.
 #include <array>
 #include <memory>
 
@@ -28,7 +28,6 @@ struct CompileStats {
 class ShaderVariants {
  public:
   const MeshProgram& get(const VariantKey& key);  // the context must be current
-  bool compiled(const VariantKey& key) const { return variants_[static_cast<std::size_t>(key.index())] != nullptr; }
   const CompileStats& stats() const { return stats_; }
 
  private:

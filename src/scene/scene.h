@@ -3,6 +3,7 @@
 // knows about glTF or OpenGL; the loader (gltf_loader.h) is the only producer. What moves per frame
 // (node transforms, world and joint matrices, morph weights) is a Pose (pose.h), computed from the
 // asset and its animations; the asset itself never changes after loading.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -56,6 +57,19 @@ struct TextureRef {
 
 enum class AlphaMode : std::uint8_t { Opaque, Mask, Blend };
 
+// The texture slots of a material, in the order Material::slots() lists them (the renderer's slot
+// array and texture units follow it).
+enum class TextureSlot : std::uint8_t {
+  BaseColor,
+  MetallicRoughness,
+  Normal,
+  Occlusion,
+  Emissive,
+  Specular,
+  SpecularColor,
+};
+inline constexpr int kTextureSlotCount = 7;
+
 // A glTF metallic-roughness material with the extensions quatview draws. Factors are linear.
 struct Material {
   std::string name;
@@ -79,6 +93,12 @@ struct Material {
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;
   bool doubleSided = false;
+
+  // Every texture slot, indexed by TextureSlot.
+  std::array<const TextureRef*, kTextureSlotCount> slots() const {
+    return {&baseColorTexture, &metallicRoughnessTexture, &normalTexture,       &occlusionTexture,
+            &emissiveTexture,  &specularTexture,          &specularColorTexture};
+  }
 };
 
 // ---- Geometry ------------------------------------------------------------------------------------

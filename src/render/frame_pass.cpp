@@ -1,0 +1,22 @@
+#include "render/frame_pass.h"
+
+#include <algorithm>
+
+namespace quatview {
+
+VariantKey variantKey(const Material& material, const GpuPrimitive& primitive, bool skinned, const FramePass& pass) {
+  const auto slots = material.slots();
+  VariantKey key;
+  key.measuring = pass.measuring;
+  key.skinned = skinned;
+  key.morphed = primitive.morphTargets > 0;
+  // A slot without an image reads the white texture: it still counts.
+  key.textures = std::any_of(slots.begin(), slots.end(), [](const TextureRef* slot) { return slot->present(); });
+  key.lights = pass.punctualLights() && !pass.measuring;
+  key.draft = pass.draftShading && !pass.measuring;
+  key.debugViews = pass.debugViews && !pass.measuring;
+  key.colors = (primitive.presentLocations & (1u << static_cast<unsigned>(AttributeLocation::Color0))) != 0;
+  return key;
+}
+
+}  // namespace quatview

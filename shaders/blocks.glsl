@@ -1,6 +1,6 @@
 // The uniform blocks, member for member as src/render/gpu_blocks.h (std140). Follows the prelude the
 // renderer writes from the C++ enums (shader_interface.h): SHADING_*, TONEMAP_*, ALPHA_*, LIGHT_*,
-// ATTRIBUTE_*, SLOT_*, MAX_LIGHTS and the variant's MEASURING, SKINNED, MORPHED.
+// ATTRIBUTE_*, SLOT_*, MAX_LIGHTS and the variant's defines (VariantKey).
 struct Slot {
   vec4 row0;  // xyz: first row of the uv transform; w: the TEXCOORD set
   vec4 row1;  // xyz: second row; w: 1 when the slot has a texture

@@ -1,9 +1,10 @@
-// MEASURING: the modes for checking rotations from the pixels (docs/TESTING.md), computed exactly as
-// they always were. DRAFT: the window's drag-time picture of the lit mode (below). Otherwise: the glTF
-// metallic-roughness material (Appendix B, with KHR_materials_ior / _specular / _emissive_strength /
-// _unlit) under the image-based light and the punctual lights, exposed, tone mapped and sRGB encoded;
-// or one of its inputs (the debug views). Without TEXTURES every slot holds the white texture, which
-// samples to exactly 1, so the samples are left out; without LIGHTS the frame has no punctual light.
+// Three shadings, one per kind of variant (shader_interface.h, VariantKey). MEASURING (shadeMeasuring):
+// the modes for checking rotations from the pixels (docs/TESTING.md). DRAFT (shadeDraft): the window's
+// drag-time picture of the lit mode. Otherwise (shadeLit): the glTF metallic-roughness material
+// (Appendix B, with KHR_materials_ior / _specular / _emissive_strength / _unlit) under the image-based
+// light and the punctual lights, exposed, tone mapped and sRGB encoded; or one of its inputs (the debug
+// views). Without TEXTURES every slot holds the white texture, which samples to exactly 1, so the
+// samples are left out; without LIGHTS the frame has no punctual light.
 in vec3 vViewPosition;
 in vec3 vNormal;
 in vec4 vTangent;
@@ -42,93 +43,97 @@ vec2 slotUv(int slot) {
 #define VERTEX_COLOR vec4(1.0)  // no COLOR_0: the attribute's constant, and the varying is dropped
 #endif
 
-void main() {
-  vec4 base = baseColorFactor * SAMPLE_SLOT(SLOT_BASE_COLOR) * VERTEX_COLOR;
-  if (alphaMode == ALPHA_MASK && base.a < alphaCutoff) discard;
-#ifdef MEASURING
-  fragViewDepth = vViewDepth;  // the linear depth target exists in the measuring pass alone
-#endif
-  float alpha = alphaMode == ALPHA_BLEND ? base.a : 1.0;
-
-#ifdef MEASURING
+// The interpolated normal, facing the viewer: back faces are reached only for double-sided materials.
+vec3 facingNormal() {
   vec3 n = normalize(vNormal);
-  if (!gl_FrontFacing) n = -n;  // only reached for double-sided materials: back faces are culled otherwise
-  if (shading == SHADING_COORDINATES) {
-    fragColor = vec4((vScenePosition - boundsMin.xyz) * boundsInverseSize.xyz, 1.0);
-  } else if (shading == SHADING_SILHOUETTE) {
-    fragColor = vec4(1.0);
-  } else {
-    fragColor = vec4(n * 0.5 + 0.5, 1.0);  // the view-space normal, unencoded
-  }
+  if (!gl_FrontFacing) n = -n;
+  return n;
+}
+
+// Towards the eye.
+vec3 viewDirection() { return orthographic != 0 ? vec3(0.0, 0.0, 1.0) : normalize(-vViewPosition); }
+
+#ifdef MEASURING
+vec4 shadeMeasuring() {
+  vec3 n = facingNormal();
+  if (shading == SHADING_COORDINATES) return vec4((vScenePosition - boundsMin.xyz) * boundsInverseSize.xyz, 1.0);
+  if (shading == SHADING_SILHOUETTE) return vec4(1.0);
+  return vec4(n * 0.5 + 0.5, 1.0);  // the view-space normal, unencoded
+}
+
 #elif defined(DRAFT)
-  // While the pointer moves the view: the base colour under the image light's diffuse part (its 9 SH
-  // terms) and one lookup of its prefiltered specular, weighted by Schlick's Fresnel at n.v with the
-  // roughness term of iblFresnel, plus the punctual lights' diffuse part; the material's factors
-  // without its other textures, no normal map, no split-sum table. Exposed and tone mapped as the full
-  // frame, so the two differ in the highlights, not in brightness.
-  vec3 color = unlit != 0 ? base.rgb : emissive.rgb + base.rgb;  // as the full frame without normals
-  if (unlit == 0 && uHasNormals != 0) {
-    vec3 n = normalize(vNormal);
-    if (!gl_FrontFacing) n = -n;
-    vec3 v = orthographic != 0 ? vec3(0.0, 0.0, 1.0) : normalize(-vViewPosition);
-    float grazing = 1.0 - clamp(dot(n, v), 0.0, 1.0);
-    float grazing2 = grazing * grazing;
-    vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
-    vec3 fresnel = f0 + (max(vec3(1.0 - roughness), f0) - f0) * (grazing2 * grazing2 * grazing);
-    color = vec3(0.0);
-    if (environment != 0) {
-      vec3 specularLight = textureLod(uEnvironment, reflect(-v, n), roughness * (environmentLevels - 1.0)).rgb;
-      color = (1.0 - metallic) * (1.0 - fresnel) * irradianceAt(n) * base.rgb + fresnel * specularLight;
-    }
+// While the pointer moves the view: the base colour under the image light's diffuse part (its 9 SH
+// terms) and one lookup of its prefiltered specular, weighted by Schlick's Fresnel at n.v with the
+// roughness term of iblFresnel, plus the punctual lights' diffuse part; the material's factors without
+// its other textures, no normal map, no split-sum table. Exposed and tone mapped as the full frame, so
+// the two differ in the highlights, not in brightness. Linear radiance.
+vec3 shadeDraft(vec4 base) {
+  if (unlit != 0) return base.rgb;
+  if (uHasNormals == 0) return emissive.rgb + base.rgb;  // as the full frame without normals
+  vec3 n = facingNormal();
+  vec3 v = viewDirection();
+  float grazing = 1.0 - clamp(dot(n, v), 0.0, 1.0);
+  float grazing2 = grazing * grazing;
+  vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
+  vec3 fresnel = f0 + (max(vec3(1.0 - roughness), f0) - f0) * (grazing2 * grazing2 * grazing);
+  vec3 color = vec3(0.0);
+  if (environment != 0) {
+    vec3 specularLight = textureLod(uEnvironment, reflect(-v, n), roughness * (environmentLevels - 1.0)).rgb;
+    color = (1.0 - metallic) * (1.0 - fresnel) * irradianceAt(n) * base.rgb + fresnel * specularLight;
+  }
 #ifdef LIGHTS
-    for (int i = 0; i < lightCount; ++i) {
-      Light light = lights[i];
-      int type = int(light.direction.w);
-      vec3 pointToLight = type == LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - vViewPosition;
-      vec3 intensity = light.color.rgb * clamp(dot(n, normalize(pointToLight)), 0.0, 1.0);
-      if (type != LIGHT_DIRECTIONAL) intensity *= rangeAttenuation(light.position.w, length(pointToLight));
-      if (type == LIGHT_SPOT) intensity *= spotAttenuation(pointToLight, light.direction.xyz, light.cone.x, light.cone.y);
-      color += intensity * base.rgb / kPi;
-    }
+  addPunctualRadiance(color, vViewPosition, n, v, Brdf(base.rgb, 0.0, 1.0, vec3(0.0), 0.0), true);
 #endif
-    color += emissive.rgb;
-  }
-  fragColor = vec4(toDisplay(color), alpha);
+  return color + emissive.rgb;
+}
+
 #else
-#ifdef DEBUG_VIEWS
-  if (shading == SHADING_UNLIT || shading == SHADING_BASE_COLOR) {
-    fragColor = vec4(linearToSrgb(base.rgb), alpha);
-    return;
-  }
-  if (shading == SHADING_ALPHA) {
-    fragColor = vec4(vec3(base.a), 1.0);
-    return;
-  }
-  if (shading == SHADING_TEXCOORD0 || shading == SHADING_TEXCOORD1) {
-    fragColor = vec4(fract(shading == SHADING_TEXCOORD0 ? vTexcoord0 : vTexcoord1), 0.0, 1.0);
-    return;
-  }
-#endif
-  vec3 emissiveColor = emissive.rgb * SAMPLE_SLOT(SLOT_EMISSIVE).rgb;
-#ifdef DEBUG_VIEWS
-  if (shading == SHADING_EMISSIVE) {
-    fragColor = vec4(linearToSrgb(emissiveColor), 1.0);
-    return;
-  }
-#endif
-  vec4 metalRough = SAMPLE_SLOT(SLOT_METALLIC_ROUGHNESS);
-  float perceptualRoughness = clamp(roughness * metalRough.g, 0.0, 1.0);
-  float metal = clamp(metallic * metalRough.b, 0.0, 1.0);
-  float occlusion = hasSlot(SLOT_OCCLUSION) ? 1.0 + occlusionStrength * (SAMPLE_SLOT(SLOT_OCCLUSION).r - 1.0) : 1.0;
-#ifdef DEBUG_VIEWS
-  if (shading == SHADING_METALLIC || shading == SHADING_ROUGHNESS || shading == SHADING_OCCLUSION) {
-    float value = shading == SHADING_METALLIC ? metal : shading == SHADING_ROUGHNESS ? perceptualRoughness : occlusion;
-    fragColor = vec4(vec3(value), 1.0);
-    return;
-  }
+// The material's inputs at this fragment, from its factors and textures.
+struct Surface {
+  vec4 base;
+  vec3 emissive;
+  float perceptualRoughness;
+  float metal;
+  float occlusion;  // of indirect light
+};
+
+#ifdef DEBUG_VIEWS  // without, the mode is Lit
+// Whether the mode shows one input of the material instead of the lit picture, and then what (`color`):
+// the inputs known before the surface is read, then those of the surface.
+bool baseDebugView(vec4 base, float alpha, out vec4 color) {
+  color = vec4(0.0);
+  if (shading == SHADING_UNLIT || shading == SHADING_BASE_COLOR) color = vec4(linearToSrgb(base.rgb), alpha);
+  else if (shading == SHADING_ALPHA) color = vec4(vec3(base.a), 1.0);
+  else if (shading == SHADING_TEXCOORD0 || shading == SHADING_TEXCOORD1)
+    color = vec4(fract(shading == SHADING_TEXCOORD0 ? vTexcoord0 : vTexcoord1), 0.0, 1.0);
+  else return false;
+  return true;
+}
+
+bool surfaceDebugView(Surface s, out vec4 color) {
+  color = vec4(0.0);
+  if (shading == SHADING_EMISSIVE) color = vec4(linearToSrgb(s.emissive), 1.0);
+  else if (shading == SHADING_METALLIC) color = vec4(vec3(s.metal), 1.0);
+  else if (shading == SHADING_ROUGHNESS) color = vec4(vec3(s.perceptualRoughness), 1.0);
+  else if (shading == SHADING_OCCLUSION) color = vec4(vec3(s.occlusion), 1.0);
+  else return false;
+  return true;
+}
 #endif
 
-  // The shading frame: the geometric normal, and with a normal texture and tangents the mapped one.
+Surface surfaceOf(vec4 base) {
+  Surface s;
+  s.base = base;
+  s.emissive = emissive.rgb * SAMPLE_SLOT(SLOT_EMISSIVE).rgb;
+  vec4 metalRough = SAMPLE_SLOT(SLOT_METALLIC_ROUGHNESS);
+  s.perceptualRoughness = clamp(roughness * metalRough.g, 0.0, 1.0);
+  s.metal = clamp(metallic * metalRough.b, 0.0, 1.0);
+  s.occlusion = hasSlot(SLOT_OCCLUSION) ? 1.0 + occlusionStrength * (SAMPLE_SLOT(SLOT_OCCLUSION).r - 1.0) : 1.0;
+  return s;
+}
+
+// The shading normal: the geometric one, and with a normal texture and tangents the mapped one.
+vec3 shadingNormal() {
   vec3 ng = normalize(vNormal);
   vec3 t = normalize(vTangent.xyz);
   vec3 b = cross(ng, t) * vTangent.w;
@@ -145,74 +150,81 @@ void main() {
     n = normalize(mat3(t, b, ng) * normalize(mapped));
   }
 #endif
-#ifdef DEBUG_VIEWS
-  if (shading == SHADING_SHADING_NORMAL) {
-    fragColor = vec4(n * 0.5 + 0.5, 1.0);
-    return;
-  }
-#endif
+  return n;
+}
 
-  vec3 color;
-  if (unlit != 0) {
-    color = base.rgb;
-  } else if (uHasNormals == 0) {
-    color = emissiveColor + base.rgb;  // glTF 3.9.7: points and lines without normals
+// The image-based light reflected towards v (Appendix B integrated over the environment).
+vec3 imageRadiance(Surface s, Brdf brdf, vec3 n, vec3 v, float NdotV) {
+  vec3 fab3 = texture(uBrdfLut, clamp(vec2(NdotV, s.perceptualRoughness), 0.0, 1.0)).rgb;
+  vec2 fab = fab3.xy;
+  vec3 diffuseLight = irradianceAt(n) * s.base.rgb;
+  vec3 specularLight = textureLod(uEnvironment, reflect(-v, n), s.perceptualRoughness * (environmentLevels - 1.0)).rgb;
+  vec3 dielectric, metallicPart;
+  if (energyCompensation != 0) {
+    dielectric =
+        mix(diffuseLight, specularLight, iblFresnel(fab, NdotV, s.perceptualRoughness, brdf.f0, brdf.specularWeight));
+    metallicPart = iblFresnel(fab, NdotV, s.perceptualRoughness, s.base.rgb, 1.0) * specularLight;
   } else {
-    // Dielectric f0 from the IOR, tinted and weighted by KHR_materials_specular.
-    float f0Ior = pow((ior - 1.0) / (ior + 1.0), 2.0);
-    vec3 f0 = min(vec3(f0Ior) * specularColor.rgb * SAMPLE_SLOT(SLOT_SPECULAR_COLOR).rgb, vec3(1.0));
-    float specularWeight = specularColor.a * SAMPLE_SLOT(SLOT_SPECULAR).a;
-    vec3 f90 = vec3(specularWeight);
-    float alphaRoughness = perceptualRoughness * perceptualRoughness;
-    vec3 v = orthographic != 0 ? vec3(0.0, 0.0, 1.0) : normalize(-vViewPosition);
-    float NdotV = clamp(dot(n, v), 0.0, 1.0);
-
-    color = vec3(0.0);
-    if (environment != 0) {
-      vec3 fab3 = texture(uBrdfLut, clamp(vec2(NdotV, perceptualRoughness), 0.0, 1.0)).rgb;
-      vec2 fab = fab3.xy;
-      vec3 diffuseLight = irradianceAt(n) * base.rgb;
-      vec3 specularLight =
-          textureLod(uEnvironment, reflect(-v, n), perceptualRoughness * (environmentLevels - 1.0)).rgb;
-      vec3 dielectric, metallicPart;
-      if (energyCompensation != 0) {
-        dielectric = mix(diffuseLight, specularLight, iblFresnel(fab, NdotV, perceptualRoughness, f0, specularWeight));
-        metallicPart = iblFresnel(fab, NdotV, perceptualRoughness, base.rgb, 1.0) * specularLight;
-      } else {
-        // Appendix B integrated over the environment: specular F V D by the split sum (f0 A + f90 B);
-        // the diffuse lobe weighted by 1 - F averaged over the cosine-weighted hemisphere, which for
-        // Schlick's F is f0 + (1 - f0) G(n.v) with G the table's third channel (KHR_materials_specular:
-        // weighted by the specular factor and the largest f0 component).
-        float f0Max = max(f0.r, max(f0.g, f0.b));
-        float diffuseWeight = 1.0 - specularWeight * (f0Max + (1.0 - f0Max) * fab3.z);
-        dielectric = diffuseLight * diffuseWeight + specularLight * specularWeight * (f0 * fab.x + fab.y);
-        metallicPart = specularLight * (base.rgb * fab.x + fab.y);
-      }
-      color += mix(dielectric, metallicPart, metal) * occlusion;  // occlusion darkens indirect light only
-    }
-#ifdef LIGHTS
-    for (int i = 0; i < lightCount; ++i) {
-      Light light = lights[i];
-      int type = int(light.direction.w);
-      vec3 pointToLight = type == LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - vViewPosition;
-      vec3 l = normalize(pointToLight);
-      vec3 h = normalize(l + v);
-      float NdotL = clamp(dot(n, l), 0.0, 1.0);
-      float NdotH = clamp(dot(n, h), 0.0, 1.0);
-      float VdotH = clamp(dot(v, h), 0.0, 1.0);
-      vec3 intensity = light.color.rgb;
-      if (type != LIGHT_DIRECTIONAL) intensity *= rangeAttenuation(light.position.w, length(pointToLight));
-      if (type == LIGHT_SPOT) intensity *= spotAttenuation(pointToLight, light.direction.xyz, light.cone.x, light.cone.y);
-      vec3 diffuse = intensity * NdotL * base.rgb / kPi;
-      vec3 specular = intensity * NdotL * visibilityGgx(NdotL, NdotV, alphaRoughness) *
-                      distributionGgx(NdotH, alphaRoughness);
-      vec3 dielectric = mix(diffuse, specular, fresnelSchlick(f0 * specularWeight, f90, VdotH));
-      vec3 metallicPart = fresnelSchlick(base.rgb, vec3(1.0), VdotH) * specular;
-      color += mix(dielectric, metallicPart, metal);
-    }
-#endif
-    color += emissiveColor;
+    // Specular F V D by the split sum (f0 A + f90 B); the diffuse lobe weighted by 1 - F averaged over
+    // the cosine-weighted hemisphere, which for Schlick's F is f0 + (1 - f0) G(n.v) with G the table's
+    // third channel (KHR_materials_specular: weighted by the specular factor and the largest f0 component).
+    float f0Max = max(brdf.f0.r, max(brdf.f0.g, brdf.f0.b));
+    float diffuseWeight = 1.0 - brdf.specularWeight * (f0Max + (1.0 - f0Max) * fab3.z);
+    dielectric = diffuseLight * diffuseWeight + specularLight * brdf.specularWeight * (brdf.f0 * fab.x + fab.y);
+    metallicPart = specularLight * (s.base.rgb * fab.x + fab.y);
   }
-  fragColor = vec4(toDisplay(color), alpha);
+  return mix(dielectric, metallicPart, s.metal) * s.occlusion;  // occlusion darkens indirect light only
+}
+
+// The lit material's radiance towards the eye (linear).
+vec3 litRadiance(Surface s, vec3 n) {
+  if (unlit != 0) return s.base.rgb;
+  if (uHasNormals == 0) return s.emissive + s.base.rgb;  // glTF 3.9.7: points and lines without normals
+  // Dielectric f0 from the IOR, tinted and weighted by KHR_materials_specular.
+  float f0Ior = pow((ior - 1.0) / (ior + 1.0), 2.0);
+  Brdf brdf;
+  brdf.base = s.base.rgb;
+  brdf.metal = s.metal;
+  brdf.alphaRoughness = s.perceptualRoughness * s.perceptualRoughness;
+  brdf.f0 = min(vec3(f0Ior) * specularColor.rgb * SAMPLE_SLOT(SLOT_SPECULAR_COLOR).rgb, vec3(1.0));
+  brdf.specularWeight = specularColor.a * SAMPLE_SLOT(SLOT_SPECULAR).a;
+  vec3 v = viewDirection();
+  float NdotV = clamp(dot(n, v), 0.0, 1.0);
+  vec3 color = vec3(0.0);
+  if (environment != 0) color += imageRadiance(s, brdf, n, v, NdotV);
+#ifdef LIGHTS
+  addPunctualRadiance(color, vViewPosition, n, v, brdf, false);
+#endif
+  return color + s.emissive;
+}
+
+vec4 shadeLit(vec4 base, float alpha) {
+  vec4 shown;
+#ifdef DEBUG_VIEWS
+  if (baseDebugView(base, alpha, shown)) return shown;
+#endif
+  Surface s = surfaceOf(base);
+#ifdef DEBUG_VIEWS
+  if (surfaceDebugView(s, shown)) return shown;
+#endif
+  vec3 n = shadingNormal();
+#ifdef DEBUG_VIEWS
+  if (shading == SHADING_SHADING_NORMAL) return vec4(n * 0.5 + 0.5, 1.0);
+#endif
+  return vec4(toDisplay(litRadiance(s, n)), alpha);
+}
+#endif
+
+void main() {
+  vec4 base = baseColorFactor * SAMPLE_SLOT(SLOT_BASE_COLOR) * VERTEX_COLOR;
+  if (alphaMode == ALPHA_MASK && base.a < alphaCutoff) discard;
+  float alpha = alphaMode == ALPHA_BLEND ? base.a : 1.0;
+#ifdef MEASURING
+  fragViewDepth = vViewDepth;  // the linear depth target exists in the measuring pass alone
+  fragColor = shadeMeasuring();
+#elif defined(DRAFT)
+  fragColor = vec4(toDisplay(shadeDraft(base)), alpha);
+#else
+  fragColor = shadeLit(base, alpha);
 #endif
 }

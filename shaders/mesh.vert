@@ -15,8 +15,8 @@ layout(location = ATTRIBUTE_JOINTS1) in vec4 aJoints1;
 layout(location = ATTRIBUTE_WEIGHTS1) in vec4 aWeights1;
 #endif
 
-// Unskinned: view x model x the node's world matrix, so static models compute exactly what they always
-// did. Skinned: view x model only (the joints carry the world).
+// Unskinned: view x model x the node's world matrix. Skinned: view x model only (the joints carry the
+// world).
 uniform mat4 uModelView;
 uniform mat3 uNormalMatrix;  // inverse transpose of uModelView's upper 3x3
 uniform mat4 uWorld;         // the node's posed world matrix (scene space, before the orientation)

@@ -39,6 +39,45 @@ float spotAttenuation(vec3 pointToLight, vec3 spotDirection, float outerCos, flo
   return t * t;
 }
 
+// What a surface point reflects light with (Appendix B's inputs).
+struct Brdf {
+  vec3 base;  // linear base colour
+  float metal;
+  float alphaRoughness;  // perceptual roughness squared
+  vec3 f0;               // the dielectric's reflectance at normal incidence, before the specular weight
+  float specularWeight;  // KHR_materials_specular: the dielectric's f90 and the weight of its f0
+};
+
+// Adds to `color` the radiance the punctual lights (KHR_lights_punctual) send towards v from the
+// view-space point p with normal n; `diffuseOnly` (the draft): the Lambert lobe of brdf.base alone.
+void addPunctualRadiance(inout vec3 color, vec3 p, vec3 n, vec3 v, Brdf brdf, bool diffuseOnly) {
+  for (int i = 0; i < lightCount; ++i) {
+    Light light = lights[i];
+    int type = int(light.direction.w);
+    vec3 pointToLight = type == LIGHT_DIRECTIONAL ? -light.direction.xyz : light.position.xyz - p;
+    vec3 l = normalize(pointToLight);
+    float NdotL = clamp(dot(n, l), 0.0, 1.0);
+    vec3 intensity = light.color.rgb;
+    if (type != LIGHT_DIRECTIONAL) intensity *= rangeAttenuation(light.position.w, length(pointToLight));
+    if (type == LIGHT_SPOT) intensity *= spotAttenuation(pointToLight, light.direction.xyz, light.cone.x, light.cone.y);
+    vec3 diffuse = intensity * NdotL * brdf.base / kPi;
+    if (diffuseOnly) {
+      color += diffuse;
+      continue;
+    }
+    vec3 h = normalize(l + v);
+    float NdotH = clamp(dot(n, h), 0.0, 1.0);
+    float VdotH = clamp(dot(v, h), 0.0, 1.0);
+    float NdotV = clamp(dot(n, v), 0.0, 1.0);
+    vec3 specular = intensity * NdotL * visibilityGgx(NdotL, NdotV, brdf.alphaRoughness) *
+                    distributionGgx(NdotH, brdf.alphaRoughness);
+    vec3 f90 = vec3(brdf.specularWeight);
+    vec3 dielectric = mix(diffuse, specular, fresnelSchlick(brdf.f0 * brdf.specularWeight, f90, VdotH));
+    vec3 metallicPart = fresnelSchlick(brdf.base, vec3(1.0), VdotH) * specular;
+    color += mix(dielectric, metallicPart, brdf.metal);
+  }
+}
+
 // The split-sum Fresnel term with multiple scattering (Fdez-Aguera), as the Sample Viewer's
 // getIBLGGXFresnel (Frame.energyCompensation; the Appendix B path is in mesh.frag).
 vec3 iblFresnel(vec2 fab, float NdotV, float roughness, vec3 f0, float specularWeight) {

@@ -247,7 +247,8 @@ TEST(RenderInterface, MaterialSlotsAreInTextureSlotOrder) {
                                                        {&m.specularColorTexture, TextureSlot::SpecularColor}};
   ASSERT_EQ(std::size(named), static_cast<std::size_t>(kTextureSlotCount));
   for (const auto& [ref, slot] : named) EXPECT_EQ(m.slots()[static_cast<std::size_t>(slot)], ref);
-  EXPECT_EQ(static_cast<int>(TextureUnit::SpecularColor), static_cast<int>(TextureSlot::SpecularColor));
+  EXPECT_EQ(slotUnit(static_cast<std::size_t>(TextureSlot::SpecularColor)), 6);
+  EXPECT_EQ(static_cast<int>(TextureUnit::MorphDeltas), kTextureSlotCount);  // after the slots
   m.occlusionTexture.texCoord = 1;
   EXPECT_EQ(materialBlock(m).slots[static_cast<int>(TextureSlot::Occlusion)].row0.w, 1.0f);
 }
@@ -294,7 +295,7 @@ TEST(RenderInterface, GlNamesAreOwnedNotCopied) {
     glBindBuffer(GL_ARRAY_BUFFER, buffer);  // a name becomes an object when first bound
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     GlBuffer moved = std::move(owner);
-    EXPECT_FALSE(owner);
+    EXPECT_FALSE(owner);  // NOLINT(bugprone-use-after-move): a moved-from owner holds no name
     EXPECT_EQ(moved.get(), buffer);
     EXPECT_TRUE(glIsBuffer(buffer));
     Framebuffers targets;

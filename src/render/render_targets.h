@@ -2,6 +2,7 @@
 // The renderer's own framebuffers: the 4x MSAA draw target with its single-sampled resolve target, and
 // the measuring target (one float sample per pixel). Each owns its GL objects (gl_object.h): moved,
 // never copied. Internal to the renderer.
+#include <array>
 #include <string>
 
 #include <glad/gl.h>
@@ -89,7 +90,7 @@ class MeasureTargets {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
     const GLenum formats[3] = {GL_RGBA32F, GL_R32F, GL_DEPTH_COMPONENT24};
     const GLenum attachments[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
-    for (int i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < renderbuffers_.size(); ++i) {
       renderbuffers_[i] = GlRenderbuffer::make();
       glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[i].get());
       glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
@@ -107,7 +108,7 @@ class MeasureTargets {
 
  private:
   GlFramebuffer framebuffer_;
-  GlRenderbuffer renderbuffers_[3];
+  std::array<GlRenderbuffer, 3> renderbuffers_;
   int width_ = 0, height_ = 0;
 };
 

@@ -383,7 +383,7 @@ void Renderer::Impl::bindMaterial(const DrawItem& item, const VariantKey& key) c
   const auto slots = m.slots();
   const std::size_t slotsUsed = !key.textures ? 0 : key.measuring ? 1 : slots.size();
   for (std::size_t i = 0; i < slotsUsed; ++i) {
-    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(TextureUnit::BaseColor) + static_cast<GLenum>(i));
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(slotUnit(i)));
     glBindTexture(GL_TEXTURE_2D, gpu->texture(slots[i]->texture, slots[i]->colorSpace));
   }
 }

@@ -3,6 +3,7 @@
 // attribute locations, the texture units, and the numbers of the enums the shaders switch on. The GLSL
 // never types these numbers: shaderPrelude() writes them as #defines from the C++ values and the
 // renderer prepends them to every shader source. Internal to the renderer.
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -28,21 +29,17 @@ inline constexpr unsigned kAttributeLocationCount = 10;
 // Where a stream goes; nothing for the streams quatview does not draw (TEXCOORD_2, COLOR_1, ...).
 std::optional<AttributeLocation> attributeLocation(Attribute attribute, int set);
 
-// Texture units: the material's slots first (in TextureSlot order), then the shared textures.
+// Texture units: the material's slots first (slotUnit), then the shared textures.
 enum class TextureUnit : int {
-  BaseColor,
-  MetallicRoughness,
-  Normal,
-  Occlusion,
-  Emissive,
-  Specular,
-  SpecularColor,
-  MorphDeltas,   // samplerBuffer: per target and vertex, the position, normal and tangent deltas
-  MorphWeights,  // samplerBuffer: the pose's weights of every drawn node
-  Joints,        // samplerBuffer: per joint, the joint matrix and its inverse transpose
-  Environment,   // samplerCube: the GGX-prefiltered environment, one mip level per roughness step
-  BrdfLut,       // sampler2D: the split-sum table
+  MorphDeltas = kTextureSlotCount,  // samplerBuffer: per target and vertex, the position, normal and tangent deltas
+  MorphWeights,                     // samplerBuffer: the pose's weights of every drawn node
+  Joints,                           // samplerBuffer: per joint, the joint matrix and its inverse transpose
+  Environment,                      // samplerCube: the GGX-prefiltered environment, one mip level per roughness step
+  BrdfLut,                          // sampler2D: the split-sum table
 };
+
+// The unit of a material's texture slot (Material::slots()[i] is slot i).
+inline int slotUnit(std::size_t slot) { return static_cast<int>(slot); }
 
 // What one compiled program can do (Filament-style material key): measuring or lit, whether the
 // vertex shader skins and morphs, whether the fragment shader samples the material's textures, loops

@@ -26,7 +26,7 @@ void bindProgramInterface(const ShaderProgram& program) {
   const GLint slots = program.uniform("uSlotTexture");
   if (slots >= 0) {
     GLint units[kTextureSlotCount];
-    for (int i = 0; i < kTextureSlotCount; ++i) units[i] = static_cast<GLint>(TextureUnit::BaseColor) + i;
+    for (std::size_t i = 0; i < kTextureSlotCount; ++i) units[i] = slotUnit(i);
     glUniform1iv(slots, kTextureSlotCount, units);
   }
   bindSampler(program, "uMorphDeltas", TextureUnit::MorphDeltas);

@@ -27,7 +27,6 @@ struct RenderFiles {
 };
 RenderFiles renderFiles(const RenderOptions& options);
 
-
 // The rules of each command (some settle a value: a window's --background none is its colour, with a
 // warning).
 void checkCommand(ViewOptions& options, ParseState& state);

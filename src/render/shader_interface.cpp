@@ -1,6 +1,8 @@
 #include "render/shader_interface.h"
 
+#include <cctype>
 #include <initializer_list>
+#include <string>
 #include <utility>
 
 #include "render/gpu_blocks.h"
@@ -9,8 +11,15 @@
 namespace quatview {
 namespace {
 
+std::string macroName(const char* prefix, const char* name) {
+  std::string text = prefix;
+  for (const char* c = name; *c; ++c)
+    text += *c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(*c)));
+  return text;
+}
+
 template <typename Enum>
-void define(std::string& text, const char* name, Enum value) {
+void define(std::string& text, const std::string& name, Enum value) {
   text += "#define ";
   text += name;
   text += ' ';
@@ -58,27 +67,9 @@ std::string VariantKey::name() const {
 
 std::string shaderPrelude(const VariantKey& key) {
   std::string text = "#version 330 core\n";
-  for (const auto& [name, value] :
-       std::initializer_list<std::pair<const char*, Shading>>{{"SHADING_LIT", Shading::Lit},
-                                                              {"SHADING_UNLIT", Shading::Unlit},
-                                                              {"SHADING_NORMALS", Shading::Normals},
-                                                              {"SHADING_SILHOUETTE", Shading::Silhouette},
-                                                              {"SHADING_COORDINATES", Shading::Coordinates},
-                                                              {"SHADING_BASE_COLOR", Shading::BaseColor},
-                                                              {"SHADING_METALLIC", Shading::Metallic},
-                                                              {"SHADING_ROUGHNESS", Shading::Roughness},
-                                                              {"SHADING_OCCLUSION", Shading::Occlusion},
-                                                              {"SHADING_EMISSIVE", Shading::Emissive},
-                                                              {"SHADING_SHADING_NORMAL", Shading::ShadingNormal},
-                                                              {"SHADING_TEXCOORD0", Shading::Texcoord0},
-                                                              {"SHADING_TEXCOORD1", Shading::Texcoord1},
-                                                              {"SHADING_ALPHA", Shading::Alpha}})
-    define(text, name, value);
-  for (const auto& [name, value] :
-       std::initializer_list<std::pair<const char*, ToneMap>>{{"TONEMAP_PBR_NEUTRAL", ToneMap::PbrNeutral},
-                                                              {"TONEMAP_ACES", ToneMap::Aces},
-                                                              {"TONEMAP_NONE", ToneMap::None}})
-    define(text, name, value);
+  // SHADING_BASE_COLOR, TONEMAP_PBR_NEUTRAL: the command line's names as macro names.
+  for (const EnumInfo<Shading>& row : kShadingInfo) define(text, macroName("SHADING_", row.name), row.value);
+  for (const EnumInfo<ToneMap>& row : kToneMapInfo) define(text, macroName("TONEMAP_", row.name), row.value);
   for (const auto& [name, value] : std::initializer_list<std::pair<const char*, AlphaMode>>{
            {"ALPHA_OPAQUE", AlphaMode::Opaque}, {"ALPHA_MASK", AlphaMode::Mask}, {"ALPHA_BLEND", AlphaMode::Blend}})
     define(text, name, value);

@@ -13,12 +13,8 @@ namespace quatview {
 
 namespace {
 
-constexpr const char* kShadingLabels[] = {
-    "lit",       "unlit",     "normals",  "silhouette",     "coordinates", "base-color", "metallic",
-    "roughness", "occlusion", "emissive", "shading-normal", "texcoord0",   "texcoord1",  "alpha"};
-constexpr const char* kToneMapLabels[] = {"pbr-neutral", "aces", "none"};
-static_assert(std::size(kToneMapLabels) == kToneMapCount && std::size(kShadingLabels) == kShadingCount,
-              "a label for every value");
+static_assert(std::size(kShadingInfo) == kShadingCount && std::size(kToneMapInfo) == kToneMapCount,
+              "a name for every value");
 
 // A control's value as an index within [lowest, count): nullopt when it is not one (a bad recording).
 std::optional<int> indexValue(double value, int lowest, int count) {
@@ -35,8 +31,8 @@ std::string firstNonFinite(const float values[4], const char* const names[4]) {
 
 }  // namespace
 
-const char* shadingLabel(Shading shading) { return kShadingLabels[static_cast<int>(shading)]; }
-const char* toneMapLabel(ToneMap toneMap) { return kToneMapLabels[static_cast<int>(toneMap)]; }
+const char* shadingLabel(Shading shading) { return enumName(kShadingInfo, shading); }
+const char* toneMapLabel(ToneMap toneMap) { return enumName(kToneMapInfo, toneMap); }
 
 TypedOrientation typedQuaternionOrientation(const float wxyz[4]) {
   static const char* const kNames[4] = {"w", "x", "y", "z"};

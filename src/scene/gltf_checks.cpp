@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -1180,6 +1181,45 @@ void visitComponents(const unsigned char* data, std::int64_t count, std::int64_t
   }
 }
 
+// Whether every float of `count` elements of `components` floats, `step` bytes apart, is finite: the
+// exponent bits alone, in a loop the compiler keeps tight (the per-value walk costs several times more).
+bool allFloatsFinite(const unsigned char* data, std::int64_t count, std::int64_t step, std::size_t components) {
+  std::uint32_t notFinite = 0;
+  for (std::int64_t e = 0; e < count; ++e) {
+    const unsigned char* element = data + e * step;
+    for (std::size_t k = 0; k < components; ++k) {
+      std::uint32_t bits;
+      std::memcpy(&bits, element + k * 4, 4);
+      notFinite |= static_cast<std::uint32_t>((bits & 0x7f800000u) == 0x7f800000u);
+    }
+  }
+  return notFinite == 0;
+}
+
+// The largest of `count` unsigned integers of type `type` (an index accessor), `step` bytes apart.
+std::uint32_t largestIndex(const unsigned char* data, std::int64_t count, std::int64_t step, std::int64_t type) {
+  const auto largestOf = [&](auto zero) {  // the type chosen once, outside the loop (it vectorises)
+    decltype(zero) largest = 0;
+    if (step == sizeof largest) {  // packed, as index buffers are: a plain loop
+      for (std::int64_t e = 0; e < count; ++e) {
+        decltype(zero) value;
+        std::memcpy(&value, data + e * sizeof value, sizeof value);
+        largest = std::max(largest, value);
+      }
+      return static_cast<std::uint32_t>(largest);
+    }
+    for (std::int64_t e = 0; e < count; ++e) {
+      decltype(zero) value;
+      std::memcpy(&value, data + e * step, sizeof value);  // glTF is little-endian, as this machine
+      largest = std::max(largest, value);
+    }
+    return static_cast<std::uint32_t>(largest);
+  };
+  if (type == kUnsignedByte) return largestOf(std::uint8_t{});
+  if (type == kUnsignedShort) return largestOf(std::uint16_t{});
+  return largestOf(std::uint32_t{});
+}
+
 }  // namespace
 
 namespace {
@@ -1362,16 +1402,21 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
   // Visits the value of every component of a plain (not sparse; with `raw`, normalized too, its integers
   // unmapped) accessor that lies inside its data: each(element, component, value). False when it cannot
   // be read.
-  const auto eachStoredComponent = [&](const json& a, bool raw, auto&& each) {
+  struct Stored {
+    const unsigned char* data;
+    std::int64_t count, step, type;
+    std::size_t components;
+  };
+  const auto storedLayout = [&](const json& a, bool raw) -> std::optional<Stored> {
     const auto bv = a.find("bufferView"), ct = a.find("componentType"), n = a.find("count"), t = a.find("type");
     if (bv == a.end() || !isInteger(*bv) || ct == a.end() || !isInteger(*ct) || n == a.end() || !isInteger(*n) ||
         t == a.end() || !t->is_string() || a.contains("sparse") ||
         (!raw && a.contains("normalized") && a["normalized"] != false))
-      return false;
+      return std::nullopt;
     const std::int64_t type = asInt64(*ct), count = asInt64(*n);
     const std::size_t size = componentSize(type), components = componentCount(t->get<std::string>());
     const json* view = c.element("bufferViews", static_cast<std::size_t>(asInt64(*bv)));
-    if (!size || !components || !view || count < 1) return false;
+    if (!size || !components || !view || count < 1) return std::nullopt;
     const auto bs = view->find("byteStride");
     std::int64_t stride = bs != view->end() && isInteger(*bs) ? asInt64(*bs) : 0;
     if (stride % 4 != 0 || stride > 252) stride = 0;  // an invalid byteStride (refused above) reads as packed
@@ -1382,9 +1427,13 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     std::size_t viewSize = 0;
     const unsigned char* data = viewBytes(static_cast<std::size_t>(asInt64(*bv)), viewSize);
     if (!data || offset < 0 || offset + (count - 1) * step + elementSize > static_cast<std::int64_t>(viewSize))
-      return false;
-    visitComponents(data + offset, count, step, components, type, each);
-    return true;
+      return std::nullopt;
+    return Stored{data + offset, count, step, type, components};
+  };
+  const auto eachStoredComponent = [&](const json& a, bool raw, auto&& each) {
+    const std::optional<Stored> stored = storedLayout(a, raw);
+    if (stored) visitComponents(stored->data, stored->count, stored->step, stored->components, stored->type, each);
+    return stored.has_value();
   };
   const auto eachComponent = [&](const json& a, auto&& each) { return eachStoredComponent(a, false, each); };
   // Draco's accessors keep the bounds of the data before quantisation (KHR_draco_mesh_compression):
@@ -1408,6 +1457,10 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     const bool isFloat = a.contains("componentType") && a["componentType"] == kFloat;
     const bool bounded = (mn != a.end() || mx != a.end()) && !dracoAccessors.count(i);
     if (!bounded && !isFloat) return;
+    if (!bounded) {  // only the finite check: the fast scan, and the walk only to name a bad value
+      const std::optional<Stored> stored = storedLayout(a, false);
+      if (!stored || allFloatsFinite(stored->data, stored->count, stored->step, stored->components)) return;
+    }
     // Sized before the walk (eachComponent visits exactly the type's components), so it stays a tight loop.
     const auto t = a.find("type");
     const std::size_t components = t != a.end() && t->is_string() ? componentCount(t->get<std::string>()) : 0;
@@ -1470,6 +1523,11 @@ void checkData(const json& root, const std::vector<std::optional<Bytes>>& buffer
     const json* a = indices ? c.element("accessors", *indices) : nullptr;
     const auto vertices = positions ? indexAt(*positions, "count") : std::nullopt;
     if (!a || !vertices) return;
+    const std::optional<Stored> stored = storedLayout(*a, false);
+    if (stored && stored->components == 1 &&
+        (stored->type == kUnsignedByte || stored->type == kUnsignedShort || stored->type == kUnsignedInt) &&
+        largestIndex(stored->data, stored->count, stored->step, stored->type) < *vertices)
+      return;  // the walk below only names the first index out of range
     std::int64_t bad = -1;
     double value = 0;
     eachComponent(*a, [&](std::int64_t e, std::size_t, double v) {

@@ -909,6 +909,20 @@ def _():
     return gltf_bytes(doc, blob)
 
 
+@case("normal_not_finite.gltf", "NORMAL (no min or max: only the finite check reads it) has an infinite component",
+      "/accessors/2")
+def _():
+    doc, blob = base()
+    blob = pad4(blob)
+    normals = f32(0, 0, 1, 0, 0, 1, 0, float("inf"), 1)
+    doc["bufferViews"].append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(normals),
+                               "target": ARRAY_BUFFER})
+    doc["accessors"].append({"bufferView": 2, "componentType": FLOAT, "count": 3, "type": "VEC3"})
+    doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 2
+    doc["buffers"][0]["byteLength"] = len(blob + normals)
+    return gltf_bytes(doc, blob + normals)
+
+
 # --------------------------------------------------------------------------------------------
 # Output
 

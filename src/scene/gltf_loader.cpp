@@ -253,13 +253,9 @@ std::uint64_t extrasBytes(const nlohmann::json& value, std::string& firstPointer
   return total;
 }
 
-// The document as tinygltf 2.7 can read it: what quatview ignores is removed and what 2.7 is stricter
-// about than the specification is worked around (docs/CLI.md, "What quatview reads"):
-// - "extras" everywhere are dropped (never used; tinygltf keeps them at ~100x their size);
-// - integers written as 2.0 become 2 (tinygltf treats a float where it wants an integer as missing);
-// - animation channels without a node (KHR_animation_pointer, or ignored per the spec) are dropped;
-// - a buffer without uri that no bufferView reads gets one byte (2.7 refuses a buffer without data);
-// - every buffer or image the pre-pass read is renamed to a key of `resources`.
+// Every value as tinygltf 2.7 reads it: "extras" dropped (never used; tinygltf keeps them at ~100x
+// their size) and integers written as 2.0 made 2 (tinygltf takes a float where it wants an integer as
+// missing). The document's other workarounds are runSteps' (docs/CLI.md, "What quatview reads").
 void prepareForTinygltf(nlohmann::json& value) {
   if (value.is_object()) {
     value.erase("extras");

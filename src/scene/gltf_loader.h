@@ -1,6 +1,7 @@
 #pragma once
-// glTF 2.0 (.gltf, .glb, data URIs) -> validated Scene. The only file that includes tiny_gltf.h is
-// gltf_loader.cpp. Every accessor is checked against its buffer view and buffer before it is read.
+// glTF 2.0 (.gltf, .glb, data URIs) -> validated Scene. tinygltf's types stay inside the loader and the
+// builder (gltf_loader.cpp, gltf_builder.*, gltf_accessors.*). Every accessor is checked against its
+// buffer view and buffer before it is read.
 #include <string>
 #include <vector>
 

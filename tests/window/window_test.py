@@ -2029,7 +2029,18 @@ def case_orbit_drag(s):
     log(f"ok: a long drag down stops at {math.degrees(math.asin(up[2])):.3f} degrees, up still up")
 
 
-CASES = {name[5:]: f for name, f in sorted(globals().items()) if name.startswith("case_")}
+def load_case_modules():
+    """The cases of each feature's own file (tests/window/cases_*.py, `from window_test import *`)."""
+    sys.modules.setdefault("window_test", sys.modules[__name__])  # one Failure, one Session class
+    found = {}
+    for path in sorted(Path(__file__).parent.glob("cases_*.py")):
+        module = __import__(path.stem)
+        found.update({name: f for name, f in vars(module).items() if name.startswith("case_")})
+    return found
+
+
+CASES = {name[5:]: f for name, f in sorted({**globals(), **load_case_modules()}.items())
+         if name.startswith("case_")}
 
 
 def main():

@@ -2,9 +2,9 @@
 """Write soap_bubble.gltf: a soap bubble drawn with KHR_materials_iridescence, for looking at the film
 and comparing with other viewers. Standard library only, deterministic (the same bytes every run).
 
-The bubble is a UV sphere of radius 1 with a black, opaque base (no transmission: only the film's
-reflection shows, as a bubble against a dark background), roughness 0.05, a film of IOR 1.33 (soapy water)
-between 80 and 900 nm. The thickness texture (G) makes the film drain downwards, thin at the top and
+The bubble is a UV sphere of radius 1, a thin wall that transmits all light (KHR_materials_transmission 1,
+no volume) with air on both sides of the film (KHR_materials_ior 1: the wall itself reflects nothing, the
+film alone does), roughness 0.05, a film of IOR 1.33 (soapy water) between 80 and 900 nm. The thickness texture (G) makes the film drain downwards, thin at the top and
 thick at the bottom, with swirls across it. Usage: soap_bubble.py [OUT.gltf] (default next to this
 script)."""
 import base64
@@ -97,16 +97,17 @@ def build():
             "iridescenceThicknessMaximum": 900.0, "iridescenceThicknessTexture": {"index": 0}}
     return {
         "asset": {"version": "2.0", "generator": "quatview assets/soap_bubble.py"},
-        "extensionsUsed": ["KHR_materials_iridescence"],
+        "extensionsUsed": ["KHR_materials_ior", "KHR_materials_iridescence", "KHR_materials_transmission"],
         "scene": 0,
         "scenes": [{"nodes": [0]}],
         "nodes": [{"name": "soap_bubble", "mesh": 0}],
         "meshes": [{"name": "soap_bubble", "primitives": [
             {"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3, "material": 0}]}],
         "materials": [{"name": "soap film",
-                       "pbrMetallicRoughness": {"baseColorFactor": [0.0, 0.0, 0.0, 1.0], "metallicFactor": 0.0,
+                       "pbrMetallicRoughness": {"baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0,
                                                 "roughnessFactor": 0.05},
-                       "extensions": {"KHR_materials_iridescence": film}}],
+                       "extensions": {"KHR_materials_iridescence": film, "KHR_materials_ior": {"ior": 1.0},
+                                      "KHR_materials_transmission": {"transmissionFactor": 1.0}}}],
         "textures": [{"source": 0, "sampler": 0}],
         "images": [{"bufferView": image_view, "mimeType": "image/png"}],
         "samplers": [{"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 33071}],

@@ -261,10 +261,10 @@ glm::mat4 trs(const glm::vec3& t, const glm::quat& r, const glm::vec3& s) {
 
 TEST(Pose, WorldIsParentTimesLocalWithAnimatedChannels) {
   Scene scene = chain(3);
-  scene.nodes[0].rest.translation = {1, 0, 0};
-  scene.nodes[1].rest.rotation = rot({0, 0, 1}, 90);
-  scene.nodes[1].rest.scale = {2, 2, 2};
-  scene.nodes[2].rest.translation = {0, 1, 0};
+  std::get<TRS>(scene.nodes[0].rest).translation = {1, 0, 0};
+  std::get<TRS>(scene.nodes[1].rest).rotation = rot({0, 0, 1}, 90);
+  std::get<TRS>(scene.nodes[1].rest).scale = {2, 2, 2};
+  std::get<TRS>(scene.nodes[2].rest).translation = {0, 1, 0};
   const Pose rest = restPose(scene);
   expectMatrixNear(rest.world[2], trs({1, 0, 0}, glm::quat(1, 0, 0, 0), {1, 1, 1}) *
                                       trs({0, 0, 0}, rot({0, 0, 1}, 90), {2, 2, 2}) *
@@ -281,12 +281,12 @@ TEST(Pose, WorldIsParentTimesLocalWithAnimatedChannels) {
   a.end = 2;
   scene.animations.push_back(a);
   const Pose moved = poseAt(scene, 0, 1.0);
-  EXPECT_EQ(moved.local[1].translation, glm::vec3(0, 0, 2));
-  EXPECT_EQ(moved.local[1].rotation, scene.nodes[1].rest.rotation);  // not animated: kept
+  EXPECT_EQ(std::get<TRS>(moved.local[1]).translation, glm::vec3(0, 0, 2));
+  EXPECT_EQ(std::get<TRS>(moved.local[1]).rotation, std::get<TRS>(scene.nodes[1].rest).rotation);  // not animated: kept
   EXPECT_NEAR((moved.world[2] * glm::vec4(0, 0, 0, 1)).z, 2.0f, 1e-6f);
   expectMatrixNear(moved.world[0], rest.world[0]);
   // Clamped after the end.
-  EXPECT_EQ(poseAt(scene, 0, 50.0).local[1].translation, glm::vec3(0, 0, 4));
+  EXPECT_EQ(std::get<TRS>(poseAt(scene, 0, 50.0).local[1]).translation, glm::vec3(0, 0, 4));
   // No animation: the rest pose.
   expectMatrixNear(poseAt(scene, -1, 1.0).world[2], rest.world[2]);
 }
@@ -294,7 +294,7 @@ TEST(Pose, WorldIsParentTimesLocalWithAnimatedChannels) {
 TEST(Pose, NodesOffTheDrawnSceneAreIdentity) {
   Scene scene = chain(2);
   scene.nodes.push_back(Node{});
-  scene.nodes[2].rest.translation = {5, 5, 5};  // a root of another scene
+  std::get<TRS>(scene.nodes[2].rest).translation = {5, 5, 5};  // a root of another scene
   const Pose pose = restPose(scene);
   expectMatrixNear(pose.world[2], glm::mat4(1.0f));
 }
@@ -302,16 +302,15 @@ TEST(Pose, NodesOffTheDrawnSceneAreIdentity) {
 TEST(Pose, UpdatePoseAfterChangingLocalByHand) {
   Scene scene = chain(2);
   Pose pose = restPose(scene);
-  pose.local[0].translation = {0, 3, 0};
+  std::get<TRS>(pose.local[0]).translation = {0, 3, 0};
   updatePose(scene, pose);
   EXPECT_NEAR((pose.world[1] * glm::vec4(0, 0, 0, 1)).y, 3.0f, 1e-6f);
 }
 
 TEST(Pose, MatrixNodesKeepTheirMatrix) {
   Scene scene = chain(1);
-  scene.nodes[0].rest.hasMatrix = true;
-  scene.nodes[0].rest.matrix = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 7));
-  expectMatrixNear(restPose(scene).world[0], scene.nodes[0].rest.matrix);
+  scene.nodes[0].rest = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 7));
+  expectMatrixNear(restPose(scene).world[0], std::get<glm::mat4>(scene.nodes[0].rest));
 }
 
 Scene morphScene() {
@@ -353,12 +352,12 @@ TEST(Pose, MorphWeightsMeshThenNodeThenAnimation) {
 // Two joints in a chain (joint 1 a child of joint 0, one unit up), a skinned mesh on node 2.
 Scene skinScene(bool withInverseBind) {
   Scene scene = chain(2);
-  scene.nodes[0].rest.translation = {0, 1, 0};
-  scene.nodes[1].rest.translation = {0, 1, 0};
+  std::get<TRS>(scene.nodes[0].rest).translation = {0, 1, 0};
+  std::get<TRS>(scene.nodes[1].rest).translation = {0, 1, 0};
   Node mesh;
   mesh.mesh = 0;
   mesh.skin = 0;
-  mesh.rest.translation = {100, 0, 0};  // must be ignored: a skinned mesh follows its joints only
+  std::get<TRS>(mesh.rest).translation = {100, 0, 0};  // must be ignored: a skinned mesh follows its joints only
   scene.nodes.push_back(mesh);
   scene.traversal.push_back(2);
   scene.roots.push_back(2);
@@ -395,7 +394,7 @@ TEST(Pose, JointMatricesAreWorldTimesInverseBind) {
   // At the bind pose world(joint) * inverseBind is the identity.
   expectMatrixNear(rest.joints[0][0], glm::mat4(1.0f));
   expectMatrixNear(rest.joints[0][1], glm::mat4(1.0f));
-  scene.nodes[0].rest.rotation = rot({0, 0, 1}, 90);
+  std::get<TRS>(scene.nodes[0].rest).rotation = rot({0, 0, 1}, 90);
   const Pose turned = restPose(scene);
   for (int j = 0; j < 2; ++j)
     expectMatrixNear(turned.joints[0][j], turned.world[j] * scene.skins[0].inverseBindMatrices[j]);
@@ -531,7 +530,7 @@ TEST(Framing, CoversAMovingNodeAndAStillOne) {
   scene.nodes[0].mesh = 0;
   Node still;
   still.mesh = 0;
-  still.rest.translation = {0, -4, 0};
+  std::get<TRS>(still.rest).translation = {0, -4, 0};
   scene.nodes.push_back(still);
   scene.traversal.push_back(1);
   scene.drawnNodes = {0, 1};

@@ -176,8 +176,9 @@ Texture solidTexture(std::vector<std::uint8_t> rgba, int width, int height) {
   t.width = width;
   t.height = height;
   t.rgba = std::move(rgba);
-  t.sampler.magFilter = 0x2600;  // GL_NEAREST
-  t.sampler.minFilter = 0x2600;
+  t.sampler.magFilter = Filter::Nearest;
+  t.sampler.minFilter = Filter::Nearest;
+  t.sampler.mipFilter = std::nullopt;
   return t;
 }
 
@@ -269,7 +270,7 @@ TEST(RenderMaterials, BlendedPrimitivesAreSortedBackToFront) {
 TEST(RenderMaterials, DoubleSidedBackFacesFlipTheirNormal) {
   Node turned;
   turned.mesh = 0;
-  turned.rest.rotation = glm::angleAxis(3.14159265f, glm::vec3(0, 1, 0));  // the square faces -Z
+  std::get<TRS>(turned.rest).rotation = glm::angleAxis(3.14159265f, glm::vec3(0, 1, 0));  // the square faces -Z
   for (const bool doubleSided : {true, false}) {
     Material m;
     m.doubleSided = doubleSided;
@@ -381,8 +382,8 @@ Scene litSphere(bool withLight) {
   if (withLight) {
     Node lamp;
     lamp.light = 0;
-    lamp.rest.rotation = glm::angleAxis(3.14159265f / 2, glm::vec3(0, 1, 0));  // -Z to -X
-    lamp.rest.translation = glm::vec3(5, 0, 0);
+    std::get<TRS>(lamp.rest).rotation = glm::angleAxis(3.14159265f / 2, glm::vec3(0, 1, 0));  // -Z to -X
+    std::get<TRS>(lamp.rest).translation = glm::vec3(5, 0, 0);
     nodes.push_back(lamp);
   }
   scene = sceneOf({mesh}, nodes, {m});
@@ -568,19 +569,19 @@ SkinnedCase skinnedSphere(int jointCount) {
   std::vector<Node> nodes(1);
   nodes[0].mesh = 0;
   nodes[0].skin = 0;
-  nodes[0].rest.translation = glm::vec3(50, 0, 0);  // ignored
+  std::get<TRS>(nodes[0].rest).translation = glm::vec3(50, 0, 0);  // ignored
   Skin skin;
   std::vector<glm::mat4> jointMatrices;
   for (int j = 0; j < jointCount; ++j) {
     Node joint;
     if (j == jointCount - 1) {
-      joint.rest.rotation = glm::angleAxis(1.0471976f, glm::vec3(0, 0, 1));
-      joint.rest.translation = glm::vec3(0.3f, 0.2f, 0);
+      std::get<TRS>(joint.rest).rotation = glm::angleAxis(1.0471976f, glm::vec3(0, 0, 1));
+      std::get<TRS>(joint.rest).translation = glm::vec3(0.3f, 0.2f, 0);
     }
     nodes.push_back(joint);
     skin.joints.push_back(static_cast<int>(nodes.size()) - 1);
     skin.inverseBindMatrices.emplace_back(1.0f);
-    jointMatrices.push_back(joint.rest.toMatrix());
+    jointMatrices.push_back(toMatrix(joint.rest));
   }
   Material m = plainMaterial(0.0f, 0.5f);
   c.skinned = sceneOf({mesh}, nodes, {m});
@@ -696,7 +697,7 @@ TEST(RenderCameras, AFileCameraWhereTheFramingCameraIsSeesTheSame) {
   const Camera framing = frameSphere(scene.framing.sphere, kSize, kSize, Projection::Perspective);
   Node holder;
   holder.camera = 0;
-  holder.rest.translation = scene.framing.sphere.center + glm::vec3(0, 0, framing.distance);
+  std::get<TRS>(holder.rest).translation = scene.framing.sphere.center + glm::vec3(0, 0, framing.distance);
   scene.nodes.push_back(holder);
   scene.roots.push_back(1);
   scene.traversal.push_back(1);
@@ -711,7 +712,7 @@ TEST(RenderCameras, AFileCameraWhereTheFramingCameraIsSeesTheSame) {
   view.camera = 0;
   const Image through = render(scene, view, "camera_file");
   EXPECT_LE(maxDifference(framed, through), 1);
-  scene.nodes[1].rest.translation.x += 0.2f;  // moved: the check sees a different camera
+  std::get<TRS>(scene.nodes[1].rest).translation.x += 0.2f;  // moved: the check sees a different camera
   EXPECT_GT(maxDifference(framed, render(scene, view, "camera_file_moved")), 50);
 }
 

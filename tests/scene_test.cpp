@@ -116,7 +116,7 @@ TEST(Hierarchy, WorldMatricesAreParentTimesTRS) {
   struct World {
     glm::mat4 local, world;
   };
-  const auto nodeAt = [&](std::size_t i) { return World{scene.nodes[i].rest.toMatrix(), pose.world[i]}; };
+  const auto nodeAt = [&](std::size_t i) { return World{toMatrix(scene.nodes[i].rest), pose.world[i]}; };
   const World root = nodeAt(3);
   // root: T(0,0.3,0) * R(30 deg about (1,2,2)/3, stored x,y,z,w) * S(1.2,0.9,1).
   const glm::quat r = rotationFromAxisAngle({1, 2, 2}, glm::radians(30.0f));
@@ -150,7 +150,7 @@ TEST(Hierarchy, PrimitivesIndicesTexturesAndPoints) {
   EXPECT_GT(scene.textures[0].width, 0);
   EXPECT_EQ(scene.textures[0].rgba.size(),
             static_cast<std::size_t>(scene.textures[0].width * scene.textures[0].height * 4));
-  EXPECT_EQ(scene.textures[0].sampler.magFilter, 0x2600);  // NEAREST, from the file's sampler
+  EXPECT_EQ(scene.textures[0].sampler.magFilter, Filter::Nearest);  // from the file's sampler
   // The wedge mesh is drawn by two nodes.
   EXPECT_EQ(
       std::count_if(scene.drawnNodes.begin(), scene.drawnNodes.end(), [&](int n) { return scene.nodes[n].mesh == 2; }),

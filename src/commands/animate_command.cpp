@@ -45,13 +45,16 @@ Json columnMajor(const glm::mat4& m) {
 
 // One targeted node at a pose, in the JSON form.
 Json nodeJson(const Scene& scene, const Pose& pose, int n) {
-  const Transform& local = pose.local[n];
   Json node;
   node["node"] = n;
   node["name"] = scene.nodes[n].name;
-  node["translation"] = components(local.translation, 3);
-  node["rotation"] = {local.rotation.w, local.rotation.x, local.rotation.y, local.rotation.z};
-  node["scale"] = components(local.scale, 3);
+  if (const TRS* local = std::get_if<TRS>(&pose.local[n])) {
+    node["translation"] = components(local->translation, 3);
+    node["rotation"] = {local->rotation.w, local->rotation.x, local->rotation.y, local->rotation.z};
+    node["scale"] = components(local->scale, 3);
+  } else {
+    node["matrix"] = columnMajor(std::get<glm::mat4>(pose.local[n]));
+  }
   if (!pose.weights[n].empty()) node["weights"] = pose.weights[n];
   node["world"] = columnMajor(pose.world[n]);
   return node;
@@ -69,10 +72,16 @@ std::string numbers(const float* values, std::size_t count) {
 
 // One targeted node at a pose, as text: two lines.
 void printNode(const Scene& scene, const Pose& pose, int n) {
-  const Transform& local = pose.local[n];
-  const float rotation[4] = {local.rotation.w, local.rotation.x, local.rotation.y, local.rotation.z};
-  std::cout << "  node " << n << " \"" << scene.nodes[n].name << "\": translation " << numbers(&local.translation.x, 3)
-            << "; rotation (w, x, y, z) " << numbers(rotation, 4) << "; scale " << numbers(&local.scale.x, 3);
+  std::cout << "  node " << n << " \"" << scene.nodes[n].name << "\": ";
+  if (const TRS* local = std::get_if<TRS>(&pose.local[n])) {
+    const float rotation[4] = {local->rotation.w, local->rotation.x, local->rotation.y, local->rotation.z};
+    std::cout << "translation " << numbers(&local->translation.x, 3) << "; rotation (w, x, y, z) "
+              << numbers(rotation, 4) << "; scale " << numbers(&local->scale.x, 3);
+  } else {
+    const glm::mat4& matrix = std::get<glm::mat4>(pose.local[n]);
+    std::cout << "matrix (columns)";
+    for (int c = 0; c < 4; ++c) std::cout << " [" << numbers(&matrix[c].x, 4) << "]";
+  }
   if (!pose.weights[n].empty()) std::cout << "; weights " << numbers(pose.weights[n].data(), pose.weights[n].size());
   std::cout << "\n    world (columns):";
   for (int c = 0; c < 4; ++c) std::cout << " [" << numbers(&pose.world[n][c].x, 4) << "]";

@@ -101,7 +101,23 @@ GpuPrimitive upload(const Primitive& p) {
   return gpu;
 }
 
-bool usesMipmaps(int minFilter) { return minFilter != GL_NEAREST && minFilter != GL_LINEAR; }
+GLint glFilter(Filter f) { return f == Filter::Nearest ? GL_NEAREST : GL_LINEAR; }
+
+GLint glMinFilter(const Sampler& s) {
+  if (!s.mipFilter) return glFilter(s.minFilter);
+  if (s.minFilter == Filter::Nearest)
+    return *s.mipFilter == Filter::Nearest ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_LINEAR;
+  return *s.mipFilter == Filter::Nearest ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR_MIPMAP_LINEAR;
+}
+
+GLint glWrap(Wrap w) {
+  switch (w) {
+    case Wrap::Repeat: return GL_REPEAT;
+    case Wrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case Wrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+  }
+  return GL_REPEAT;
+}
 
 GlTexture upload(const Texture& t, ColorSpace colorSpace) {
   GlTexture id = GlTexture::make();
@@ -111,11 +127,11 @@ GlTexture upload(const Texture& t, ColorSpace colorSpace) {
   // top-first rows as they are matches glTF's uv convention with no flip.
   const GLint format = colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
   glTexImage2D(GL_TEXTURE_2D, 0, format, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, t.sampler.magFilter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, t.sampler.minFilter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, t.sampler.wrapS);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, t.sampler.wrapT);
-  if (usesMipmaps(t.sampler.minFilter)) glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, glFilter(t.sampler.magFilter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, glMinFilter(t.sampler));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(t.sampler.wrapS));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(t.sampler.wrapT));
+  if (t.sampler.mipFilter) glGenerateMipmap(GL_TEXTURE_2D);
   return id;
 }
 

@@ -106,7 +106,6 @@ void applyAnimation(const Animation& animation, double time, std::vector<Transfo
     if (channel.node < 0 || static_cast<std::size_t>(channel.node) >= local.size()) continue;
     if (channel.sampler < 0 || static_cast<std::size_t>(channel.sampler) >= animation.samplers.size()) continue;
     const AnimationSampler& sampler = animation.samplers[channel.sampler];
-    Transform& transform = local[channel.node];
     if (channel.path == AnimationPath::Weights) {
       if (static_cast<std::size_t>(channel.node) >= weights.size()) continue;
       std::vector<float>& nodeWeights = weights[channel.node];
@@ -115,7 +114,8 @@ void applyAnimation(const Animation& animation, double time, std::vector<Transfo
       continue;
     }
     const std::size_t want = channel.path == AnimationPath::Rotation ? 4 : 3;
-    if (static_cast<std::size_t>(sampler.components) != want) continue;
+    if (channel.path == AnimationPath::Pointer || static_cast<std::size_t>(sampler.components) != want) continue;
+    TRS& transform = animatedTrs(local[channel.node]);
     std::array<float, 4> value{};
     switch (channel.path) {
       case AnimationPath::Translation:
@@ -136,7 +136,6 @@ void applyAnimation(const Animation& animation, double time, std::vector<Transfo
       case AnimationPath::Weights:
       case AnimationPath::Pointer: break;
     }
-    transform.hasMatrix = false;
   }
 }
 

@@ -267,7 +267,8 @@ std::vector<float> pointerValue(const Scene& scene, const Pose& pose, const Anim
   if (channel.path != AnimationPath::Pointer) {
     const auto n = static_cast<std::size_t>(channel.node);
     if (n >= pose.local.size()) return {};
-    const Transform& t = pose.local[n];
+    const TRS* trs = std::get_if<TRS>(&pose.local[n]);
+    const TRS t = trs ? *trs : TRS();  // a matrix node is never animated: its channels read the identity
     switch (channel.path) {
       case AnimationPath::Translation: return {t.translation.x, t.translation.y, t.translation.z};
       case AnimationPath::Rotation: return {t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w};

@@ -77,7 +77,7 @@ void SceneBuilder::buildInstances(Scene& scene) {
       return values;
     };
     Node& node = scene.nodes[static_cast<std::size_t>(n)];
-    node.instances.assign(count, Transform());
+    node.instances.assign(count, TRS());
     for (const std::string& name : attributes->Keys()) {
       if (name == "TRANSLATION") {
         const std::vector<float> t = read(name, TINYGLTF_TYPE_VEC3, floats);
@@ -200,13 +200,11 @@ void SceneBuilder::traverse(Scene& scene) {
 
 Transform SceneBuilder::restTransform(const tinygltf::Node& node, int index) const {
   const std::string where = indexed("nodes", index);
-  Transform t;
   if (!node.matrix.empty()) {
     if (node.matrix.size() != 16 || !allFinite(node.matrix)) fail(where + ".matrix", "must be 16 finite numbers");
-    t.hasMatrix = true;
-    t.matrix = glm::mat4(glm::make_mat4(node.matrix.data()));  // glTF and GLM are both column-major
-    return t;
+    return glm::mat4(glm::make_mat4(node.matrix.data()));  // glTF and GLM are both column-major
   }
+  TRS t;
   if (!node.translation.empty()) {
     if (node.translation.size() != 3 || !allFinite(node.translation))
       fail(where + ".translation", "must be 3 finite numbers");

@@ -252,6 +252,55 @@ Material SceneBuilder::buildMaterial(int index) const {
   return m;
 }
 
+namespace {
+
+// glTF's sampler numbers (OpenGL's enum values; the pre-pass refused any other; tinygltf gives -1 for an
+// absent filter) as the Scene's types.
+Filter filterOf(int gl, Filter absent) {
+  switch (gl) {
+    case 9728:
+    case 9984:
+    case 9986: return Filter::Nearest;  // NEAREST, NEAREST_MIPMAP_*
+    case 9729:
+    case 9985:
+    case 9987: return Filter::Linear;  // LINEAR, LINEAR_MIPMAP_*
+    default: return absent;
+  }
+}
+
+std::optional<Filter> mipFilterOf(int gl, std::optional<Filter> absent) {
+  switch (gl) {
+    case 9728:
+    case 9729: return std::nullopt;  // no mipmaps
+    case 9984:
+    case 9985: return Filter::Nearest;  // *_MIPMAP_NEAREST
+    case 9986:
+    case 9987: return Filter::Linear;  // *_MIPMAP_LINEAR
+    default: return absent;
+  }
+}
+
+Wrap wrapOf(int gl) {
+  switch (gl) {
+    case 33071: return Wrap::ClampToEdge;
+    case 33648: return Wrap::MirroredRepeat;
+    default: return Wrap::Repeat;  // 10497, and tinygltf's value for an absent wrap
+  }
+}
+
+Sampler samplerOf(const tinygltf::Sampler& s) {
+  const Sampler defaults;
+  Sampler sampler;
+  sampler.magFilter = filterOf(s.magFilter, defaults.magFilter);
+  sampler.minFilter = filterOf(s.minFilter, defaults.minFilter);
+  sampler.mipFilter = mipFilterOf(s.minFilter, defaults.mipFilter);
+  sampler.wrapS = wrapOf(s.wrapS);
+  sampler.wrapT = wrapOf(s.wrapT);
+  return sampler;
+}
+
+}  // namespace
+
 // `built`: the textures before `index`; one that shows the same image lends its pixels.
 Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built) {
   const tinygltf::Texture& source = model_.textures[static_cast<std::size_t>(index)];
@@ -262,10 +311,7 @@ Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built)
     fail(where + ".sampler", "sampler index " + std::to_string(source.sampler) + " is out of range");
   if (source.sampler >= 0) {
     const tinygltf::Sampler& s = model_.samplers[source.sampler];
-    if (s.magFilter > 0) texture.sampler.magFilter = s.magFilter;
-    if (s.minFilter > 0) texture.sampler.minFilter = s.minFilter;
-    texture.sampler.wrapS = s.wrapS;
-    texture.sampler.wrapT = s.wrapT;
+    texture.sampler = samplerOf(s);
   }
   if (source.source < 0) return texture;  // no image (e.g. an extension's only): drawn untextured
   if (source.source >= static_cast<int>(model_.images.size()))

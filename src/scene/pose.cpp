@@ -172,7 +172,7 @@ std::vector<double> framingTimes(const Animation& animation, std::size_t movingV
 std::vector<glm::mat4> instanceWorldMatrices(const Node& node, const glm::mat4& world) {
   std::vector<glm::mat4> out;
   out.reserve(node.instances.size());
-  for (const Transform& instance : node.instances) out.push_back(world * instance.toMatrix());
+  for (const TRS& instance : node.instances) out.push_back(world * instance.toMatrix());
   return out;
 }
 
@@ -191,7 +191,7 @@ void updatePose(const Scene& scene, Pose& pose) {
   pose.world.assign(n, glm::mat4(1.0f));
   for (int i : scene.traversal) {
     const int parent = scene.nodes[i].parent;
-    const glm::mat4 local = pose.local[i].toMatrix();
+    const glm::mat4 local = toMatrix(pose.local[i]);
     pose.world[i] = parent >= 0 ? pose.world[parent] * local : local;
   }
 

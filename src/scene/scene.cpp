@@ -98,8 +98,17 @@ VertexStream* Primitive::find(Attribute attribute, int set) {
   return const_cast<VertexStream*>(static_cast<const Primitive*>(this)->find(attribute, set));
 }
 
-glm::mat4 Transform::toMatrix() const {
-  if (hasMatrix) return matrix;
+glm::mat4 toMatrix(const Transform& transform) {
+  if (const auto* matrix = std::get_if<glm::mat4>(&transform)) return *matrix;
+  return std::get<TRS>(transform).toMatrix();
+}
+
+TRS& animatedTrs(Transform& transform) {
+  if (!std::holds_alternative<TRS>(transform)) transform = TRS();
+  return std::get<TRS>(transform);
+}
+
+glm::mat4 TRS::toMatrix() const {
   const glm::mat4 t = glm::translate(glm::mat4(1.0f), translation);
   const glm::mat4 s = glm::scale(glm::mat4(1.0f), scale);
   return t * glm::mat4_cast(rotation) * s;  // glTF: T * R * S

@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -19,12 +20,16 @@ namespace quatview {
 
 // ---- Images and materials ------------------------------------------------------------------------
 
-// Texture wrap and filter values are the glTF (= OpenGL) enum numbers.
+// How a texture is filtered and wrapped (glTF 3.8.4). The defaults are what a file without a sampler
+// gets: glTF leaves the filters to the implementation, and these are the Sample Viewer's.
+enum class Filter : std::uint8_t { Nearest, Linear };
+enum class Wrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 struct Sampler {
-  int magFilter = 0x2601;  // GL_LINEAR
-  int minFilter = 0x2703;  // GL_LINEAR_MIPMAP_LINEAR
-  int wrapS = 0x2901;      // GL_REPEAT
-  int wrapT = 0x2901;
+  Filter magFilter = Filter::Linear;
+  Filter minFilter = Filter::Linear;                 // within a mip level
+  std::optional<Filter> mipFilter = Filter::Linear;  // between levels; none: the base level alone
+  Wrap wrapS = Wrap::Repeat;
+  Wrap wrapT = Wrap::Repeat;
 };
 
 // An RGBA8 image with its sampler, rows top first as glTF stores them. Its colour space is decided by
@@ -322,15 +327,19 @@ struct Mesh {
 
 // ---- Nodes, skins, cameras, lights ---------------------------------------------------------------
 
-// A node's local transform: translation, rotation, scale, or a matrix (never animated).
-struct Transform {
+// Translation, rotation, scale: what animations and instances move.
+struct TRS {
   glm::vec3 translation{0.0f};
   glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // unit
   glm::vec3 scale{1.0f};
-  bool hasMatrix = false;
-  glm::mat4 matrix{1.0f};      // used when hasMatrix
-  glm::mat4 toMatrix() const;  // T * R * S, or the matrix (scene.cpp)
+  glm::mat4 toMatrix() const;  // T * R * S (scene.cpp)
 };
+
+// A node's local transform, as the file gives it: TRS, or a matrix (which glTF never animates).
+using Transform = std::variant<TRS, glm::mat4>;
+glm::mat4 toMatrix(const Transform& transform);
+// The TRS an animation writes into: a matrix node's becomes the identity TRS (glTF forbids animating one).
+TRS& animatedTrs(Transform& transform);
 
 // EXT_mesh_gpu_instancing: a custom per-instance attribute ("_ID", "_COLOR", ...), kept for `info` and
 // callers, not drawn.
@@ -345,7 +354,7 @@ struct Node {
   Transform rest;  // the file's transform
   // EXT_mesh_gpu_instancing: the mesh is drawn once per instance at world * instance; empty: once at
   // world. Never animated.
-  std::vector<Transform> instances;
+  std::vector<TRS> instances;
   std::vector<InstanceAttribute> instanceAttributes;
   int mesh = -1;               // index into Scene::meshes
   int skin = -1;               // index into Scene::skins (only with a mesh)

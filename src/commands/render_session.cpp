@@ -186,7 +186,7 @@ RenderSession::Staged RenderSession::stage(const RenderOptions& options) {
   return staged;
 }
 
-void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
+RenderSession::Planned RenderSession::plan(const RenderOptions& options) {
   // Bad input is reported before any GL work: the track first, the model while the context is made.
   std::optional<KeyframeTrack> track;
   if (!options.keyframes.empty()) {
@@ -194,44 +194,58 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
     track = readKeyframes(options.keyframes, warnings);
     for (const std::string& w : warnings) printWarning(options.keyframes, w);
   }
-  const Staged staged = stage(options);
+  Planned planned{stage(options), 0, {}, {}, {}};
+  const Animation* played = planned.staged.played;
+  planned.count = sequenceFrameCount(options, played ? played->duration() : 0.0);
+  planned.orientations = sequenceOrientations(options, track ? &*track : nullptr, planned.count);
+  if (played) planned.times = sequenceTimes(options, *played, planned.count);
+  std::vector<double> stepTimes =
+      planned.times;  // what the frame durations follow: the file's animation, else the track
+  if (stepTimes.empty() && track && planned.count > 1)
+    for (int k = 0; k < planned.count; ++k)
+      stepTimes.push_back(track->startTime() + track->duration() * k / (planned.count - 1));
+  planned.durationsMs = sequenceDurationsMs(stepTimes, planned.count);
+  return planned;
+}
+
+Image RenderSession::drawFrame(const RenderOptions& options, const Planned& planned, ViewSettings& view,
+                               std::size_t k) {
   Renderer& renderer = gl_->renderer;
-  const Scene& scene = gl_->scene->scene;
-  ViewSettings view = staged.view;
-  const int animation = staged.animation;
-  const Animation* played = staged.played;
+  view.orientation = planned.orientations[k];
+  if (planned.staged.played) renderer.setPose(poseAt(gl_->scene->scene, planned.staged.animation, planned.times[k]));
+  renderer.render(view, options.width, options.height);
+  return renderer.readPixels();
+}
+
+void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
   if (!options.sequence()) {
-    writeSingle(options, view, tag);
+    writeSingle(options, stage(options).view, tag);
     return;
   }
-  const int count = sequenceFrameCount(options, played ? played->duration() : 0.0);
-  const std::vector<glm::quat> orientations = sequenceOrientations(options, track ? &*track : nullptr, count);
-  const std::vector<double> times = played ? sequenceTimes(options, *played, count) : std::vector<double>{};
+  const Planned planned = plan(options);
+  ViewSettings view = planned.staged.view;
+  const int count = planned.count;
+  const auto time = [&](std::size_t k) { return planned.times.empty() ? nullptr : &planned.times[k]; };
   // Frame k+1 draws while frame k is encoded on the other core; the first failed frame stops the sequence.
   if (options.output == kStandardStream) {  // the parser let a sequence of one frame through (or one of --fps)
     if (count != 1) throw InputError("", "-o", oneImageOnStandardOutput(count));
-    view.orientation = orientations[0];
-    if (played) renderer.setPose(poseAt(scene, animation, times[0]));
-    printVerbose("frame 0: " + frameLine("-", orientations[0], played ? &times[0] : nullptr));
+    view.orientation = planned.orientations[0];
+    if (planned.staged.played)
+      gl_->renderer.setPose(poseAt(gl_->scene->scene, planned.staged.animation, planned.times[0]));
+    printVerbose("frame 0: " + frameLine("-", planned.orientations[0], time(0)));
     writeSingle(options, view, tag);
     return;
   }
   if (imageFormat(options.output) == ImageFormat::Webp) {
-    std::vector<double> stepTimes = times;  // what the frame durations follow: the file's animation, else the track
-    if (stepTimes.empty() && track && count > 1)
-      for (int k = 0; k < count; ++k) stepTimes.push_back(track->startTime() + track->duration() * k / (count - 1));
-    writeAnimation(options, view, orientations, played ? times : std::vector<double>{},
-                   sequenceDurationsMs(stepTimes, count), animation);
+    writeAnimation(options, planned);
     return;
   }
   const bool progress = showProgress();
   for (int k = 0; k < count; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    view.orientation = orientations[i];
-    if (played) renderer.setPose(poseAt(scene, animation, times[i]));
-    renderer.render(view, options.width, options.height);
+    Image pixels = drawFrame(options, planned, view, i);
     const std::string path = framePath(options.output, k);
-    queue_.push(path, renderer.readPixels(), frameLine(path, orientations[i], played ? &times[i] : nullptr), tag);
+    queue_.push(path, std::move(pixels), frameLine(path, planned.orientations[i], time(i)), tag);
     collectInto(false);
     const auto failed =
         std::find_if(failures_.begin(), failures_.end(), [tag](const Failure& f) { return f.tag == tag; });
@@ -247,11 +261,25 @@ void RenderSession::renderJob(const RenderOptions& options, std::size_t tag) {
   if (progress) std::cerr << "\n";
 }
 
-void RenderSession::writeAnimation(const RenderOptions& options, ViewSettings view,
-                                   const std::vector<glm::quat>& orientations, const std::vector<double>& times,
-                                   const std::vector<int>& durationsMs, int animation) {
-  Renderer& renderer = gl_->renderer;
-  const Scene& scene = gl_->scene->scene;
+RenderSession::Frames RenderSession::renderFrames(const RenderOptions& options, std::uint64_t maxBytes) {
+  if (!options.sequence()) throw std::logic_error("renderFrames draws a sequence");
+  const Planned planned = plan(options);
+  const std::uint64_t bytes = static_cast<std::uint64_t>(planned.count) * static_cast<std::uint64_t>(options.width) *
+                              static_cast<std::uint64_t>(options.height) * 4;
+  if (bytes > maxBytes)
+    throw InputError("", "--max-image-bytes",
+                     std::to_string(planned.count) + " frames of " + std::to_string(options.width) + "x" +
+                         std::to_string(options.height) + " take " + std::to_string(bytes) +
+                         " bytes, more than the limit of " + std::to_string(maxBytes));
+  Frames frames;
+  frames.durationsMs = planned.durationsMs;
+  ViewSettings view = planned.staged.view;
+  for (std::size_t k = 0; k < planned.orientations.size(); ++k)
+    frames.images.push_back(drawFrame(options, planned, view, k));
+  return frames;
+}
+
+void RenderSession::writeAnimation(const RenderOptions& options, const Planned& planned) {
   collectInto(true);  // the lines of the jobs before come first
   const auto cannotWrite = [&](const ImageError& e) {
     return SystemError(options.output + ": cannot write: " + e.what());
@@ -266,14 +294,13 @@ void RenderSession::writeAnimation(const RenderOptions& options, ViewSettings vi
     }
   };
   const bool progress = showProgress();
+  const std::vector<glm::quat>& orientations = planned.orientations;
+  ViewSettings view = planned.staged.view;
   for (std::size_t i = 0; i < orientations.size(); ++i) {
-    view.orientation = orientations[i];
-    if (!times.empty()) renderer.setPose(poseAt(scene, animation, times[i]));
-    renderer.render(view, options.width, options.height);
-    Image pixels = renderer.readPixels();
+    Image pixels = drawFrame(options, planned, view, i);
     encoded();
     encoding = std::async(std::launch::async,
-                          [&writer, frame = std::move(pixels), ms = durationsMs[i]] { writer.add(frame, ms); });
+                          [&writer, frame = std::move(pixels), ms = planned.durationsMs[i]] { writer.add(frame, ms); });
     if (progress) std::cerr << "\rquatview: frame " << (i + 1) << "/" << orientations.size() << std::flush;
   }
   encoded();
@@ -286,7 +313,7 @@ void RenderSession::writeAnimation(const RenderOptions& options, ViewSettings vi
   printVerbose("wrote " + options.output);
   for (std::size_t i = 0; i < orientations.size(); ++i)
     std::cout << frameLine(options.output + "#" + std::to_string(i), orientations[i],
-                           times.empty() ? nullptr : &times[i])
+                           planned.times.empty() ? nullptr : &planned.times[i])
               << "\n";
   std::cout.flush();
 }

@@ -4,6 +4,7 @@
 // the PNG encoder on the other core. The single render, sequences and the batch all go through
 // renderJob: one code path.
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <memory>
 #include <string>
@@ -55,6 +56,16 @@ class RenderSession {
   // way and kept in memory (`quatview test` compares it). Throws as renderJob.
   Image renderImage(const RenderOptions& options);
 
+  // The frames renderJob would write for a sequence (`options.sequence()`), drawn by the same frame loop and
+  // kept in memory (`quatview test` compares them frame by frame), with the durations an animated WebP of
+  // them shows each frame for. Throws as renderJob, and InputError when the frames together would take
+  // more than `maxBytes` (checked before the first is drawn).
+  struct Frames {
+    std::vector<Image> images;
+    std::vector<int> durationsMs;
+  };
+  Frames renderFrames(const RenderOptions& options, std::uint64_t maxBytes);
+
   // The coordinates and depth of the job's view at its rest pose and the camera they were drawn with:
   // what reading the orientation back from the pixels needs (verify/pixel_orientation.h).
   struct Measured {
@@ -79,14 +90,24 @@ class RenderSession {
     int animation;
     const Animation* played;
   };
+  // A sequence's frames: the staged view, and what each frame shows.
+  struct Planned {
+    Staged staged;
+    int count;
+    std::vector<glm::quat> orientations;
+    std::vector<double> times;  // the file's animation time of each frame; empty without an animation
+    std::vector<int> durationsMs;
+  };
   void prepare(const RenderOptions& options);
   Staged stage(const RenderOptions& options);
+  Planned plan(const RenderOptions& options);
+  // Frame k of the sequence drawn and read back (the view turned to its orientation).
+  Image drawFrame(const RenderOptions& options, const Planned& planned, ViewSettings& view, std::size_t k);
   Image drawColour(const RenderOptions& options, const ViewSettings& view);
   void writeSingle(const RenderOptions& options, const ViewSettings& view, std::size_t tag);
   // A sequence as one animated WebP, written whole once every frame is encoded; then the frame lines
   // (`PATH#K W,X,Y,Z [t=T]`).
-  void writeAnimation(const RenderOptions& options, ViewSettings view, const std::vector<glm::quat>& orientations,
-                      const std::vector<double>& times, const std::vector<int>& durationsMs, int animation);
+  void writeAnimation(const RenderOptions& options, const Planned& planned);
   void collectInto(bool all);
 
   const Jobs jobs_;

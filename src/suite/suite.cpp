@@ -24,14 +24,14 @@ namespace {
 const std::set<std::string> kCheckKeys = {"metric",    "threshold",     "verify",
                                           "tolerance", "anti-aliasing", "mask-background"};
 // Keys whose values are files, resolved against the suite's folder.
-const std::set<std::string> kPathKeys = {"model", "environment", "resource-dir"};
+const std::set<std::string> kPathKeys = {"model", "environment", "resource-dir", "keyframes"};
+// Keys that make a case a sequence (compared frame by frame against NAME.webp).
+const std::set<std::string> kSequenceKeys = {"turntable", "frames", "fps", "keyframes"};
 
 // A batch job's key a case may not have: the suite decides where images go, and a case is one image.
 const char* refusedKey(const std::string& key) {
   if (key == "output") return "the suite writes a case's image (to --report DIR/cases/NAME/actual.png); drop output";
-  if (key == "depth") return "a case compares one PNG; depth is for render";
-  if (key == "keyframes" || key == "frames" || key == "turntable" || key == "fps" || key == "axis")
-    return "a case is one image; sequences are for render";
+  if (key == "depth") return "a case compares colour images; depth is for render";
   return nullptr;
 }
 
@@ -230,6 +230,7 @@ class SuiteReader {
       c.verifyDegrees = number(*value, 0, 180);
       if (!c.render.motion.animation.empty())
         throw InputError(file, place, "reads the orientation of the rest pose; a case with an animation cannot verify");
+      if (c.render.sequence()) throw InputError(file, place, "reads the orientation of one image, not a sequence's");
     }
   }
 
@@ -255,7 +256,13 @@ class SuiteReader {
               (seen->second == c.name ? "" : " (the same file as \"" + seen->second + "\" where case is ignored)"));
     for (const auto& [key, value] : raw.items())
       if (const char* why = refusedKey(key)) throw InputError(file, pointer + "/" + key, why);
-    const Json object = withPaths(raw, suite_.folder);
+    Json object = withPaths(raw, suite_.folder);
+    // A sequence is parsed as one written to an animated WebP (its frames stay in memory; nothing is
+    // written there): the parser's checks of a sequence, not of an image on standard output.
+    bool sequence = false;
+    for (const std::string& key : kSequenceKeys)
+      sequence = sequence || raw.contains(key) || defaultsJson_.contains(key);
+    if (sequence) object["output"] = c.name + ".webp";
     try {
       const CommandLine parsed = parseBatchJob(defaults_, jobOptions(object));
       c.render = std::get<RenderOptions>(parsed.command);
@@ -298,7 +305,7 @@ Suite readSuite(const std::string& path, const std::string& defaultModel) {
 }
 
 std::string baselinePath(const std::string& folder, const SuiteCase& c) {
-  return (std::filesystem::path(folder) / (c.name + ".png")).string();
+  return (std::filesystem::path(folder) / (c.name + (c.render.sequence() ? ".webp" : ".png"))).string();
 }
 
 std::string defaultBaselines(const std::string& suitePath) {

@@ -18,7 +18,8 @@ inline constexpr std::size_t kMaxSuiteNameBytes = 100;        // a case's name (
 struct SuiteCase {
   std::string name;      // unique (ignoring case), [A-Za-z0-9._-], not starting with '.' or '-'
   std::string pointer;   // where the case is in the file, "/cases/3" (or "LINE" of a JSON Lines file)
-  RenderOptions render;  // the batch job, its paths relative to the suite's folder already resolved
+  RenderOptions render;  // the batch job, its paths relative to the suite's folder already resolved; a
+                         // sequence (render.sequence()) is compared frame by frame
   MetricOptions metric;
   std::optional<double> verifyDegrees;  // "verify": the orientation read back within this many degrees
   std::vector<std::string> warnings;    // the job's, as the parser gave them
@@ -36,7 +37,8 @@ struct Suite {
 // "box"`; JSON Lines: `suite.jsonl:4: /name: ...`).
 Suite readSuite(const std::string& path, const std::string& defaultModel);
 
-// The baseline of a case: DIR/NAME.png.
+// The baseline of a case: DIR/NAME.png, or for a sequence DIR/NAME.webp (its frames as one lossless
+// animated WebP, as `render -o NAME.webp` writes it, so an update replaces the whole sequence at once).
 std::string baselinePath(const std::string& folder, const SuiteCase& c);
 
 // The default baseline folder of a suite: SUITE_STEM.baselines beside it.

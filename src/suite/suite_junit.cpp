@@ -36,6 +36,13 @@ std::string failureDetails(const CaseResult& c) {
   if (c.threshold) text += "\nthreshold: " + numberText(*c.threshold);
   if (!c.message.empty()) text += "\nmessage: " + c.message;
   if (!c.verify.empty()) text += "\nverify: " + c.verify;
+  if (c.frames) {
+    text += "\nframes: " + std::to_string(c.frames);
+    if (c.frame) text += "\nframe: " + std::to_string(*c.frame);
+    text += "\nfailed frames: " + std::to_string(c.failedFrames);
+    if (c.worstFrame) text += "\nworst frame: " + std::to_string(*c.worstFrame);
+    if (c.worstValue) text += "\nworst value: " + numberText(*c.worstValue);
+  }
   for (const CaseImage& image : c.images) text += "\n" + image.key + ": " + image.path;
   return text;
 }

@@ -79,9 +79,12 @@ json mergeSuiteResults(const std::vector<fs::path>& resultFiles) {
                          "case \"" + name + "\" is also in " + it->second.file + " (/cases/" +
                              std::to_string(it->second.index) + ")");
       json c = std::move(documentCases[i]);
-      if (c.contains("images"))
-        for (auto& [key, path] : c["images"].items())
-          path = (folder / path.get<std::string>()).lexically_normal().string();
+      const auto absolute = [&folder](json& images) {
+        for (auto& [key, path] : images.items()) path = (folder / path.get<std::string>()).lexically_normal().string();
+      };
+      if (c.contains("images")) absolute(c["images"]);
+      if (c.contains("frame_images"))
+        for (json& images : c["frame_images"]) absolute(images);
       cases.push_back(std::move(c));
     }
     seconds += results.seconds;
@@ -108,10 +111,11 @@ json copySuiteImages(const json& results, const fs::path& dir) {
   json out = results;
   for (std::size_t i = 0; i < suite.cases.size(); ++i) {
     const CaseResult& c = suite.cases[i];
-    for (const CaseImage& image : c.images) {
+    std::map<std::string, std::string> copied;  // source -> its name in DIR: a case's images are a frame's too
+    const auto copy = [&](const CaseImage& image, const fs::path& relative) -> std::string {
       const fs::path source(image.path);
-      if (!source.is_absolute()) continue;
-      const fs::path relative = fs::path("cases") / c.name / (image.key + source.extension().string());
+      if (!source.is_absolute()) return image.path;
+      if (const auto it = copied.find(image.path); it != copied.end()) return it->second;
       const fs::path target = dir / relative;
       if (!sameFile(source.string(), target.string())) {
         std::error_code error;
@@ -119,8 +123,15 @@ json copySuiteImages(const json& results, const fs::path& dir) {
         if (error) throw SystemError(target.parent_path().string() + ": cannot create: " + error.message());
         writeFileAtomically(target.string(), readRegularFile(source.string(), kMaxImageFileBytes, "an image"));
       }
-      out["cases"][i]["images"][image.key] = relative.string();
-    }
+      return copied[image.path] = relative.string();
+    };
+    for (std::size_t k = 0; k < c.frameImages.size(); ++k)
+      for (const CaseImage& image : c.frameImages[k])
+        out["cases"][i]["frame_images"][k][image.key] =
+            copy(image, fs::path("cases") / c.name / "frames" / fs::path(image.path).filename());
+    for (const CaseImage& image : c.images)
+      out["cases"][i]["images"][image.key] =
+          copy(image, fs::path("cases") / c.name / (image.key + fs::path(image.path).extension().string()));
   }
   return out;
 }

@@ -38,11 +38,42 @@ std::string imageTag(const CaseImage& image, const std::string& name, const char
   return tag + ">";
 }
 
+// A sequence case's frame bar: which frame is shown, the first failing and the worst, buttons to step
+// through the frames (the script swaps the images from the section's data-frames).
+std::string frameBar(const CaseResult& c) {
+  const std::string shown = c.frame ? std::to_string(*c.frame) : "0";
+  std::string html = "<p class=\"frames\">frame <b class=\"frame-index\">" + shown + "</b> of " +
+                     std::to_string(c.frames) + " <span class=\"frame-value\"></span>";
+  if (c.failedFrames) html += " &middot; " + std::to_string(c.failedFrames) + " failing";
+  if (c.worstFrame && c.worstValue)
+    html += " &middot; worst frame " + std::to_string(*c.worstFrame) + " (" + valueText(*c.worstValue) + ")";
+  if (c.frameImages.size() > 1)
+    html +=
+        " <button type=\"button\" data-step=\"-1\">&#9664; previous frame</button>"
+        "<button type=\"button\" data-step=\"1\">next frame &#9654;</button>";
+  return html + "</p>\n";
+}
+
+// What the script steps through: each frame's image URLs by key, and its value.
+std::string framesData(const CaseResult& c) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (std::size_t k = 0; k < c.frameImages.size(); ++k) {
+    nlohmann::json frame = {{"images", nlohmann::json::object()}};
+    for (const CaseImage& image : c.frameImages[k]) frame["images"][image.key] = urlPathEscaped(image.path);
+    if (k < c.frameValues.size() && c.frameValues[k]) frame["value"] = valueText(*c.frameValues[k]);
+    frames.push_back(std::move(frame));
+  }
+  return markupEscaped(frames.dump());
+}
+
 std::string caseSection(const CaseResult& c) {
   const VerdictInfo& info = verdictInfo(c.verdict);
   const std::string name = markupEscaped(c.name);
   std::string html = "<section class=\"case\" id=\"case-" + name + "\" data-verdict=\"" + info.name +
-                     "\" data-view=\"side\" tabindex=\"-1\" aria-label=\"" + info.label + ": " + name + "\">\n";
+                     "\" data-view=\"side\" tabindex=\"-1\" aria-label=\"" + info.label + ": " + name + "\"";
+  if (!c.frameImages.empty())
+    html += " data-frames=\"" + framesData(c) + "\" data-frame=\"" + std::to_string(c.frame.value_or(0)) + "\"";
+  html += ">\n";
   html += "<h2><span class=\"badge " + std::string(info.name) + "\">" + info.label + "</span> <code>" + name +
           "</code></h2>\n";
   html += "<p class=\"facts\">";
@@ -55,6 +86,7 @@ std::string caseSection(const CaseResult& c) {
   }
   html += fixed("%.2f", c.seconds) + " s</p>\n";
   if (!c.message.empty()) html += "<p class=\"message\">" + markupEscaped(c.message) + "</p>\n";
+  if (c.frames) html += frameBar(c);
   if (!c.verify.empty()) html += "<p class=\"facts\">verify <code>" + markupEscaped(c.verify) + "</code></p>\n";
   if (c.images.empty()) return html + "</section>\n";
   const CaseImage* expected = c.image("expected");

@@ -5,8 +5,10 @@
 // The results document: {"quatview_test": 1, "suite": "suite.json", "shard": {"index": K, "total": N},
 // "cases": [{"name", "model", "verdict": "pass|fail|new|error", "metric", "value", "threshold",
 // "message" (one line, empty on pass), "seconds", "verify" (optional), "images": {"expected", "actual",
-// "diff"} (each optional: a missing image is an absent key)}], "summary": {"cases", "passed", "failed",
-// "new", "errors", "seconds"}}. Image paths are relative to the document's folder.
+// "diff"} (each optional: a missing image is an absent key), and for a sequence case "frames", "frame",
+// "failed_frames", "worst_frame", "worst_value", "frame_values" and "frame_images" (suite_results.h,
+// CaseResult)}], "summary": {"cases", "passed", "failed", "new", "errors", "seconds"}}. Image paths are
+// relative to the document's folder.
 #include <filesystem>
 #include <vector>
 
@@ -22,7 +24,8 @@ void writeSuiteReport(const nlohmann::json& results, const std::filesystem::path
 
 // JUnit XML for GitHub (dorny/test-reporter, mikepenz/action-junit-report), GitLab (artifacts:reports:junit)
 // and Jenkins: one testsuite (the suite's name), one testcase per case (classname the suite, name the
-// case, time), <failure> for "fail" and "new", <error> for "error"; every string XML-escaped. Written
+// case, time), <failure> for "fail" and "new", <error> for "error" (its body every fact of the case: a
+// sequence's frames, the frame shown and the worst); every string XML-escaped. Written
 // through AtomicFile.
 void writeJunit(const nlohmann::json& results, const std::filesystem::path& file);
 
@@ -35,8 +38,9 @@ void writeJunit(const nlohmann::json& results, const std::filesystem::path& file
 nlohmann::json mergeSuiteResults(const std::vector<std::filesystem::path>& resultFiles);
 
 // `results` with every absolutely-named image copied to DIR/cases/NAME/KEY.png (KEY expected, actual,
-// diff) and named relative to DIR; relative names are kept (they are DIR's already). What --merge does
-// before writing DIR/results.json, so the merged report is one folder that can be uploaded alone.
+// diff; a sequence's frames to DIR/cases/NAME/frames/, keeping their file names) and named relative to DIR; relative
+// names are kept (they are DIR's already). What --merge does before writing DIR/results.json, so the merged report is
+// one folder that can be uploaded alone.
 nlohmann::json copySuiteImages(const nlohmann::json& results, const std::filesystem::path& dir);
 
 // What `quatview test --merge INPUT...` writes: each INPUT a shard's report folder (its results.json is

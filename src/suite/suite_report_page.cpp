@@ -30,6 +30,7 @@ nav a.new { border-color: var(--new); } nav a.pass { border-color: var(--pass); 
 .message { white-space: pre-wrap; overflow-wrap: anywhere; font: 0.92em ui-monospace, monospace; color: #5a1a14; }
 .viewbar { display: flex; gap: 4px; margin: 8px 0; }
 .viewbar button { font: inherit; font-size: 0.9em; padding: 2px 10px; border: 1px solid #9aa0a8; background: #fff; border-radius: 4px; cursor: pointer; }
+.frames button { font: inherit; font-size: 0.9em; padding: 1px 8px; margin-left: 4px; border: 1px solid #9aa0a8; background: #fff; border-radius: 4px; cursor: pointer; }
 .viewbar button[aria-pressed=true] { background: #1b1f24; color: #fff; border-color: #1b1f24; }
 .viewbar button:focus-visible { outline: 2px solid #2f6fdf; outline-offset: 1px; }
 .side { display: grid; grid-template-columns: repeat(3, minmax(0, 1fr)); gap: 10px; }  /* expected, actual, diff */
@@ -78,12 +79,34 @@ const char* const kSuiteReportScript = R"js(
     if (range) range.value = String(Math.round(percent));
   }
   function here() { return cases[current >= 0 ? current : 0]; }
+  // A sequence case: frame i's images put in every view (a view of a key the frame lacks is hidden).
+  function showFrame(section, i) {
+    if (!section || !section.dataset.frames) return;
+    const frames = JSON.parse(section.dataset.frames);
+    i = Math.max(0, Math.min(frames.length - 1, i));
+    section.dataset.frame = String(i);
+    for (const img of section.querySelectorAll("img[data-image]")) {
+      const url = frames[i].images[img.dataset.image];
+      const holder = img.closest("figure") || img;
+      holder.hidden = !url;
+      if (!url) continue;
+      img.setAttribute("src", url);
+      const link = img.closest("a");
+      if (link) link.setAttribute("href", url);
+    }
+    section.querySelector(".frame-index").textContent = String(i);
+    section.querySelector(".frame-value").textContent = frames[i].value ? "(" + frames[i].value + ")" : "";
+  }
+  function stepFrame(section, step) {
+    if (section && section.dataset.frames) showFrame(section, parseInt(section.dataset.frame, 10) + step);
+  }
   const keys = [
     { keys: ["j", "ArrowDown"], shown: "j / \u2193", action: "next case", run: () => select(current + 1) },
     { keys: ["k", "ArrowUp"], shown: "k / \u2191", action: "previous case", run: () => select(current - 1) },
     { keys: ["1"], shown: "1", action: "side by side", run: () => show(here(), "side") },
     { keys: ["2"], shown: "2", action: "slider (actual left of the line, expected right)", run: () => show(here(), "slider") },
     { keys: ["3"], shown: "3", action: "flicker (expected and actual alternating)", run: () => show(here(), "flicker") },
+    { keys: [",", "."], shown: ", / .", action: "previous / next frame of a sequence", run: (key) => stepFrame(here(), key === "." ? 1 : -1) },
     { keys: ["[", "]"], shown: "[ / ]", action: "move the slider's line", run: (key) => {
         const stage = here() && here().querySelector(".slider .stage");
         if (stage) setSplit(stage, parseFloat(getComputedStyle(stage).getPropertyValue("--split") || "50") + (key === "]" ? 10 : -10));
@@ -114,6 +137,8 @@ const char* const kSuiteReportScript = R"js(
       section.classList.add("current");
     });
     for (const b of section.querySelectorAll(".viewbar button")) b.addEventListener("click", () => show(section, b.dataset.view));
+    for (const b of section.querySelectorAll(".frames button")) b.addEventListener("click", () => stepFrame(section, parseInt(b.dataset.step, 10)));
+    if (section.dataset.frames) showFrame(section, parseInt(section.dataset.frame, 10));
     const stage = section.querySelector(".slider .stage");
     if (stage) {
       const drag = (e) => {

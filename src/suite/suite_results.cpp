@@ -52,6 +52,61 @@ void checkImagePath(const Reader& reader, const std::string& path, const std::st
       if (part == "..") reader.fail(where, "must not leave the results file's folder (\"..\")");
 }
 
+// A case's (or a frame's) "images" object, in kCaseImageKeys order.
+std::vector<CaseImage> readImages(const Reader& reader, const json& images, const std::string& where,
+                                  ImagePaths paths) {
+  if (!images.is_object()) reader.fail(where, "must be an object");
+  for (const auto& [key, value] : images.items()) {
+    const std::string at = where + "/" + key;
+    bool shown = false;
+    for (const char* k : kCaseImageKeys) shown = shown || key == k;
+    if (!shown) reader.fail(at, "is not an image of a case (expected, actual or diff)");
+    if (!value.is_string()) reader.fail(at, "must be a string");
+    checkImagePath(reader, value.get<std::string>(), at, paths);
+  }
+  std::vector<CaseImage> out;
+  for (const char* key : kCaseImageKeys)
+    if (const auto it = images.find(key); it != images.end()) out.push_back({key, it->get<std::string>()});
+  return out;
+}
+
+// A whole number from 0 below `end`, or absent (null).
+std::optional<std::size_t> optionalIndex(const Reader& reader, const json& object, const std::string& where,
+                                         const char* key, std::size_t end) {
+  const std::optional<double> value = reader.optionalNumber(object, where, key);
+  if (!value) return std::nullopt;
+  if (*value != std::floor(*value) || *value < 0 || *value >= static_cast<double>(end))
+    reader.fail(where + "/" + key, "must be a whole number below " + std::to_string(end));
+  return static_cast<std::size_t>(*value);
+}
+
+// The sequence's fields of a case (CaseResult::frames).
+void readFrames(const Reader& reader, const json& c, const std::string& where, ImagePaths paths, CaseResult& sc) {
+  constexpr std::size_t kMaxFrames = 1000000;
+  const auto frames = optionalIndex(reader, c, where, "frames", kMaxFrames);
+  if (!frames || *frames == 0) return;
+  sc.frames = *frames;
+  sc.frame = optionalIndex(reader, c, where, "frame", sc.frames);
+  sc.worstFrame = optionalIndex(reader, c, where, "worst_frame", sc.frames);
+  sc.worstValue = reader.optionalNumber(c, where, "worst_value");
+  sc.failedFrames = optionalIndex(reader, c, where, "failed_frames", sc.frames + 1).value_or(0);
+  if (const auto values = c.find("frame_values"); values != c.end()) {
+    if (!values->is_array() || values->size() != sc.frames)
+      reader.fail(where + "/frame_values", "must be an array of a value (or null) per frame");
+    for (std::size_t k = 0; k < values->size(); ++k)
+      sc.frameValues.push_back(
+          (*values)[k].is_null()
+              ? std::nullopt
+              : std::optional<double>(reader.number((*values)[k], where + "/frame_values/" + std::to_string(k))));
+  }
+  if (const auto images = c.find("frame_images"); images != c.end()) {
+    if (!images->is_array() || images->size() > kMaxFrames)
+      reader.fail(where + "/frame_images", "must be an array of each frame's images");
+    for (std::size_t k = 0; k < images->size(); ++k)
+      sc.frameImages.push_back(readImages(reader, (*images)[k], where + "/frame_images/" + std::to_string(k), paths));
+  }
+}
+
 }  // namespace
 
 const VerdictInfo& verdictInfo(Verdict verdict) {
@@ -111,19 +166,9 @@ SuiteResults readSuiteResults(const json& results, const std::string& source, Im
     sc.threshold = reader.optionalNumber(c, where, "threshold");
     sc.seconds = reader.optionalNumber(c, where, "seconds").value_or(0);
     if (const auto verify = c.find("verify"); verify != c.end() && !verify->is_null()) sc.verify = verify->dump();
-    if (const auto images = c.find("images"); images != c.end()) {
-      if (!images->is_object()) reader.fail(where + "/images", "must be an object");
-      for (const auto& [key, value] : images->items()) {
-        const std::string at = where + "/images/" + key;
-        bool shown = false;
-        for (const char* k : kCaseImageKeys) shown = shown || key == k;
-        if (!shown) reader.fail(at, "is not an image of a case (expected, actual or diff)");
-        if (!value.is_string()) reader.fail(at, "must be a string");
-        checkImagePath(reader, value.get<std::string>(), at, paths);
-      }
-      for (const char* key : kCaseImageKeys)
-        if (const auto it = images->find(key); it != images->end()) sc.images.push_back({key, it->get<std::string>()});
-    }
+    if (const auto images = c.find("images"); images != c.end())
+      sc.images = readImages(reader, *images, where + "/images", paths);
+    readFrames(reader, c, where, paths, sc);
     out.cases.push_back(std::move(sc));
   }
   if (const auto summary = results.find("summary"); summary != results.end() && summary->is_object())

@@ -44,6 +44,14 @@ struct CaseResult {
   double seconds = 0;
   std::vector<CaseImage> images;  // in kCaseImageKeys order, the absent ones left out
   std::string verify;             // the "verify" object as compact JSON, or ""
+  // A sequence case's (frames > 0): the frame the value and images are of (the first failing, else the
+  // worst), the worst frame and its value, how many failed, each frame's value (null where it was not
+  // compared) and images (with a report; one per frame of the sequence or of its baseline, the longer).
+  std::size_t frames = 0, failedFrames = 0;
+  std::optional<std::size_t> frame, worstFrame;
+  std::optional<double> worstValue;
+  std::vector<std::optional<double>> frameValues;
+  std::vector<std::vector<CaseImage>> frameImages;
   const CaseImage* image(std::string_view key) const;
 };
 
@@ -61,7 +69,7 @@ enum class ImagePaths { RelativeOnly, AbsoluteToo };
 // Reads and checks `results`. Throws InputError(source, JSON pointer, reason) for a document that is
 // not a results document: "quatview_test" not 1, a missing or mistyped field, an unknown verdict, a case
 // name that is not file-name safe (empty, ".", "..", holding '/' or NUL), an image path that is absolute
-// (unless allowed) or climbs out with "..".
+// (unless allowed) or climbs out with "..", a sequence's frame index out of its frames.
 SuiteResults readSuiteResults(const nlohmann::json& results, const std::string& source,
                               ImagePaths paths = ImagePaths::AbsoluteToo);
 

@@ -18,6 +18,8 @@
 #include "core/rotation.h"
 #include "image/image_sink.h"
 #include "image/png.h"
+#include "suite/case_check.h"
+#include "suite/suite_sequence_check.h"
 #include "verify/pixel_orientation.h"
 
 namespace quatview {
@@ -27,13 +29,6 @@ using Json = nlohmann::ordered_json;
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// An error's text on one line (a model's error may quote a multi-line reason).
-std::string oneLine(std::string text) {
-  for (char& c : text)
-    if (c == '\n' || c == '\r') c = ' ';
-  return text;
 }
 
 // The baseline as read: absent, its PNG bytes and pixels, or why it cannot be used.
@@ -61,44 +56,6 @@ Baseline readBaseline(const std::string& path, std::uint64_t maxBytes) {
   return baseline;
 }
 
-// The words of a comparison: "ssim 0.9421 < 0.99".
-std::string comparisonText(const MetricResult& result) {
-  const bool higherIsBetter = result.metric == Metric::Ssim;  // a similarity; the others are errors
-  const char* relation = result.pass ? (higherIsBetter ? " >= " : " <= ") : (higherIsBetter ? " < " : " > ");
-  return std::string(enumName(kMetricInfo, result.metric)) + " " + numberText(result.value) + relation +
-         numberText(result.threshold);
-}
-
-// The result of every metric for two images of the same pixels, exact without computing anything:
-// no pixel differs, SSIM is 1, FLIP 0 (the common case: llvmpipe draws the same input to the same bytes).
-MetricResult identicalResult(const Image& image, const MetricOptions& options) {
-  MetricResult result;
-  result.metric = options.metric;
-  result.value = options.metric == Metric::Ssim ? 1.0 : 0.0;
-  result.threshold = options.threshold ? *options.threshold : defaultThreshold(options.metric);
-  result.pass = true;
-  result.pixel.totalPixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-  result.pixel.psnr = std::numeric_limits<double>::infinity();
-  result.pixel.matches = true;
-  result.pixelOptions = options.pixel;
-  result.antiAliasing = options.antiAliasing;
-  result.maskBackground = options.maskBackground;
-  return result;  // no error map: there is no error to show
-}
-
-// Writes `bytes` as the report's image `name` of the case, or removes an image of an earlier run there.
-void reportImage(const std::filesystem::path& folder, const char* name, const std::string* bytes, Json& images,
-                 const std::string& relative) {
-  const std::filesystem::path file = folder / name;
-  if (!bytes) {
-    std::error_code ignored;
-    std::filesystem::remove(file, ignored);
-    return;
-  }
-  writeFileAtomically(file.string(), *bytes);
-  images[std::string(name).substr(0, std::string(name).find('.'))] = relative + "/" + name;
-}
-
 }  // namespace
 
 SuiteRunner::SuiteRunner(const Suite& suite, SuiteRunSettings settings)
@@ -116,9 +73,12 @@ SuiteRunner::~SuiteRunner() {
 void SuiteRunner::run(std::size_t index) {
   const auto start = std::chrono::steady_clock::now();
   const SuiteCase& c = suite_.cases[index];
-  Drawn drawn{index, std::nullopt, std::nullopt, "", 0};
+  Drawn drawn{index, std::nullopt, std::nullopt, std::nullopt, "", 0};
   try {
-    drawn.image = session_.renderImage(c.render);
+    if (c.render.sequence())
+      drawn.frames = session_.renderFrames(c.render, settings_.maxImageBytes);
+    else
+      drawn.image = session_.renderImage(c.render);
     if (c.verifyDegrees) drawn.measured = session_.measure(c.render);
   } catch (const InputError& e) {
     drawn.error = oneLine(e.what());
@@ -172,6 +132,9 @@ void SuiteRunner::work() {
 CaseOutcome SuiteRunner::check(Drawn& drawn) const {
   const auto start = std::chrono::steady_clock::now();
   const SuiteCase& c = suite_.cases[drawn.index];
+  if (c.render.sequence())
+    return checkSequence(c, drawn.index, drawn.frames ? &*drawn.frames : nullptr, drawn.error, drawn.seconds,
+                         settings_);
   CaseOutcome outcome;
   outcome.index = drawn.index;
   const std::string baselineFile = baselinePath(settings_.baselines, c);

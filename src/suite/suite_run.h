@@ -49,7 +49,8 @@ class SuiteRunner {
  private:
   struct Drawn {
     std::size_t index;
-    std::optional<Image> image;
+    std::optional<Image> image;                   // a single image's case
+    std::optional<RenderSession::Frames> frames;  // a sequence's
     std::optional<RenderSession::Measured> measured;
     std::string error;  // the render's failure, one line
     double seconds;

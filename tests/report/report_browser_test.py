@@ -102,7 +102,7 @@ class Browser:
         self.wait_for("Page.loadEventFired")
 
     def key(self, key):
-        code = {"ArrowDown": 40, "ArrowUp": 38}[key] if len(key) > 1 else ord(key.upper())
+        code = {"ArrowDown": 40, "ArrowUp": 38, ".": 190, ",": 188}.get(key) or ord(key.upper())
         for kind in ("keyDown", "keyUp"):
             extra = {"text": key} if kind == "keyDown" and len(key) == 1 else {}
             self.call("Input.dispatchKeyEvent", type=kind, key=key, windowsVirtualKeyCode=code, **extra)
@@ -198,13 +198,48 @@ def check_views(b):
            "flicker over %.1f s showed %s, said %s" % (time.time() - start, sorted(seen), sorted(texts)))
 
 
+def check_frames(b):
+    """A sequence case opens on its first failing frame (2); . and , step the frames: the index, the
+    images' files and the pixels shown change; a frame equal to its baseline has no diff shown."""
+    section = "document.getElementById('case-zz_sequence')"
+    b.js(section + ".focus(); " + section + ".scrollIntoView({block: 'start'}); 0")
+    b.key("1")
+
+    def shown():
+        index = b.js(section + ".querySelector('.frame-index').textContent")
+        src = b.js(section + ".querySelector('.side img[data-image=actual]').getAttribute('src')")
+        diff = b.js(section + ".querySelector('.side img[data-image=diff]').closest('figure').hidden")
+        x, y, w, h = b.js("(() => { const r = " + section + ".querySelector('.side img[data-image=actual]')"
+                          ".getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()")
+        return index, src, diff, b.pixel(x + w / 2, y + h / 2)
+
+    def expect_frame(k, step):
+        index, src, diff_hidden, colour = shown()
+        expect(index == str(k) and src.endswith("%04d-actual.png" % k),
+               "after %s: frame %s (%s), not %d" % (step, index, src, k))
+        expect(all(abs(a - c) <= 8 for a, c in zip(colour, sd.FRAME_ACTUAL[k])),
+               "after %s: the actual image shows %s, not frame %d's %s" % (step, colour, k, sd.FRAME_ACTUAL[k]))
+        expect(diff_hidden == (k < 2), "after %s: frame %d's diff %s" % (step, k, "hidden" if diff_hidden else "shown"))
+
+    expect_frame(2, "opening")
+    b.key(".")
+    expect_frame(3, ".")
+    b.key(".")
+    expect_frame(3, ". at the last frame")
+    b.key(",")
+    b.key(",")
+    expect_frame(1, ", ,")
+    b.js(section + ".querySelector('.frames button[data-step=\"1\"]').click(); 0")
+    expect_frame(2, "the next frame button")
+
+
 def main(tool, out):
     if not shutil.which("chromium"):
         print("chromium is not installed: skipped")
         return SKIP
     out = os.path.join(out, "browser")
     shutil.rmtree(out, ignore_errors=True)
-    cases = sd.standard_cases()
+    cases = sd.standard_cases() + [sd.sequence_case("zz_sequence")]
     folder = os.path.join(out, "run")
     sd.write_document(folder, cases, image_size=(240, 160))
     subprocess.run([tool, "report", os.path.join(folder, "results.json"), folder], check=True, timeout=60)
@@ -226,14 +261,17 @@ def main(tool, out):
         n = check_images(b, cases)
         check_order(b)
         check_views(b)
+        check_frames(b)
+        check_images(b, cases)
         expect(not b.errors(), "the page reported errors: %s" % b.errors())
-        print("%d images loaded, the failure first, j/k, slider and flicker work" % n)
+        print("%d images loaded, the failure first, j/k, slider and flicker work, frames step" % n)
         b.key("2")  # the screenshot to look at: the failed case's slider
         shot = b.call("Page.captureScreenshot", format="png")
         import base64
         with open(os.path.join(out, "report.png"), "wb") as f:
             f.write(base64.b64decode(shot["data"]))
-        for twin, check in ((broken_images, lambda: check_images(b, cases)), (no_script, lambda: check_views(b))):
+        for twin, check in ((broken_images, lambda: check_images(b, cases)), (no_script, lambda: check_views(b)),
+                            (no_script, lambda: check_frames(b))):
             b.open(os.path.join(twin, "index.html"))
             try:
                 check()

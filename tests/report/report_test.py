@@ -268,6 +268,19 @@ def refused(out):
             json.dump(doc, f)
         r = tool("merge", os.path.join(out, "m.json"), os.path.join(out, "outside.json"), b, code=2)
         expect("/cases/0/images/actual: " + reason in r.stderr, r.stderr)
+    # A sequence case's frames: a frame index out of its frames, a frame image outside the folder.
+    seq = shard(1, [sd.sequence_case("seq")])
+    for change, where in ((lambda c: c.update(frame=4), "/cases/0/frame: must be a whole number below 4"),
+                          (lambda c: c.update(worst_frame=-1), "/cases/0/worst_frame: must be a whole number below 4"),
+                          (lambda c: c.update(frame_values=[0.0]), "/cases/0/frame_values: must be an array of a value"),
+                          (lambda c: c["frame_images"][1].update(actual="../x.png"),
+                           "/cases/0/frame_images/1/actual: must not leave the results file's folder")):
+        doc = json.load(open(seq))
+        change(doc["cases"][0])
+        with open(os.path.join(out, "badframe.json"), "w") as f:
+            json.dump(doc, f)
+        r = tool("merge", os.path.join(out, "m.json"), os.path.join(out, "badframe.json"), b, code=2)
+        expect(where in r.stderr, r.stderr)
     for name in ("", "..", "a/b"):
         doc = json.load(open(a))
         doc["cases"][0]["name"] = name

@@ -73,6 +73,33 @@ def case(name, verdict, value=None, threshold=0.99, message="", images=("expecte
     return c
 
 
+# A sequence case's actual frames, each its own colour, so a screenshot tells which frame is shown.
+FRAME_ACTUAL = [(220, 40, 40), (40, 190, 70), (230, 120, 20), (150, 40, 200)]
+
+
+def sequence_case(name, shown=2):
+    """A failing sequence case of len(FRAME_ACTUAL) frames, the first failing frame `shown` (frames
+    before it equal their baselines: no diff)."""
+    count = len(FRAME_ACTUAL)
+    frames = []
+    for k in range(count):
+        keys = ("expected", "actual", "diff") if k >= shown else ("expected", "actual")
+        frames.append({key: "cases/%s/frames/%04d-%s.png" % (name, k, key) for key in keys})
+    values = [0.0 if k < shown else 0.02 * (k + 1) for k in range(count)]
+    c = case(name, "fail", values[shown], threshold=0.01, message="frame %d of %d differs" % (shown, count))
+    c.update({"metric": "pixel", "images": dict(frames[shown]), "frames": count, "frame": shown,
+              "failed_frames": count - shown, "worst_frame": count - 1, "worst_value": values[-1],
+              "frame_values": values, "frame_images": frames})
+    return c
+
+
+def image_colour(path, key):
+    """The colour write_document gives an image: its key's, a sequence's actual frames their own."""
+    if key == "actual" and "/frames/" in path:
+        return FRAME_ACTUAL[int(os.path.basename(path)[:4])]
+    return COLOURS[key]
+
+
 def standard_cases():
     """One case of each verdict, listed passes first (the page must put the failure first)."""
     return [
@@ -88,10 +115,11 @@ def write_document(folder, cases, suite=HOSTILE_SUITE, shard=(1, 1), image_size=
     """folder/results.json and each case's images; returns the document's path."""
     os.makedirs(folder, exist_ok=True)
     for c in cases:
-        for key, path in c.get("images", {}).items():
-            os.makedirs(os.path.dirname(os.path.join(folder, path)), exist_ok=True)
-            with open(os.path.join(folder, path), "wb") as f:
-                f.write(png_bytes(image_size[0], image_size[1], COLOURS[key]))
+        for images in [c.get("images", {})] + c.get("frame_images", []):
+            for key, path in images.items():
+                os.makedirs(os.path.dirname(os.path.join(folder, path)), exist_ok=True)
+                with open(os.path.join(folder, path), "wb") as f:
+                    f.write(png_bytes(image_size[0], image_size[1], image_colour(path, key)))
     counts = {v: sum(c["verdict"] == v for c in cases) for v in ("pass", "fail", "new", "error")}
     doc = {"quatview_test": 1, "suite": suite, "shard": {"index": shard[0], "total": shard[1]}, "cases": cases,
            "summary": {"cases": len(cases), "passed": counts["pass"], "failed": counts["fail"], "new": counts["new"],

@@ -296,6 +296,15 @@ def case_frame_count():
     check(r.returncode == 1 and doc["letter_turn"]["verdict"] == "new" and doc["spin_anim"]["verdict"] == "error" and
           doc["letter_still"]["verdict"] == "pass", f"missing: new, unreadable: error: {[(n, c['verdict']) for n, c in doc.items()]}")
     check("spin_anim.webp" in doc["spin_anim"]["message"], f"the error names the file: {doc['spin_anim']['message']!r}")
+    # The frames held together are bounded before the first draws: 6 frames of 72x72 are 124416 bytes.
+    write_suite(d, CASES)
+    r = run(["test", suite, "--json", f"{d}/budget.json", "--max-image-bytes", "124415"])
+    doc = by_name(load(f"{d}/budget.json"))
+    check(r.returncode == 1 and doc["letter_turn"]["verdict"] == "error" and
+          "6 frames of 72x72 take 124416 bytes" in doc["letter_turn"]["message"],
+          f"over --max-image-bytes: that case's error: {doc['letter_turn']}")
+    r = run(["test", suite, "--json", f"{d}/budget.json", "--max-image-bytes", "124416"])
+    check(by_name(load(f"{d}/budget.json"))["letter_turn"]["verdict"] != "error", "at the budget: drawn")
     bad = [dict(CASES[0], verify=0.1)]
     write_suite(d, bad)
     r = run(["test", suite])

@@ -16,6 +16,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "host/offscreen_host.h"
+#include "ibl/environment.h"
 #include "image/png.h"
 #include "render/draft_mesh.h"
 #include "render/renderer.h"
@@ -762,6 +763,115 @@ Coverage coverage(const Image& a, const Image& b) {
   return c;
 }
 
+// PSNR (dB) of the RGB of the pixels either image covers: what a draft loses where the model is.
+double coveredPsnr(const Image& a, const Image& b) {
+  double squared = 0;
+  std::size_t samples = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      if (a.pixel(x, y)[3] == 0 && b.pixel(x, y)[3] == 0) continue;
+      for (int c = 0; c < 3; ++c) {
+        const double d = double(a.pixel(x, y)[c]) - double(b.pixel(x, y)[c]);
+        squared += d * d;
+      }
+      samples += 3;
+    }
+  return samples == 0 || squared == 0 ? INFINITY : 20 * std::log10(255 / std::sqrt(squared / double(samples)));
+}
+
+// Pixels of a base-color view whose colour is `color`'s (within 8 levels): one part's share of a frame.
+int pixelsOf(const Image& image, glm::ivec3 color) {
+  int n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const glm::ivec4 p = pixel(image, x, y);
+      n += p.a > 0 && std::abs(p.r - color.r) <= 8 && std::abs(p.g - color.g) <= 8 && std::abs(p.b - color.b) <= 8;
+    }
+  return n;
+}
+
+// A cooling-fin stack: `fins` thin discs (radius 1, `thickness` thick, 0.1 apart along y) of `segments`
+// sides, their flat faces and rims each with their own vertices (the hard edge a glTF exporter splits).
+Primitive finStack(int fins = 20, float thickness = 0.04f, int segments = 48) {
+  std::vector<float> positions, normals;
+  Primitive p;
+  const auto vertex = [&](glm::vec3 at, glm::vec3 n) {
+    positions.insert(positions.end(), {at.x, at.y, at.z});
+    normals.insert(normals.end(), {n.x, n.y, n.z});
+    return static_cast<std::uint32_t>(positions.size() / 3 - 1);
+  };
+  for (int f = 0; f < fins; ++f) {
+    const float y0 = 0.1f * static_cast<float>(f) - 0.95f, y1 = y0 + thickness;
+    for (const float y : {y0, y1}) {  // the two faces: a fan about the centre, facing out
+      const glm::vec3 n(0, y == y1 ? 1 : -1, 0);
+      const std::uint32_t centre = vertex({0, y, 0}, n);
+      for (int s = 0; s <= segments; ++s) {
+        const float a = 2 * 3.14159265f * static_cast<float>(s) / static_cast<float>(segments);
+        vertex({std::cos(a), y, -std::sin(a)}, n);
+      }
+      for (int s = 0; s < segments; ++s) {
+        const std::uint32_t a = centre + 1 + static_cast<std::uint32_t>(s);
+        if (y == y1)
+          p.indices.insert(p.indices.end(), {centre, a, a + 1});
+        else
+          p.indices.insert(p.indices.end(), {centre, a + 1, a});
+      }
+    }
+    const auto rim = static_cast<std::uint32_t>(positions.size() / 3);
+    for (int s = 0; s <= segments; ++s) {
+      const float a = 2 * 3.14159265f * static_cast<float>(s) / static_cast<float>(segments);
+      const glm::vec3 n(std::cos(a), 0, -std::sin(a));
+      vertex({n.x, y0, n.z}, n);
+      vertex({n.x, y1, n.z}, n);
+    }
+    for (int s = 0; s < segments; ++s) {
+      const std::uint32_t a = rim + 2 * static_cast<std::uint32_t>(s);
+      p.indices.insert(p.indices.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
+    }
+  }
+  p.streams.push_back(stream(Attribute::Position, 3, positions));
+  p.streams.push_back(stream(Attribute::Normal, 3, normals));
+  p.sourceVertexCount = p.vertexCount();
+  return p;
+}
+
+// The triangles of `indices` that face against their vertices' normals (a flipped or folded draft).
+std::size_t flippedTriangles(const Primitive& p, const std::vector<std::uint32_t>& indices) {
+  const std::vector<float>& pos = p.positions().values;
+  const std::vector<float>& nor = p.streams[1].values;
+  std::size_t flipped = 0;
+  const auto at = [](const std::vector<float>& v, std::uint32_t i) {
+    const std::size_t k = std::size_t{i} * 3;
+    return glm::vec3(v[k], v[k + 1], v[k + 2]);
+  };
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const std::uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
+    const glm::vec3 face = glm::cross(at(pos, b) - at(pos, a), at(pos, c) - at(pos, a));
+    // Not the poles' slivers (no area to shade, their winding rounding's).
+    flipped += glm::length(face) > 1e-9f && glm::dot(face, at(nor, a) + at(nor, b) + at(nor, c)) < 0;
+  }
+  return flipped;
+}
+
+// The sphere beside a fin stack, each its own material (green, red) and node, above the draft budget.
+Scene finnedScene(Primitive fins) {
+  Primitive ball = sphere(160, 320);
+  ball.material = 0;
+  fins.material = 1;
+  Mesh ballMesh, finMesh;
+  ballMesh.primitives.push_back(std::move(ball));
+  finMesh.primitives.push_back(std::move(fins));
+  Node left, right;
+  left.mesh = 0;
+  left.rest.translation = glm::vec3(-1.5f, 0, 0);
+  right.mesh = 1;
+  right.rest.translation = glm::vec3(1.5f, 0, 0);
+  Material green, red;
+  green.baseColorFactor = glm::vec4(0, 1, 0, 1);
+  red.baseColorFactor = glm::vec4(1, 0, 0, 1);
+  return sceneOf({ballMesh, finMesh}, {left, right}, {green, red});
+}
+
 }  // namespace
 
 // A draft of a scene above kDraftTriangleBudget draws coarser lists into the same vertices: at most
@@ -790,6 +900,74 @@ TEST(RenderDrafts, ABigMeshDrawsFewerTrianglesWithTheSameSilhouette) {
   std::vector<std::uint32_t>& indices = half.meshes[0].primitives[0].indices;
   indices.resize(indices.size() / 2);
   EXPECT_LT(coverage(full, render(half, view, "draft_half", 128)).iou(), 0.97);
+}
+
+// A draft keeps every part: a stack of ten fins 0.08 thick seen edge on (each 3 pixels of a 256-pixel
+// frame) keeps at least 80% of its pixels in the draft (a vertex-clustering draft folds each fin's two
+// faces into one and the stack vanishes edge on). The check fails on the stack with half its fins lost.
+TEST(RenderDrafts, ADraftKeepsThinParts) {
+  const Scene scene = finnedScene(finStack());
+  ASSERT_GT(scene.drawnTriangleCount(), kDraftTriangleBudget);
+  Renderer& r = *Offscreen::get().renderer;
+  const ViewSettings view = orthoView(Shading::BaseColor);
+  const glm::ivec3 red(255, 0, 0);
+  const int full = pixelsOf(render(scene, view, "draft_fins_full", 512), red);
+  r.render(view, 512, 512, FrameQuality::Draft);
+  ASSERT_LT(r.stats().trianglesDrawn, scene.drawnTriangleCount());
+  const Image draft = r.readPixels();
+  writePng(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/render_scene.draft_fins.png", draft);
+  ASSERT_GT(full, 2000);
+  EXPECT_GT(pixelsOf(draft, red), full * 8 / 10);
+
+  Primitive halfTheFins = finStack();
+  halfTheFins.indices.resize(halfTheFins.indices.size() / 2);
+  const Scene lost = finnedScene(halfTheFins);
+  render(lost, view, "draft_fins_lost_full", 512);
+  r.render(view, 512, 512, FrameQuality::Draft);
+  EXPECT_LT(pixelsOf(r.readPixels(), red), full * 8 / 10);
+}
+
+// A lit draft shades as the full frame does, up to its one sample and the drag-time shading: over the
+// model's pixels its PSNR against the full frame at the same size stays above 30 dB; and none of a fin
+// stack's draft triangles faces against its vertices' normals (a flipped or folded triangle shades
+// dark). Both checks fail on a draft of the same mesh with its triangles turned over.
+TEST(RenderDrafts, ALitDraftShadesAsTheFullFrame) {
+  Material grey;
+  grey.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1);
+  grey.roughnessFactor = 0.5f;
+  const Primitive ball = sphere(160, 320);
+  const Scene scene = single(ball, grey);
+  Renderer& r = *Offscreen::get().renderer;
+  r.setEnvironment(studioEnvironment());  // the window's light
+  struct Reset {
+    Renderer& r;
+    ~Reset() { r.setEnvironment(nullptr); }
+  } reset{r};
+  ViewSettings view = orthoView(Shading::Lit, ToneMap::PbrNeutral);
+  view.orientation = glm::angleAxis(0.6f, glm::normalize(glm::vec3(1, 1, 0)));
+  const Image full = render(scene, view, "draft_lit_full", 128);
+  r.render(view, 128, 128, FrameQuality::Draft);
+  const Image draft = r.readPixels();
+  writePng(std::string(QUATVIEW_TEST_OUTPUT_DIR) + "/render_scene.draft_lit.png", draft);
+  EXPECT_GT(coveredPsnr(draft, full), 30.0);
+  const Primitive fins = finStack();  // hard edges, fans, and its flat faces' borders with the rims
+  const std::vector<std::uint32_t> coarse = draftIndices(fins.positions().values, fins.indices, 0.1);
+  ASSERT_FALSE(coarse.empty());
+  EXPECT_LT(coarse.size(), fins.indices.size() / 2);
+  EXPECT_EQ(flippedTriangles(fins, fins.indices), 0u);
+  EXPECT_EQ(flippedTriangles(fins, coarse), 0u);
+
+  Primitive turned = ball;
+  for (std::size_t t = 0; t < turned.indices.size(); t += 3) std::swap(turned.indices[t + 1], turned.indices[t + 2]);
+  const Scene over = single(turned, grey);
+  r.setScene(over);
+  r.render(view, 128, 128, FrameQuality::Draft);
+  EXPECT_LT(coveredPsnr(r.readPixels(), full), 30.0);
+  Primitive finsOver = fins;
+  for (std::size_t t = 0; t < finsOver.indices.size(); t += 3)
+    std::swap(finsOver.indices[t + 1], finsOver.indices[t + 2]);
+  EXPECT_GT(flippedTriangles(finsOver, draftIndices(finsOver.positions().values, finsOver.indices, 0.1)),
+            coarse.size() / 3 / 2);
 }
 
 // A scene within the budget is drawn whole in a draft; so is each small primitive of a big scene.

@@ -14,17 +14,22 @@ namespace quatview {
 
 constexpr std::size_t kDraftTriangleBudget = 12000;
 constexpr std::size_t kDraftMinTriangles = 1024;
+// The furthest a draft's surface may stray from the primitive's, relative to its extent (its bounding
+// box's largest side): 1% is about a pixel of a half-size draft of a part a third of a 720-line window.
+constexpr float kDraftMaxError = 0.01f;
 
 // The share of a big primitive's triangles a draft keeps, in a scene that draws `drawnTriangles` (a
 // mesh drawn by k nodes counts k times): 1 within kDraftTriangleBudget, where the draft draws it whole.
 double draftShare(std::size_t drawnTriangles);
 
 // The draft's triangle list of one triangle primitive: about `share` of its triangles (at least
-// kDraftMinTriangles / 2) into the same vertices, or empty where the primitive is drawn whole (`share`
-// 1, or at most kDraftMinTriangles triangles). `positions` is xyz per vertex, `indices` its triangle
-// list. Simplifies with meshoptimizer's sloppy simplifier (vertex clustering: fast, about 6 ms for
-// 100k triangles and 60-75 ms for 1M on this machine, once; blind to seams and topology, which a frame
-// shown while moving can afford).
+// kDraftMinTriangles / 2), more where fewer would stray further than kDraftMaxError, into the same
+// vertices; or empty where the primitive is drawn whole (`share` 1, at most kDraftMinTriangles
+// triangles, or nothing to collapse). `positions` is xyz per vertex, `indices` its triangle list.
+// meshoptimizer's edge-collapse simplifier (quadric error): it keeps the topology (no part vanishes)
+// and refuses a collapse that flips a triangle, keeps the attribute seams (a vertex split for a normal or uv collapses
+// only along its seam, so hard edges and texture borders stay) and the open borders (where two primitives meet, no
+// crack opens). Made once, at the first draft (bench/draft_quality.cpp times it with the first draft).
 std::vector<std::uint32_t> draftIndices(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices,
                                         double share);
 

@@ -1,0 +1,267 @@
+#!/usr/bin/env python3
+"""A soak of the real window: minutes of random pointer, wheel, key and resize events on one model,
+checking that the window stays alive and responsive and that its resident memory stops growing.
+
+    python3 bench/soak.py [--minutes 10] [--seed 1] [--model FILE] [--quatview build/quatview]
+                          [--size 1280x720] [--screen 1920x1080x24] [--probe-every 10] [--probe-bound 10]
+                          [--csv RSS.csv]
+
+quatview runs in its own `xvfb-run -a` X server (llvmpipe renders, as in CI). The events come from a
+random generator seeded by --seed, sent with xdotool: left, right and middle drags (some with Shift
+held), wheel turns, the keys of the key table (the controls `quatview view --help` lists, which is
+src/viewer/viewer_keys.cpp's table; never a key that quits, saves a screenshot or opens a browser) and
+window resizes between 400x300 and 1600x1000. Every --probe-every seconds the probe presses S and
+waits for quatview's `screenshot: PATH` line, at most --probe-bound seconds (the response time includes
+the events still queued before it). VmRSS (/proc/PID/status) is sampled twice a second.
+
+The goals (docs/PERFORMANCE.md, "Soak"): alive at the end and quitting cleanly on Q, every probe
+answered within the bound, and the resident memory of the last 10 s within 5 MiB of that of the 10 s
+after the first minute. Prints the RSS curve a minute at a time, the events sent and the probes'
+response times; exits 1 when a goal is missed. The default model is `bench/make_models.py engine`.
+Needs xvfb-run and xdotool; the Python standard library only.
+"""
+import argparse
+import os
+import queue
+import random
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+# The key labels of `view --help` as xdotool keysyms.
+KEYSYMS = {"Space": "space", "[": "bracketleft", "]": "bracketright", "Backspace": "BackSpace", "Right": "Right",
+           "Left": "Left", "Up": "Up", "Down": "Down", "Page Up": "Prior", "Page Down": "Next", "Tab": "Tab",
+           "Esc": "Escape", "Enter": "Return", "Delete": "Delete", "Home": "Home", "End": "End"}
+MODIFIERS = {"Ctrl": "ctrl", "Shift": "shift", "Alt": "alt", "Super": "super"}
+# Help texts of the keys a soak must not press: it quits, the probe's own key, a modal text field.
+LEFT_OUT = re.compile(r"\bquit\b|screenshot|\bopen\b", re.I)
+
+
+def keysym(label):
+    """'Ctrl+Keypad 1' -> 'ctrl+KP_1'; None for what is not a key (drags, scroll, drop)."""
+    *mods, key = label.split("+")
+    if any(m not in MODIFIERS for m in mods):
+        return None
+    if re.fullmatch(r"[A-Z0-9]", key):
+        sym = key.lower()
+    elif re.fullmatch(r"Keypad [0-9]", key):
+        sym = "KP_" + key[-1]
+    elif re.fullmatch(r"F[0-9]{1,2}", key):
+        sym = key
+    elif key in KEYSYMS:
+        sym = KEYSYMS[key]
+    else:
+        return None
+    return "+".join([*(MODIFIERS[m] for m in mods), sym])
+
+
+def key_table(quatview):
+    """The keysyms of every control `quatview view --help` lists, but those LEFT_OUT."""
+    text = subprocess.run([quatview, "view", "--help"], capture_output=True, text=True, check=True).stdout
+    controls = text.split("Controls:", 1)[1]
+    keys = []
+    for line in controls.splitlines():
+        m = re.match(r"(\S.*?)(?:\s{2,})(.*)$", line)
+        if not m or LEFT_OUT.search(m.group(2)):
+            continue
+        for label in m.group(1).split(", "):
+            sym = keysym(label.strip())
+            if sym:
+                keys.append(sym)
+    if len(keys) < 10:
+        raise SystemExit(f"soak: only {len(keys)} keys found in `view --help`")
+    return keys
+
+
+def rss_kib(pid):
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1])
+    return 0
+
+
+def median_between(samples, t0, t1):
+    values = [kib for t, kib in samples if t0 <= t < t1]
+    return statistics.median(values) if values else float("nan")
+
+
+def soak(args):
+    """Runs inside xvfb-run."""
+    keys = key_table(args.quatview)
+    rng = random.Random(args.seed)
+    work = Path(tempfile.mkdtemp(prefix="quatview-soak-"))
+    proc = subprocess.Popen([args.quatview, "view", args.model, "--size", args.size], cwd=work,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    lines = queue.Queue()
+    threading.Thread(target=lambda: [lines.put(line) for line in proc.stdout], daemon=True).start()
+    errors = []
+    threading.Thread(target=lambda: [errors.append(line) for line in proc.stderr], daemon=True).start()
+    failures = []
+    samples, probes, counts = [], [], {"pointer": 0, "wheel": 0, "key": 0, "resize": 0, "probe": 0}
+    try:
+        found, deadline = [], time.monotonic() + 120
+        while not found and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.5)
+            found = subprocess.run(["xdotool", "search", "--onlyvisible", "--pid", str(proc.pid), "--name",
+                                    "^quatview - "], capture_output=True, text=True).stdout.split()
+        if not found:
+            proc.kill()
+            raise SystemExit("soak: no quatview window: " + "".join(errors))
+        wid = found[0]
+        time.sleep(1)
+        start = time.monotonic()
+        end = start + 60 * args.minutes
+        next_sample, next_probe = start, start + args.probe_every
+        w, h = map(int, args.size.split("x"))
+
+        def xdo(*a):
+            subprocess.run(["xdotool", *map(str, a)], check=True, stdout=subprocess.DEVNULL)
+
+        def probe():
+            while not lines.empty():
+                lines.get()
+            sent = time.monotonic()
+            xdo("key", "--window", wid, "s")
+            counts["probe"] += 1
+            while True:
+                left = args.probe_bound - (time.monotonic() - sent)
+                try:
+                    line = lines.get(timeout=max(left, 0.01))
+                except queue.Empty:
+                    failures.append(f"probe at {sent - start:.0f} s: no answer within {args.probe_bound} s")
+                    return
+                if line.startswith("screenshot: "):
+                    probes.append(time.monotonic() - sent)
+                    Path(work, line.split(": ", 1)[1].strip()).unlink(missing_ok=True)
+                    return
+
+        while time.monotonic() < end:
+            now = time.monotonic()
+            if now >= next_sample:
+                samples.append((now - start, rss_kib(proc.pid)))
+                next_sample += 0.5
+            if proc.poll() is not None:
+                failures.append(f"quatview exited ({proc.returncode}) at {now - start:.0f} s")
+                break
+            if now >= next_probe:
+                probe()
+                next_probe += args.probe_every
+                continue
+            kind = rng.choices(["pointer", "wheel", "key", "resize"], weights=[45, 20, 30, 5])[0]
+            if kind == "pointer":
+                button = rng.choices([1, 3, 2], weights=[6, 2, 1])[0]
+                shift = button == 1 and rng.random() < 0.2
+                xdo("mousemove", "--window", wid, rng.randrange(w), rng.randrange(h))
+                if shift:
+                    xdo("keydown", "shift")
+                xdo("mousedown", button)
+                for _ in range(rng.randint(1, 12)):
+                    xdo("mousemove", "--window", wid, rng.randrange(w), rng.randrange(h))
+                    counts["pointer"] += 1
+                    time.sleep(rng.uniform(0, 0.03))
+                xdo("mouseup", button)
+                if shift:
+                    xdo("keyup", "shift")
+                counts["pointer"] += 3
+            elif kind == "wheel":
+                for _ in range(rng.randint(1, 4)):
+                    xdo("click", "--window", wid, rng.choice([4, 5]))
+                    counts["wheel"] += 1
+            elif kind == "key":
+                xdo("key", "--window", wid, rng.choice(keys))
+                counts["key"] += 1
+            else:
+                w, h = rng.randint(400, 1600), rng.randint(300, 1000)
+                xdo("windowsize", wid, w, h)
+                counts["resize"] += 1
+            time.sleep(rng.uniform(0, 0.08))
+        if proc.poll() is None:
+            probe()
+            samples.append((time.monotonic() - start, rss_kib(proc.pid)))
+            xdo("key", "--window", wid, "q")
+            try:
+                proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                failures.append("quatview did not quit on Q within 30 s")
+            if proc.returncode not in (0, None):
+                failures.append(f"quatview quit with {proc.returncode}")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        shutil.rmtree(work, ignore_errors=True)
+    return report(args, samples, probes, counts, failures, errors)
+
+
+def report(args, samples, probes, counts, failures, errors):
+    duration = samples[-1][0] if samples else 0
+    print(f"soak: {args.model}, seed {args.seed}, {duration / 60:.1f} min, window {args.size} on a {args.screen} Xvfb")
+    print("events: " + ", ".join(f"{n} {k}" for k, n in counts.items()) + f" ({sum(counts.values())} in all)")
+    if probes:
+        print(f"probes: {len(probes)} answered, median {statistics.median(probes):.2f} s, "
+              f"max {max(probes):.2f} s (bound {args.probe_bound} s)")
+    print("RSS (MiB, median of each minute's samples):")
+    minute = 0
+    while minute * 60 < duration:
+        print(f"  {minute}-{minute + 1} min: {median_between(samples, minute * 60, minute * 60 + 60) / 1024:.1f}")
+        minute += 1
+    if samples:
+        peak = max(kib for _, kib in samples)
+        after = median_between(samples, 60, 70)
+        last = median_between(samples, duration - 10, duration + 1)
+        growth = (last - after) / 1024
+        print(f"RSS: {samples[0][1] / 1024:.1f} MiB at start, {after / 1024:.1f} at 60-70 s, "
+              f"{last / 1024:.1f} in the last 10 s (growth after the first minute {growth:+.2f} MiB), "
+              f"peak {peak / 1024:.1f}")
+        if not growth < 5:
+            failures.append(f"RSS grew by {growth:.2f} MiB after the first minute (goal < 5)")
+    if args.csv:
+        Path(args.csv).write_text("seconds,vmrss_kib\n" + "".join(f"{t:.1f},{kib}\n" for t, kib in samples))
+    for line in errors[-5:]:
+        print("stderr: " + line.rstrip())
+    for f in failures:
+        print("FAILED: " + f)
+    print("result: " + ("goals missed" if failures else "alive, responsive, memory flat"))
+    return 1 if failures else 0
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--minutes", type=float, default=10)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--model", help="default: a fresh `bench/make_models.py engine` model")
+    p.add_argument("--quatview", default=str(REPO / "build" / "quatview"))
+    p.add_argument("--size", default="1280x720", help="the window at start (default 1280x720)")
+    p.add_argument("--screen", default="1920x1080x24", help="the Xvfb screen (default 1920x1080x24)")
+    p.add_argument("--probe-every", type=float, default=10, help="seconds between probes (default 10)")
+    p.add_argument("--probe-bound", type=float, default=10, help="seconds a probe may take (default 10)")
+    p.add_argument("--csv", help="write the RSS samples here (seconds,vmrss_kib)")
+    p.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)  # internal: in the X server
+    args = p.parse_args()
+    args.quatview = str(Path(args.quatview).resolve())
+    if args.inside:
+        return soak(args)
+    for tool in ("xvfb-run", "xdotool"):
+        if not shutil.which(tool):
+            raise SystemExit(f"soak: {tool} is missing (Debian: xvfb xauth xdotool)")
+    with tempfile.TemporaryDirectory(prefix="quatview-soak-model-") as tmp:
+        # The model alone in its folder: Page Up/Down reload it rather than open its neighbours.
+        if args.model:
+            args.model = shutil.copy(args.model, tmp)
+        else:
+            args.model = str(Path(tmp) / "engine.glb")
+            subprocess.run([sys.executable, str(REPO / "bench" / "make_models.py"), "engine", args.model], check=True,
+                           stdout=subprocess.DEVNULL)
+        forward = [a for a in sys.argv[1:] if a != "--inside"]
+        return subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {args.screen}", sys.executable, __file__,
+                               "--inside", *forward, "--model", args.model]).returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -15,8 +15,9 @@ waits for quatview's `screenshot: PATH` line, at most --probe-bound seconds (the
 the events still queued before it). VmRSS (/proc/PID/status) is sampled twice a second.
 
 The goals (docs/PERFORMANCE.md, "Soak"): alive at the end and quitting cleanly on Q, every probe
-answered within the bound, and the resident memory of the last 10 s within 5 MiB of that of the 10 s
-after the first minute. Prints the RSS curve a minute at a time, the events sent and the probes'
+answered within the bound, and the resident memory at the last three probes within 5 MiB of that at
+the second minute's probes (each probe first resizes the window back to --size, so the checkpoints
+compare the same framebuffers; the raw curve is printed too). Prints the RSS curve a minute at a time, the events sent and the probes'
 response times; exits 1 when a goal is missed. The default model is `bench/make_models.py engine`.
 Needs xvfb-run and xdotool; the Python standard library only.
 """
@@ -104,7 +105,7 @@ def soak(args):
     errors = []
     threading.Thread(target=lambda: [errors.append(line) for line in proc.stderr], daemon=True).start()
     failures = []
-    samples, probes, counts = [], [], {"pointer": 0, "wheel": 0, "key": 0, "resize": 0, "probe": 0}
+    samples, probes, checkpoints, counts = [], [], [], {"pointer": 0, "wheel": 0, "key": 0, "resize": 0, "probe": 0}
     try:
         found, deadline = [], time.monotonic() + 120
         while not found and proc.poll() is None and time.monotonic() < deadline:
@@ -119,12 +120,15 @@ def soak(args):
         start = time.monotonic()
         end = start + 60 * args.minutes
         next_sample, next_probe = start, start + args.probe_every
-        w, h = map(int, args.size.split("x"))
+        w0, h0 = map(int, args.size.split("x"))
+        w, h = w0, h0
 
         def xdo(*a):
             subprocess.run(["xdotool", *map(str, a)], check=True, stdout=subprocess.DEVNULL)
 
         def probe():
+            # Back to the starting size first: the checkpoint compares the same framebuffers each time.
+            xdo("windowsize", wid, w0, h0)
             while not lines.empty():
                 lines.get()
             sent = time.monotonic()
@@ -139,6 +143,7 @@ def soak(args):
                     return
                 if line.startswith("screenshot: "):
                     probes.append(time.monotonic() - sent)
+                    checkpoints.append((time.monotonic() - start, rss_kib(proc.pid)))
                     Path(work, line.split(": ", 1)[1].strip()).unlink(missing_ok=True)
                     return
 
@@ -152,6 +157,7 @@ def soak(args):
                 break
             if now >= next_probe:
                 probe()
+                w, h = w0, h0
                 next_probe += args.probe_every
                 continue
             kind = rng.choices(["pointer", "wheel", "key", "resize"], weights=[45, 20, 30, 5])[0]
@@ -196,10 +202,10 @@ def soak(args):
         if proc.poll() is None:
             proc.kill()
         shutil.rmtree(work, ignore_errors=True)
-    return report(args, samples, probes, counts, failures, errors)
+    return report(args, samples, checkpoints, probes, counts, failures, errors)
 
 
-def report(args, samples, probes, counts, failures, errors):
+def report(args, samples, checkpoints, probes, counts, failures, errors):
     duration = samples[-1][0] if samples else 0
     print(f"soak: {args.model}, seed {args.seed}, {duration / 60:.1f} min, window {args.size} on a {args.screen} Xvfb")
     print("events: " + ", ".join(f"{n} {k}" for k, n in counts.items()) + f" ({sum(counts.values())} in all)")
@@ -215,10 +221,19 @@ def report(args, samples, probes, counts, failures, errors):
         peak = max(kib for _, kib in samples)
         after = median_between(samples, 60, 70)
         last = median_between(samples, duration - 10, duration + 1)
-        growth = (last - after) / 1024
         print(f"RSS: {samples[0][1] / 1024:.1f} MiB at start, {after / 1024:.1f} at 60-70 s, "
-              f"{last / 1024:.1f} in the last 10 s (growth after the first minute {growth:+.2f} MiB), "
-              f"peak {peak / 1024:.1f}")
+              f"{last / 1024:.1f} in the last 10 s ({(last - after) / 1024:+.2f} MiB; the window's size and "
+              f"modes vary), peak {peak / 1024:.1f}")
+    if checkpoints:
+        # The probes' checkpoints: each after a full frame at the starting size. The goal compares the
+        # median of the second minute's with the median of the last three.
+        print("RSS at the checkpoints (MiB, the window at " + args.size + " after the probe's full frame):")
+        print("  " + " ".join(f"{kib / 1024:.0f}" for _, kib in checkpoints))
+        first = median_between(checkpoints, 60, 120)
+        last = statistics.median(kib for _, kib in checkpoints[-3:])
+        growth = (last - first) / 1024
+        print(f"checkpoints: {first / 1024:.1f} MiB in the second minute, {last / 1024:.1f} at the last three "
+              f"(growth after the first minute {growth:+.2f} MiB)")
         if not growth < 5:
             failures.append(f"RSS grew by {growth:.2f} MiB after the first minute (goal < 5)")
     if args.csv:

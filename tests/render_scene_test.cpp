@@ -864,9 +864,9 @@ Scene finnedScene(Primitive fins) {
   finMesh.primitives.push_back(std::move(fins));
   Node left, right;
   left.mesh = 0;
-  left.rest.translation = glm::vec3(-1.5f, 0, 0);
+  std::get<TRS>(left.rest).translation = glm::vec3(-1.5f, 0, 0);
   right.mesh = 1;
-  right.rest.translation = glm::vec3(1.5f, 0, 0);
+  std::get<TRS>(right.rest).translation = glm::vec3(1.5f, 0, 0);
   Material green, red;
   green.baseColorFactor = glm::vec4(0, 1, 0, 1);
   red.baseColorFactor = glm::vec4(1, 0, 0, 1);

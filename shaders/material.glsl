@@ -9,6 +9,11 @@ in vec2 vTexcoord1;
 in vec4 vColor;
 in vec3 vScenePosition;
 in float vViewDepth;
+#ifdef PICKING
+in vec3 vModelPosition;
+in vec3 vModelNormal;
+flat in int vInstance;
+#endif
 
 uniform sampler2D uSlotTexture[SLOT_COUNT];  // a 1x1 white texture where the material has none
 uniform samplerCube uEnvironment;
@@ -18,6 +23,14 @@ uniform int uHasTangents;  // the primitive has a TANGENT stream
 
 layout(location = 0) out vec4 fragColor;
 layout(location = 1) out float fragViewDepth;  // only the measuring framebuffer has this target
+#ifdef PICKING
+// The picking target's (render_targets.h PickTarget): fragColor holds the scene position there.
+layout(location = 2) out vec4 pickModelPosition;
+layout(location = 3) out vec4 pickViewNormal;
+layout(location = 4) out vec4 pickModelNormal;
+layout(location = 5) out ivec4 pickIds;  // the draw item + 1, gl_PrimitiveID, the instance texel (-1 none), 1
+uniform int uPickItem;
+#endif
 
 bool hasSlot(int slot) { return slots[slot].row1.w > 0.5; }
 

@@ -313,6 +313,29 @@ vec4 shadeLit(vec4 base, float alpha) {
 }
 #endif
 
+#ifdef PICKING
+// What a pick reads at its pixel: where the surface is in the scene and in the mesh, its normal facing
+// the viewer in view and mesh space (without a NORMAL stream, the triangle's own), and what was drawn.
+void writePick() {
+  fragColor = vec4(vScenePosition, 1.0);
+  pickModelPosition = vec4(vModelPosition, 1.0);
+  vec3 n = facingNormal();
+  vec3 modelNormal = normalize(vModelNormal);
+  if (!gl_FrontFacing) modelNormal = -modelNormal;
+  if (uHasNormals == 0) {  // the flat normal, from the positions' derivatives across the pixel quad
+    n = normalize(cross(dFdx(vViewPosition), dFdy(vViewPosition)));
+    modelNormal = normalize(cross(dFdx(vModelPosition), dFdy(vModelPosition)));
+    if (dot(n, viewDirection()) < 0.0) {
+      n = -n;
+      modelNormal = -modelNormal;
+    }
+  }
+  pickViewNormal = vec4(n, 0.0);
+  pickModelNormal = vec4(modelNormal, 0.0);
+  pickIds = ivec4(uPickItem, gl_PrimitiveID, vInstance, 1);
+}
+#endif
+
 void main() {
   vec4 base = baseColorFactor * SAMPLE_SLOT(SLOT_BASE_COLOR) * VERTEX_COLOR;
   if (alphaMode == ALPHA_MASK && base.a < alphaCutoff) discard;
@@ -320,6 +343,9 @@ void main() {
 #ifdef MEASURING
   fragViewDepth = vViewDepth;  // the linear depth target exists in the measuring pass alone
   fragColor = shadeMeasuring();
+#ifdef PICKING
+  writePick();
+#endif
 #elif defined(DRAFT)
   fragColor = vec4(toDisplay(shadeDraft(base)), alpha);
 #else

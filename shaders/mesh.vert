@@ -63,6 +63,11 @@ out vec2 vTexcoord1;
 out vec4 vColor;
 out vec3 vScenePosition;
 out float vViewDepth;  // distance in front of the camera along -Z, scene units
+#ifdef PICKING
+out vec3 vModelPosition;  // the mesh's own space, after the morph targets, before the skin
+out vec3 vModelNormal;
+flat out int vInstance;  // the instance's texel (uInstanceOffset + gl_InstanceID), -1 not instanced
+#endif
 #if defined(TRANSMISSION) && defined(VOLUME)
 flat out mat3 vMeshFromView;  // the inverse of the model-view's 3x3: the volume's thickness is in mesh units
 #endif
@@ -112,6 +117,15 @@ void main() {
   vTexcoord1 = aTexcoord1;
   vColor = aColor0;
   vViewDepth = -viewPosition.z;
+#ifdef PICKING
+  vModelPosition = position;
+  vModelNormal = normal;
+#ifdef INSTANCED
+  vInstance = uInstanceOffset + gl_InstanceID;
+#else
+  vInstance = -1;
+#endif
+#endif
 #if defined(TRANSMISSION) && defined(VOLUME)
 #ifdef SKINNED
   vMeshFromView = transpose(uNormalMatrix);

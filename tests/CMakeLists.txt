@@ -128,6 +128,7 @@ add_subdirectory(metrics)  # compare --metric: SSIM, FLIP, the pixel allowance, 
 add_subdirectory(overlays)  # render --grid and --wireframe (tests/overlays/overlays_test.py)
 add_subdirectory(variants)  # KHR_materials_variants (tests/variants/variants_test.py)
 add_subdirectory(instancing)  # EXT_mesh_gpu_instancing (tests/instancing/instancing_test.py)
+add_subdirectory(picking)  # render --pick and --measure (tests/picking/picking_test.py)
 add_subdirectory(motion)  # sequences as animated WebP, --elevation (tests/motion/motion_test.py)
 add_subdirectory(report)  # quatview test's report page, JUnit and --merge (tests/report/CMakeLists.txt)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions.cmake)  # every fuzz regression input, replayed

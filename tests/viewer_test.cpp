@@ -798,8 +798,10 @@ TEST(ViewerKeys, TheBindingNeedingTheMostHeldModifiersWins) {
   EXPECT_EQ(bindingFor(Key::G, kModShift | kModControl)->command, KeyCommand::NextScene);
   EXPECT_EQ(bindingFor(Key::X, 0), nullptr);    // held for a constrained drag, bound to no command
   EXPECT_EQ(bindingFor(Key{290}, 0), nullptr);  // F1: not bound
-  EXPECT_EQ(bindingFor(Key::Escape, 0)->command, KeyCommand::Quit);
+  EXPECT_EQ(bindingFor(Key::Escape, 0)->command, KeyCommand::ClearSelection);  // quits with nothing selected
   EXPECT_EQ(bindingFor(Key::Q, 0)->command, KeyCommand::Quit);
+  EXPECT_EQ(bindingFor(Key::M, 0)->command, KeyCommand::NextShading);
+  EXPECT_EQ(bindingFor(Key::M, kModShift)->command, KeyCommand::MeasureMode);
 }
 
 TEST(ViewerKeys, EveryBindingIsInTheHelpUnderItsLabel) {
@@ -813,7 +815,8 @@ TEST(ViewerKeys, EveryBindingIsInTheHelpUnderItsLabel) {
   for (const PointerControl& p : kPointerControls) EXPECT_NE(help.find(p.help), std::string::npos) << p.help;
   EXPECT_NE(help.find("Ctrl+S "), std::string::npos);
   EXPECT_NE(help.find("Shift+G "), std::string::npos);
-  EXPECT_NE(help.find("Esc, Q "), std::string::npos);  // one command, one line
+  EXPECT_NE(help.find("Esc "), std::string::npos);
+  EXPECT_NE(help.find("Shift+M "), std::string::npos);
   EXPECT_NE(help.find("Page Down "), std::string::npos);
 }
 
@@ -885,4 +888,91 @@ TEST(Playhead, AdvancesByItsSpeedWrapsWhenLoopingElseStops) {
   still.advance(0.5, 1, 1, true);
   EXPECT_EQ(still.time, 1.5);
   EXPECT_TRUE(still.playing);
+}
+
+namespace {
+
+// A surface picked on `node` at scene point `world`, as Renderer::pick would give it.
+Pick hit(int node, glm::vec3 world) {
+  SurfacePick s;
+  s.node = node;
+  s.mesh = 0;
+  s.primitive = 0;
+  s.world = world;
+  return Pick{10, 20, s};
+}
+
+}  // namespace
+
+// A press and release within kClickSlop is a click: a pick request at the press, and no turn; a move
+// past the slop is a drag from the press, as before, and asks for no pick.
+TEST(ViewerPicking, AClickPicksAndTurnsNothingADragTurnsAndPicksNothing) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  v.handle(button(MouseButton::Left, ButtonAction::Press, 400, 300));
+  v.handle(cursor(402, 301));
+  EXPECT_EQ(v.view().orientation, glm::quat(1, 0, 0, 0));  // within the slop nothing turns
+  v.handle(button(MouseButton::Left, ButtonAction::Release, 402, 301));
+  EXPECT_EQ(v.view().orientation, glm::quat(1, 0, 0, 0));
+  const std::optional<glm::dvec2> at = v.takePickRequest();
+  ASSERT_TRUE(at.has_value());
+  EXPECT_EQ(*at, glm::dvec2(400, 300));
+  EXPECT_FALSE(v.takePickRequest().has_value());  // taken once
+  // Twin: a drag of 10 pixels turns (the arcball from the press) and asks for no pick.
+  drag(v, {400, 300}, {410, 300});
+  EXPECT_FALSE(v.takePickRequest().has_value());
+  const glm::quat expected = arcballDragResult(glm::quat(1, 0, 0, 0), 800, 600, {400, 300}, {410, 300});
+  EXPECT_LT(angleBetween(v.view().orientation, expected), 1e-6f);
+}
+
+// Esc clears a selection and keeps the viewer; with nothing selected it quits, as before.
+TEST(ViewerPicking, EscClearsTheSelectionThenQuits) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  v.selection().add(hit(3, {1, 2, 3}));
+  EXPECT_EQ(v.selection().selectedNode(), 3);
+  EXPECT_TRUE(v.handle(press(Key::Escape)));
+  EXPECT_EQ(v.selection().selectedNode(), -1);
+  EXPECT_FALSE(v.takeQuitRequest());
+  v.handle(press(Key::Escape));
+  EXPECT_TRUE(v.takeQuitRequest());
+}
+
+// Shift+M: two hits measure, a third starts anew; the background selects nothing and adds no point.
+TEST(ViewerPicking, MeasureModeTakesPointsInPairs) {
+  ViewerController v(ViewSettings{}, 800, 600);
+  v.handle(shiftPress(Key::M));
+  ASSERT_TRUE(v.selection().measuring());
+  EXPECT_EQ(v.view().shading, Shading::Lit);  // Shift+M is not M
+  Selection& s = v.selection();
+  EXPECT_FALSE(s.add(hit(0, {0, 0, 0})).has_value());
+  EXPECT_FALSE(s.add(Pick{1, 1, std::nullopt}).has_value());  // the background: no point
+  EXPECT_EQ(s.selectedNode(), -1);
+  const std::optional<Measurement> m = s.add(hit(1, {3, 4, 12}));
+  ASSERT_TRUE(m.has_value());
+  EXPECT_FLOAT_EQ(m->distance(), 13.0f);
+  EXPECT_EQ(m->delta(), glm::vec3(3, 4, 12));
+  EXPECT_FALSE(s.add(hit(2, {1, 1, 1})).has_value());  // a third: a new measurement's first point
+  EXPECT_EQ(s.points().size(), 1u);
+  v.handle(shiftPress(Key::M));
+  EXPECT_TRUE(s.points().empty());
+}
+
+// The JSON lines docs/CLI.md documents, field for field.
+TEST(ViewerPicking, PickAndMeasurementLines) {
+  Scene scene;
+  scene.nodes.resize(2);
+  scene.nodes[1].name = "wheel \"left\"";
+  scene.materials.resize(1);
+  scene.materials[0].name = "rubber";
+  Pick pick = hit(1, {0.5f, -2, 1e-7f});
+  pick.surface->material = 0;
+  pick.surface->triangle = 7;
+  pick.surface->normal = {0, 1, 0};
+  pick.surface->depth = 4.25f;
+  EXPECT_EQ(pickJson(scene, pick),
+            "{\"pick\":{\"x\":10,\"y\":20,\"node\":1,\"nodeName\":\"wheel \\\"left\\\"\",\"mesh\":0,\"primitive\":0,"
+            "\"material\":0,\"materialName\":\"rubber\",\"instance\":null,\"triangle\":7,\"world\":[0.5,-2,1e-07],"
+            "\"model\":[0,0,0],\"normal\":[0,1,0],\"modelNormal\":[0,0,0],\"depth\":4.25}}");
+  EXPECT_EQ(pickJson(scene, Pick{3, 4, std::nullopt}), "{\"pick\":null,\"x\":3,\"y\":4}");
+  EXPECT_EQ(measurementJson(Measurement{{0, 0, 0}, {0.1f, 0, 0}}),
+            "{\"measure\":{\"from\":[0,0,0],\"to\":[0.1,0,0],\"distance\":0.1,\"delta\":[0.1,0,0]}}");
 }

@@ -157,6 +157,15 @@ void checkCommand(RenderOptions& o, ParseState& state) {
     throw InputError("", "-o", oneImageOnStandardOutput(sequenceFrameCount(o)));
   if (o.depth == kStandardStream)
     throw InputError("", "--depth", "standard output takes -o's PNG only; give --depth a file, D.pfm");
+  if (!o.picks.empty() && toStdout)
+    throw InputError("", "--pick", "prints JSON lines on standard output; give -o a file");
+  if (!o.picks.empty() && o.sequence()) throw InputError("", "--pick", "is for single renders, not sequences");
+  for (const glm::ivec2& p : o.picks)
+    if (p.x >= o.width || p.y >= o.height)
+      throw InputError("", "--pick",
+                       std::to_string(p.x) + "," + std::to_string(p.y) + " is outside the " + std::to_string(o.width) +
+                           "x" + std::to_string(o.height) + " image");
+  if (o.measure && o.picks.size() < 2) throw InputError("", "--measure", "needs two --pick pixels (or more, in pairs)");
   requireBits(o);
   checkRenderFiles(o, true);
 }

@@ -448,6 +448,22 @@ const CommandTable<RenderOptions>& commandTable<RenderOptions>() {
            {option("--depth", "D.pfm", "also write the linear depth in scene units (PFM, +inf where empty)",
                    file({".pfm"})),
             set(&C::depth, path)},
+           {option(
+                "--pick", "X,Y",
+                "print what the image's pixel X,Y (from the top-left) shows as one JSON line (repeatable; docs/CLI.md)",
+                kFree, Repeat::Many),
+            [](C& c, ParseState&, Text flag, Text value) {
+              const std::size_t comma = value.find(',');
+              if (comma == std::string::npos) throw InputError("", flag, "\"" + value + "\" is not X,Y");
+              const auto coordinate = [&](Text text) {
+                return static_cast<int>(parseWhole(flag, text, 0, kMaxImageDimension - 1, "a pixel column or row"));
+              };
+              c.picks.emplace_back(coordinate(value.substr(0, comma)), coordinate(value.substr(comma + 1)));
+              if (c.picks.size() > 10000) throw InputError("", flag, "is given more than 10000 times");
+            }},
+           {flag("--measure",
+                 "with --pick: also print the distance between each pair of picks (1 and 2, 3 and 4, ...)"),
+            setTrue(&C::measure)},
            {option("--keyframes", "KEYS.json", "render a sequence sampled from this keyframe track (with --frames)",
                    file({".json"})),
             set(&C::keyframes, path)},

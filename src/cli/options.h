@@ -54,6 +54,8 @@ struct RenderOptions {
   float turntableElevation = 0;      // --elevation DEG: the camera raised above the turntable (-90 to 90)
   int bits = 8;                      // --bits 8|16: PNG sample depth for coordinates and normals (single renders)
   std::string depth;                 // --depth D.pfm: also write the linear depth (scene units)
+  std::vector<glm::ivec2> picks;     // --pick X,Y: pixels whose surface is printed (viewer/selection.h)
+  bool measure = false;              // --measure: the distance of each pair of picks too
   LoadOptions load;                  // --resource-dir, --strict, --limit, --scene
   LightOptions light;
   MotionOptions motion;                                 // --animation with --frames K or --fps F renders the animation

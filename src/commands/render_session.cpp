@@ -23,6 +23,7 @@
 #include "render/view_camera.h"
 #include "scene/animation.h"
 #include "scene/pose.h"
+#include "viewer/selection.h"
 
 namespace quatview {
 namespace {
@@ -308,10 +309,15 @@ void RenderSession::writeSingle(const RenderOptions& options, const ViewSettings
     if (floatPass) {
       printVerbose("wrote " + (toStdout ? std::string("the PNG to standard output") : options.output));
       if (jobs_ == Jobs::Many) std::cout << options.output << std::endl;
+      printPicks(options, view);
       return;
     }
   }
   Image pixels = drawColour(options, view);
+  if (!options.picks.empty()) {
+    collectInto(true);  // the lines follow what was queued before
+    printPicks(options, view);
+  }
   if (toStdout) {  // encoded whole in memory, then written: complete or not at all, and nothing else on stdout
     collectInto(true);
     const StepTimer writing;
@@ -320,6 +326,19 @@ void RenderSession::writeSingle(const RenderOptions& options, const ViewSettings
     return;
   }
   queue_.push(options.output, std::move(pixels), jobs_ == Jobs::Many ? options.output : "", tag);
+}
+
+void RenderSession::printPicks(const RenderOptions& options, const ViewSettings& view) {
+  if (options.picks.empty()) return;
+  const Scene& scene = gl_->scene->scene;
+  Selection selection;
+  selection.setMeasuring(options.measure);
+  for (const glm::ivec2& pixel : options.picks) {
+    const Pick pick{pixel.x, pixel.y, gl_->renderer.pick(view, options.width, options.height, pixel.x, pixel.y)};
+    std::cout << pickJson(scene, pick) << "\n";
+    if (const std::optional<Measurement> m = selection.add(pick)) std::cout << measurementJson(*m) << "\n";
+  }
+  std::cout.flush();
 }
 
 Image RenderSession::drawColour(const RenderOptions& options, const ViewSettings& view) {

@@ -83,6 +83,8 @@ class RenderSession {
   Staged stage(const RenderOptions& options);
   Image drawColour(const RenderOptions& options, const ViewSettings& view);
   void writeSingle(const RenderOptions& options, const ViewSettings& view, std::size_t tag);
+  // --pick (and --measure): one JSON line per pick and per pair, through the frame just drawn's camera.
+  void printPicks(const RenderOptions& options, const ViewSettings& view);
   // A sequence as one animated WebP, written whole once every frame is encoded; then the frame lines
   // (`PATH#K W,X,Y,Z [t=T]`).
   void writeAnimation(const RenderOptions& options, ViewSettings view, const std::vector<glm::quat>& orientations,

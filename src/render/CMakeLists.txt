@@ -17,7 +17,8 @@ set(SHADER_SOURCES ${PROJECT_SOURCE_DIR}/shaders/blocks.glsl ${PROJECT_SOURCE_DI
                    ${PROJECT_SOURCE_DIR}/shaders/background.vert ${PROJECT_SOURCE_DIR}/shaders/background.frag
                    ${PROJECT_SOURCE_DIR}/shaders/grid.vert ${PROJECT_SOURCE_DIR}/shaders/grid.frag
                    ${PROJECT_SOURCE_DIR}/shaders/shadow_blur.vert ${PROJECT_SOURCE_DIR}/shaders/shadow_blur.frag
-                   ${PROJECT_SOURCE_DIR}/shaders/ground_shadow.vert ${PROJECT_SOURCE_DIR}/shaders/ground_shadow.frag)
+                   ${PROJECT_SOURCE_DIR}/shaders/ground_shadow.vert ${PROJECT_SOURCE_DIR}/shaders/ground_shadow.frag
+                   ${PROJECT_SOURCE_DIR}/shaders/outline.vert ${PROJECT_SOURCE_DIR}/shaders/outline.frag)
 set(SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/render/shaders.h)
 add_custom_command(
   OUTPUT ${SHADER_HEADER}
@@ -31,7 +32,7 @@ add_custom_command(
 find_package(meshoptimizer REQUIRED CONFIG)  # the drafts' simplifier (draft_mesh.h)
 quatview_layer(render
   SOURCES renderer.cpp gpu_scene.cpp shader_program.cpp shader_interface.cpp shader_variants.cpp view_camera.cpp
-          frame_lights.cpp frame_pass.cpp environment_gpu.cpp overlays.cpp ground_grid.cpp ground_shadow.cpp draft_mesh.cpp ${GLAD_DIR}/src/gl.c
+          frame_lights.cpp frame_pass.cpp environment_gpu.cpp overlays.cpp ground_grid.cpp ground_shadow.cpp selection_outline.cpp draft_mesh.cpp ${GLAD_DIR}/src/gl.c
           ${SHADER_HEADER}
   DEPENDS scene image ibl
   PRIVATE meshoptimizer::meshoptimizer)

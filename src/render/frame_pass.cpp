@@ -9,6 +9,7 @@ VariantKey variantKey(const Material& material, const GpuPrimitive& primitive, b
   const auto slots = material.slots();
   VariantKey key;
   key.measuring = pass.measuring;
+  key.picking = pass.measuring && pass.picking;
   key.skinned = skinned;
   key.instanced = instanced;
   key.morphed = primitive.morphTargets > 0;

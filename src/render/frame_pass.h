@@ -25,6 +25,7 @@ struct FramePass {
   bool shadow = false;         // the contact shadow on the ground (ground_shadow.h)
   bool twoSided = false;       // every face drawn, whatever its material says (casting the shadow from below)
   bool wireframe = false;      // every triangle's edges over the picture (overlays.h)
+  bool picking = false;        // with measuring: the pick pass (Renderer::pick), ids and mesh space as well
 
   bool punctualLights() const { return !lights.lights.empty(); }
   // The pass the wireframe's edges are drawn in: the measuring variant, whose fragment shader is the

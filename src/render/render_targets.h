@@ -156,4 +156,36 @@ class MeasureTargets {
   int width_ = 0, height_ = 0;
 };
 
+// The pick pass's target: one pixel, which the pass's viewport places over the picked pixel of the
+// frame (so it rasterises exactly what the frame's pixel covers): the scene position, the linear depth,
+// the mesh position, the view and mesh normals (float) and the ids (integers), with a depth buffer.
+class PickTarget {
+ public:
+  static constexpr int kColorAttachments = 6;
+  void ensure() {
+    if (framebuffer_) return;
+    framebuffer_ = GlFramebuffer::make();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+    const GLenum formats[kColorAttachments + 1] = {GL_RGBA32F, GL_R32F,    GL_RGBA32F,          GL_RGBA32F,
+                                                   GL_RGBA32F, GL_RGBA32I, GL_DEPTH_COMPONENT24};
+    GLenum drawBuffers[kColorAttachments];
+    for (std::size_t i = 0; i < renderbuffers_.size(); ++i) {
+      const bool depth = i == kColorAttachments;
+      const GLenum attachment = depth ? GL_DEPTH_ATTACHMENT : GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+      if (!depth) drawBuffers[i] = attachment;
+      renderbuffers_[i] = GlRenderbuffer::make();
+      glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[i].get());
+      glRenderbufferStorage(GL_RENDERBUFFER, formats[i], 1, 1);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, renderbuffers_[i].get());
+    }
+    glDrawBuffers(kColorAttachments, drawBuffers);
+    requireCompleteFramebuffer("picking");
+  }
+  GLuint framebuffer() const { return framebuffer_.get(); }
+
+ private:
+  GlFramebuffer framebuffer_;
+  std::array<GlRenderbuffer, kColorAttachments + 1> renderbuffers_;
+};
+
 }  // namespace quatview

@@ -21,6 +21,7 @@
 #include "render/ground_shadow.h"
 #include "render/overlays.h"
 #include "render/render_targets.h"
+#include "render/selection_outline.h"
 #include "render/shader_interface.h"
 #include "render/shader_variants.h"
 #include "render/shaders.h"
@@ -106,6 +107,10 @@ struct Renderer::Impl {
   TransmissionTarget transmissionTarget;  // made the first time a frame draws a transmissive primitive
   ShownFrame shown{&framebuffers};
   MeasureTargets measure;
+  PickTarget pickTarget;              // made by the first pick
+  SelectionOutline selectionOutline;  // made by the first outline
+  int pickItem = 0;                   // the pick pass's draw item + 1, for the picking variant's uPickItem
+  std::vector<int> instanceOfTexel;   // the frame's instance texels: which instance of its node each is
   GroundGrid grid;
   GroundShadow shadow;
   BufferTexture instances;            // the frame's instance matrices (kInstanceTexels per instance)
@@ -338,6 +343,7 @@ void Renderer::Impl::addInstanced(DrawLists& lists, const ViewCamera& camera, in
       appendColumns(instanceTexels, glm::value_ptr(normalMatrix), 3, 3);
       appendColumns(instanceTexels, glm::value_ptr(world), 4, 4);
       modelViews.push_back(modelView);
+      instanceOfTexel.push_back(static_cast<int>(&world - worlds.data()));
     }
   const int count = static_cast<int>(worlds.size());
   const bool skinnedNode = node.skin >= 0 && static_cast<std::size_t>(node.skin) < pose.joints.size();
@@ -364,6 +370,7 @@ void Renderer::Impl::addInstanced(DrawLists& lists, const ViewCamera& camera, in
 DrawLists Renderer::Impl::drawLists(const ViewCamera& camera, int variant, bool transmission) {
   DrawLists lists;
   instanceTexels.clear();
+  instanceOfTexel.clear();
   for (int n : scene->drawnNodes) {
     const Node& node = scene->nodes[static_cast<std::size_t>(n)];
     if (!node.instances.empty()) {
@@ -528,6 +535,7 @@ void Renderer::Impl::draw(const DrawItem& item, const FramePass& pass, const Mes
     bound = &program;
   }
   setTransforms(item, program, pass.camera);
+  if (program.pickItem >= 0) glUniform1i(program.pickItem, pickItem);
   bindDeformation(item, program);
   bindMaterial(item, key, pass.twoSided);
   drawElements(*item.primitive, pass, item.instanceCount);
@@ -675,6 +683,112 @@ MeasuredFrame Renderer::renderMeasured(const ViewSettings& view, int width, int 
   flipRows(frame.coordinates);  // GL's rows come bottom-up
   flipRows(frame.depth);
   return frame;
+}
+
+std::optional<SurfacePick> Renderer::pick(const ViewSettings& view, int width, int height, int x, int y) {
+  Impl& d = *impl_;
+  if (!d.scene || x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
+  ViewSettings coordinates = view;
+  coordinates.shading = Shading::Coordinates;
+  FramePass pass = d.framePass(coordinates, width, height, std::nullopt);
+  pass.picking = true;
+  const std::size_t trianglesDrawn = d.stats.trianglesDrawn;  // the stats stay the last frame's
+  d.pickTarget.ensure();
+  glBindFramebuffer(GL_FRAMEBUFFER, d.pickTarget.framebuffer());
+  const float zero[4] = {0, 0, 0, 0};
+  const float far[4] = {std::numeric_limits<float>::infinity(), 0, 0, 0};
+  const GLint none[4] = {0, 0, 0, 0};
+  for (int i = 0; i < PickTarget::kColorAttachments - 1; ++i) glClearBufferfv(GL_COLOR, i, i == 1 ? far : zero);
+  glClearBufferiv(GL_COLOR, PickTarget::kColorAttachments - 1, none);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  // The frame's viewport moved so that its pixel (x, y) (GL's rows bottom-up) is the target's one pixel.
+  glViewport(-x, y + 1 - height, width, height);
+  d.uploadFrame(coordinates, pass);
+  const DrawLists lists = d.drawLists(pass.camera, view.variant, false);
+  setOpaqueState();
+  std::vector<const DrawItem*> items;
+  const MeshProgram* bound = nullptr;
+  for (const std::vector<DrawItem>* group : {&lists.opaque, &lists.blended})
+    for (const DrawItem& item : *group) {
+      items.push_back(&item);
+      d.pickItem = static_cast<int>(items.size());
+      d.draw(item, pass, bound);
+    }
+  d.pickItem = 0;
+  float world[4], depth = 0, model[4], viewNormal[4], modelNormal[4];
+  GLint ids[4] = {0, 0, 0, 0};
+  const auto read = [](int attachment, GLenum format, GLenum type, void* out) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(attachment));
+    glReadPixels(0, 0, 1, 1, format, type, out);
+  };
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  read(0, GL_RGBA, GL_FLOAT, world);
+  read(1, GL_RED, GL_FLOAT, &depth);
+  read(2, GL_RGBA, GL_FLOAT, model);
+  read(3, GL_RGBA, GL_FLOAT, viewNormal);
+  read(4, GL_RGBA, GL_FLOAT, modelNormal);
+  read(5, GL_RGBA_INTEGER, GL_INT, ids);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(0);
+  glActiveTexture(GL_TEXTURE0);
+  d.stats.trianglesDrawn = trianglesDrawn;
+  if (ids[0] <= 0 || static_cast<std::size_t>(ids[0]) > items.size()) return std::nullopt;
+  const DrawItem& item = *items[static_cast<std::size_t>(ids[0] - 1)];
+  const Node& node = d.scene->nodes[static_cast<std::size_t>(item.node)];
+  SurfacePick picked;
+  picked.node = item.node;
+  picked.mesh = node.mesh;
+  picked.primitive = static_cast<int>(item.primitive - d.gpu->mesh(node.mesh).data());
+  picked.material = item.materialIndex;
+  picked.triangle = ids[1];
+  if (ids[2] >= 0 && static_cast<std::size_t>(ids[2]) < d.instanceOfTexel.size())
+    picked.instance = d.instanceOfTexel[static_cast<std::size_t>(ids[2])];
+  picked.world = glm::vec3(world[0], world[1], world[2]);
+  picked.model = glm::vec3(model[0], model[1], model[2]);
+  // A normal goes from view to scene space by the transpose of the camera's turn (n_view = M^-T n_scene).
+  picked.normal = glm::normalize(glm::transpose(glm::mat3(pass.camera.modelView)) *
+                                 glm::vec3(viewNormal[0], viewNormal[1], viewNormal[2]));
+  picked.modelNormal = glm::normalize(glm::vec3(modelNormal[0], modelNormal[1], modelNormal[2]));
+  picked.depth = depth;
+  return picked;
+}
+
+void Renderer::outline(const ViewSettings& view, int node, int primitive) {
+  Impl& d = *impl_;
+  if (!d.scene || node < 0 || static_cast<std::size_t>(node) >= d.scene->nodes.size()) return;
+  const int meshIndex = d.scene->nodes[static_cast<std::size_t>(node)].mesh;
+  if (meshIndex < 0 || primitive >= static_cast<int>(d.gpu->mesh(meshIndex).size())) return;
+  Framebuffers& target = *d.shown.target;
+  ViewSettings silhouette = view;
+  silhouette.shading = Shading::Silhouette;
+  FramePass pass = d.framePass(silhouette, target.width(), target.height(), std::nullopt);
+  pass.draftGeometry = &target == &d.draft;  // the outline of what the draft drew
+  const std::size_t trianglesDrawn = d.stats.trianglesDrawn;
+  d.uploadFrame(silhouette, pass);
+  const DrawLists lists = d.drawLists(pass.camera, view.variant, false);
+  d.selectionOutline.beginMask(target.width(), target.height());
+  const MeshProgram* bound = nullptr;
+  const std::vector<GpuPrimitive>& mesh = d.gpu->mesh(meshIndex);
+  for (const std::vector<DrawItem>* group : {&lists.opaque, &lists.blended})
+    for (const DrawItem& item : *group)
+      if (item.node == node && (primitive < 0 || item.primitive == &mesh[static_cast<std::size_t>(primitive)]))
+        d.draw(item, pass, bound);
+  d.selectionOutline.draw(target.draw());
+  target.drawn();
+  d.stats.trianglesDrawn = trianglesDrawn;
+  glActiveTexture(GL_TEXTURE0);
+}
+
+std::optional<glm::vec2> Renderer::project(const ViewSettings& view, int width, int height,
+                                           const glm::vec3& world) const {
+  const Impl& d = *impl_;
+  if (!d.scene) return std::nullopt;
+  const ViewCamera camera = viewCamera(*d.scene, d.pose, d.currentFraming(), view, width, height);
+  const glm::vec4 clip = camera.projection * camera.modelView * glm::vec4(world, 1.0f);
+  if (clip.w <= 0) return std::nullopt;
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  return glm::vec2((ndc.x + 1) * 0.5f * static_cast<float>(width), (1 - ndc.y) * 0.5f * static_cast<float>(height));
 }
 
 const RenderLimits& Renderer::limits() const { return impl_->limits; }

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -15,6 +16,7 @@
 #include "ibl/environment.h"
 #include "image/float_image.h"
 #include "image/image.h"
+#include "render/surface_pick.h"
 #include "render/view_settings.h"
 #include "scene/pose.h"
 #include "scene/scene.h"
@@ -96,6 +98,16 @@ class Renderer {
   // Draws the Coordinates mode and the linear depth, single-sampled in float, and reads both back;
   // `image` Normals draws the normals (n * 0.5 + 0.5) instead of the coordinates (for 16-bit PNGs).
   MeasuredFrame renderMeasured(const ViewSettings& view, int width, int height, Shading image = Shading::Coordinates);
+  // What a width x height frame of `view` draws at pixel (x, y) (top row 0): the measuring pass's
+  // geometry (every primitive opaque, the full meshes, the same vertex stage as the frame) rasterised
+  // into that one pixel; nothing where it shows the background or lies outside the frame.
+  std::optional<SurfacePick> pick(const ViewSettings& view, int width, int height, int x, int y);
+  // Outlines `node`'s primitives (`primitive` alone when >= 0) over the last frame render() drew, at
+  // that frame's size and quality (selection_outline.h); before readPixels() or present().
+  void outline(const ViewSettings& view, int node, int primitive = -1);
+  // Where scene point `world` is seen in a width x height frame of `view`: the pixel position (top-left
+  // corner 0,0; a pixel's centre at +0.5); nothing behind the camera.
+  std::optional<glm::vec2> project(const ViewSettings& view, int width, int height, const glm::vec3& world) const;
   // The last frame, resolved first if it was not yet, as RGBA8, top row first.
   Image readPixels();
   // What this context can draw (queried once, when the renderer is made).

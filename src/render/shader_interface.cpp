@@ -55,6 +55,7 @@ std::optional<AttributeLocation> attributeLocation(Attribute attribute, int set)
 
 std::string VariantKey::name() const {
   std::string text = measuring ? "measuring" : "lit";
+  if (picking) text += "+picking";
   if (skinned) text += "+skinned";
   if (morphed) text += "+morphed";
   if (!textures) text += "-textures";
@@ -97,6 +98,7 @@ std::string shaderPrelude(const VariantKey& key) {
   define(text, "SLOT_COUNT", kTextureSlotCount);
   define(text, "MAX_LIGHTS", kMaxLights);
   if (key.measuring) text += "#define MEASURING 1\n";
+  if (key.picking) text += "#define PICKING 1\n";
   if (key.skinned) text += "#define SKINNED 1\n";
   if (key.morphed) text += "#define MORPHED 1\n";
   if (key.textures) text += "#define TEXTURES 1\n";

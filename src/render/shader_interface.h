@@ -59,6 +59,7 @@ inline int slotUnit(std::size_t slot) { return static_cast<int>(slot); }
 // with its varyings.
 struct VariantKey {
   bool measuring = false;
+  bool picking = false;  // with measuring: the pick pass's outputs as well (Renderer::pick)
   bool skinned = false;
   bool morphed = false;
   bool textures = true;     // false: the material has no texture slot (no normal map, no uv read)
@@ -73,8 +74,8 @@ struct VariantKey {
   bool has(MaterialFeature feature) const { return (features >> static_cast<unsigned>(feature)) & 1u; }
   int index() const {
     return (measuring ? 1 : 0) | (skinned ? 2 : 0) | (morphed ? 4 : 0) | (textures ? 0 : 8) | (lights ? 0 : 16) |
-           (draft ? 32 : 0) | (debugViews ? 64 : 0) | (colors ? 0 : 128) | (instanced ? 256 : 0) |
-           static_cast<int>(features << 9);
+           (draft ? 32 : 0) | (debugViews ? 64 : 0) | (colors ? 0 : 128) | (instanced ? 256 : 0) | (picking ? 512 : 0) |
+           static_cast<int>(features << 10);
   }
   std::string name() const;
 };

@@ -63,6 +63,7 @@ const MeshProgram& ShaderVariants::get(const VariantKey& key) {
   variant->morphWeightOffset = p.uniform("uMorphWeightOffset");
   variant->jointOffset = p.uniform("uJointOffset");
   variant->instanceOffset = p.uniform("uInstanceOffset");
+  variant->pickItem = p.uniform("uPickItem");
   stats_.programs += 1;
   stats_.milliseconds += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   slot = std::move(variant);

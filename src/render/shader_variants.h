@@ -17,6 +17,7 @@ struct MeshProgram {
   std::unique_ptr<ShaderProgram> program;
   GLint modelView = -1, normalMatrix = -1, world = -1, hasNormals = -1, hasTangents = -1;
   GLint morphTargetCount = -1, morphWeightOffset = -1, jointOffset = -1, instanceOffset = -1;
+  GLint pickItem = -1;  // the picking variant's
 };
 
 // How many variants were compiled and how long that took (wall time, including the link).

@@ -210,6 +210,10 @@ ArcballConstraint ViewerController::heldConstraint() const {
 void ViewerController::restartDragIfConstraintChanged() {
   if (pointer_ != Pointer::Rotating || !arcball_.dragging() || heldConstraint() == dragConstraint_) return;
   dragConstraint_ = heldConstraint();
+  if (!dragMoved_) {  // still a click: the drag starts from the press under the new constraint
+    arcball_.beginDrag(glm::vec2(pressAt_), view_.orientation, dragConstraint_);
+    return;
+  }
   const glm::vec2 cursor(cursor_);
   view_.orientation = arcball_.dragTo(cursor);
   arcball_.beginDrag(cursor, view_.orientation, dragConstraint_);
@@ -221,7 +225,12 @@ Handled ViewerController::handle(const InputEvent& e, bool hudWantsMouse, bool h
     case InputType::CursorMove: {
       cursor_ = {e.x, e.y};
       switch (pointer_) {
-        case Pointer::Rotating: view_.orientation = dragTo(glm::vec2(cursor_)); return kMoved;
+        case Pointer::Rotating:
+          // Within the click's slop nothing turns yet, so a click picks what it was pressed on.
+          if (!dragMoved_ && glm::length(cursor_ - pressAt_) <= kClickSlop) return kNothing;
+          dragMoved_ = true;
+          view_.orientation = dragTo(glm::vec2(cursor_));
+          return kMoved;
         case Pointer::Panning: {
           // In radii per screen unit: the fitted view spans 2 * 1.05 radii across the smaller side.
           const double scale = 2.0 * kFramingMargin / std::min(width_, height_) / view_.zoom;
@@ -284,10 +293,16 @@ Handled ViewerController::handleButton(const InputEvent& e, bool hudWantsMouse) 
       else
         arcball_.beginDrag(glm::vec2(cursor_), view_.orientation, dragConstraint_);
       pointer_ = Pointer::Rotating;
+      pressAt_ = cursor_;
+      dragMoved_ = false;
       return {};
     }
     if (!press && pointer_ == Pointer::Rotating) {
-      view_.orientation = dragTo(glm::vec2(cursor_));
+      const bool click = !dragMoved_ && glm::length(cursor_ - pressAt_) <= kClickSlop;
+      if (click)
+        pickRequest_ = pressAt_;
+      else
+        view_.orientation = dragTo(glm::vec2(cursor_));
       stopPointer();
       return {true, false};
     }
@@ -392,6 +407,11 @@ bool ViewerController::run(KeyCommand command) {
     case KeyCommand::NextModel: folderStep_ = 1; return false;
     case KeyCommand::PreviousModel: folderStep_ = -1; return false;
     case KeyCommand::Help: helpVisible_ = !helpVisible_; return true;
+    case KeyCommand::MeasureMode: selection_.setMeasuring(!selection_.measuring()); return true;
+    case KeyCommand::ClearSelection:
+      if (selection_.clear()) return true;
+      requests_.set(static_cast<std::size_t>(Request::Quit));
+      return false;
     case KeyCommand::Quit: requests_.set(static_cast<std::size_t>(Request::Quit)); return false;
   }
   return false;

@@ -16,6 +16,7 @@
 #include "render/view_settings.h"
 #include "scene/scene.h"
 #include "viewer/input_event.h"
+#include "viewer/selection.h"
 #include "viewer/viewer_control.h"
 #include "viewer/viewer_keys.h"
 
@@ -119,6 +120,11 @@ class ViewerController {
   bool turning() const { return turnHead_.playing; }
   glm::vec3 constraintAxis() const { return arcball_.constraintAxis(); }
   bool helpVisible() const { return helpVisible_; }
+  // Picking: a left click (press and release within kClickSlop, no rotation applied) asks for a pick
+  // at its window coordinates; the loop draws the pick and hands it to the selection.
+  std::optional<glm::dvec2> takePickRequest() { return std::exchange(pickRequest_, std::nullopt); }
+  Selection& selection() { return selection_; }
+  const Selection& selection() const { return selection_; }
 
   // Keyframes (K adds, Backspace removes the last, Space plays or pauses, L loops, Ctrl+S saves).
   const KeyframeTrack& track() const { return track_; }
@@ -177,6 +183,10 @@ class ViewerController {
   int width_, height_;
   glm::dvec2 cursor_{0.0};
   Pointer pointer_ = Pointer::Idle;
+  glm::dvec2 pressAt_{0.0};  // where the left button went down
+  bool dragMoved_ = false;   // the pointer left kClickSlop of pressAt_: a drag, not a click
+  std::optional<glm::dvec2> pickRequest_;
+  Selection selection_;
   glm::dvec2 panStart_{0.0};
   glm::vec2 panAtStart_{0.0f};
   std::bitset<static_cast<std::size_t>(HeldKey::Count)> heldKeys_;

@@ -46,9 +46,11 @@ enum class KeyCommand {
   ExposureDown,
   ExposureUp,
   NextShading,
+  MeasureMode,
   NextModel,
   PreviousModel,
   Help,
+  ClearSelection,
   Quit,
 };
 inline constexpr int kKeyCommandCount = static_cast<int>(KeyCommand::Quit) + 1;
@@ -115,10 +117,12 @@ inline constexpr KeyBinding kKeyBindings[] = {
     {Key::LeftBracket, 0, KeyCommand::ExposureDown, "exposure -0.5 EV (down to -10)"},
     {Key::RightBracket, 0, KeyCommand::ExposureUp, "exposure +0.5 EV (up to +10)"},
     {Key::M, 0, KeyCommand::NextShading, "next shading: lit, then the debug views (base-color ... alpha)"},
+    {Key::M, kModShift, KeyCommand::MeasureMode,
+     "measure mode on / off: two clicks give the distance between the points (a third starts anew)"},
     {Key::PageDown, 0, KeyCommand::NextModel, "next .gltf or .glb of the model's folder (name order)"},
     {Key::PageUp, 0, KeyCommand::PreviousModel, "previous .gltf or .glb of the model's folder"},
     {Key::H, 0, KeyCommand::Help, "the help overlay (this list)"},
-    {Key::Escape, 0, KeyCommand::Quit, "quit"},
+    {Key::Escape, 0, KeyCommand::ClearSelection, "clear the selection and measurement; with nothing selected, quit"},
     {Key::Q, 0, KeyCommand::Quit, "quit"},
 };
 
@@ -131,6 +135,7 @@ inline constexpr PointerControl kPointerControls[] = {
     {"left drag", "rotate (Shoemake arcball; orbit with A or --rotation orbit)"},
     {"+ hold X/Y/Z", "arcball: about the view's x, y or z axis only"},
     {"+ hold Shift", "arcball: about the nearest of the three"},
+    {"left click", "pick: select the part under the cursor (outlined, in the HUD, a JSON line on stdout)"},
     {"right/middle drag", "pan"},
     {"scroll", "zoom (dolly)"},
     {"drop a .gltf/.glb", "open it (one that fails to load is shown; the model before stays)"},

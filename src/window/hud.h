@@ -24,6 +24,7 @@
 #include "viewer/input_event.h"
 #include "viewer/orientation_draft.h"
 #include "viewer/viewer.h"
+#include "window/hud_selection.h"
 #include "window/window_host.h"
 
 struct GLFWwindow;
@@ -60,6 +61,7 @@ struct HudModel {
   ViewSettings view;               // the light, shading, background and camera shown
   bool environmentLoaded = false;  // an image light exists (not --environment none)
   float scale = 1;                 // the content scale: font size and spacing (1 = 13 px text)
+  HudSelection selection;          // what is picked and measured (hud_selection.h)
 };
 
 // What the user did in the HUD this frame: Control events (viewer.h), for the loop to handle.

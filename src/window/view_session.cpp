@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -74,6 +75,7 @@ bool ViewSession::handle(std::vector<InputEvent> events, bool live, Shown& shown
     if (!options_.record.empty()) recording_.events.push_back(e);
     const bool hudInput = live && e.type != InputType::Control && e.type != InputType::Tick;
     const Handled handled = viewer_.handle(e, hudInput && hud_.wantsMouse(), hudInput && hud_.wantsKeyboard());
+    if (const std::optional<glm::dvec2> at = viewer_.takePickRequest()) servePick(*at);
     if (handled || live) shown = Shown::Stale;
     moved = moved || handled.movedByPointer;
   }
@@ -125,6 +127,8 @@ Shown ViewSession::draw(FrameQuality quality) {
                      std::max(1, framebuffer.y / kDraftDivisor), quality);
   else
     renderer_.render(viewer_.view(), framebuffer.x, framebuffer.y);
+  if (const std::optional<SurfacePick>& selected = viewer_.selection().selected())
+    renderer_.outline(viewer_.view(), selected->node, selected->primitive);
   const std::size_t triangles = renderer_.stats().trianglesDrawn;  // before the self-check draws
   renderer_.present(framebuffer.x, framebuffer.y);
   // Horn's check assumes the model is rigid, as at the rest pose; a posed model is not measured.
@@ -157,7 +161,37 @@ HudModel ViewSession::hudModel() const {
   model.view = viewer_.view();
   model.environmentLoaded = environmentLoaded_;
   model.scale = options_.hudScale > 0 ? options_.hudScale : window_.contentScale();
+  model.selection = hudSelection();
   return model;
+}
+
+void ViewSession::servePick(glm::dvec2 at) {
+  const glm::ivec2 framebuffer = window_.framebufferSize(), size = window_.windowSize();
+  const auto pixel = [](double coordinate, int pixels, int units) {
+    return std::clamp(static_cast<int>(std::floor(coordinate * pixels / std::max(units, 1))), 0, pixels - 1);
+  };
+  const int x = pixel(at.x, framebuffer.x, size.x), y = pixel(at.y, framebuffer.y, size.y);
+  const Pick pick{x, y, renderer_.pick(viewer_.view(), framebuffer.x, framebuffer.y, x, y)};
+  std::cout << pickJson(loaded_.scene, pick) << std::endl;
+  if (const std::optional<Measurement> m = viewer_.selection().add(pick)) std::cout << measurementJson(*m) << std::endl;
+}
+
+HudSelection ViewSession::hudSelection() const {
+  const Selection& selection = viewer_.selection();
+  HudSelection shown;
+  shown.picked = selection.selected();
+  if (shown.picked) {
+    shown.nodeName = loaded_.scene.nodes[static_cast<std::size_t>(shown.picked->node)].name;
+    if (shown.picked->material >= 0)
+      shown.materialName = loaded_.scene.materials[static_cast<std::size_t>(shown.picked->material)].name;
+  }
+  shown.measuring = selection.measuring();
+  shown.measurement = selection.measurement();
+  const glm::ivec2 framebuffer = window_.framebufferSize(), size = window_.windowSize();
+  for (const glm::vec3& point : selection.points())
+    if (const std::optional<glm::vec2> seen = renderer_.project(viewer_.view(), framebuffer.x, framebuffer.y, point))
+      shown.points.push_back(*seen * glm::vec2(size) / glm::vec2(glm::max(framebuffer, glm::ivec2(1))));
+  return shown;
 }
 
 // A small coordinates pass, and Horn's method on its pixels, whenever the orientation changed since the
@@ -204,6 +238,7 @@ void ViewSession::reload(const std::string& path, const LoadOptions& load, int s
     loaded_ = std::move(next);
     renderer_.setScene(loaded_.scene);
     poseSync_.reset();
+    viewer_.selection().clear();  // its node indices are the previous model's
     modelPath_ = path;
     // The framing camera: a file camera's node may not be in the scene now shown.
     viewer_.openModel(loaded_.scene, startWith < static_cast<int>(loaded_.scene.animations.size()) ? startWith : -1);

@@ -58,6 +58,10 @@ class ViewSession {
   HudModel hudModel() const;  // what the HUD shows of this frame
   void measureOrientation();  // the HUD's self-check, when the orientation changed since the last
   void printLayoutIfChanged();
+  // A click's pick (viewer.h takePickRequest) at window coordinates `at`: through the frame last drawn,
+  // printed as JSON lines (viewer/selection.h) and handed to the selection.
+  void servePick(glm::dvec2 at);
+  HudSelection hudSelection() const;
   // Opens `path` in place of the current model (a dropped file, another scene); a failure is shown and
   // the current model stays (a FIFO or device is refused unopened).
   void reload(const std::string& path, const LoadOptions& load, int startWith);

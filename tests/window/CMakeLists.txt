@@ -116,3 +116,6 @@ add_test(NAME window.module_split
                  -DSTALE_MODULE=$<TARGET_FILE:quatview_test_stale_module>
                  -DUNVERSIONED_MODULE=$<TARGET_FILE:quatview_test_unversioned_module>
                  -DWORKDIR=${QUATVIEW_TEST_OUTPUT_DIR}/window.module_split/bin -P ${CMAKE_CURRENT_SOURCE_DIR}/module_test.cmake)
+# Picking and measuring (issue 23, items 2, 3, 12: tests/window/cases_picking.py).
+quatview_window_test(picking)
+set_tests_properties(window.picking PROPERTIES RUN_SERIAL TRUE)

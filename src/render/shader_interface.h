@@ -59,7 +59,6 @@ inline int slotUnit(std::size_t slot) { return static_cast<int>(slot); }
 // with its varyings.
 struct VariantKey {
   bool measuring = false;
-  bool picking = false;  // with measuring: the pick pass's outputs as well (Renderer::pick)
   bool skinned = false;
   bool morphed = false;
   bool textures = true;     // false: the material has no texture slot (no normal map, no uv read)
@@ -68,6 +67,7 @@ struct VariantKey {
   bool debugViews = false;  // a lit program for a mode other than Lit (unlit, the PBR inputs, the shading normal)
   bool colors = true;       // false: the primitive has no COLOR_0 (its constant 1 multiplies nothing)
   bool instanced = false;   // EXT_mesh_gpu_instancing: the matrices per instance from TextureUnit::Instances
+  bool picking = false;     // with measuring: the pick pass's outputs as well (Renderer::pick)
   // The material's layer extensions (bit 1 << MaterialFeature; Core is never set): lit and debug-view
   // variants only, so a material without them compiles and draws exactly as before they existed.
   unsigned features = 0;

@@ -137,8 +137,12 @@ def case_picking(s):
     v.require_alive("after Esc with a selection (it clears it)")
     if orange_pixels(v.screenshot("cleared")) != 0:
         raise Failure("the outline stays after Esc")
-    v.s.xdotool("key", "--window", v.wid, "Escape")
-    v.wait_exit()
+    # The window is gone before a release could reach it: release Esc afterwards, in the X server.
+    v.s.xdotool("keydown", "--window", v.wid, "Escape")
+    try:
+        v.wait_exit()
+    finally:
+        v.s.xdotool("keyup", "Escape", check=False)
     log("ok: Esc cleared the selection, then Esc quit")
     live = [json.loads(l) for l in v.stdout if l.startswith("{")]
     if live != lines:

@@ -913,13 +913,16 @@ TEST(ViewerPicking, AClickPicksAndTurnsNothingADragTurnsAndPicksNothing) {
   EXPECT_EQ(v.view().orientation, glm::quat(1, 0, 0, 0));  // within the slop nothing turns
   v.handle(button(MouseButton::Left, ButtonAction::Release, 402, 301));
   EXPECT_EQ(v.view().orientation, glm::quat(1, 0, 0, 0));
-  const std::optional<glm::dvec2> at = v.takePickRequest();
+  const std::optional<glm::dvec2> at = v.takeClick();
   ASSERT_TRUE(at.has_value());
   EXPECT_EQ(*at, glm::dvec2(400, 300));
-  EXPECT_FALSE(v.takePickRequest().has_value());  // taken once
+  EXPECT_FALSE(v.takeClick().has_value());        // taken once
+  EXPECT_FALSE(v.takePickRequest().has_value());  // the click is not yet a pick: the loop's Pick event is
+  EXPECT_TRUE(v.handle(pickEvent(400, 300)));
+  EXPECT_EQ(v.takePickRequest(), std::optional<glm::dvec2>(glm::dvec2(400, 300)));
   // Twin: a drag of 10 pixels turns (the arcball from the press) and asks for no pick.
   drag(v, {400, 300}, {410, 300});
-  EXPECT_FALSE(v.takePickRequest().has_value());
+  EXPECT_FALSE(v.takeClick().has_value());
   const glm::quat expected = arcballDragResult(glm::quat(1, 0, 0, 0), 800, 600, {400, 300}, {410, 300});
   EXPECT_LT(angleBetween(v.view().orientation, expected), 1e-6f);
 }

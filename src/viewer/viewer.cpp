@@ -300,7 +300,7 @@ Handled ViewerController::handleButton(const InputEvent& e, bool hudWantsMouse) 
     if (!press && pointer_ == Pointer::Rotating) {
       const bool click = !dragMoved_ && glm::length(cursor_ - pressAt_) <= kClickSlop;
       if (click)
-        pickRequest_ = pressAt_;
+        click_ = pressAt_;
       else
         view_.orientation = dragTo(glm::vec2(cursor_));
       stopPointer();
@@ -490,6 +490,7 @@ bool ViewerController::handleControl(const InputEvent& e) {
         return true;
       }
       return false;
+    case ViewerControl::Pick: pickRequest_ = glm::dvec2(e.values[0], e.values[1]); return true;
   }
   return false;
 }

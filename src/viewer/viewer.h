@@ -120,8 +120,11 @@ class ViewerController {
   bool turning() const { return turnHead_.playing; }
   glm::vec3 constraintAxis() const { return arcball_.constraintAxis(); }
   bool helpVisible() const { return helpVisible_; }
-  // Picking: a left click (press and release within kClickSlop, no rotation applied) asks for a pick
-  // at its window coordinates; the loop draws the pick and hands it to the selection.
+  // Picking: a left click (press and release within kClickSlop, no rotation applied) at its press's
+  // window coordinates. A live loop turns it into a Pick control event (recorded, so a replay picks
+  // what the session picked, never where a click went to the HUD); a Pick event asks for the pick,
+  // which the loop draws and hands to the selection.
+  std::optional<glm::dvec2> takeClick() { return std::exchange(click_, std::nullopt); }
   std::optional<glm::dvec2> takePickRequest() { return std::exchange(pickRequest_, std::nullopt); }
   Selection& selection() { return selection_; }
   const Selection& selection() const { return selection_; }
@@ -185,7 +188,7 @@ class ViewerController {
   Pointer pointer_ = Pointer::Idle;
   glm::dvec2 pressAt_{0.0};  // where the left button went down
   bool dragMoved_ = false;   // the pointer left kClickSlop of pressAt_: a drag, not a click
-  std::optional<glm::dvec2> pickRequest_;
+  std::optional<glm::dvec2> click_, pickRequest_;
   Selection selection_;
   glm::dvec2 panStart_{0.0};
   glm::vec2 panAtStart_{0.0f};

@@ -27,6 +27,7 @@ constexpr ControlSpec kControls[] = {
     {ViewerControl::Shading, "shading", 1},
     {ViewerControl::Background, "background", 1},
     {ViewerControl::RotationMode, "rotation-mode", 1},
+    {ViewerControl::Pick, "pick", 2},
 };
 static_assert(std::size(kControls) == kViewerControlCount, "one entry per control, in enum order");
 
@@ -54,6 +55,12 @@ InputEvent controlEvent(ViewerControl control, double value) {
 InputEvent orientationEvent(const glm::quat& orientation) {
   InputEvent e = controlEvent(ViewerControl::Orientation, orientation.w);
   e.values = {orientation.w, orientation.x, orientation.y, orientation.z};
+  return e;
+}
+
+InputEvent pickEvent(double x, double y) {
+  InputEvent e = controlEvent(ViewerControl::Pick, x);
+  e.values[1] = y;
   return e;
 }
 

@@ -29,15 +29,17 @@ enum class ViewerControl : int {
   Shading,           // a Shading, as its number
   Background,        // a BackgroundKind, as its number
   RotationMode,      // what a left drag does: a RotationMode, as its number (--rotation, recorded at the start)
+  Pick,              // x, y: a click's pick at those window coordinates (recorded live; a replay picks from it)
 };
-inline constexpr int kViewerControlCount = static_cast<int>(ViewerControl::RotationMode) + 1;
+inline constexpr int kViewerControlCount = static_cast<int>(ViewerControl::Pick) + 1;
 
 // The name a recording gives a control ("animation-time"), and back.
 const char* controlName(ViewerControl control);
 std::optional<ViewerControl> controlNamed(std::string_view name);
-// How many of InputEvent::values the control uses (4 for Orientation, else 1).
+// How many of InputEvent::values the control uses (4 for Orientation, 2 for Pick, else 1).
 int controlArity(ViewerControl control);
 InputEvent controlEvent(ViewerControl control, double value);
 InputEvent orientationEvent(const glm::quat& orientation);
+InputEvent pickEvent(double x, double y);
 
 }  // namespace quatview

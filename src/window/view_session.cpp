@@ -70,14 +70,18 @@ bool ViewSession::handle(std::vector<InputEvent> events, bool live, Shown& shown
   if (live) events.insert(events.begin(), hudEvents_.begin(), hudEvents_.end());
   hudEvents_.clear();
   bool moved = false;
-  for (InputEvent& e : events) {
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    InputEvent& e = events[i];
     e.frame = frame_;
     if (!options_.record.empty()) recording_.events.push_back(e);
     const bool hudInput = live && e.type != InputType::Control && e.type != InputType::Tick;
     const Handled handled = viewer_.handle(e, hudInput && hud_.wantsMouse(), hudInput && hud_.wantsKeyboard());
-    if (const std::optional<glm::dvec2> at = viewer_.takePickRequest()) servePick(*at);
     if (handled || live) shown = Shown::Stale;
     moved = moved || handled.movedByPointer;
+    // A live click becomes a Pick event, handled (and recorded) next; a replay's clicks pick nothing.
+    if (const std::optional<glm::dvec2> click = viewer_.takeClick(); click && live)
+      events.insert(events.begin() + static_cast<std::ptrdiff_t>(i) + 1, pickEvent(click->x, click->y));
+    if (const std::optional<glm::dvec2> at = viewer_.takePickRequest()) servePick(*at);
   }
   return moved;
 }

@@ -67,14 +67,15 @@ struct VariantKey {
   bool debugViews = false;  // a lit program for a mode other than Lit (unlit, the PBR inputs, the shading normal)
   bool colors = true;       // false: the primitive has no COLOR_0 (its constant 1 multiplies nothing)
   bool instanced = false;   // EXT_mesh_gpu_instancing: the matrices per instance from TextureUnit::Instances
+  bool picking = false;     // with measuring: the pick pass's outputs as well (Renderer::pick)
   // The material's layer extensions (bit 1 << MaterialFeature; Core is never set): lit and debug-view
   // variants only, so a material without them compiles and draws exactly as before they existed.
   unsigned features = 0;
   bool has(MaterialFeature feature) const { return (features >> static_cast<unsigned>(feature)) & 1u; }
   int index() const {
     return (measuring ? 1 : 0) | (skinned ? 2 : 0) | (morphed ? 4 : 0) | (textures ? 0 : 8) | (lights ? 0 : 16) |
-           (draft ? 32 : 0) | (debugViews ? 64 : 0) | (colors ? 0 : 128) | (instanced ? 256 : 0) |
-           static_cast<int>(features << 9);
+           (draft ? 32 : 0) | (debugViews ? 64 : 0) | (colors ? 0 : 128) | (instanced ? 256 : 0) | (picking ? 512 : 0) |
+           static_cast<int>(features << 10);
   }
   std::string name() const;
 };

@@ -4,9 +4,10 @@ include(GoogleTest)
 set(QUATVIEW_TEST_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
 file(MAKE_DIRECTORY ${QUATVIEW_TEST_OUTPUT_DIR})
 
-# quatview_unit_test(NAME SOURCES ... LIBS ... [NEEDS_MODELS]): one GoogleTest executable per module.
+# quatview_unit_test(NAME SOURCES ... LIBS ... [NEEDS_MODELS | FIXTURES F]): one GoogleTest executable per
+# module; NEEDS_MODELS is FIXTURES models (the generated models).
 function(quatview_unit_test name)
-  cmake_parse_arguments(T "NEEDS_MODELS" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "NEEDS_MODELS" "" "SOURCES;LIBS;FIXTURES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main quatview_warnings)
   target_compile_definitions(${name} PRIVATE
@@ -14,7 +15,10 @@ function(quatview_unit_test name)
     QUATVIEW_TEST_OUTPUT_DIR="${QUATVIEW_TEST_OUTPUT_DIR}")
   set(properties LABELS unit)
   if(T_NEEDS_MODELS)
-    list(APPEND properties FIXTURES_REQUIRED models)
+    list(APPEND T_FIXTURES models)
+  endif()
+  if(T_FIXTURES)  # one fixture
+    list(APPEND properties FIXTURES_REQUIRED ${T_FIXTURES})
   endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ${properties})
 endfunction()
@@ -39,6 +43,10 @@ quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene quatvie
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_cli)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_viewer)
 quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview_viewer)
+# The outline model on tests/outline/outline_model.py's file (a known tree; written by outline.model).
+quatview_unit_test(scene_outline_test SOURCES scene_outline_test.cpp LIBS quatview_viewer FIXTURES outline_model)
+target_compile_definitions(scene_outline_test PRIVATE
+                           QUATVIEW_OUTLINE_MODEL="${QUATVIEW_TEST_OUTPUT_DIR}/outline/outline_unit.gltf")
 quatview_unit_test(view_presets_test SOURCES view_presets_test.cpp LIBS quatview_cli)
 quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_core)
 quatview_unit_test(horn_test SOURCES horn_test.cpp LIBS quatview_verify)
@@ -127,6 +135,7 @@ add_subdirectory(backends)  # OSMesa and EGL draw the same pixels (tests/backend
 add_subdirectory(metrics)  # compare --metric: SSIM, FLIP, the pixel allowance, the mask (tests/metrics/)
 add_subdirectory(overlays)  # render --grid and --wireframe (tests/overlays/overlays_test.py)
 add_subdirectory(variants)  # KHR_materials_variants (tests/variants/variants_test.py)
+add_subdirectory(outline)  # the scene outline: --hide, --isolate, --frame-node (tests/outline/outline_test.py)
 add_subdirectory(instancing)  # EXT_mesh_gpu_instancing (tests/instancing/instancing_test.py)
 add_subdirectory(motion)  # sequences as animated WebP, --elevation (tests/motion/motion_test.py)
 add_subdirectory(report)  # quatview test's report page, JUnit and --merge (tests/report/CMakeLists.txt)

@@ -176,6 +176,29 @@ const OptionRows<ViewSettings>& framingRows() {
   return rows;
 }
 
+// The outline's choices of nodes: what is drawn (view, render, verify) and the part framed (view, render;
+// verify measures against the whole model's framing).
+OptionRows<NodeChoices> nodeRows(bool framing) {
+  OptionRows<NodeChoices> rows{
+      {option("--hide", "N|NAME",
+              "do not draw node N (or the one named NAME) and its subtree; the framing stays the whole model's "
+              "(repeatable)",
+              kFree, Repeat::Many),
+       [](NodeChoices& nodes, ParseState&, Text flag, Text value) {
+         nodes.hide.push_back(parseNonEmpty(flag, value, "a node index or name"));
+       }},
+      {option("--isolate", "N|NAME", "draw only node N's (or NAME's) subtree; the framing stays the whole model's",
+              kFree),
+       set(&NodeChoices::isolate, selector("a node index or name"))}};
+  if (framing)
+    rows.push_back({option("--frame-node", "N|NAME",
+                           "view and render: fit the view to node N's (or NAME's) subtree, hidden parts included, as "
+                           "the outline's frame does",
+                           kFree),
+                    set(&NodeChoices::frame, selector("a node index or name"))});
+  return inGroup<NodeChoices>("Parts (view, render, verify)", rows);
+}
+
 // The help of compare --metric: its names and meanings from the one table.
 const char* metricHelp() {
   static const std::string help = [] {
@@ -368,6 +391,7 @@ const CommandTable<ViewOptions>& commandTable<ViewOptions>() {
             set(&C::rotation, named(kRotationModeInfo))}},
           lift(&C::view, framingRows()),
           lookRows<C>(),
+          lift(&C::nodes, nodeRows(true)),
           {{option("--animation", "N|NAME", "the file's animation to play on open (default: the first)", kFree),
             on(&C::motion, kAnimation)},
            {flag("--no-hud", "hide the orientation/statistics panel and the axes gizmo"),
@@ -427,6 +451,7 @@ const CommandTable<RenderOptions>& commandTable<RenderOptions>() {
           {projectionRow<C>("camera projection (default perspective, 45 degree vertical field of view)")},
           lift(&C::view, framingRows()),
           lookRows<C>(),
+          lift(&C::nodes, nodeRows(true)),
           {{option("--animation", "N|NAME", "pose the model by the file's animation N (or the one named NAME)", kFree),
             on(&C::motion, kAnimation)},
            {option("--time", "T", "with --animation: the time in seconds (default the animation's start)", kFree),
@@ -531,6 +556,7 @@ const CommandTable<VerifyOptions>& commandTable<VerifyOptions>() {
                           "the requested orientation as a turn about an axis"),
           {projectionRow<C>("camera projection (default perspective)")},
           lift(&C::view, framingRows()),
+          lift(&C::nodes, nodeRows(false)),
           {{option("--size", "WxH", "size of the measuring render (default 512x512)", kFree), size<C>()},
            {option("--camera", "N|NAME",
                    "measure through the file's camera (turns about the sphere centre in its axes)", kFree),

@@ -40,6 +40,15 @@ struct MotionOptions {
   std::string variant;  // --variant N|NAME: draw the file's material variant (KHR_materials_variants)
 };
 
+// The outline's choices of nodes, by index or name (resolved against the loaded scene; docs/CLI.md):
+// what is drawn (a hidden node hides its subtree, an isolated node's subtree is drawn alone) and the
+// part the camera is fitted to.
+struct NodeChoices {
+  std::vector<std::string> hide;  // --hide N|NAME (repeatable)
+  std::string isolate;            // --isolate N|NAME
+  std::string frame;              // --frame-node N|NAME: fit the view to that node's subtree
+};
+
 // Every model path below is a path: the parser puts the bundled default model where none is given.
 struct RenderOptions {
   std::string model;
@@ -57,6 +66,7 @@ struct RenderOptions {
   LoadOptions load;                  // --resource-dir, --strict, --limit, --scene
   LightOptions light;
   MotionOptions motion;                                 // --animation with --frames K or --fps F renders the animation
+  NodeChoices nodes;                                    // --hide, --isolate, --frame-node
   std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes (render/renderer.h: frameBytes)
   Backend backend = Backend::Auto;                      // --backend osmesa|egl|auto
   // A sequence: a keyframe track, a turntable, or the file's animation over --frames K or --fps F.
@@ -75,6 +85,7 @@ struct VerifyOptions {
   std::uint64_t maxFrameBytes = kDefaultMaxFrameBytes;  // --max-frame-bytes: the measuring frame
   std::string camera;                                   // --camera N|NAME: measured through the file's camera
   std::string variant;                                  // --variant N|NAME: the material variant measured
+  NodeChoices nodes;                                    // --hide, --isolate, --frame-node: the part measured
   Backend backend = Backend::Auto;                      // --backend osmesa|egl|auto
   LoadOptions load;
   bool json = false;  // --json: one JSON object on stdout instead of the text
@@ -97,6 +108,7 @@ struct ViewOptions {
   LoadOptions load;                               // also for files dropped on the window
   LightOptions light;
   MotionOptions motion;  // the animation played on open (default the first), the camera
+  NodeChoices nodes;     // the outline's state on open: hidden, isolated and framed nodes
 };
 
 struct CompareCommandOptions {

@@ -11,6 +11,7 @@
 
 #include "cli/checks.h"
 #include "commands/commands.h"
+#include "commands/node_choices.h"
 #include "commands/selector.h"
 #include "commands/sequence.h"
 #include "core/error.h"
@@ -174,7 +175,14 @@ RenderSession::Staged RenderSession::stage(const RenderOptions& options) {
           ? -1
           : resolveSelector(modelPath, "--animation", options.motion.animation, namesOf(scene.animations), "animation");
   staged.played = staged.animation >= 0 ? &scene.animations[static_cast<std::size_t>(staged.animation)] : nullptr;
-  if (staged.played) {
+  const int framedNode = applyNodeChoices(modelPath, options.nodes, scene, view);
+  if (framedNode >= 0) {  // the part as drawn at the image's time (a sequence's start)
+    const double time = staged.played && options.motion.timeGiven ? options.motion.time
+                        : staged.played                           ? staged.played->start
+                                                                  : 0.0;
+    renderer.setFraming(framedNodeFraming(modelPath, scene, poseAt(scene, staged.animation, time), framedNode));
+    gl_->posed = true;
+  } else if (staged.played) {
     renderer.setFraming(animationFraming(scene, staged.animation));
     gl_->posed = true;
   }

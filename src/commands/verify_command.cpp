@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/commands.h"
+#include "commands/node_choices.h"
 #include "commands/render_session.h"
 #include "commands/selector.h"
 #include "core/error.h"
@@ -43,6 +44,7 @@ int runVerify(const VerifyOptions& options) {
   if (!options.variant.empty())
     view.variant =
         resolveSelector(options.model, "--variant", options.variant, namesOf(scene.variants), "material variant");
+  applyNodeChoices(options.model, options.nodes, scene, view);  // no --frame-node: the model's framing is measured
   FloatImage coordinates, depth;
   std::string drawnBy;  // the host's description, when verify renders
   if (!options.image.empty()) {

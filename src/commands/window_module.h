@@ -14,7 +14,7 @@ using WindowModuleEntry = int (*)(const ViewOptions* options);
 // module takes from the executable (every layer's symbols). The module exports the version it was
 // built with as `const int quatview_window_interface`; a module of another version (a stale install) is
 // refused before its entry is called. Raise it with any change a module built before would misread.
-inline constexpr int kWindowModuleInterface = 1;
+inline constexpr int kWindowModuleInterface = 2;
 inline constexpr const char* kWindowModuleInterfaceSymbol = "quatview_window_interface";
 
 // Loads quatview-window.so from beside the executable (a build tree) or from ../lib/quatview/ (an

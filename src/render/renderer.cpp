@@ -25,6 +25,7 @@
 #include "render/shader_variants.h"
 #include "render/shaders.h"
 #include "render/view_camera.h"
+#include "scene/node_visibility.h"
 
 namespace quatview {
 namespace {
@@ -122,7 +123,7 @@ struct Renderer::Impl {
   void drawBackground(const ViewCamera& camera);
   void bindEnvironment();
   void bindSheen(const DrawLists& lists, bool imageLight);
-  DrawLists drawLists(const ViewCamera& camera, int variant, bool transmission);
+  DrawLists drawLists(const ViewCamera& camera, const ViewSettings& view, bool transmission);
   void drawTransmissionTarget(const DrawLists& lists, const FramePass& pass, int width, int height);
   void addInstanced(DrawLists& lists, const ViewCamera& camera, int variant, int n);
   void drawOpaque(const DrawLists& lists, const FramePass& pass, const MeshProgram*& bound);
@@ -361,10 +362,16 @@ void Renderer::Impl::addInstanced(DrawLists& lists, const ViewCamera& camera, in
 }
 
 // `transmission`: the frame is lit and full, so transmissive primitives go apart (DrawLists).
-DrawLists Renderer::Impl::drawLists(const ViewCamera& camera, int variant, bool transmission) {
+DrawLists Renderer::Impl::drawLists(const ViewCamera& camera, const ViewSettings& view, bool transmission) {
   DrawLists lists;
   instanceTexels.clear();
+  const int variant = view.variant;
+  // Only the outline's hiding and isolating make a mask: without them every drawn node is drawn.
+  const std::vector<bool> drawn = view.hiddenNodes.empty() && view.isolatedNode < 0
+                                      ? std::vector<bool>{}
+                                      : shownNodes(*scene, view.hiddenNodes, view.isolatedNode);
   for (int n : scene->drawnNodes) {
+    if (!drawn.empty() && !drawn[static_cast<std::size_t>(n)]) continue;
     const Node& node = scene->nodes[static_cast<std::size_t>(n)];
     if (!node.instances.empty()) {
       addInstanced(lists, camera, variant, n);
@@ -403,7 +410,7 @@ void Renderer::Impl::drawFrame(const ViewSettings& view, const FramePass& pass, 
   stats.lightsDrawn = static_cast<int>(pass.lights.lights.size());
   stats.lightsDropped = pass.lights.dropped;
   const bool lit = !pass.measuring && !pass.debugViews && !pass.draftShading;
-  const DrawLists lists = drawLists(pass.camera, view.variant, lit && pass.blending);
+  const DrawLists lists = drawLists(pass.camera, view, lit && pass.blending);
   const bool transmits = lit && pass.blending && lists.transmits();
   if (pass.imageLight) bindEnvironment();
   if (lit) bindSheen(lists, pass.imageLight);
@@ -454,7 +461,7 @@ void Renderer::Impl::castShadow(const ViewSettings& view, const FramePass& pass)
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
-  const DrawLists lists = drawLists(casting.camera, view.variant, false);
+  const DrawLists lists = drawLists(casting.camera, view, false);
   const MeshProgram* bound = nullptr;
   for (const std::vector<DrawItem>* items : {&lists.opaque, &lists.blended})
     for (const DrawItem& item : *items) draw(item, casting, bound);

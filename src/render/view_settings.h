@@ -2,6 +2,7 @@
 // Everything that decides the picture besides the asset and its pose. Header-only plain types, so the
 // command line and the viewer can hold them without linking the renderer.
 #include <cstdint>
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -113,8 +114,12 @@ struct ViewSettings {
   glm::vec2 pan{0.0f};                                    // camera offset in its x/y plane, in bounding-sphere radii
   float fovY = kPerspectiveFovY;  // radians: the framing camera's vertical field of view in perspective
   Shading shading = Shading::Lit;
-  int camera = -1;        // index into Scene::cameras to look through the file's camera; -1 the framing one
-  int variant = -1;       // index into Scene::variants (KHR_materials_variants); -1 the primitives' own materials
+  int camera = -1;   // index into Scene::cameras to look through the file's camera; -1 the framing one
+  int variant = -1;  // index into Scene::variants (KHR_materials_variants); -1 the primitives' own materials
+  // The outline's view state (scene/node_visibility.h): nodes whose subtrees are not drawn, and the one
+  // node whose subtree alone is drawn (-1 none). The framing, lights and cameras stay as they are.
+  std::vector<int> hiddenNodes;
+  int isolatedNode = -1;
   float exposure = 0.0f;  // EV: radiance x 2^exposure before tone mapping
   ToneMap toneMap = ToneMap::PbrNeutral;
   bool environmentLight = true;  // image-based light from the renderer's environment

@@ -239,6 +239,13 @@ Framing poseFraming(const Scene& scene, const Pose& pose) {
   });
 }
 
+Framing poseFraming(const Scene& scene, const Pose& pose, const std::vector<bool>& only) {
+  return fitFraming([&](auto&& visit) {
+    for (int n : scene.drawnNodes)
+      if (only[static_cast<std::size_t>(n)] && hasMesh(scene, scene.nodes[n])) visitPositions(scene, pose, n, visit);
+  });
+}
+
 Framing animationFraming(const Scene& scene, int animation) {
   if (animation < 0 || static_cast<std::size_t>(animation) >= scene.animations.size()) return scene.framing;
   const Animation& clip = scene.animations[animation];

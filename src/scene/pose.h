@@ -60,6 +60,8 @@ std::vector<glm::mat4> instanceWorldMatrices(const Node& node, const glm::mat4& 
 // it: morphed by the pose's weights, then skinned by its joints or moved by its node's world matrix.
 // Scene::framing is poseFraming(scene, restPose(scene)).
 Framing poseFraming(const Scene& scene, const Pose& pose);
+// The same over the nodes `only` marks (node_visibility.h): a part of the model framed alone.
+Framing poseFraming(const Scene& scene, const Pose& pose, const std::vector<bool>& only);
 
 // The framing that holds every drawn vertex, placed as poseFraming places it, over the whole of
 // `animation`, sampled at its keys and between them; scene.framing (the rest framing) for -1. Parts the animation does

@@ -28,6 +28,7 @@ enum class Key : int {
   F = 70,
   G = 71,
   H = 72,
+  I = 73,
   K = 75,
   L = 76,
   M = 77,
@@ -58,12 +59,13 @@ enum class Key : int {
 };
 // Every Key, for the tables that must cover them all (names, the host's GLFW check).
 inline constexpr Key kKeys[] = {
-    Key::Space,    Key::Digit1,  Key::Digit3,  Key::Digit7,    Key::Digit9,  Key::LeftBracket, Key::RightBracket,
-    Key::A,        Key::B,       Key::C,       Key::D,         Key::E,       Key::F,           Key::G,
-    Key::H,        Key::K,       Key::L,       Key::M,         Key::N,       Key::O,           Key::P,
-    Key::Q,        Key::R,       Key::S,       Key::T,         Key::V,       Key::W,           Key::X,
-    Key::Y,        Key::Z,       Key::Escape,  Key::Backspace, Key::Right,   Key::Left,        Key::PageUp,
-    Key::PageDown, Key::Keypad1, Key::Keypad3, Key::Keypad7,   Key::Keypad9, Key::LeftShift,   Key::RightShift};
+    Key::Space,     Key::Digit1,   Key::Digit3,  Key::Digit7,  Key::Digit9,    Key::LeftBracket, Key::RightBracket,
+    Key::A,         Key::B,        Key::C,       Key::D,       Key::E,         Key::F,           Key::G,
+    Key::H,         Key::I,        Key::K,       Key::L,       Key::M,         Key::N,           Key::O,
+    Key::P,         Key::Q,        Key::R,       Key::S,       Key::T,         Key::V,           Key::W,
+    Key::X,         Key::Y,        Key::Z,       Key::Escape,  Key::Backspace, Key::Right,       Key::Left,
+    Key::PageUp,    Key::PageDown, Key::Keypad1, Key::Keypad3, Key::Keypad7,   Key::Keypad9,     Key::LeftShift,
+    Key::RightShift};
 
 // GLFW_MOUSE_BUTTON_*.
 enum class MouseButton : int { Left = 0, Right = 1, Middle = 2 };

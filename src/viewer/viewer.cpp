@@ -156,11 +156,23 @@ void ViewerController::openModel(const Scene& scene, int animation, int camera, 
   view_.camera = camera >= 0 && camera < cameras_ ? camera : -1;
   variants_ = static_cast<int>(scene.variants.size());
   view_.variant = variant >= 0 && variant < variants_ ? variant : -1;
+  nodes_ = static_cast<int>(scene.nodes.size());
+  setNodeChoices({}, -1, -1);
   FileAnimation next;
   next.playhead.speed = animation_.playhead.speed;  // the user's choices outlive the model
   next.loop = animation_.loop;
   animation_ = next;
   selectAnimation(animation);
+}
+
+void ViewerController::setNodeChoices(std::vector<int> hidden, int isolated, int framed) {
+  const auto valid = [this](int node) { return node >= 0 && node < nodes_; };
+  hidden.erase(std::remove_if(hidden.begin(), hidden.end(), [&](int n) { return !valid(n); }), hidden.end());
+  std::sort(hidden.begin(), hidden.end());
+  hidden.erase(std::unique(hidden.begin(), hidden.end()), hidden.end());
+  view_.hiddenNodes = std::move(hidden);
+  view_.isolatedNode = valid(isolated) ? isolated : -1;
+  framedNode_ = valid(framed) ? framed : -1;
 }
 
 double ViewerController::animationStart() const {
@@ -319,7 +331,10 @@ bool ViewerController::run(KeyCommand command) {
       view_.projection = initial_.projection;
       resetFraming();
       return true;
-    case KeyCommand::FrameModel: resetFraming(); return true;
+    case KeyCommand::FrameModel:
+      resetFraming();
+      framedNode_ = -1;
+      return true;
     case KeyCommand::ViewFront:
     case KeyCommand::ViewBack:
     case KeyCommand::ViewLeft:
@@ -392,6 +407,7 @@ bool ViewerController::run(KeyCommand command) {
     case KeyCommand::NextModel: folderStep_ = 1; return false;
     case KeyCommand::PreviousModel: folderStep_ = -1; return false;
     case KeyCommand::Help: helpVisible_ = !helpVisible_; return true;
+    case KeyCommand::Outline: outlineVisible_ = !outlineVisible_; return true;
     case KeyCommand::Quit: requests_.set(static_cast<std::size_t>(Request::Quit)); return false;
   }
   return false;
@@ -461,6 +477,29 @@ bool ViewerController::handleControl(const InputEvent& e) {
     case ViewerControl::Background:
       if (const std::optional<int> i = indexValue(v, 0, 2)) {
         view_.backgroundKind = static_cast<BackgroundKind>(*i);
+        return true;
+      }
+      return false;
+    case ViewerControl::NodeHidden:
+      if (const std::optional<int> i = indexValue(v, 0, nodes_)) {
+        std::vector<int>& hidden = view_.hiddenNodes;
+        const auto at = std::lower_bound(hidden.begin(), hidden.end(), *i);
+        const bool was = at != hidden.end() && *at == *i;
+        if (e.values[1] != 0 && !was) hidden.insert(at, *i);
+        if (e.values[1] == 0 && was) hidden.erase(at);
+        return e.values[1] != 0 ? !was : was;
+      }
+      return false;
+    case ViewerControl::IsolatedNode:
+      if (const std::optional<int> i = indexValue(v, -1, nodes_)) {
+        view_.isolatedNode = *i;
+        return true;
+      }
+      return false;
+    case ViewerControl::FramedNode:
+      if (const std::optional<int> i = indexValue(v, -1, nodes_)) {
+        framedNode_ = *i;
+        resetFraming();
         return true;
       }
       return false;

@@ -99,6 +99,12 @@ class ViewerController {
   // its start (-1 none; it plays when it has a duration) and the camera to look through (-1 the
   // framing one; an index the file does not have is -1). The keyframe track stays.
   void openModel(const Scene& scene, int animation, int camera = -1, int variant = -1);
+  // The outline's state (--hide, --isolate, --frame-node on open; node indices the model has): hidden
+  // nodes, the isolated node and the framed node (-1 none). A model opened clears it.
+  void setNodeChoices(std::vector<int> hidden, int isolated, int framed);
+  // The node whose subtree the view is fitted to (the loop frames the renderer on it), -1 the model.
+  int framedNode() const { return framedNode_; }
+  bool outlineVisible() const { return outlineVisible_; }  // I
   const FileAnimation& animation() const { return animation_; }
   int animationCount() const { return static_cast<int>(animations_.size()); }
   int cameraCount() const { return cameras_; }
@@ -182,6 +188,9 @@ class ViewerController {
   std::bitset<static_cast<std::size_t>(HeldKey::Count)> heldKeys_;
   ArcballConstraint dragConstraint_ = ArcballConstraint::None;
   bool helpVisible_ = false;
+  bool outlineVisible_ = false;
+  int nodes_ = 0;  // of the open model
+  int framedNode_ = -1;
   std::bitset<static_cast<std::size_t>(Request::Count)> requests_;
   KeyframeTrack track_;
   Playhead keyframes_;

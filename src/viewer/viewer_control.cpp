@@ -27,6 +27,9 @@ constexpr ControlSpec kControls[] = {
     {ViewerControl::Shading, "shading", 1},
     {ViewerControl::Background, "background", 1},
     {ViewerControl::RotationMode, "rotation-mode", 1},
+    {ViewerControl::NodeHidden, "node-hidden", 2},
+    {ViewerControl::IsolatedNode, "isolated-node", 1},
+    {ViewerControl::FramedNode, "framed-node", 1},
 };
 static_assert(std::size(kControls) == kViewerControlCount, "one entry per control, in enum order");
 

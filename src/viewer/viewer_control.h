@@ -29,13 +29,16 @@ enum class ViewerControl : int {
   Shading,           // a Shading, as its number
   Background,        // a BackgroundKind, as its number
   RotationMode,      // what a left drag does: a RotationMode, as its number (--rotation, recorded at the start)
+  NodeHidden,        // node, 1 hides it (and its subtree), 0 shows it again (the outline's toggle)
+  IsolatedNode,      // the node whose subtree alone is drawn, -1 every node (the outline's isolate)
+  FramedNode,        // the node whose subtree the view is fitted to, -1 the whole model (the outline's frame)
 };
-inline constexpr int kViewerControlCount = static_cast<int>(ViewerControl::RotationMode) + 1;
+inline constexpr int kViewerControlCount = static_cast<int>(ViewerControl::FramedNode) + 1;
 
 // The name a recording gives a control ("animation-time"), and back.
 const char* controlName(ViewerControl control);
 std::optional<ViewerControl> controlNamed(std::string_view name);
-// How many of InputEvent::values the control uses (4 for Orientation, else 1).
+// How many of InputEvent::values the control uses (4 for Orientation, 2 for NodeHidden, else 1).
 int controlArity(ViewerControl control);
 InputEvent controlEvent(ViewerControl control, double value);
 InputEvent orientationEvent(const glm::quat& orientation);

@@ -48,6 +48,7 @@ enum class KeyCommand {
   NextShading,
   NextModel,
   PreviousModel,
+  Outline,
   Help,
   Quit,
 };
@@ -74,7 +75,7 @@ constexpr const char* presetHelp(ViewPreset preset) { return kViewPresetInfo[sta
 // opposite side; 9 F3D's isometric view).
 inline constexpr KeyBinding kKeyBindings[] = {
     {Key::R, 0, KeyCommand::ResetView, "reset orientation, zoom, pan and projection"},
-    {Key::F, 0, KeyCommand::FrameModel, "frame the model (zoom and pan back)"},
+    {Key::F, 0, KeyCommand::FrameModel, "frame the whole model (zoom and pan back, after a part was framed too)"},
     {Key::Digit1, 0, KeyCommand::ViewFront, presetHelp(ViewPreset::Front)},
     {Key::Keypad1, 0, KeyCommand::ViewFront, presetHelp(ViewPreset::Front)},
     {Key::Digit1, kModControl, KeyCommand::ViewBack, presetHelp(ViewPreset::Back)},
@@ -117,6 +118,7 @@ inline constexpr KeyBinding kKeyBindings[] = {
     {Key::M, 0, KeyCommand::NextShading, "next shading: lit, then the debug views (base-color ... alpha)"},
     {Key::PageDown, 0, KeyCommand::NextModel, "next .gltf or .glb of the model's folder (name order)"},
     {Key::PageUp, 0, KeyCommand::PreviousModel, "previous .gltf or .glb of the model's folder"},
+    {Key::I, 0, KeyCommand::Outline, "the scene outline on / off: the nodes (hide, isolate, frame), the materials"},
     {Key::H, 0, KeyCommand::Help, "the help overlay (this list)"},
     {Key::Escape, 0, KeyCommand::Quit, "quit"},
     {Key::Q, 0, KeyCommand::Quit, "quit"},

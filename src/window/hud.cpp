@@ -557,6 +557,11 @@ void Hud::build(const HudModel& model, HudActions& actions) {
     endPanel("controls");
   }
   if (model.showStats && !model.track.empty()) drawKeyframes(model, actions);
+  if (model.outline) {
+    if (beginPanel("outline", PanelPlace::TopRight))
+      outline_.draw(model.scene, *model.outline, model.view, model.framedNode, model.selectedNode, actions.events);
+    endPanel("outline");
+  }
 }
 
 HudActions Hud::draw(const HudModel& model, const std::vector<TypedKey>& typed) {
@@ -572,9 +577,9 @@ HudActions Hud::draw(const HudModel& model, const std::vector<TypedKey>& typed) 
   // that the frame shown (the very first one too) has every panel at its size.
   const ImVec2 display = io.DisplaySize;
   char panels[96];
-  std::snprintf(panels, sizeof panels, "%d%d%d%d %.0fx%.0f %g", model.showStats, !model.error.empty(), model.showHelp,
-                !model.track.empty(), static_cast<double>(display.x), static_cast<double>(display.y),
-                static_cast<double>(scale_));
+  std::snprintf(panels, sizeof panels, "%d%d%d%d%d %.0fx%.0f %g", model.showStats, !model.error.empty(), model.showHelp,
+                !model.track.empty(), model.outline != nullptr, static_cast<double>(display.x),
+                static_cast<double>(display.y), static_cast<double>(scale_));
   std::string shown = panels;
   for (const auto& [name, collapsed] : collapsed_) shown += collapsed ? 'c' : 'o';  // a panel opened or closed
   if (shown != shownPanels_) {

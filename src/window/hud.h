@@ -23,7 +23,9 @@
 #include "viewer/hud_layout.h"
 #include "viewer/input_event.h"
 #include "viewer/orientation_draft.h"
+#include "viewer/scene_outline.h"
 #include "viewer/viewer.h"
+#include "window/hud_outline.h"
 #include "window/window_host.h"
 
 struct GLFWwindow;
@@ -54,6 +56,9 @@ struct HudModel {
   std::string error;                              // the last failed load or write, shown until the next success
   bool showStats = true;                          // false with --no-hud
   bool showHelp = false;
+  const SceneOutline* outline = nullptr;  // the outline panel (I), when shown
+  int framedNode = -1;                    // the node the view is fitted to (the outline's frame)
+  int selectedNode = -1;                  // highlighted in the outline, its parents opened (-1 none)
   SelfCheck selfCheck;
   Playhead keyframes;              // the track's play head
   FileAnimation animation;         // the file's animation as it plays
@@ -119,7 +124,8 @@ class Hud {
     bool KeysDown[512] = {};
     bool KeyCtrl = false, KeyShift = false, KeyAlt = false, KeySuper = false;
   };
-  Input shownInput_;  // of the last frame shown
+  Input shownInput_;      // of the last frame shown
+  OutlinePanel outline_;  // the scene outline (I)
 };
 
 }  // namespace quatview

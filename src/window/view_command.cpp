@@ -9,6 +9,7 @@
 
 #include "cli/messages.h"
 #include "commands/commands.h"
+#include "commands/node_choices.h"
 #include "commands/resources.h"
 #include "commands/selector.h"
 #include "commands/window_module.h"
@@ -47,6 +48,10 @@ int runView(const ViewOptions& options) {
                           ? -1
                           : resolveSelector(modelPath, "--variant", options.motion.variant,
                                             namesOf(loaded.scene.variants), "material variant");
+  ViewSettings parts;  // the outline's state on open
+  const int framedNode = applyNodeChoices(modelPath, options.nodes, loaded.scene, parts);
+  if (framedNode >= 0)  // a part with nothing to frame is refused now, as render refuses it
+    framedNodeFraming(modelPath, loaded.scene, poseAt(loaded.scene, animation, 0.0), framedNode);
   const std::shared_ptr<const PrefilteredEnvironment> environment = loadEnvironment(options.light.environment);
   std::optional<KeyframeTrack> startTrack;
   if (!options.keyframes.empty() && std::filesystem::exists(options.keyframes)) {
@@ -60,6 +65,7 @@ int runView(const ViewOptions& options) {
   WindowHost& window = session.window();
   ViewerController& viewer = session.viewer();
   viewer.openModel(session.scene(), animation, camera, variant);
+  viewer.setNodeChoices(parts.hiddenNodes, parts.isolatedNode, framedNode);
   if (startTrack) viewer.setTrack(std::move(*startTrack));
   std::unique_ptr<EventSource> source;
   if (replay)

@@ -58,6 +58,7 @@ ViewSession::ViewSession(const ViewOptions& options, LoadedScene loaded, std::st
   if (options.watch) watch_.emplace(modelPath_);
   renderer_.setEnvironment(environment);
   renderer_.setScene(loaded_.scene);
+  outline_ = buildOutline(loaded_.scene);
   // --rotation orbit, and as the recording's first event, so that its replay drags as the session did.
   viewer_.setRotationMode(options.rotation);
   if (options.rotation != RotationMode::Arcball)
@@ -119,7 +120,7 @@ Shown ViewSession::draw(FrameQuality quality) {
   const auto start = Clock::now();
   const glm::ivec2 framebuffer = window_.framebufferSize();
   const bool draft = quality == FrameQuality::Draft;
-  poseSync_.apply(renderer_, loaded_.scene, viewer_.animation());
+  poseSync_.apply(renderer_, loaded_.scene, viewer_.animation(), viewer_.framedNode());
   if (draft)
     renderer_.render(viewer_.view(), std::max(1, framebuffer.x / kDraftDivisor),
                      std::max(1, framebuffer.y / kDraftDivisor), quality);
@@ -128,8 +129,9 @@ Shown ViewSession::draw(FrameQuality quality) {
   const std::size_t triangles = renderer_.stats().trianglesDrawn;  // before the self-check draws
   renderer_.present(framebuffer.x, framebuffer.y);
   // Horn's check assumes the model is rigid, as at the rest pose; a posed model is not measured.
-  selfCheck_.paused = viewer_.animation().index >= 0;
+  selfCheck_.paused = viewer_.animation().index >= 0 || viewer_.framedNode() >= 0;  // a part framed: its own camera
   if (options_.hud && !options_.benchmark && !selfCheck_.paused && !draft) measureOrientation();
+  if (outline_.variant != viewer_.view().variant) outline_ = buildOutline(loaded_.scene, viewer_.view().variant);
   HudActions actions = hud_.draw(hudModel(), window_.takeTyped());
   if (options_.hudLayout) printLayoutIfChanged();
   hudEvents_ = std::move(actions.events);
@@ -151,6 +153,8 @@ HudModel ViewSession::hudModel() const {
   model.error = shownError_;
   model.showStats = options_.hud;
   model.showHelp = viewer_.helpVisible();
+  model.outline = viewer_.outlineVisible() ? &outline_ : nullptr;
+  model.framedNode = viewer_.framedNode();
   model.selfCheck = selfCheck_;
   model.keyframes = viewer_.keyframePlayhead();
   model.animation = viewer_.animation();
@@ -204,6 +208,7 @@ void ViewSession::reload(const std::string& path, const LoadOptions& load, int s
     loaded_ = std::move(next);
     renderer_.setScene(loaded_.scene);
     poseSync_.reset();
+    outline_ = buildOutline(loaded_.scene);
     modelPath_ = path;
     // The framing camera: a file camera's node may not be in the scene now shown.
     viewer_.openModel(loaded_.scene, startWith < static_cast<int>(loaded_.scene.animations.size()) ? startWith : -1);

@@ -13,6 +13,7 @@
 #include "scene/gltf_loader.h"
 #include "viewer/file_watch.h"
 #include "viewer/input_event.h"
+#include "viewer/scene_outline.h"
 #include "viewer/viewer.h"
 #include "window/event_source.h"
 #include "window/frame_times.h"
@@ -82,6 +83,7 @@ class ViewSession {
   std::string printedLayout_;          // --hud-layout: the last layout printed
   std::optional<FileWatch> watch_;     // --watch: the model's file
   std::string browsed_;                // Page Down/Up: the model last tried (a failed one too)
+  SceneOutline outline_;               // of the model shown, its materials as the variant drawn
   std::vector<InputEvent> hudEvents_;  // what the HUD did last frame: handled (and recorded) before new input
 };
 

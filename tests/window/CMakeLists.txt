@@ -116,3 +116,6 @@ add_test(NAME window.module_split
                  -DSTALE_MODULE=$<TARGET_FILE:quatview_test_stale_module>
                  -DUNVERSIONED_MODULE=$<TARGET_FILE:quatview_test_unversioned_module>
                  -DWORKDIR=${QUATVIEW_TEST_OUTPUT_DIR}/window.module_split/bin -P ${CMAKE_CURRENT_SOURCE_DIR}/module_test.cmake)
+# The scene outline (cases_outline.py): clicks on its toggles against render --hide/--isolate/--frame-node.
+quatview_window_test(outline_hide_isolate)
+set_tests_properties(window.outline_hide_isolate PROPERTIES RUN_SERIAL TRUE)  # clicks the HUD: alone

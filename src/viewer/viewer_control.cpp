@@ -28,6 +28,9 @@ constexpr ControlSpec kControls[] = {
     {ViewerControl::Background, "background", 1},
     {ViewerControl::RotationMode, "rotation-mode", 1},
     {ViewerControl::Pick, "pick", 2},
+    {ViewerControl::NodeHidden, "node-hidden", 2},
+    {ViewerControl::IsolatedNode, "isolated-node", 1},
+    {ViewerControl::FramedNode, "framed-node", 1},
 };
 static_assert(std::size(kControls) == kViewerControlCount, "one entry per control, in enum order");
 

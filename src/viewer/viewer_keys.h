@@ -49,6 +49,7 @@ enum class KeyCommand {
   MeasureMode,
   NextModel,
   PreviousModel,
+  Outline,
   Help,
   ClearSelection,
   Quit,
@@ -76,7 +77,7 @@ constexpr const char* presetHelp(ViewPreset preset) { return kViewPresetInfo[sta
 // opposite side; 9 F3D's isometric view).
 inline constexpr KeyBinding kKeyBindings[] = {
     {Key::R, 0, KeyCommand::ResetView, "reset orientation, zoom, pan and projection"},
-    {Key::F, 0, KeyCommand::FrameModel, "frame the model (zoom and pan back)"},
+    {Key::F, 0, KeyCommand::FrameModel, "frame the whole model (zoom and pan back, after a part was framed too)"},
     {Key::Digit1, 0, KeyCommand::ViewFront, presetHelp(ViewPreset::Front)},
     {Key::Keypad1, 0, KeyCommand::ViewFront, presetHelp(ViewPreset::Front)},
     {Key::Digit1, kModControl, KeyCommand::ViewBack, presetHelp(ViewPreset::Back)},
@@ -121,6 +122,7 @@ inline constexpr KeyBinding kKeyBindings[] = {
      "measure mode on / off: two clicks give the distance between the points (a third starts anew)"},
     {Key::PageDown, 0, KeyCommand::NextModel, "next .gltf or .glb of the model's folder (name order)"},
     {Key::PageUp, 0, KeyCommand::PreviousModel, "previous .gltf or .glb of the model's folder"},
+    {Key::I, 0, KeyCommand::Outline, "the scene outline on / off: the nodes (hide, isolate, frame), the materials"},
     {Key::H, 0, KeyCommand::Help, "the help overlay (this list)"},
     {Key::Escape, 0, KeyCommand::ClearSelection, "clear the selection and measurement; with nothing selected, quit"},
     {Key::Q, 0, KeyCommand::Quit, "quit"},

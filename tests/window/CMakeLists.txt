@@ -119,3 +119,6 @@ add_test(NAME window.module_split
 # Picking and measuring (issue 23, items 2, 3, 12: tests/window/cases_picking.py).
 quatview_window_test(picking)
 set_tests_properties(window.picking PROPERTIES RUN_SERIAL TRUE)
+# The scene outline (cases_outline.py): clicks on its toggles against render --hide/--isolate/--frame-node.
+quatview_window_test(outline_hide_isolate)
+set_tests_properties(window.outline_hide_isolate PROPERTIES RUN_SERIAL TRUE)  # clicks the HUD: alone

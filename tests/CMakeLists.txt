@@ -39,6 +39,7 @@ quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene quatvie
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_cli)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_viewer)
 quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview_viewer)
+quatview_unit_test(viewer_open_test SOURCES viewer_open_test.cpp LIBS quatview_viewer)
 quatview_unit_test(view_presets_test SOURCES view_presets_test.cpp LIBS quatview_cli)
 quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_core)
 quatview_unit_test(horn_test SOURCES horn_test.cpp LIBS quatview_verify)

@@ -7,11 +7,14 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "viewer/file_watch.h"
 #include "viewer/hud_layout.h"
+#include "viewer/hud_status.h"
 #include "viewer/model_folder.h"
 
 using namespace quatview;
@@ -108,4 +111,48 @@ TEST(HudLayout, GizmoAxesTurnWithTheOrientation) {
       EXPECT_NEAR(a.endY, place.centreY - place.length, 1e-4);  // up is -y on the screen
     }
   }
+}
+
+TEST(HudLayout, HelpTakesTheRightAndTheSceneIsShownWholeBesideIt) {
+  // 46 font sizes of 13 px, at most half the window less the margin.
+  EXPECT_EQ(helpPanelWidth(1600, 13, 10), 598);
+  EXPECT_EQ(helpPanelWidth(800, 13, 10), 390);
+  // The picture: scaled by the width left of the help and the two margins, centred vertically, never
+  // under the help.
+  for (const auto& [w, h] : {std::pair<float, float>(1600, 1000), {800, 600}, {400, 300}}) {
+    const float help = helpPanelWidth(w, 13, 10);
+    const HudRect at = pictureBesideHelp(w, h, help, 10);
+    EXPECT_LE(at.x + at.width, w - help - 10) << w;
+    EXPECT_NEAR(at.width / at.height, w / h, 0.01) << w;  // undistorted
+    EXPECT_NEAR(at.y + at.height / 2, h / 2, 1) << w;
+    EXPECT_GT(at.width, w / 2 - 30) << w;
+  }
+}
+
+TEST(HudStatus, NamesTheModesNotAtTheirDefaultWithTheirKeys) {
+  ViewSettings view;
+  EXPECT_TRUE(switchedModes(modeStates(view, RotationMode::Arcball, true)).empty());
+  view.shading = Shading::Metallic;
+  view.toneMap = ToneMap::Aces;
+  view.environmentLight = false;
+  const std::vector<std::string> lines = switchedModes(modeStates(view, RotationMode::Orbit, true));
+  const std::vector<std::string> expected = {"shading: metallic (M)", "tone map: aces (T)", "image light: off (E)",
+                                             "drag: orbit (A)"};
+  EXPECT_EQ(lines, expected);
+  // Without an image light there is none to be off.
+  EXPECT_EQ(switchedModes(modeStates(view, RotationMode::Arcball, false)).size(), 2u);
+}
+
+TEST(HudStatus, ANoticeSaysWhatChangedAndWhenItIsBackAtTheDefault) {
+  ViewSettings view;
+  const std::vector<ModeState> before = modeStates(view, RotationMode::Arcball, true);
+  EXPECT_FALSE(modeNotice(before, before));
+  view.shading = Shading::Metallic;
+  const std::vector<ModeState> metallic = modeStates(view, RotationMode::Arcball, true);
+  EXPECT_EQ(modeNotice(before, metallic).value_or(""), "shading: metallic");
+  EXPECT_EQ(modeNotice(metallic, before).value_or(""), "shading: lit (default)");
+  view.exposure = 1.5f;
+  view.wireframe = true;
+  EXPECT_EQ(modeNotice(metallic, modeStates(view, RotationMode::Arcball, true)).value_or(""),
+            "exposure: +1.5 EV, wireframe: on");
 }

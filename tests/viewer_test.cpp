@@ -790,7 +790,10 @@ TEST(Recording, APlayingAnimationReplaysToTheSameTime) {
 
 TEST(ViewerKeys, TheBindingNeedingTheMostHeldModifiersWins) {
   EXPECT_EQ(bindingFor(Key::S, 0)->command, KeyCommand::Screenshot);
-  EXPECT_EQ(bindingFor(Key::S, kModShift)->command, KeyCommand::Screenshot);  // Shift is not needed: still S
+  EXPECT_EQ(bindingFor(Key::S, kModShift)->command, KeyCommand::ScreenshotWithHud);
+  EXPECT_EQ(bindingFor(Key::S, kModShift | kModAlt)->command, KeyCommand::ScreenshotWithHud);  // Alt not needed
+  EXPECT_EQ(bindingFor(Key::O, 0)->command, KeyCommand::ToggleProjection);
+  EXPECT_EQ(bindingFor(Key::O, kModControl)->command, KeyCommand::OpenFile);
   EXPECT_EQ(bindingFor(Key::S, kModControl)->command, KeyCommand::SaveKeyframes);
   EXPECT_EQ(bindingFor(Key::S, kModControl | kModShift)->command, KeyCommand::SaveKeyframes);
   EXPECT_EQ(bindingFor(Key::G, 0)->command, KeyCommand::Grid);

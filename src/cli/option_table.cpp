@@ -379,7 +379,8 @@ const CommandTable<ViewOptions>& commandTable<ViewOptions>() {
             set(&C::hudScale, numberIn<float>(0.5, 4))},
            {flag("--hud-layout",
                  "print where the HUD put its panels and the gizmo (`hud-layout: display WxH; NAME X Y W H "
-                 "open|collapsed; ...`) whenever that changes"),
+                 "open|collapsed; ...`) and what it says (`hud-text: frame T ms (R fps) | modes: ... | notice: ...`) "
+                 "whenever that changes"),
             setTrue(&C::hudLayout)},
            {flag("--watch",
                  "reload the model when its file changes on disk (polled 4 times a second), keeping the orientation; "

@@ -724,12 +724,38 @@ void Renderer::present(int framebufferWidth, int framebufferHeight) {
       return;
     }
   }
+  presentInto(framebufferWidth, framebufferHeight, 0, 0, framebufferWidth, framebufferHeight, glm::vec3(0.0f));
+}
+
+void Renderer::presentInto(int framebufferWidth, int framebufferHeight, int x, int y, int width, int height,
+                           const glm::vec3& clear) {
+  Framebuffers& f = *impl_->shown.target;
+  const bool whole = x == 0 && y == 0 && width == framebufferWidth && height == framebufferHeight;
+  const bool sameSize = f.width() == width && f.height() == height;
   f.resolve();  // a different size (or a driver that cannot resolve across formats): resolve, then scale
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, f.width(), f.height(), 0, 0, framebufferWidth, framebufferHeight, GL_COLOR_BUFFER_BIT,
+  if (!whole) {
+    glClearColor(clear.r, clear.g, clear.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, f.resolved());
+  const int bottom = framebufferHeight - y - height;  // GL's rows go up
+  glBlitFramebuffer(0, 0, f.width(), f.height(), x, bottom, x + width, bottom + height, GL_COLOR_BUFFER_BIT,
                     sameSize ? GL_NEAREST : GL_LINEAR);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Renderer::finish() { glFinish(); }
+
+Image Renderer::readWindow(int framebufferWidth, int framebufferHeight) {
+  Image image(framebufferWidth, framebufferHeight);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, framebufferWidth, framebufferHeight, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  flipRows(image);
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;  // the window is opaque
+  return image;
 }
 
 std::string Renderer::description() const {

@@ -104,6 +104,15 @@ class Renderer {
   // framebufferWidth x framebufferHeight pixels (bilinear when the sizes differ).
   // Resolves the frame first where it cannot go straight onto the window.
   void present(int framebufferWidth, int framebufferHeight);
+  // The same scaled into the rectangle x, y, width, height (pixels, y down) of the framebuffer, the rest
+  // of it cleared to `clear` (sRGB): the window while the help overlay takes its right side.
+  void presentInto(int framebufferWidth, int framebufferHeight, int x, int y, int width, int height,
+                   const glm::vec3& clear);
+  // Waits until every command given has been drawn (glFinish): the time a frame took so far is then real.
+  void finish();
+  // The window as shown (the context's default framebuffer's back buffer, before the swap: the HUD too),
+  // as opaque RGBA8, top row first.
+  Image readWindow(int framebufferWidth, int framebufferHeight);
   // "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits), 4x MSAA"
   std::string description() const;
   RenderStats stats() const;

@@ -22,6 +22,16 @@ float stripPanelWidth(float displayWidth, float displayHeight, float margin, flo
   return strip >= minWidth ? std::floor(strip) : 0.0f;
 }
 
+float helpPanelWidth(float displayWidth, float fontSize, float margin) {
+  return std::floor(std::max(1.0f, std::min(46 * fontSize, displayWidth / 2 - margin)));
+}
+
+HudRect pictureBesideHelp(float displayWidth, float displayHeight, float helpWidth, float margin) {
+  const float scale = std::clamp((displayWidth - helpWidth - 2 * margin) / displayWidth, 0.0f, 1.0f);
+  const float width = std::floor(displayWidth * scale), height = std::floor(displayHeight * scale);
+  return {0, std::floor((displayHeight - height) / 2), width, height};
+}
+
 GizmoPlace gizmoPlace(float displayWidth, float displayHeight, float scale) {
   const float length = 30 * scale, extent = 1.45f * length, margin = 10 * scale;
   return {displayWidth - margin - extent, displayHeight - margin - extent, length, extent};

@@ -22,6 +22,14 @@ bool insideDisplay(const HudRect& rect, float displayWidth, float displayHeight)
 // strip is narrower than `minWidth`: then the panel opens collapsed.
 float stripPanelWidth(float displayWidth, float displayHeight, float margin, float minWidth);
 
+// The help overlay takes the right of the window: as wide as 46 font sizes of text (its longest lines
+// wrap) but at most half the window, less the margin. The scene is then shown scaled into the rest,
+// whole and undistorted (so the help never hides the model it explains).
+float helpPanelWidth(float displayWidth, float fontSize, float margin);
+// Where the scene's picture goes while the help is shown: at the left, scaled by (the width left of the
+// help) / (the window's width), centred vertically.
+HudRect pictureBesideHelp(float displayWidth, float displayHeight, float helpWidth, float margin);
+
 // The axes gizmo: a dark disc of radius `extent` in the bottom-right corner (the axes' labels inside it),
 // the axes `length` pixels long from its centre.
 struct GizmoPlace {
@@ -53,6 +61,9 @@ struct HudLayout {
   GizmoPlace gizmo;
   // "display 800x600; quatview 10 10 98 19 collapsed; gizmo 746.5 546.5 30 43.5": --hud-layout's line.
   std::string describe() const;
+  // What the HUD said, for --hud-layout's hud-text line: "frame 36.2 ms (28 fps) | modes: shading:
+  // metallic (M) | notice: shading: metallic | warnings: 1".
+  std::string said;
 };
 
 }  // namespace quatview

@@ -18,6 +18,8 @@ bool isModelName(const std::filesystem::path& name) {
 
 }  // namespace
 
+bool isModelFileName(const std::string& name) { return isModelName(name); }
+
 std::optional<std::string> neighbourModel(const std::string& path, int step) {
   namespace fs = std::filesystem;
   const fs::path current(path);

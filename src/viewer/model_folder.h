@@ -5,6 +5,9 @@
 
 namespace quatview {
 
+// A .gltf or .glb name (the extension in any case).
+bool isModelFileName(const std::string& name);
+
 // The model `step` places after `path` (negative: before) among the .gltf/.glb files of its folder, in
 // byte order of their names, wrapping around at the ends; `path` need not be one of them any more (a
 // file deleted since). Only names are read here (the model itself is loaded, within its budgets, by the

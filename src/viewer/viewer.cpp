@@ -335,6 +335,10 @@ bool ViewerController::run(KeyCommand command) {
           view_.projection == Projection::Perspective ? Projection::Orthographic : Projection::Perspective;
       return true;
     case KeyCommand::Screenshot: requests_.set(static_cast<std::size_t>(Request::Screenshot)); return false;
+    case KeyCommand::ScreenshotWithHud:
+      requests_.set(static_cast<std::size_t>(Request::ScreenshotWithHud));
+      return false;
+    case KeyCommand::OpenFile: requests_.set(static_cast<std::size_t>(Request::OpenFile)); return true;
     case KeyCommand::SaveKeyframes: requests_.set(static_cast<std::size_t>(Request::SaveKeyframes)); return false;
     case KeyCommand::AddKeyframe:
       track_.add(track_.empty() ? 0.0 : track_.endTime() + 1.0, view_.orientation);

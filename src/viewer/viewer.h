@@ -133,6 +133,10 @@ class ViewerController {
   bool takeQuitRequest() { return take(Request::Quit); }
   bool screenshotRequested() const { return requests_[static_cast<std::size_t>(Request::Screenshot)]; }
   bool takeScreenshotRequest() { return take(Request::Screenshot); }
+  // Shift+S: a screenshot of the window as shown, the HUD over the scene.
+  bool screenshotWithHudRequested() const { return requests_[static_cast<std::size_t>(Request::ScreenshotWithHud)]; }
+  bool takeScreenshotWithHudRequest() { return take(Request::ScreenshotWithHud); }
+  bool takeOpenFileRequest() { return take(Request::OpenFile); }  // Ctrl+O: the HUD's file browser
   std::vector<std::string> takeDroppedPaths() { return std::exchange(dropped_, {}); }
   std::optional<int> takeSceneRequest() { return std::exchange(sceneRequest_, std::nullopt); }  // Shift+G, the HUD
   // Page Down (+1) / Page Up (-1): the next or previous model of the folder.
@@ -140,7 +144,7 @@ class ViewerController {
 
  private:
   // Requests of a key for the loop (several may wait at once).
-  enum class Request { Quit, Screenshot, SaveKeyframes, Count };
+  enum class Request { Quit, Screenshot, ScreenshotWithHud, OpenFile, SaveKeyframes, Count };
   bool take(Request request) {
     const bool asked = requests_[static_cast<std::size_t>(request)];
     requests_.reset(static_cast<std::size_t>(request));

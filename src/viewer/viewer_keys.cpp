@@ -130,6 +130,12 @@ std::string keyLabel(const KeyBinding& binding) {
   return label + keyName(binding.key);
 }
 
+std::string commandKeyLabel(KeyCommand command) {
+  for (const KeyBinding& b : kKeyBindings)
+    if (b.command == command) return keyLabel(b);
+  return "";
+}
+
 std::string viewerControlsText() {
   constexpr std::size_t kColumn = 16;  // where the help starts; a longer input is followed by two spaces
   std::string text;

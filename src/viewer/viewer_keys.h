@@ -25,6 +25,7 @@ enum class KeyCommand {
   RotationMode,
   ToggleProjection,
   Screenshot,
+  ScreenshotWithHud,
   SaveKeyframes,
   AddKeyframe,
   RemoveKeyframe,
@@ -46,6 +47,7 @@ enum class KeyCommand {
   ExposureDown,
   ExposureUp,
   NextShading,
+  OpenFile,
   NextModel,
   PreviousModel,
   Help,
@@ -98,6 +100,7 @@ inline constexpr KeyBinding kKeyBindings[] = {
     {Key::L, 0, KeyCommand::LoopKeyframes, "loop the keyframes on / off"},
     {Key::S, kModControl, KeyCommand::SaveKeyframes,
      "save the keyframes (--keyframes FILE, or quatview_keyframes.json)"},
+    {Key::S, kModShift, KeyCommand::ScreenshotWithHud, "save a screenshot PNG with the HUD over it (path printed)"},
     {Key::P, 0, KeyCommand::PlayAnimation, "play / pause the file's animation (the first plays on open, looping)"},
     {Key::N, 0, KeyCommand::NextAnimation, "next animation of the file (after the last: none, the rest pose)"},
     {Key::Left, 0, KeyCommand::AnimationBack, "the file's animation 0.1 s back (pauses it)"},
@@ -115,6 +118,7 @@ inline constexpr KeyBinding kKeyBindings[] = {
     {Key::LeftBracket, 0, KeyCommand::ExposureDown, "exposure -0.5 EV (down to -10)"},
     {Key::RightBracket, 0, KeyCommand::ExposureUp, "exposure +0.5 EV (up to +10)"},
     {Key::M, 0, KeyCommand::NextShading, "next shading: lit, then the debug views (base-color ... alpha)"},
+    {Key::O, kModControl, KeyCommand::OpenFile, "open a file: the file browser and the recent files"},
     {Key::PageDown, 0, KeyCommand::NextModel, "next .gltf or .glb of the model's folder (name order)"},
     {Key::PageUp, 0, KeyCommand::PreviousModel, "previous .gltf or .glb of the model's folder"},
     {Key::H, 0, KeyCommand::Help, "the help overlay (this list)"},
@@ -142,6 +146,8 @@ const KeyBinding* bindingFor(Key key, int mods);
 const char* keyName(Key key);
 // "Ctrl+S", "Shift+G", "R".
 std::string keyLabel(const KeyBinding& binding);
+// The label of the first key bound to `command` ("M" for NextShading).
+std::string commandKeyLabel(KeyCommand command);
 
 // The controls as text, one per line ("R               reset orientation, ..."), and as docs/CLI.md's
 // Markdown table.

@@ -7,6 +7,7 @@
 namespace quatview {
 
 std::vector<InputEvent> LiveInput::next(Shown shown) {
+  if (wakeAt_) window_.wakeAt(*wakeAt_);  // a notice's end wakes an idle wait
   if ((window_.iconified() || shown == Shown::Current) && watching_)
     window_.waitEvents(std::chrono::duration<double>(FileWatch::kWatchInterval).count());
   else if (window_.iconified() || shown == Shown::Current)

@@ -33,6 +33,8 @@ class EventSource {
   virtual bool live() const = 0;
   // A replay whose last event has been handed out.
   virtual bool ended() const { return false; }
+  // An idle wait ends by `at` (a notice's end), if given.
+  virtual void wakeAt(std::optional<std::chrono::steady_clock::time_point> /*at*/) {}
 };
 
 class LiveInput : public EventSource {
@@ -42,12 +44,14 @@ class LiveInput : public EventSource {
       : window_(window), viewer_(viewer), watching_(watching) {}
   std::vector<InputEvent> next(Shown shown) override;
   bool live() const override { return true; }
+  void wakeAt(std::optional<std::chrono::steady_clock::time_point> at) override { wakeAt_ = at; }
 
  private:
   WindowHost& window_;
   const ViewerController& viewer_;
   bool watching_;
   std::optional<std::chrono::steady_clock::time_point> lastFrameStart_;
+  std::optional<std::chrono::steady_clock::time_point> wakeAt_;
 };
 
 // Recorded input replaces live input: each call hands out the events of the next recorded frame that

@@ -13,19 +13,27 @@ double mean(const std::vector<double>& ms) {
 
 }  // namespace
 
-void FrameTimes::add(double ms, bool draft, std::size_t triangles) {
+void FrameTimes::add(double ms, bool draft, std::size_t triangles, double selfCheckMs) {
   all_.push_back(ms);
   if (draft) {
     drafts_.push_back(ms);
     draftTriangles_ = triangles;
+    lastDraft_ = ms - selfCheckMs;
   } else {
     fullTriangles_ = triangles;
+    lastFull_ = ms - selfCheckMs;
   }
 }
 
-double FrameTimes::recentMean() const {
-  const std::size_t n = std::min<std::size_t>(all_.size(), 60);
-  return n ? std::accumulate(all_.end() - static_cast<std::ptrdiff_t>(n), all_.end(), 0.0) / static_cast<double>(n) : 0;
+std::string FrameTimes::hudLine(double drawingMs) const {
+  const auto part = [](const char* name, double ms) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%s %.1f ms (%.0f fps)", name, ms, 1000.0 / std::max(ms, 1e-3));
+    return std::string(text);
+  };
+  std::string line = part("frame", lastFull_ ? *lastFull_ : drawingMs);
+  if (lastDraft_) line += "   " + part("draft", *lastDraft_);
+  return line;
 }
 
 std::string FrameTimes::summary() const {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iterator>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -87,10 +88,12 @@ bool Hud::beginPanel(const char* name, PanelPlace place) {
   panelWidth_ = width;
   const auto known = collapsed_.find(name);
   if (width > 0) {
+    if (displayChanged_) ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);  // room again: open
     ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, maxHeight));
-  } else if (known == collapsed_.end() || known->second) {
-    // Collapsed (at first, or still): a title bar only as wide as its title, in the corner.
-    ImGui::SetNextWindowCollapsed(true, ImGuiCond_Once);
+  } else if (displayChanged_ || known == collapsed_.end() || known->second) {
+    // Collapsed (at first, still, or again when the window changed: a panel opened over the model
+    // by a click does not stay open over it after a resize): a title bar only as wide as its title.
+    ImGui::SetNextWindowCollapsed(true, displayChanged_ ? ImGuiCond_Always : ImGuiCond_Once);
     const float title = ImGui::CalcTextSize(name).x + 2 * ImGui::GetFontSize() + 2 * ImGui::GetStyle().FramePadding.x;
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(title, maxHeight));
   } else {
@@ -118,10 +121,18 @@ void Hud::endPanel(const char* name) {
 
 bool Hud::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool Hud::wantsKeyboard() const {
-  return ImGui::GetIO().WantTextInput || quaternionDraft_.editing() || axisAngleDraft_.editing();
+  return ImGui::GetIO().WantTextInput || quaternionDraft_.editing() || axisAngleDraft_.editing() || files_.visible();
 }
 
 namespace {
+
+// What the file browser chose, as the window's drop of that file.
+InputEvent dropEvent(const std::string& path) {
+  InputEvent e;
+  e.type = InputType::Drop;
+  e.paths = {path};
+  return e;
+}
 
 // A typed character as UTF-8.
 std::string utf8(unsigned c) {
@@ -432,7 +443,8 @@ void Hud::drawLight(const HudModel& model, HudActions& actions) {
 void Hud::drawStats(const HudModel& model, HudActions& actions) {
   const glm::quat& orientation = model.orientation;
   ImGui::Text("%s", model.modelName.c_str());
-  ImGui::Text("%zu triangles   %.2f ms/frame", model.triangles, model.frameMilliseconds);
+  ImGui::Text("%zu triangles", model.triangles);
+  ImGui::TextUnformatted(model.frameTimes.c_str());
   ImGui::Separator();
   const AxisAngle aa = toAxisAngle(orientation);
   // Lines short enough for a panel beside the disc (34 characters); longer ones wrap at its edge.
@@ -494,9 +506,52 @@ void Hud::drawStats(const HudModel& model, HudActions& actions) {
     quaternionDraft_.cancel();
     axisAngleDraft_.cancel();
   }
+  drawWarnings(model);
   drawAnimation(model, actions);
   drawCamerasAndScenes(model, actions);
   drawLight(model, actions);
+}
+
+// The file's warnings (an extension drawn without, a validator finding), as standard error has them.
+void Hud::drawWarnings(const HudModel& model) {
+  if (model.warnings.empty()) return;
+  const std::string title = "Warnings (" + std::to_string(model.warnings.size()) + ")###warnings";
+  if (!ImGui::CollapsingHeader(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::PushTextWrapPos(0.0f);
+  for (const std::string& w : model.warnings) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.35f, 1.0f), "%s", w.c_str());
+  ImGui::PopTextWrapPos();
+}
+
+// The modes not at their default, one a line, and the notice of a change above them, in the bottom-left
+// corner (the gizmo has the right one); no input, no title.
+void Hud::drawModes(const HudModel& model) {
+  if (model.modes.empty() && model.notice.empty()) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float margin = 10 * scale_;
+  ImGui::SetNextWindowPos(ImVec2(margin, display.y - margin), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(1.0f, display.x / 2 - margin), display.y / 2));
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("modes", nullptr,
+               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoInputs |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoMove);
+  if (!model.notice.empty()) ImGui::TextUnformatted(model.notice.c_str());
+  for (const std::string& m : model.modes) ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", m.c_str());
+  endPanel("modes");
+}
+
+// The help overlay at the right, its lines wrapped to its width (hud_layout.h: the scene is shown
+// scaled beside it, whole).
+void Hud::drawHelp() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float margin = 10 * scale_;
+  const float width = helpPanelWidth(display.x, ImGui::GetFontSize(), margin);
+  ImGui::SetNextWindowPos(ImVec2(display.x - margin, margin), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(width, std::max(1.0f, display.y - 2 * margin)), ImGuiCond_Always);
+  ImGui::Begin("controls", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(kViewerControls);
+  ImGui::PopTextWrapPos();
+  endPanel("controls");
 }
 
 // The axes gizmo in the bottom-right corner: the model's x (red), y (green) and z (blue) axes turned by
@@ -532,11 +587,14 @@ void Hud::build(const HudModel& model, HudActions& actions) {
   layout_ = HudLayout{};
   layout_.displayWidth = display.x;
   layout_.displayHeight = display.y;
-  if (model.showStats) {
+  // While the help is shown it has the window's right and the scene its left: the panels wait.
+  const bool panels = model.showStats && !model.showHelp;
+  if (panels) {
     if (beginPanel("quatview", PanelPlace::TopLeft)) drawStats(model, actions);
     endPanel("quatview");
     drawGizmo(model.orientation);
   }
+  if (model.showStats) drawModes(model);
   if (!model.error.empty()) {
     const float margin = 10 * scale_;
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y - margin), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
@@ -547,16 +605,20 @@ void Hud::build(const HudModel& model, HudActions& actions) {
     ImGui::PopTextWrapPos();
     endPanel("error");
   }
-  if (model.showHelp) {
-    const float margin = 10 * scale_;
-    ImGui::SetNextWindowPos(ImVec2(display.x - margin, margin), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
-    ImGui::SetNextWindowSizeConstraints(
-        ImVec2(0, 0), ImVec2(std::max(1.0f, display.x - 2 * margin), std::max(1.0f, display.y - 2 * margin)));
-    ImGui::Begin("controls", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_HorizontalScrollbar);
-    ImGui::TextUnformatted(kViewerControls);
-    endPanel("controls");
+  if (model.showHelp) drawHelp();
+  if (const std::optional<std::string> chosen = files_.draw(scale_)) actions.events.push_back(dropEvent(*chosen));
+  if (panels && !model.track.empty()) drawKeyframes(model, actions);
+  // What it said, for --hud-layout.
+  if (model.showStats) {
+    layout_.said = model.frameTimes;
+    std::string modes;
+    for (const std::string& m : model.modes) modes += (modes.empty() ? "" : ", ") + m;
+    if (!modes.empty()) layout_.said += " | modes: " + modes;
+    if (!model.notice.empty()) layout_.said += " | notice: " + model.notice;
+    if (!model.warnings.empty()) layout_.said += " | warnings: " + std::to_string(model.warnings.size());
   }
-  if (model.showStats && !model.track.empty()) drawKeyframes(model, actions);
+  if (files_.visible()) layout_.said += " | " + files_.describe();
+  if (!model.error.empty()) layout_.said += " | error: " + model.error;
 }
 
 HudActions Hud::draw(const HudModel& model, const std::vector<TypedKey>& typed) {
@@ -571,12 +633,17 @@ HudActions Hud::draw(const HudModel& model, const std::vector<TypedKey>& typed) 
   // panels shown, opened or closed, or the display change, a layout pass first (built, not drawn), so
   // that the frame shown (the very first one too) has every panel at its size.
   const ImVec2 display = io.DisplaySize;
+  displayChanged_ = display.x != lastDisplay_.x || display.y != lastDisplay_.y;
+  lastDisplay_ = display;
   char panels[96];
-  std::snprintf(panels, sizeof panels, "%d%d%d%d %.0fx%.0f %g", model.showStats, !model.error.empty(), model.showHelp,
-                !model.track.empty(), static_cast<double>(display.x), static_cast<double>(display.y),
-                static_cast<double>(scale_));
+  std::snprintf(panels, sizeof panels, "%d%d%d%d%d %.0fx%.0f %g", files_.visible(), model.showStats,
+                !model.error.empty(), model.showHelp, !model.track.empty(), static_cast<double>(display.x),
+                static_cast<double>(display.y), static_cast<double>(scale_));
   std::string shown = panels;
   for (const auto& [name, collapsed] : collapsed_) shown += collapsed ? 'c' : 'o';  // a panel opened or closed
+  // Panels that size themselves to their text: a change of it is laid out first too.
+  shown += "|" + model.notice + "|" + std::to_string(model.warnings.size());
+  for (const std::string& m : model.modes) shown += "|" + m;
   if (shown != shownPanels_) {
     shownPanels_ = shown;
     // The layout pass sees the input the last frame shown saw (no new click, key, character or
@@ -601,7 +668,12 @@ HudActions Hud::draw(const HudModel& model, const std::vector<TypedKey>& typed) 
   copyInput(io, shownInput_);
   ImGui::NewFrame();
   HudActions actions;
-  editDrafts(typed, actions);
+  if (files_.visible()) {
+    actions.settle = !typed.empty();
+    if (const std::optional<std::string> chosen = files_.type(typed)) actions.events.push_back(dropEvent(*chosen));
+  } else {
+    editDrafts(typed, actions);
+  }
   // Draw one more frame when ImGui saw a click or a key in this one (see HudActions::settle).
   for (int b = 0; b < IM_ARRAYSIZE(io.MouseDown); ++b) actions.settle |= io.MouseClicked[b] || io.MouseReleased[b];
   for (const float held : io.KeysDownDuration) actions.settle |= held == 0.0f;  // pressed this frame

@@ -1,17 +1,21 @@
 #pragma once
 // The heads-up display (Dear ImGui over the window): the orientation as a quaternion and as axis and
-// angle, the model, triangles and frame time, fields to type an orientation, the file's animation
-// (list, play/pause, time, speed, loop), its cameras and scenes, the light (image light, tone mapper,
-// exposure, shading, background), the help overlay, the last load error and the axes gizmo. Drawn after
-// the scene, so screenshots of the scene never contain it. What the user does in it comes back as
-// Control events, which the loop handles (and records) like keys.
+// angle, the model, triangles and the last full frame's and draft's times, fields to type an
+// orientation, the file's warnings, its animation (list, play/pause, time, speed, loop), its cameras
+// and scenes, the light (image light, tone mapper, exposure, shading, background), the modes not at
+// their default with a notice of each change (bottom left), the help overlay (at the right, the scene
+// shown scaled beside it), the file browser (Ctrl+O, hud_files.h), the last load error and the axes
+// gizmo. Drawn after the scene, so S's screenshots never contain it (Shift+S's do). What the user does
+// in it comes back as Control events (a file chosen: a Drop), which the loop handles (and records) like keys.
 //
 // Layout (hud_layout.h): every panel stays inside the window and off the disc the model is framed in;
-// a panel that has no room beside that disc opens collapsed (its title bar, in a corner). Text and
-// spacing follow the monitor's content scale (or --hud-scale).
+// a panel that has no room beside that disc opens collapsed (its title bar, in a corner), and collapses
+// again whenever the window's size changes. Text and spacing follow the monitor's content scale (or
+// --hud-scale), never the window's size.
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <imgui.h>
@@ -24,6 +28,7 @@
 #include "viewer/input_event.h"
 #include "viewer/orientation_draft.h"
 #include "viewer/viewer.h"
+#include "window/hud_files.h"
 #include "window/window_host.h"
 
 struct GLFWwindow;
@@ -47,11 +52,14 @@ struct HudModel {
   const KeyframeTrack& track;  // listed with a time line when it has keys
   std::string modelName;
   std::size_t triangles = 0;
-  double frameMilliseconds = 0;  // mean of the recent frames
+  std::string frameTimes;  // the last full frame's and draft's times (FrameTimes::hudLine)
   glm::quat orientation{1, 0, 0, 0};
   glm::vec3 constraintAxis{0.0f};                 // non-zero while a drag is constrained
   RotationMode rotation = RotationMode::Arcball;  // what a left drag does (named when it is the orbit)
   std::string error;                              // the last failed load or write, shown until the next success
+  std::vector<std::string> warnings;              // the open file's (loadGltf's), one line each
+  std::vector<std::string> modes;                 // the modes not at their default (hud_status.h)
+  std::string notice;                             // a mode just switched, for kNoticeSeconds
   bool showStats = true;                          // false with --no-hud
   bool showHelp = false;
   SelfCheck selfCheck;
@@ -84,7 +92,10 @@ class Hud {
   // Draws over the default framebuffer; `typed` (the window's key presses and characters since the last
   // frame, in order) edits a typed orientation when one of its fields has the focus.
   HudActions draw(const HudModel& model, const std::vector<TypedKey>& typed = {});
-  // Where the last frame put each panel and the gizmo, in window pixels (for --hud-layout).
+  // Ctrl+O: the file browser on `folder`, the recent files below it (hud_files.h). What is chosen comes
+  // back as a Drop event.
+  void openFiles(const std::string& folder, std::vector<std::string> recent) { files_.open(folder, std::move(recent)); }
+  // Where the last frame put each panel and the gizmo, in window pixels, and what it said (for --hud-layout).
   const HudLayout& layout() const { return layout_; }
 
  private:
@@ -103,6 +114,7 @@ class Hud {
   // The typed orientations: w,x,y,z and axis, degrees (only one is edited at a time).
   OrientationDraft quaternionDraft_{DraftForm::Quaternion}, axisAngleDraft_{DraftForm::AxisAngle};
   GLFWwindow* window_;  // its clipboard, for Ctrl+V into a field
+  FileBrowserPanel files_;
   // Feeds `typed` to the draft being edited; a rotation applied comes back as an Orientation event.
   void editDrafts(const std::vector<TypedKey>& typed, HudActions& actions);
   void drawDraft(OrientationDraft& draft, OrientationDraft& other, const char* label, bool& clickedField);
@@ -110,6 +122,11 @@ class Hud {
   void drawAnimation(const HudModel& model, HudActions& actions);
   void drawCamerasAndScenes(const HudModel& model, HudActions& actions);
   void drawLight(const HudModel& model, HudActions& actions);
+  void drawWarnings(const HudModel& model);
+  void drawModes(const HudModel& model);  // the switched modes and the notice, bottom left
+  void drawHelp();                        // at the right; the scene is shown beside it
+  bool displayChanged_ = false;           // this frame's display differs from the last: panels laid out anew
+  ImVec2 lastDisplay_{0, 0};
   // ImGui's input as the last frame saw it (ImGui 1.86 keeps it in ImGuiIO, under these names): the
   // layout pass is given this, so it sees no new click, key or character, and only the frame shown acts
   // on the input.

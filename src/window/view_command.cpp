@@ -1,5 +1,6 @@
 // `quatview view`: the window's event loop, record and replay, and what it prints at exit. The session
 // (window/view_session.h) draws each frame; an event source (window/event_source.h) feeds it.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -69,13 +70,18 @@ int runView(const ViewOptions& options) {
 
   Shown shown = Shown::Stale;  // the first frame is due
   while (!window.shouldClose()) {
+    source->wakeAt(session.redrawAt());
     const std::vector<InputEvent> events = source->next(viewer.animating() ? Shown::Stale : shown);
+    if (const auto at = session.redrawAt(); at && shown == Shown::Current && std::chrono::steady_clock::now() >= *at)
+      shown = Shown::Stale;  // a notice's time is over: the frame without it
     if (window.takeRefreshRequest() && shown == Shown::Current) shown = Shown::Stale;
     const bool moved = session.handle(events, source->live(), shown);
     if (!session.serveRequests(shown)) break;
     // A replay draws every frame it replays, minimised or not; a screenshot is always of a full frame.
     if (!source->live() || (shown != Shown::Current && !window.iconified()))
-      shown = session.draw(moved && !viewer.screenshotRequested() ? FrameQuality::Draft : FrameQuality::Full);
+      shown = session.draw(moved && !viewer.screenshotRequested() && !viewer.screenshotWithHudRequested()
+                               ? FrameQuality::Draft
+                               : FrameQuality::Full);
     if (viewer.takeScreenshotRequest()) session.writeScreenshot();
     if (source->ended() && shown != Shown::Draft) {  // the replay's last frame is drawn, and full
       if (options.benchmark || !options.screenshot.empty()) break;

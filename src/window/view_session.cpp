@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include "image/image_sink.h"
 #include "verify/pixel_orientation.h"
 #include "viewer/model_folder.h"
+#include "viewer/recent_files.h"
 
 namespace quatview {
 namespace {
@@ -56,6 +58,7 @@ ViewSession::ViewSession(const ViewOptions& options, LoadedScene loaded, std::st
       environmentLoaded_(environment != nullptr),
       browsed_(modelPath_) {
   if (options.watch) watch_.emplace(modelPath_);
+  rememberOpened();
   renderer_.setEnvironment(environment);
   renderer_.setScene(loaded_.scene);
   // --rotation orbit, and as the recording's first event, so that its replay drags as the session did.
@@ -108,6 +111,11 @@ bool ViewSession::serveRequests(Shown& shown) {
     reload(modelPath_, options_.load, viewer_.animation().index);
     shown = Shown::Stale;
   }
+  if (viewer_.takeOpenFileRequest()) {  // Ctrl+O: the browser on the model's folder
+    const std::filesystem::path folder = std::filesystem::path(modelPath_).parent_path();
+    hud_.openFiles(folder.empty() ? "." : folder.string(), readRecentFiles(recentFilesPath()));
+    shown = Shown::Stale;
+  }
   if (viewer_.takeSaveKeyframesRequest()) {
     saveKeyframes();
     shown = Shown::Stale;
@@ -126,29 +134,56 @@ Shown ViewSession::draw(FrameQuality quality) {
   else
     renderer_.render(viewer_.view(), framebuffer.x, framebuffer.y);
   const std::size_t triangles = renderer_.stats().trianglesDrawn;  // before the self-check draws
-  renderer_.present(framebuffer.x, framebuffer.y);
+  if (viewer_.helpVisible()) {
+    // The help takes the window's right: the scene is shown whole, scaled, at its left.
+    const glm::ivec2 size = window_.windowSize();
+    const float pixels = static_cast<float>(framebuffer.x) / static_cast<float>(std::max(1, size.x));
+    const float scale = options_.hudScale > 0 ? options_.hudScale : window_.contentScale(), margin = 10 * scale;
+    const HudRect at =
+        pictureBesideHelp(static_cast<float>(size.x), static_cast<float>(size.y),
+                          helpPanelWidth(static_cast<float>(size.x), std::round(13 * scale), margin), margin);
+    const auto px = [&](float v) { return static_cast<int>(std::lround(v * pixels)); };
+    renderer_.presentInto(framebuffer.x, framebuffer.y, px(at.x), px(at.y), std::max(1, px(at.width)),
+                          std::max(1, px(at.height)), viewer_.view().background);
+  } else {
+    renderer_.present(framebuffer.x, framebuffer.y);
+  }
+  // The first frame's HUD shows its own picture's time (no frame has ended yet to show).
+  double drawingMs = 0;
+  if (options_.hud && !frameTimes_.hasFullFrame()) {
+    renderer_.finish();
+    drawingMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  }
   // Horn's check assumes the model is rigid, as at the rest pose; a posed model is not measured.
   selfCheck_.paused = viewer_.animation().index >= 0;
+  const auto checkStart = Clock::now();
   if (options_.hud && !options_.benchmark && !selfCheck_.paused && !draft) measureOrientation();
-  HudActions actions = hud_.draw(hudModel(), window_.takeTyped());
+  const double selfCheckMs = std::chrono::duration<double, std::milli>(Clock::now() - checkStart).count();
+  updateNotice();
+  HudActions actions = hud_.draw(hudModel(drawingMs), window_.takeTyped());
   if (options_.hudLayout) printLayoutIfChanged();
+  if (!draft && viewer_.takeScreenshotWithHudRequest()) writeWindowScreenshot();
   hudEvents_ = std::move(actions.events);
   window_.swapBuffers();
-  frameTimes_.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), draft, triangles);
+  frameTimes_.add(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), draft, triangles,
+                  selfCheckMs);
   ++frame_;
   if (!hudEvents_.empty() || actions.settle) return Shown::Stale;
   return draft ? Shown::Draft : Shown::Current;
 }
 
-HudModel ViewSession::hudModel() const {
+HudModel ViewSession::hudModel(double drawingMs) const {
   HudModel model(loaded_.scene, viewer_.track());
   model.modelName = modelName(modelPath_);
   model.triangles = loaded_.scene.drawnTriangleCount();
-  model.frameMilliseconds = frameTimes_.recentMean();
+  model.frameTimes = frameTimes_.hudLine(drawingMs);
   model.orientation = viewer_.view().orientation;
   model.constraintAxis = viewer_.constraintAxis();
   model.rotation = viewer_.rotationMode();
   model.error = shownError_;
+  model.warnings = loaded_.warnings;
+  if (shownModes_) model.modes = switchedModes(*shownModes_);
+  model.notice = notice_;
   model.showStats = options_.hud;
   model.showHelp = viewer_.helpVisible();
   model.selfCheck = selfCheck_;
@@ -193,9 +228,41 @@ void ViewSession::writeScreenshot() {
 
 void ViewSession::printLayoutIfChanged() {
   std::string layout = hud_.layout().describe();
+  if (hud_.layout().said != printedText_) {
+    printedText_ = hud_.layout().said;
+    std::cout << "hud-text: " << printedText_ << std::endl;
+  }
   if (layout == printedLayout_) return;
   std::cout << "hud-layout: " << layout << std::endl;
   printedLayout_ = std::move(layout);
+}
+
+void ViewSession::updateNotice() {
+  std::vector<ModeState> modes = modeStates(viewer_.view(), viewer_.rotationMode(), environmentLoaded_);
+  const auto now = Clock::now();
+  if (shownModes_)
+    if (std::optional<std::string> notice = modeNotice(*shownModes_, modes)) {
+      notice_ = std::move(*notice);
+      noticeEnds_ = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kNoticeSeconds));
+    }
+  if (!notice_.empty() && now >= noticeEnds_) notice_.clear();
+  shownModes_ = std::move(modes);
+}
+
+std::optional<std::chrono::steady_clock::time_point> ViewSession::redrawAt() const {
+  if (notice_.empty()) return std::nullopt;
+  return noticeEnds_;
+}
+
+void ViewSession::writeWindowScreenshot() {
+  writeFromWindow(
+      [&] {
+        const std::string path = nextScreenshotPath();
+        const glm::ivec2 framebuffer = window_.framebufferSize();
+        writeImage(path, renderer_.readWindow(framebuffer.x, framebuffer.y));
+        std::cout << "screenshot: " << path << std::endl;
+      },
+      shownError_);
 }
 
 void ViewSession::reload(const std::string& path, const LoadOptions& load, int startWith) {
@@ -213,9 +280,22 @@ void ViewSession::reload(const std::string& path, const LoadOptions& load, int s
     browsed_ = path;                                                        // Page Down goes on from a dropped file
     if (watch_ && watch_->path() != modelPath_) watch_->watch(modelPath_);  // --watch follows the model shown
     shownError_.clear();
+    rememberOpened();
   } catch (const std::exception& e) {
     shownError_ = e.what();
     std::cerr << messageLine("quatview: error: ", shownError_) << "\n";
+  }
+}
+
+void ViewSession::rememberOpened() {
+  // A person's session only: a replay, a benchmark or a one-frame screenshot leaves the list alone.
+  if (!options_.replay.empty() || options_.benchmark || !options_.screenshot.empty()) return;
+  const std::filesystem::path file = recentFilesPath();
+  if (file.empty()) return;
+  try {
+    writeRecentFiles(file, withRecentFile(readRecentFiles(file), modelPath_));
+  } catch (const std::exception& e) {  // a read-only home, a folder in the way: the viewer goes on
+    std::cerr << messageLine("quatview: warning: ", e.what()) << "\n";
   }
 }
 

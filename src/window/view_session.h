@@ -1,6 +1,7 @@
 #pragma once
 // One `view` session: the model, the window, the renderer, the HUD and the viewer, and what the loop
 // does with them each frame (window/view_command.cpp runs the loop).
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
 #include "viewer/file_watch.h"
+#include "viewer/hud_status.h"
 #include "viewer/input_event.h"
 #include "viewer/viewer.h"
 #include "window/event_source.h"
@@ -53,14 +55,20 @@ class ViewSession {
   // Draws, presents and times one frame; what is then shown.
   Shown draw(FrameQuality quality);
   void writeScreenshot();  // S: the last frame, always a full one
+  // When the window must be drawn again though nothing happens (a notice's end), if ever.
+  std::optional<std::chrono::steady_clock::time_point> redrawAt() const;
 
  private:
-  HudModel hudModel() const;  // what the HUD shows of this frame
-  void measureOrientation();  // the HUD's self-check, when the orientation changed since the last
+  HudModel hudModel(double drawingMs) const;  // what the HUD shows of this frame (drawn so far in drawingMs)
+  void updateNotice();                        // a mode switched since the last frame: its notice
+  void writeWindowScreenshot();               // Shift+S: the window as shown, before the swap
+  void measureOrientation();                  // the HUD's self-check, when the orientation changed since the last
   void printLayoutIfChanged();
   // Opens `path` in place of the current model (a dropped file, another scene); a failure is shown and
   // the current model stays (a FIFO or device is refused unopened).
   void reload(const std::string& path, const LoadOptions& load, int startWith);
+  // Adds the model shown to the recent files (viewer/recent_files.h) in a live session.
+  void rememberOpened();
   // Ctrl+S writes the track back where it came from (a new file when --keyframes names none yet).
   void saveKeyframes();
 
@@ -80,9 +88,13 @@ class ViewSession {
   SelfCheck selfCheck_;
   glm::quat measuredFor_{1, 0, 0, 0};  // the orientation selfCheck_.recovered was measured at
   std::string printedLayout_;          // --hud-layout: the last layout printed
+  std::string printedText_;            // and the last hud-text
   std::optional<FileWatch> watch_;     // --watch: the model's file
   std::string browsed_;                // Page Down/Up: the model last tried (a failed one too)
   std::vector<InputEvent> hudEvents_;  // what the HUD did last frame: handled (and recorded) before new input
+  std::optional<std::vector<ModeState>> shownModes_;  // the modes of the last frame drawn
+  std::string notice_;                                // a mode switched, shown until noticeEnds_
+  std::chrono::steady_clock::time_point noticeEnds_;
 };
 
 }  // namespace quatview

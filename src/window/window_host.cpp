@@ -198,6 +198,14 @@ WindowHost::WindowHost(int width, int height, const std::string& title, bool vsy
 }
 
 WindowHost::~WindowHost() {
+  if (waker_.joinable()) {
+    {
+      const std::lock_guard<std::mutex> lock(wakeMutex_);
+      stopWaker_ = true;
+    }
+    wakeChanged_.notify_all();
+    waker_.join();
+  }
   glfwDestroyWindow(window_);
   glfwTerminate();
 }
@@ -206,6 +214,28 @@ GlLoader WindowHost::loader() const { return &glfwProc; }
 void WindowHost::waitEvents() { glfwWaitEvents(); }
 void WindowHost::waitEvents(double timeoutSeconds) { glfwWaitEventsTimeout(timeoutSeconds); }
 void WindowHost::pollEvents() { glfwPollEvents(); }
+
+void WindowHost::wakeAt(std::chrono::steady_clock::time_point at) {
+  {
+    const std::lock_guard<std::mutex> lock(wakeMutex_);
+    if (wakeAt_ == at) return;
+    wakeAt_ = at;
+  }
+  wakeChanged_.notify_all();
+  if (waker_.joinable()) return;
+  waker_ = std::thread([this] {
+    std::unique_lock<std::mutex> lock(wakeMutex_);
+    while (!stopWaker_) {
+      if (!wakeAt_) {
+        wakeChanged_.wait(lock);
+      } else if (wakeChanged_.wait_until(lock, *wakeAt_) == std::cv_status::timeout && wakeAt_ &&
+                 std::chrono::steady_clock::now() >= *wakeAt_) {
+        wakeAt_.reset();
+        glfwPostEmptyEvent();  // thread-safe: ends the main thread's glfwWaitEvents
+      }
+    }
+  });
+}
 
 std::vector<InputEvent> WindowHost::takeEvents() {
   std::vector<InputEvent> events;

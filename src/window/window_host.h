@@ -1,8 +1,13 @@
 #pragma once
 // A desktop window with an OpenGL 3.3 core context (GLFW 3.3). It turns GLFW's callbacks into
 // InputEvents and knows nothing about what they mean; the viewer decides that.
+#include <chrono>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -37,9 +42,12 @@ class WindowHost {
   void waitEvents();                       // sleeps until an event arrives (no CPU while idle)
   void waitEvents(double timeoutSeconds);  // ... or until the timeout passes
   void pollEvents();                       // gathers pending events without waiting
-  std::vector<InputEvent> takeEvents();    // what the callbacks gathered since the last call, in order
-  std::vector<TypedKey> takeTyped();       // the key presses and characters since the last call, in order
-  bool takeRefreshRequest();               // the window was exposed or restored: draw it again
+  // A wait for events (waitEvents()) ends by `at`: a thread posts GLFW's empty event then. The main
+  // thread itself still waits without a timeout (as idle as it is without it).
+  void wakeAt(std::chrono::steady_clock::time_point at);
+  std::vector<InputEvent> takeEvents();  // what the callbacks gathered since the last call, in order
+  std::vector<TypedKey> takeTyped();     // the key presses and characters since the last call, in order
+  bool takeRefreshRequest();             // the window was exposed or restored: draw it again
   bool shouldClose() const;
   void requestClose();
   void swapBuffers();
@@ -59,6 +67,12 @@ class WindowHost {
   glm::dvec2 cursor_{0.0};  // the last cursor event's position
   bool cursorKnown_ = false;
   bool refreshNeeded_ = false;
+  // The waker thread (started by the first wakeAt) and what it waits for.
+  std::thread waker_;
+  std::mutex wakeMutex_;
+  std::condition_variable wakeChanged_;
+  std::optional<std::chrono::steady_clock::time_point> wakeAt_;
+  bool stopWaker_ = false;
 };
 
 }  // namespace quatview

@@ -101,6 +101,17 @@ quatview_window_test(view_presets)
 quatview_window_test(hud_typed_orientation)
 set_tests_properties(window.hud_typed_orientation PROPERTIES RUN_SERIAL TRUE)  # types into the HUD: alone
 quatview_window_test(orbit_drag)
+# A HUD that tells the truth and stays out of the way, open and recent files (issue 23, items 6 and 7;
+# tests/window/cases_hud.py). They type into and click the HUD, or time frames: alone.
+quatview_window_test(hud_resize SCREEN 1920x1200x24)
+quatview_window_test(hud_frame_times)
+quatview_window_test(hud_modes)
+quatview_window_test(hud_help)
+quatview_window_test(hud_warnings)
+quatview_window_test(hud_screenshot_with_hud)
+quatview_window_test(hud_open_file)
+set_tests_properties(window.hud_resize window.hud_frame_times window.hud_modes window.hud_open_file
+                     PROPERTIES RUN_SERIAL TRUE)
 # No Xvfb needed: the executable's libraries, `view` without its module, and with a module of another
 # interface version or of none (stale_module.cpp, loaded through the real loader).
 find_program(QUATVIEW_READELF readelf REQUIRED)

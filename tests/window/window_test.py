@@ -263,15 +263,17 @@ class Session:
 class Viewer:
     """One `quatview view` process and its window."""
 
-    def __init__(self, s, model, *flags, cwd=None, wait=True, watching=False):
+    def __init__(self, s, model, *flags, cwd=None, wait=True, watching=False, env=None):
         self.s = s
         self.watching = watching  # --watch: idle waits end every 250 ms (poll with a timeout)
         self.cwd = Path(cwd or s.workdir)
         self.cwd.mkdir(parents=True, exist_ok=True)
         self.cmd = [s.quatview, "view", str(model), *map(str, flags)]
         log("start: " + " ".join(self.cmd))
+        # The recent files (view keeps them in $XDG_STATE_HOME) go to the case's own folder, never $HOME.
+        env = dict(os.environ, XDG_STATE_HOME=str(s.workdir / "state"), **(env or {}))
         self.proc = subprocess.Popen(self.cmd, cwd=self.cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                     text=True, bufsize=1)
+                                     text=True, bufsize=1, env=env)
         s.viewers.append(self)
         self.stdout, self.stderr = [], []
         self.lines = queue.Queue()
@@ -1089,8 +1091,9 @@ def hud_type(v, x, y, text):
 
 
 # The HUD's typed fields (ImGui's default style, panel at (10, 10), opened): the first and last of the
-# four "axis, deg" numbers, below the title, eight lines of text and two separators.
-HUD_AXIS_X, HUD_ANGLE, HUD_AXIS_ROW = (52, 214), (269, 214), 214
+# four "axis, deg" numbers, below the title, nine lines of text (the frame times have their own) and
+# two separators.
+HUD_AXIS_X, HUD_ANGLE, HUD_AXIS_ROW = (52, 231), (269, 231), 231
 HUD_OPEN = (20, 19)  # the main panel's collapse arrow
 
 
@@ -1327,7 +1330,7 @@ def case_animation_keys(s):
 
 # The HUD's Animation section (ImGui's default style, panel at (10, 10) and opened, a file with animations): the
 # time slider's row, from its left to its right end.
-HUD_TIME_ROW, HUD_TIME_LEFT, HUD_TIME_RIGHT = 301, 20, 224
+HUD_TIME_ROW, HUD_TIME_LEFT, HUD_TIME_RIGHT = 318, 20, 224
 
 
 def case_hud_animation(s):
@@ -1893,8 +1896,8 @@ def case_view_presets(s):
 
 # The main panel's typed fields at 512x512 (opened): the four numbers of the "axis, deg" row and the
 # Apply button below them (shown while a draft is edited).
-HUD_AXIS_FIELDS = [(52, 214), (124, 214), (197, 214), (269, 214)]
-HUD_APPLY = (38, 237)
+HUD_AXIS_FIELDS = [(52, 231), (124, 231), (197, 231), (269, 231)]
+HUD_APPLY = (38, 254)
 
 
 def typed_turn_check(s, v, model, what, renders):

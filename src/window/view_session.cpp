@@ -74,8 +74,13 @@ bool ViewSession::handle(std::vector<InputEvent> events, bool live, Shown& shown
   bool moved = false;
   for (InputEvent& e : events) {
     e.frame = frame_;
-    if (!options_.record.empty()) recording_.events.push_back(e);
     const bool hudInput = live && e.type != InputType::Control && e.type != InputType::Tick;
+    // A key typed into the HUD (a field, the file browser) is the HUD's: what it made of the keys is
+    // recorded instead (an Orientation control, a Drop), so a replay does not run them as commands.
+    // Releases are kept, so that no held key stays down in the replay.
+    const bool typedIntoHud =
+        hudInput && e.type == InputType::Key && e.action != ButtonAction::Release && hud_.wantsKeyboard();
+    if (!options_.record.empty() && !typedIntoHud) recording_.events.push_back(e);
     const Handled handled = viewer_.handle(e, hudInput && hud_.wantsMouse(), hudInput && hud_.wantsKeyboard());
     if (handled || live) shown = Shown::Stale;
     moved = moved || handled.movedByPointer;

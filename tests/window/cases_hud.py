@@ -82,7 +82,7 @@ def case_hud_resize(s):
         layout = wait_layout(v, size)
         w, h, shown = read_png_rgb(v.save_capture(f"window_{size[0]}x{size[1]}"))
         _, _, expected = read_png_rgb(s.render(model, IDENTITY, size, f"render_{size[0]}x{size[1]}"))
-        check_model_uncovered(shown, expected, w, model_pixels(expected, w, h, 2), f"{w}x{h}")
+        check_model_uncovered(shown, expected, w, model_pixels(expected, w, h, 3), f"{w}x{h}")
         main = layout["panels"]["quatview"]
         strip = (w - min(w, h)) / 2 - 20
         if strip < 260 and not main[4]:
@@ -372,7 +372,8 @@ def case_hud_open_file(s):
     state.mkdir(parents=True)
     recent = state / "recent"
     recent.write_bytes(b"relative.glb\n\x00\xff garbage\n" + b"".join(b"/nowhere/m%d.glb\n" % i for i in range(12)))
-    v = Viewer(s, start, "--size", "800x600", "--hud-layout")
+    rec = s.workdir / "open.json"
+    v = Viewer(s, start, "--size", "800x600", "--hud-layout", "--record", rec)
     press_key(v, "ctrl+o")
     text = wait_for("the browser", lambda: next((t for t in reversed(hud_texts(v)) if "| files " in t), None))
     if str(folder) not in text:
@@ -407,6 +408,17 @@ def case_hud_open_file(s):
     wait_title(v, "quatview - letter_f.glb")
     s.compare(v.screenshot("after_broken"), shot, True, "S after the broken file vs before (the model stays)")
     v.quit()
+    # The replay opens the same file: the keys typed into the browser are recorded as the drop they made,
+    # not as commands (L, E, T would loop, switch the light, the tone mapper).
+    out = s.workdir / "replay" / "replay.png"
+    r = Viewer(s, start, "--replay", rec, "--screenshot", out, cwd=out.parent, wait=False)
+    r.wait_exit(60)
+    s.images.append(out)
+    s.compare(out, shot, True, "the replay's screenshot vs the live one after opening letter_f.glb")
+    typed = [e for e in json.loads(rec.read_text())["events"] if e["type"] == "key" and e.get("action") == 1
+             and e.get("key") in (ord("L"), ord("E"), ord("T"))]
+    if typed:
+        raise Failure(f"keys typed into the browser were recorded as commands: {typed}")
 
     def check_recent(lines, newest):
         if len(lines) > 10:

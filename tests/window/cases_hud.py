@@ -80,7 +80,7 @@ def case_hud_resize(s):
         if size != sizes[0]:
             resize(v, size)
         layout = wait_layout(v, size)
-        w, h, shown = read_png_rgb(v.save_capture(f"window_{size[0]}x{size[1]}"))
+        w, h, shown = v.capture()  # (no PNG round trip: Python decodes a 1600x1000 PNG in seconds)
         _, _, expected = read_png_rgb(s.render(model, IDENTITY, size, f"render_{size[0]}x{size[1]}"))
         check_model_uncovered(shown, expected, w, model_pixels(expected, w, h, 3), f"{w}x{h}")
         main = layout["panels"]["quatview"]

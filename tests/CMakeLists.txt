@@ -47,6 +47,7 @@ quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview
 quatview_unit_test(scene_outline_test SOURCES scene_outline_test.cpp LIBS quatview_viewer FIXTURES outline_model)
 target_compile_definitions(scene_outline_test PRIVATE
                            QUATVIEW_OUTLINE_MODEL="${QUATVIEW_TEST_OUTPUT_DIR}/outline/outline_unit.gltf")
+quatview_unit_test(viewer_open_test SOURCES viewer_open_test.cpp LIBS quatview_viewer)
 quatview_unit_test(view_presets_test SOURCES view_presets_test.cpp LIBS quatview_cli)
 quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_core)
 quatview_unit_test(horn_test SOURCES horn_test.cpp LIBS quatview_verify)

@@ -711,7 +711,7 @@ std::optional<SurfacePick> Renderer::pick(const ViewSettings& view, int width, i
   // The frame's viewport moved so that its pixel (x, y) (GL's rows bottom-up) is the target's one pixel.
   glViewport(-x, y + 1 - height, width, height);
   d.uploadFrame(coordinates, pass);
-  const DrawLists lists = d.drawLists(pass.camera, view.variant, false);
+  const DrawLists lists = d.drawLists(pass.camera, view, false);
   setOpaqueState();
   std::vector<const DrawItem*> items;
   const MeshProgram* bound = nullptr;
@@ -773,7 +773,7 @@ void Renderer::outline(const ViewSettings& view, int node, int primitive) {
   pass.draftGeometry = &target == &d.draft;  // the outline of what the draft drew
   const std::size_t trianglesDrawn = d.stats.trianglesDrawn;
   d.uploadFrame(silhouette, pass);
-  const DrawLists lists = d.drawLists(pass.camera, view.variant, false);
+  const DrawLists lists = d.drawLists(pass.camera, view, false);
   d.selectionOutline.beginMask(target.width(), target.height());
   const MeshProgram* bound = nullptr;
   const std::vector<GpuPrimitive>& mesh = d.gpu->mesh(meshIndex);

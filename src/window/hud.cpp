@@ -647,8 +647,8 @@ HudActions Hud::draw(const HudModel& model, const std::vector<TypedKey>& typed) 
   char panels[96];
   std::snprintf(panels, sizeof panels, "%d%d%d%d%d%d%d %.0fx%.0f %g", files_.visible(), model.showStats,
                 !model.error.empty(), model.showHelp, !model.track.empty(), model.selection.shown(),
-                model.outline != nullptr, static_cast<double>(display.x),
-                static_cast<double>(display.y), static_cast<double>(scale_));
+                model.outline != nullptr, static_cast<double>(display.x), static_cast<double>(display.y),
+                static_cast<double>(scale_));
   std::string shown = panels;
   for (const auto& [name, collapsed] : collapsed_) shown += collapsed ? 'c' : 'o';  // a panel opened or closed
   // Panels that size themselves to their text: a change of it is laid out first too.

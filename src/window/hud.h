@@ -29,9 +29,9 @@
 #include "viewer/orientation_draft.h"
 #include "viewer/scene_outline.h"
 #include "viewer/viewer.h"
-#include "window/hud_selection.h"
-#include "window/hud_outline.h"
 #include "window/hud_files.h"
+#include "window/hud_outline.h"
+#include "window/hud_selection.h"
 #include "window/window_host.h"
 
 struct GLFWwindow;

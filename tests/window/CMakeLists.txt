@@ -133,3 +133,6 @@ set_tests_properties(window.picking PROPERTIES RUN_SERIAL TRUE)
 # The scene outline (cases_outline.py): clicks on its toggles against render --hide/--isolate/--frame-node.
 quatview_window_test(outline_hide_isolate)
 set_tests_properties(window.outline_hide_isolate PROPERTIES RUN_SERIAL TRUE)  # clicks the HUD: alone
+# A whole session (cases_session.py): picks, a measurement, a hidden part, a view preset, replayed twice.
+quatview_window_test(session_replay)
+set_tests_properties(window.session_replay PROPERTIES RUN_SERIAL TRUE)  # clicks the HUD: alone

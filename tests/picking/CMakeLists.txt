@@ -6,7 +6,7 @@ execute_process(COMMAND ${PICKING_PYTHON} -c "import numpy" RESULT_VARIABLE pick
 if(NOT picking_numpy EQUAL 0)
   set(PICKING_PYTHON /usr/bin/python3)
 endif()
-foreach(case parts measure background refused)
+foreach(case parts measure background refused animated)
   add_test(NAME picking.${case}
            COMMAND ${PICKING_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/picking_test.py $<TARGET_FILE:quatview>
                    ${QUATVIEW_TEST_OUTPUT_DIR}/picking ${case})

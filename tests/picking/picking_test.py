@@ -13,6 +13,9 @@ Moller-Trumbore against every drawn triangle.
   background a pixel of the background prints {"pick":null,...}; the image is the same bytes with and
              without --pick
   refused    --pick outside the image, --measure with one pick, --pick with -o - exit 2 with one line
+  animated   an animation moves the red box up (inside the scene's box, so the framing stays): `render
+             --animation 0 --time 0.5 --pick` picks it where that pose draws it, as numpy casts the
+             moved triangles; twin: numpy's rest pose disagrees at those pixels
 
     python3 picking_test.py QUATVIEW WORKDIR CASE
 """
@@ -273,10 +276,64 @@ def refused(quatview, work):
     print("refused: 5 bad uses exit 2 with one line")
 
 
+RISE = 0.6  # how far the animation lifts the red box over its second (it stays inside the scene's box)
+
+
+def animated(quatview, work):
+    doc = json.loads(picking_model.scene())
+    data = np.array([0.0, 1.0], np.float32).tobytes() + np.array([[-2, 0, 0], [-2, RISE, 0]], np.float32).tobytes()
+    buffer = len(doc["buffers"])
+    doc["buffers"].append({"byteLength": len(data), "uri": "data:application/octet-stream;base64,"
+                           + __import__("base64").b64encode(data).decode()})
+    doc["bufferViews"] += [{"buffer": buffer, "byteOffset": 0, "byteLength": 8},
+                           {"buffer": buffer, "byteOffset": 8, "byteLength": 24}]
+    views = len(doc["bufferViews"])
+    doc["accessors"] += [{"bufferView": views - 2, "componentType": 5126, "count": 2, "type": "SCALAR",
+                          "min": [0.0], "max": [1.0]},
+                         {"bufferView": views - 1, "componentType": 5126, "count": 2, "type": "VEC3"}]
+    accessors = len(doc["accessors"])
+    doc["animations"] = [{"name": "rise", "samplers": [{"input": accessors - 2, "output": accessors - 1}],
+                          "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}}]}]
+    if doc["nodes"][0].get("translation") != [-2.0, 0.0, 0.0]:
+        raise Failure(f"the red box's node moved in picking_model.py: {doc['nodes'][0]}")
+    model = work / "rising.gltf"
+    model.write_text(json.dumps(doc))
+    rest = picking_model.triangles()
+    lift = np.array([0, RISE * 0.5, 0])  # at t = 0.5
+    posed = [(t[0] + lift,) + t[1:] if t[1] == 0 else t for t in rest]
+    orientation = ORIENTATIONS[0]
+    camera = Camera(rest, axis_angle(orientation))  # the posed box stays inside the rest box
+    red = [p for part, p in inner_pixels(posed, camera).items() if part[0] == 0]
+    grid = cast_grid(posed, camera)
+    # Also pixels of the moved box that the rest pose leaves to the background or another part.
+    moved = [(x, y) for y in range(2, camera.height - 2, 3) for x in range(2, camera.width - 2, 3)
+             if (grid[y - 1:y + 2, x - 1:x + 2] >= 0).all() and len({posed[k][1] for k in grid[y - 1:y + 2, x - 1:x + 2].ravel()}) == 1
+             and posed[grid[y, x]][1] == 0 and (expected(rest, camera, x, y) or {}).get("node") != 0]
+    pixels = red + moved[:3]
+    if not red or not moved:
+        raise Failure(f"no pixels to pick the moved box at: {red}, {moved}")
+    lines = picked(quatview, model, orientation, pixels, work, "--animation", "0", "--time", "0.5")
+    disagreeing = 0
+    for (px, py), line in zip(pixels, lines):
+        pick = line["pick"]
+        want = expected(posed, camera, px, py)
+        if pick is None:
+            raise Failure(f"the pick at {px},{py} of the posed box printed {line}")
+        problems = mismatch(pick, want, camera)
+        if problems:
+            raise Failure(f"posed pick at {px},{py}: " + "; ".join(problems))
+        at_rest = expected(rest, camera, px, py)
+        disagreeing += at_rest is None or bool(mismatch(pick, at_rest, camera))
+    if disagreeing != len(pixels):
+        raise Failure(f"the rest pose agrees with {len(pixels) - disagreeing} of the posed picks (the twin)")
+    print(f"animated: {len(pixels)} picks of the box where t = 0.5 draws it, none where the rest pose does")
+
+
 def main():
     quatview, work, case = sys.argv[1], Path(sys.argv[2]), sys.argv[3]
     work.mkdir(parents=True, exist_ok=True)
-    {"parts": parts, "measure": measure, "background": background, "refused": refused}[case](quatview, work)
+    {"parts": parts, "measure": measure, "background": background, "refused": refused,
+     "animated": animated}[case](quatview, work)
 
 
 if __name__ == "__main__":

@@ -33,6 +33,7 @@ quatview_unit_test(float_image_test SOURCES float_image_test.cpp LIBS quatview_i
 quatview_unit_test(metrics_test SOURCES metrics_test.cpp LIBS quatview_image)
 quatview_unit_test(arcball_test SOURCES arcball_test.cpp LIBS quatview_core)
 quatview_unit_test(files_test SOURCES files_test.cpp LIBS quatview_core)
+quatview_unit_test(heap_policy_test SOURCES heap_policy_test.cpp ${PROJECT_SOURCE_DIR}/src/window/heap_policy.cpp LIBS quatview_core)
 quatview_unit_test(environment_test SOURCES environment_test.cpp LIBS quatview_ibl quatview_image)
 
 quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene quatview_image NEEDS_MODELS)

@@ -1,7 +1,7 @@
 # The window side: `view`'s loop, the HUD and the GLFW window, with GLFW and ImGui (and through them
 # X11 and GLX). The executable loads it as the module quatview-window.so for `view` only; what it uses
 # of the other layers it takes from the executable (ENABLE_EXPORTS), so there is one copy of each.
-add_library(quatview_window OBJECT view_command.cpp view_session.cpp event_source.cpp frame_times.cpp pose_sync.cpp hud.cpp
+add_library(quatview_window OBJECT view_command.cpp view_session.cpp event_source.cpp frame_times.cpp pose_sync.cpp hud.cpp heap_policy.cpp
                                    window_host.cpp)
 set_target_properties(quatview_window PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(quatview_window PUBLIC quatview_commands PRIVATE PkgConfig::IMGUI glfw quatview_warnings)

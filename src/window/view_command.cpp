@@ -20,6 +20,7 @@
 #include "viewer/recording.h"
 #include "viewer/viewer.h"
 #include "window/event_source.h"
+#include "window/heap_policy.h"
 #include "window/view_session.h"
 
 namespace quatview {
@@ -34,6 +35,7 @@ int startAnimation(const std::string& path, const Scene& scene, const std::strin
 }  // namespace
 
 int runView(const ViewOptions& options) {
+  mapLargeBlocks();  // resizes give their framebuffers back (window/heap_policy.h)
   // Everything that can be wrong with the input is found before a window opens.
   std::optional<InputRecording> replay;
   if (!options.replay.empty()) replay = readRecording(options.replay);

@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
   float checksum = 0.0f;  // keeps the work observable
   const double sampling = medianNsPerFrame(frames, 7, duration, [&](double t) {
     quatview::applyAnimation(animation, t, pose.local, pose.weights);
-    checksum += std::get<TRS>(pose.local[kNodes - 1]).translation.x;
+    if (const auto* trs = std::get_if<quatview::TRS>(&pose.local[kNodes - 1])) checksum += trs->translation.x;
   });
   const double whole = medianNsPerFrame(frames, 7, duration, [&](double t) {
     quatview::poseAt(scene, 0, t, pose);

@@ -458,7 +458,7 @@ std::shared_ptr<PrefilteredEnvironment> uniformEnvironment(float radiance) {
   return environment;
 }
 
-Image renderLit(const Scene& scene, std::shared_ptr<const PrefilteredEnvironment> environment, ViewSettings view,
+Image renderLit(const Scene& scene, std::shared_ptr<const PrefilteredEnvironment> environment, const ViewSettings& view,
                 const std::string& name) {
   Renderer& r = *Offscreen::get().renderer;
   r.setEnvironment(std::move(environment));

@@ -14,9 +14,9 @@ double mean(const std::vector<double>& ms) {
 }  // namespace
 
 void FrameTimes::add(double ms, bool draft, std::size_t triangles, double selfCheckMs) {
-  all_.push_back(ms);
+  if (keepEach_) all_.push_back(ms);
   if (draft) {
-    drafts_.push_back(ms);
+    if (keepEach_) drafts_.push_back(ms);
     draftTriangles_ = triangles;
     lastDraft_ = ms - selfCheckMs;
   } else {

@@ -10,6 +10,9 @@ namespace quatview {
 // In milliseconds, and how many of the frames were drafts.
 class FrameTimes {
  public:
+  // keepEach: every frame's time for summary() and draftSummary() (--benchmark); without it a long
+  // session keeps only the last ones, so its memory does not grow with the frames drawn.
+  explicit FrameTimes(bool keepEach) : keepEach_(keepEach) {}
   // A frame of `ms` (the whole frame, as --benchmark counts it), of which `selfCheckMs` went to the HUD's
   // self-check (its own measuring pass, no part of drawing the picture).
   void add(double ms, bool draft, std::size_t triangles, double selfCheckMs = 0);
@@ -26,6 +29,7 @@ class FrameTimes {
   std::string draftSummary(int draftDivisor) const;
 
  private:
+  bool keepEach_;
   std::vector<double> all_, drafts_;
   std::optional<double> lastFull_, lastDraft_;  // without the self-check
   std::size_t draftTriangles_ = 0, fullTriangles_ = 0;

@@ -87,8 +87,8 @@ class ViewSession {
   PoseSync poseSync_;
   InputRecording recording_;
   std::uint64_t frame_ = 0;
-  std::string shownError_;  // the last failed load or write, in the HUD until the next success
-  FrameTimes frameTimes_;
+  std::string shownError_;                     // the last failed load or write, in the HUD until the next success
+  FrameTimes frameTimes_{options_.benchmark};  // each frame's time only for --benchmark
   bool environmentLoaded_;
   SelfCheck selfCheck_;
   glm::quat measuredFor_{1, 0, 0, 0};  // the orientation selfCheck_.recovered was measured at

@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 
 from window_test import *  # noqa: F401,F403 (Failure, Viewer, log)
-from window_test import Failure, Viewer, log
+from window_test import Failure, Viewer, log, read_png_rgb
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "picking"))
 import picking_model  # noqa: E402
@@ -40,44 +40,8 @@ def json_line(v, kind):
 
 def orange_pixels(path):
     """How many pixels of a screenshot are the selection outline's orange (render/selection_outline.h)."""
-    width, height, rgba = read_png_rgba(path)
+    width, height, rgba = read_png_rgb(path)
     return sum(1 for i in range(0, len(rgba), 4) if rgba[i] == 255 and rgba[i + 2] == 0 and 130 <= rgba[i + 1] <= 150)
-
-
-def read_png_rgba(path):
-    import zlib
-    import struct
-    data = Path(path).read_bytes()
-    pos, width, height, idat = 8, 0, 0, b""
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            width, height, depth, color = struct.unpack(">IIBB", body[:10])
-            if depth != 8 or color != 6:
-                raise Failure(f"{path}: not an 8-bit RGBA PNG")
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    raw, stride, out, prev = zlib.decompress(idat), width * 4, bytearray(), bytearray(width * 4)
-    for row in range(height):
-        f, line = raw[row * (stride + 1)], bytearray(raw[row * (stride + 1) + 1:(row + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - 4] if i >= 4 else 0
-            b, c = prev[i], prev[i - 4] if i >= 4 else 0
-            if f == 1:
-                line[i] = (line[i] + a) & 255
-            elif f == 2:
-                line[i] = (line[i] + b) & 255
-            elif f == 3:
-                line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        out += line
-        prev = line
-    return width, height, bytes(out)
 
 
 def case_picking(s):

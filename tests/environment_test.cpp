@@ -676,7 +676,7 @@ void writeLook(const EnvironmentMap& map, const PrefilteredEnvironment& e) {
 TEST(EnvironmentStudio, BakedIsThePrefilteredStudio) {
   const EnvironmentMap map = studioEnvironmentMap(1024);
   const PrefilteredEnvironment expected = prefilterEnvironment(map, studioPrefilterSettings());
-  const std::shared_ptr<const PrefilteredEnvironment> baked = loadEnvironment("");
+  const std::shared_ptr<const PrefilteredEnvironment> baked = loadEnvironment(EnvironmentSource{});
   ASSERT_TRUE(baked);
   EXPECT_EQ(baked, studioEnvironment());  // decoded once
   ASSERT_EQ(baked->size, expected.size);
@@ -710,7 +710,7 @@ TEST(EnvironmentStudio, BakedIsThePrefilteredStudio) {
   }
 }
 
-TEST(EnvironmentLoad, NoneIsNoLight) { EXPECT_EQ(loadEnvironment("none"), nullptr); }
+TEST(EnvironmentLoad, NoneIsNoLight) { EXPECT_EQ(loadEnvironment(EnvironmentSource::none()), nullptr); }
 
 // ---- The cache ----
 
@@ -742,7 +742,7 @@ bool same(const PrefilteredEnvironment& a, const PrefilteredEnvironment& b) {
 }
 
 TEST_F(EnvironmentCache, WritesThenReuses) {
-  const auto first = loadEnvironment(hdr_, options_);
+  const auto first = loadEnvironment(EnvironmentSource::hdrFile(hdr_), options_);
   ASSERT_TRUE(first);
   const std::string written = readRegularFile(cacheFile_, 1 << 24);  // made, folders and all
   EXPECT_EQ(written.size(), environmentCacheBytes(options_.settings));
@@ -751,30 +751,30 @@ TEST_F(EnvironmentCache, WritesThenReuses) {
   marked.irradiance[0] = glm::vec3(42.0f);
   const std::uint64_t key = environmentCacheKey(readRegularFile(hdr_, 1 << 20), options_.settings);
   writeFileAtomically(cacheFile_, encodeEnvironmentCache(marked, options_.settings, key));
-  EXPECT_EQ(loadEnvironment(hdr_, options_)->irradiance[0], glm::vec3(42.0f));
+  EXPECT_EQ(loadEnvironment(EnvironmentSource::hdrFile(hdr_), options_)->irradiance[0], glm::vec3(42.0f));
   // Other settings are another file.
   EnvironmentLoadOptions other = options_;
   other.settings.samples = 16;
-  EXPECT_NE(loadEnvironment(hdr_, other)->irradiance[0], glm::vec3(42.0f));
+  EXPECT_NE(loadEnvironment(EnvironmentSource::hdrFile(hdr_), other)->irradiance[0], glm::vec3(42.0f));
 }
 
 TEST_F(EnvironmentCache, CorruptOrTruncatedFilesAreIgnoredAndRewritten) {
-  const auto computed = loadEnvironment(hdr_, options_);
+  const auto computed = loadEnvironment(EnvironmentSource::hdrFile(hdr_), options_);
   const std::string good = readRegularFile(cacheFile_, 1 << 24);
   for (const std::size_t flip : {std::size_t{3}, std::size_t{9}, good.size() / 2, good.size() - 1}) {
     std::string bad = good;
     bad[flip] = static_cast<char>(bad[flip] ^ 0x10);
     writeFileAtomically(cacheFile_, bad);
-    EXPECT_TRUE(same(*loadEnvironment(hdr_, options_), *computed)) << flip;
+    EXPECT_TRUE(same(*loadEnvironment(EnvironmentSource::hdrFile(hdr_), options_), *computed)) << flip;
     EXPECT_EQ(readRegularFile(cacheFile_, 1 << 24), good) << flip;
   }
   for (const std::size_t size : {std::size_t{0}, good.size() - 1}) {
     writeFileAtomically(cacheFile_, good.substr(0, size));
-    EXPECT_TRUE(same(*loadEnvironment(hdr_, options_), *computed));
+    EXPECT_TRUE(same(*loadEnvironment(EnvironmentSource::hdrFile(hdr_), options_), *computed));
     EXPECT_EQ(readRegularFile(cacheFile_, 1 << 24), good);
   }
   writeFileAtomically(cacheFile_, good + "x");  // too long: refused by the read budget
-  EXPECT_TRUE(same(*loadEnvironment(hdr_, options_), *computed));
+  EXPECT_TRUE(same(*loadEnvironment(EnvironmentSource::hdrFile(hdr_), options_), *computed));
   EXPECT_EQ(readRegularFile(cacheFile_, 1 << 24), good);
   // A NaN with a matching checksum is still refused (decoded values are never trusted).
   PrefilteredEnvironment poisoned = *computed;
@@ -792,7 +792,7 @@ TEST_F(EnvironmentCache, CorruptOrTruncatedFilesAreIgnoredAndRewritten) {
 TEST_F(EnvironmentCache, UnwritableFolderJustComputes) {
   writeFileAtomically(dir_ + "_file", "x");  // a folder that cannot be made: its parent is a file
   options_.cacheDir = dir_ + "_file/quatview";
-  const auto e = loadEnvironment(hdr_, options_);
+  const auto e = loadEnvironment(EnvironmentSource::hdrFile(hdr_), options_);
   EXPECT_TRUE(e);
   struct stat status {};
   EXPECT_NE(::stat(options_.cacheDir.c_str(), &status), 0);
@@ -801,7 +801,7 @@ TEST_F(EnvironmentCache, UnwritableFolderJustComputes) {
   options_.cacheDir = dir_;
   ASSERT_TRUE(makeCacheDirectories(
       dir_ + "/" + environmentCacheFileName(environmentCacheKey(readRegularFile(hdr_, 1 << 20), options_.settings))));
-  EXPECT_TRUE(same(*loadEnvironment(hdr_, options_), *e));
+  EXPECT_TRUE(same(*loadEnvironment(EnvironmentSource::hdrFile(hdr_), options_), *e));
 }
 
 TEST(EnvironmentCacheDir, FollowsXdg) {

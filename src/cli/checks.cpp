@@ -106,7 +106,7 @@ RenderFiles renderFiles(const RenderOptions& o) {
   };
   input("MODEL", o.model);
   input("--keyframes", o.keyframes);
-  if (!o.light.none()) input("--environment", o.light.environment);
+  if (o.light.environment.kind == EnvironmentSource::Kind::HdrFile) input("--environment", o.light.environment.path);
   if (o.output != kStandardStream && !o.output.empty()) {
     if (o.sequence() && imageFormat(o.output) != ImageFormat::Webp) {
       const int frames = o.motion.fps > 0 ? 1 : sequenceFrameCount(o);

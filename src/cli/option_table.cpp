@@ -71,6 +71,10 @@ auto nonEmpty(const char* what) {
   return [what](Text flag, Text value) { return parseNonEmpty(flag, value, what); };
 }
 const auto selector = [](const char* what) { return nonEmpty(what); };
+const auto environmentSource = [](Text flag, Text value) {
+  if (value == "none") return EnvironmentSource::none();
+  return EnvironmentSource::hdrFile(parseNonEmpty(flag, value, "FILE.hdr or none"));
+};
 
 // ---- Value kinds, for the completions ----
 
@@ -256,7 +260,7 @@ OptionRows<Command> lookRows() {
                  kind.words = {"none"};
                  return kind;
                }()),
-        on(&Command::light, set(&LightOptions::environment, nonEmpty("FILE.hdr or none")))},
+        on(&Command::light, set(&LightOptions::environment, environmentSource))},
        {option("--exposure", "EV", "exposure in stops before tone mapping (default 0)", kFree),
         on(&Command::view, set(&ViewSettings::exposure, numberIn<float>(-20, 20)))},
        {option("--tonemap", "pbr-neutral|aces|none", "tone mapper (default pbr-neutral, as the Khronos Sample Viewer)",

@@ -16,6 +16,7 @@
 #include "core/framing.h"
 #include "core/orbit.h"
 #include "host/offscreen_host.h"
+#include "ibl/environment_source.h"
 #include "image/compare.h"
 #include "image/metrics.h"
 #include "render/renderer.h"
@@ -26,8 +27,7 @@ namespace quatview {
 
 // The light a lit picture is made with: `--environment FILE.hdr|none` (default: the bundled studio).
 struct LightOptions {
-  std::string environment;  // "" the bundled studio environment, "none" no image light, else a .hdr path
-  bool none() const { return environment == "none"; }
+  EnvironmentSource environment;
 };
 
 // The file's own motion and views, chosen by index or name (resolved against the loaded scene).

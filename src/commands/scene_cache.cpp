@@ -61,12 +61,12 @@ std::shared_ptr<const LoadedScene> ModelCache::load(const std::string& path, con
   return loaded;
 }
 
-std::shared_ptr<const PrefilteredEnvironment> EnvironmentCache::load(const std::string& spec) {
-  if (spec.empty() || spec == "none") return loadEnvironment(spec);  // the baked studio, or no light
-  const std::string key = fileIdentityKey(spec);
+std::shared_ptr<const PrefilteredEnvironment> EnvironmentCache::load(const EnvironmentSource& source) {
+  if (source.kind != EnvironmentSource::Kind::HdrFile) return loadEnvironment(source);  // the studio, or none
+  const std::string key = fileIdentityKey(source.path);
   if (!key.empty())
     if (auto kept = cache_.find(key)) return kept;
-  auto environment = loadEnvironment(spec);
+  auto environment = loadEnvironment(source);
   if (!key.empty() && environment) cache_.insert(key, environment, environmentBytes(*environment));
   return environment;
 }

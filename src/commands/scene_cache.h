@@ -43,7 +43,7 @@ class EnvironmentCache {
   EnvironmentCache(std::size_t maxEntries = kMaxCachedEnvironments, std::uint64_t maxBytes = kMaxCachedEnvironmentBytes)
       : cache_(maxEntries, maxBytes) {}
   // loadEnvironment(spec) (ibl/environment.h), a user .hdr kept while the file is unchanged.
-  std::shared_ptr<const PrefilteredEnvironment> load(const std::string& spec);
+  std::shared_ptr<const PrefilteredEnvironment> load(const EnvironmentSource& source);
 
  private:
   LruCache<PrefilteredEnvironment> cache_;

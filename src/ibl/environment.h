@@ -67,6 +67,8 @@
 
 #include <glm/glm.hpp>
 
+#include "ibl/environment_source.h"
+
 namespace quatview {
 
 // Linear RGB radiance in the equirectangular layout above.
@@ -174,11 +176,10 @@ struct EnvironmentLoadOptions {
   bool useCache = true;
 };
 
-// spec "" = the bundled studio (baked into the binary: no work), "none" = no image light (nullptr),
-// else the path of an equirectangular Radiance .hdr, prefiltered or read from the cache (a file named by
-// a hash of the .hdr's bytes and the settings; a corrupt cache file is ignored and rewritten).
-// Bad files: InputError naming the file and the reason.
-std::shared_ptr<const PrefilteredEnvironment> loadEnvironment(const std::string& spec,
+// The studio (baked into the binary: no work), no image light (nullptr), or the .hdr prefiltered or
+// read from the cache (a file named by a hash of the .hdr's bytes and the settings; a corrupt cache
+// file is ignored and rewritten). Bad files: InputError naming the file and the reason.
+std::shared_ptr<const PrefilteredEnvironment> loadEnvironment(const EnvironmentSource& source,
                                                               const EnvironmentLoadOptions& options = {});
 
 // The bundled studio (decoded once, shared): soft rectangular lights over a dim grey room.

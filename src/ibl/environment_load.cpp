@@ -98,11 +98,14 @@ const std::vector<float>& bakedSheenAlbedoTable() {
   return table;
 }
 
-std::shared_ptr<const PrefilteredEnvironment> loadEnvironment(const std::string& spec,
+std::shared_ptr<const PrefilteredEnvironment> loadEnvironment(const EnvironmentSource& source,
                                                               const EnvironmentLoadOptions& options) {
-  if (spec.empty()) return studioEnvironment();
-  if (spec == "none") return nullptr;
-  return loadHdr(spec, options);
+  switch (source.kind) {
+    case EnvironmentSource::Kind::Studio: return studioEnvironment();
+    case EnvironmentSource::Kind::None: return nullptr;
+    case EnvironmentSource::Kind::HdrFile: break;
+  }
+  return loadHdr(source.path, options);
 }
 
 }  // namespace quatview

@@ -4,15 +4,17 @@ checking that the window stays alive and responsive and that its resident memory
 
     python3 bench/soak.py [--minutes 10] [--seed 1] [--model FILE] [--quatview build/quatview]
                           [--size 1280x720] [--screen 1920x1080x24] [--probe-every 10] [--probe-bound 10]
-                          [--csv RSS.csv]
+                          [--quiet 1.5] [--csv RSS.csv]
 
 quatview runs in its own `xvfb-run -a` X server (llvmpipe renders, as in CI). The events come from a
 random generator seeded by --seed, sent with xdotool: left, right and middle drags (some with Shift
 held), wheel turns, the keys of the key table (the controls `quatview view --help` lists, which is
 src/viewer/viewer_keys.cpp's table; never a key that quits, saves a screenshot or opens a browser) and
-window resizes between 400x300 and 1600x1000. Every --probe-every seconds the probe presses S and
+window resizes between 400x300 and 1600x1000, after a tour in the first minute that presses every key
+once and sets both extreme sizes (what a session fills once is filled before the goal's baseline). Every --probe-every seconds the probe presses S and
 waits for quatview's `screenshot: PATH` line, at most --probe-bound seconds (the response time includes
-the events still queued before it). VmRSS (/proc/PID/status) is sampled twice a second.
+the events still queued before it), then sends nothing for --quiet seconds and reads the checkpoint: the
+memory of the idle window, which gives back what a burst of input freed (window/heap_policy.h). VmRSS (/proc/PID/status) is sampled twice a second.
 
 The goals (docs/PERFORMANCE.md, "Soak"): alive at the end and quitting cleanly on Q, every probe
 answered within the bound, and the resident memory at the last three probes within 5 MiB of that at
@@ -143,10 +145,15 @@ def soak(args):
                     return
                 if line.startswith("screenshot: "):
                     probes.append(time.monotonic() - sent)
+                    time.sleep(args.quiet)  # the window idle: what the last burst freed is given back
                     checkpoints.append((time.monotonic() - start, rss_kib(proc.pid)))
                     Path(work, line.split(": ", 1)[1].strip()).unlink(missing_ok=True)
                     return
 
+        # The first minute fills what a session fills once: every key of the table pressed once (each
+        # shading, tone mapper, light, panel and the programs they compile) and the window at both extreme
+        # sizes. The goal compares the minutes after it.
+        tour = [("key", k) for k in keys] + [("resize", (400, 300)), ("resize", (1600, 1000)), ("resize", (w0, h0))]
         while time.monotonic() < end:
             now = time.monotonic()
             if now >= next_sample:
@@ -159,6 +166,16 @@ def soak(args):
                 probe()
                 w, h = w0, h0
                 next_probe += args.probe_every
+                continue
+            if tour:
+                kind, value = tour.pop(0)
+                if kind == "key":
+                    xdo("key", "--window", wid, value)
+                else:
+                    w, h = value
+                    xdo("windowsize", wid, w, h)
+                counts[kind] += 1
+                time.sleep(0.3)
                 continue
             kind = rng.choices(["pointer", "wheel", "key", "resize"], weights=[45, 20, 30, 5])[0]
             if kind == "pointer":
@@ -256,6 +273,8 @@ def main():
     p.add_argument("--screen", default="1920x1080x24", help="the Xvfb screen (default 1920x1080x24)")
     p.add_argument("--probe-every", type=float, default=10, help="seconds between probes (default 10)")
     p.add_argument("--probe-bound", type=float, default=10, help="seconds a probe may take (default 10)")
+    p.add_argument("--quiet", type=float, default=1.5,
+                   help="seconds without input before a checkpoint's memory is read (default 1.5)")
     p.add_argument("--csv", help="write the RSS samples here (seconds,vmrss_kib)")
     p.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)  # internal: in the X server
     args = p.parse_args()

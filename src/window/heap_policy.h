@@ -1,5 +1,8 @@
 #pragma once
-// How the window's process asks glibc for big blocks. Internal to the window.
+// How the window's process asks glibc for big blocks and gives free memory back. Internal to the window.
+
+#include <chrono>
+#include <optional>
 
 namespace quatview {
 
@@ -11,5 +14,25 @@ namespace quatview {
 // Returns false where the allocator is not glibc's (a sanitizer's), which then decides alone.
 inline constexpr int kMappedBlockBytes = 128 * 1024;  // glibc's own starting threshold
 bool mapLargeBlocks();
+
+// Gives the free pages inside the heap back to the system (malloc_trim). A resize or a shader compile
+// frees many small blocks at once, and the main arena keeps the pages they stood on resident; glibc
+// returns only the free stretch at the heap's top by itself. Returns whether pages were given back.
+bool returnFreePages();
+
+// The window trims once it has drawn nothing for kQuietTime: never inside a burst of input (a drag,
+// a resize), and once after each, so what a burst freed leaves the resident set. The idle wait is woken
+// at due() for it.
+class IdleTrim {
+ public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr std::chrono::milliseconds kQuietTime{500};
+  void drew(Clock::time_point now) { due_ = now + kQuietTime; }
+  void idle(Clock::time_point now);  // trims when due
+  std::optional<Clock::time_point> due() const { return due_; }
+
+ private:
+  std::optional<Clock::time_point> due_;
+};
 
 }  // namespace quatview

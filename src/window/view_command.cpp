@@ -77,8 +77,10 @@ int runView(const ViewOptions& options) {
     source = std::make_unique<LiveInput>(window, viewer, options.watch);
 
   Shown shown = Shown::Stale;  // the first frame is due
+  IdleTrim trim;
   while (!window.shouldClose()) {
-    source->wakeAt(session.redrawAt());
+    const auto redrawAt = session.redrawAt(), trimAt = trim.due();
+    source->wakeAt(redrawAt && trimAt ? std::min(*redrawAt, *trimAt) : redrawAt ? redrawAt : trimAt);
     const std::vector<InputEvent> events = source->next(viewer.animating() ? Shown::Stale : shown);
     if (const auto at = session.redrawAt(); at && shown == Shown::Current && std::chrono::steady_clock::now() >= *at)
       shown = Shown::Stale;  // a notice's time is over: the frame without it
@@ -86,16 +88,19 @@ int runView(const ViewOptions& options) {
     const bool moved = session.handle(events, source->live(), shown);
     if (!session.serveRequests(shown)) break;
     // A replay draws every frame it replays, minimised or not; a screenshot is always of a full frame.
-    if (!source->live() || (shown != Shown::Current && !window.iconified()))
+    if (!source->live() || (shown != Shown::Current && !window.iconified())) {
       shown = session.draw(moved && !viewer.screenshotRequested() && !viewer.screenshotWithHudRequested()
                                ? FrameQuality::Draft
                                : FrameQuality::Full);
+      trim.drew(std::chrono::steady_clock::now());
+    }
     if (viewer.takeScreenshotRequest()) session.writeScreenshot();
     if (source->ended() && shown != Shown::Draft) {  // the replay's last frame is drawn, and full
       if (options.benchmark || !options.screenshot.empty()) break;
       source = std::make_unique<LiveInput>(window, viewer, options.watch);
     }
     if (!replay && !options.screenshot.empty() && session.frames() > 0) break;  // one frame, saved below
+    if (source->live() && shown == Shown::Current) trim.idle(std::chrono::steady_clock::now());
   }
 
   if (!options.screenshot.empty()) {

@@ -1,8 +1,5 @@
 #include "suite/suite_run.h"
 
-#include <sys/stat.h>
-
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -18,6 +15,7 @@
 #include "core/rotation.h"
 #include "image/image_sink.h"
 #include "image/png.h"
+#include "suite/baseline_file.h"
 #include "suite/case_check.h"
 #include "suite/suite_sequence_check.h"
 #include "verify/pixel_orientation.h"
@@ -31,29 +29,12 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The baseline as read: absent, its PNG bytes and pixels, or why it cannot be used.
-struct Baseline {
-  bool exists = false;
-  std::string bytes;
+// A PNG baseline's pixels.
+Image decodePngBaseline(const std::string& bytes, std::uint64_t maxBytes) {
   Image image;
-  std::string error;  // a file that is no readable PNG
-};
-
-Baseline readBaseline(const std::string& path, std::uint64_t maxBytes) {
-  Baseline baseline;
-  struct stat status {};
-  if (::lstat(path.c_str(), &status) != 0 && errno == ENOENT) return baseline;
-  baseline.exists = true;
-  try {
-    baseline.bytes = readRegularFile(path, maxBytes, "--max-image-bytes");
-    decodePngRgba8(reinterpret_cast<const unsigned char*>(baseline.bytes.data()), baseline.bytes.size(), maxBytes,
-                   baseline.image.width, baseline.image.height, baseline.image.rgba);
-  } catch (const InputError& e) {
-    baseline.error = "baseline " + path + ": " + e.reason();
-  } catch (const ImageError& e) {
-    baseline.error = "baseline " + path + ": " + e.what();
-  }
-  return baseline;
+  decodePngRgba8(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), maxBytes, image.width,
+                 image.height, image.rgba);
+  return image;
 }
 
 }  // namespace
@@ -163,7 +144,8 @@ CaseOutcome SuiteRunner::check(Drawn& drawn) const {
     }
   }
 
-  const Baseline baseline = readBaseline(baselineFile, settings_.maxImageBytes);
+  const BaselineFile<Image> baseline = readBaselineFile(baselineFile, settings_.maxImageBytes, decodePngBaseline);
+  const Image& expectedImage = baseline.decoded;
   std::optional<MetricResult> compared;
   bool baselineFailed = false;  // the image, not the orientation
   if (drawn.image) {
@@ -172,15 +154,15 @@ CaseOutcome SuiteRunner::check(Drawn& drawn) const {
     } else if (!baseline.error.empty()) {
       errors.push_back(baseline.error);
       baselineFailed = true;
-    } else if (baseline.image.width != drawn.image->width || baseline.image.height != drawn.image->height) {
+    } else if (expectedImage.width != drawn.image->width || expectedImage.height != drawn.image->height) {
       failures.push_back("size " + std::to_string(drawn.image->width) + "x" + std::to_string(drawn.image->height) +
-                         " differs from the baseline's " + std::to_string(baseline.image.width) + "x" +
-                         std::to_string(baseline.image.height));
+                         " differs from the baseline's " + std::to_string(expectedImage.width) + "x" +
+                         std::to_string(expectedImage.height));
       baselineFailed = true;
-    } else if (drawn.image->rgba == baseline.image.rgba) {
+    } else if (drawn.image->rgba == expectedImage.rgba) {
       compared = identicalResult(*drawn.image, c.metric);
     } else {
-      compared = measure(*drawn.image, baseline.image, c.metric);
+      compared = measure(*drawn.image, expectedImage, c.metric);
       if (!compared->pass) {
         failures.push_back(comparisonText(*compared));
         baselineFailed = true;
@@ -197,7 +179,7 @@ CaseOutcome SuiteRunner::check(Drawn& drawn) const {
        (baselineFailed && (update == SuiteUpdate::Failed || update == SuiteUpdate::All)) || update == SuiteUpdate::All);
   // The same pixels: the baseline's PNG is the actual image already (no encoding for a passing case).
   const bool samePixels = baseline.exists && baseline.error.empty() && drawn.image &&
-                          drawn.image->rgba == baseline.image.rgba && baseline.image.width == drawn.image->width;
+                          drawn.image->rgba == expectedImage.rgba && expectedImage.width == drawn.image->width;
   if (drawn.image && (report || writeBaseline)) actualBytes = samePixels ? baseline.bytes : encodePng(*drawn.image);
   if (writeBaseline && !(baseline.exists && baseline.error.empty() && baseline.bytes == actualBytes)) {
     writeFileAtomically(baselineFile, actualBytes);

@@ -1,9 +1,6 @@
 #include "suite/suite_sequence_check.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,36 +14,13 @@
 #include "core/number_text.h"
 #include "image/png.h"
 #include "image/webp_animation.h"
+#include "suite/baseline_file.h"
 #include "suite/case_check.h"
 
 namespace quatview {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// The baseline's frames as read: absent, its bytes and frames, or why they cannot be used.
-struct SequenceBaseline {
-  bool exists = false;
-  std::string bytes;
-  std::vector<WebpFrame> frames;
-  std::string error;  // a file that is no readable WebP
-};
-
-SequenceBaseline readSequenceBaseline(const std::string& path, std::uint64_t maxBytes) {
-  SequenceBaseline baseline;
-  struct stat status {};
-  if (::lstat(path.c_str(), &status) != 0 && errno == ENOENT) return baseline;
-  baseline.exists = true;
-  try {
-    baseline.bytes = readRegularFile(path, maxBytes, "--max-image-bytes");
-    baseline.frames = decodeWebpFrames(baseline.bytes, maxBytes);
-  } catch (const InputError& e) {
-    baseline.error = "baseline " + path + ": " + e.reason();
-  } catch (const ImageError& e) {
-    baseline.error = "baseline " + path + ": " + e.what();
-  }
-  return baseline;
-}
 
 std::string sizeText(const Image& image) { return std::to_string(image.width) + "x" + std::to_string(image.height); }
 
@@ -76,7 +50,9 @@ CaseOutcome checkSequence(const SuiteCase& c, std::size_t index, const RenderSes
   CaseOutcome outcome;
   outcome.index = index;
   const std::string baselineFile = baselinePath(settings.baselines, c);
-  const SequenceBaseline baseline = readSequenceBaseline(baselineFile, settings.maxImageBytes);
+  const BaselineFile<std::vector<WebpFrame>> baseline =
+      readBaselineFile(baselineFile, settings.maxImageBytes, decodeWebpFrames);
+  const std::vector<WebpFrame>& expectedFrames = baseline.decoded;
   const bool drawn = frames && !frames->images.empty();
   const std::size_t count = drawn ? frames->images.size() : 0;
 
@@ -90,18 +66,18 @@ CaseOutcome checkSequence(const SuiteCase& c, std::size_t index, const RenderSes
     } else if (!baseline.error.empty()) {
       errors.push_back(baseline.error);
       baselineFailed = true;
-    } else if (baseline.frames.size() != count) {
-      failures.push_back(std::to_string(count) + " frames, the baseline has " + std::to_string(baseline.frames.size()));
+    } else if (expectedFrames.size() != count) {
+      failures.push_back(std::to_string(count) + " frames, the baseline has " + std::to_string(expectedFrames.size()));
       baselineFailed = true;
-    } else if (baseline.frames[0].image.width != frames->images[0].width ||
-               baseline.frames[0].image.height != frames->images[0].height) {
+    } else if (expectedFrames[0].image.width != frames->images[0].width ||
+               expectedFrames[0].image.height != frames->images[0].height) {
       failures.push_back("size " + sizeText(frames->images[0]) + " differs from the baseline's " +
-                         sizeText(baseline.frames[0].image));
+                         sizeText(expectedFrames[0].image));
       baselineFailed = true;
     } else {
       for (std::size_t k = 0; k < count; ++k) {
         const Image& actual = frames->images[k];
-        const Image& expected = baseline.frames[k].image;
+        const Image& expected = expectedFrames[k].image;
         results[k] =
             actual.rgba == expected.rgba ? identicalResult(actual, c.metric) : measure(actual, expected, c.metric);
       }
@@ -131,7 +107,7 @@ CaseOutcome checkSequence(const SuiteCase& c, std::size_t index, const RenderSes
   // Every frame compared and the same pixels: the baseline is the sequence already (nothing to encode).
   bool samePixels = worst.has_value() && !firstFailed;
   for (std::size_t k = 0; samePixels && k < count; ++k)
-    samePixels = frames->images[k].rgba == baseline.frames[k].image.rgba;
+    samePixels = frames->images[k].rgba == expectedFrames[k].image.rgba;
   const SuiteUpdate update = settings.update;
   const bool writeBaseline =
       drawn &&
@@ -179,7 +155,7 @@ CaseOutcome checkSequence(const SuiteCase& c, std::size_t index, const RenderSes
     for (const char* name : {"expected.png", "actual.png", "diff.png"}) reportImage(folder, name, nullptr, unused, "");
     // Every frame's images; the case's own are the shown frame's (the page opens on it).
     const bool expected = baseline.exists && baseline.error.empty();
-    const std::size_t total = std::max(count, expected ? baseline.frames.size() : 0);
+    const std::size_t total = std::max(count, expected ? expectedFrames.size() : 0);
     Json frameImages = Json::array();
     for (std::size_t k = 0; k < total; ++k) {
       Json images = Json::object();
@@ -188,7 +164,7 @@ CaseOutcome checkSequence(const SuiteCase& c, std::size_t index, const RenderSes
         writeFileAtomically((folder / "frames" / name).string(), bytes);
         images[key] = relative + "/frames/" + name;
       };
-      if (expected && k < baseline.frames.size()) write("expected", encodePng(baseline.frames[k].image));
+      if (expected && k < expectedFrames.size()) write("expected", encodePng(expectedFrames[k].image));
       if (k < count) write("actual", encodePng(frames->images[k]));
       if (k < count && results[k] && results[k]->errorMap.width > 0) write("diff", encodePng(results[k]->errorMap));
       frameImages.push_back(std::move(images));

@@ -65,19 +65,19 @@ std::size_t residentBytes() {
   std::_Exit(before > after && before - after >= 48 * std::size_t{1024} * 1024 ? 0 : 1);
 }
 
-TEST(IdleTrim, TrimsOnceTheWindowHasBeenQuiet) {
+TEST(IdleTrim, TrimsOnceTheInputHasBeenQuiet) {
   IdleTrim trim;
   const IdleTrim::Clock::time_point t0{};
-  EXPECT_FALSE(trim.due());  // nothing drawn: nothing to wake for
-  trim.drew(t0);
+  EXPECT_FALSE(trim.due());  // no input yet: nothing to wake for
+  trim.input(t0);
   ASSERT_TRUE(trim.due());
   EXPECT_EQ(*trim.due(), t0 + IdleTrim::kQuietTime);
-  trim.idle(t0 + IdleTrim::kQuietTime / 2);  // input still coming: no trim yet
+  trim.tick(t0 + IdleTrim::kQuietTime / 2);  // input still coming: no trim yet
   EXPECT_TRUE(trim.due());
-  trim.drew(t0 + IdleTrim::kQuietTime);  // another frame of the burst moves the trim on
-  trim.idle(t0 + IdleTrim::kQuietTime * 3 / 2);
+  trim.input(t0 + IdleTrim::kQuietTime);  // more input of the burst moves the trim on
+  trim.tick(t0 + IdleTrim::kQuietTime * 3 / 2);
   EXPECT_TRUE(trim.due());
-  trim.idle(t0 + IdleTrim::kQuietTime * 2);  // quiet for kQuietTime after the last frame: trimmed
+  trim.tick(t0 + IdleTrim::kQuietTime * 2);  // quiet for kQuietTime after the last input: trimmed
   EXPECT_FALSE(trim.due());
 }
 

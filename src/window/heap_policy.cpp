@@ -21,7 +21,7 @@ bool returnFreePages() {
 #endif
 }
 
-void IdleTrim::idle(Clock::time_point now) {
+void IdleTrim::tick(Clock::time_point now) {
   if (!due_ || now < *due_) return;
   returnFreePages();
   due_.reset();

@@ -20,15 +20,15 @@ bool mapLargeBlocks();
 // returns only the free stretch at the heap's top by itself. Returns whether pages were given back.
 bool returnFreePages();
 
-// The window trims once it has drawn nothing for kQuietTime: never inside a burst of input (a drag,
-// a resize), and once after each, so what a burst freed leaves the resident set. The idle wait is woken
-// at due() for it.
+// The window trims once its input has been quiet for kQuietTime: never inside a burst (a drag, a
+// resize, keys), once after each and after the model's load, whether the window then waits (its idle
+// wait is woken at due()) or plays an animation.
 class IdleTrim {
  public:
   using Clock = std::chrono::steady_clock;
   static constexpr std::chrono::milliseconds kQuietTime{500};
-  void drew(Clock::time_point now) { due_ = now + kQuietTime; }
-  void idle(Clock::time_point now);  // trims when due
+  void input(Clock::time_point now) { due_ = now + kQuietTime; }
+  void tick(Clock::time_point now);  // trims when due
   std::optional<Clock::time_point> due() const { return due_; }
 
  private:

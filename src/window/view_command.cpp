@@ -1,5 +1,6 @@
 // `quatview view`: the window's event loop, record and replay, and what it prints at exit. The session
 // (window/view_session.h) draws each frame; an event source (window/event_source.h) feeds it.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -78,29 +79,31 @@ int runView(const ViewOptions& options) {
 
   Shown shown = Shown::Stale;  // the first frame is due
   IdleTrim trim;
+  trim.input(std::chrono::steady_clock::now());  // the load's temporaries are freed: trim once the window is up
   while (!window.shouldClose()) {
     const auto redrawAt = session.redrawAt(), trimAt = trim.due();
     source->wakeAt(redrawAt && trimAt ? std::min(*redrawAt, *trimAt) : redrawAt ? redrawAt : trimAt);
     const std::vector<InputEvent> events = source->next(viewer.animating() ? Shown::Stale : shown);
+    if (source->live() &&
+        std::any_of(events.begin(), events.end(), [](const InputEvent& e) { return e.type != InputType::Tick; }))
+      trim.input(std::chrono::steady_clock::now());
     if (const auto at = session.redrawAt(); at && shown == Shown::Current && std::chrono::steady_clock::now() >= *at)
       shown = Shown::Stale;  // a notice's time is over: the frame without it
     if (window.takeRefreshRequest() && shown == Shown::Current) shown = Shown::Stale;
     const bool moved = session.handle(events, source->live(), shown);
     if (!session.serveRequests(shown)) break;
     // A replay draws every frame it replays, minimised or not; a screenshot is always of a full frame.
-    if (!source->live() || (shown != Shown::Current && !window.iconified())) {
+    if (!source->live() || (shown != Shown::Current && !window.iconified()))
       shown = session.draw(moved && !viewer.screenshotRequested() && !viewer.screenshotWithHudRequested()
                                ? FrameQuality::Draft
                                : FrameQuality::Full);
-      trim.drew(std::chrono::steady_clock::now());
-    }
     if (viewer.takeScreenshotRequest()) session.writeScreenshot();
     if (source->ended() && shown != Shown::Draft) {  // the replay's last frame is drawn, and full
       if (options.benchmark || !options.screenshot.empty()) break;
       source = std::make_unique<LiveInput>(window, viewer, options.watch);
     }
     if (!replay && !options.screenshot.empty() && session.frames() > 0) break;  // one frame, saved below
-    if (source->live() && shown == Shown::Current) trim.idle(std::chrono::steady_clock::now());
+    if (source->live()) trim.tick(std::chrono::steady_clock::now());
   }
 
   if (!options.screenshot.empty()) {

@@ -33,7 +33,7 @@ quatview_cli_test(accessor_out_of_bounds EXIT 2 ONE_LINE ARGS info ${DATA}/acces
 quatview_cli_test(bufferview_out_of_bounds EXIT 2 ONE_LINE ARGS info ${DATA}/bufferview_out_of_bounds.gltf
   STDERR "bufferview_out_of_bounds.gltf: bufferViews\\[1\\]: bytes 36 \\+ 12 do not fit buffers\\[0\\] \\(42 bytes\\)\n$")
 quatview_cli_test(volume_zero_distance EXIT 2 ONE_LINE ARGS render ${DATA}/volume_zero_distance.gltf -o ${OUT}/never.png
-  STDERR "volume_zero_distance.gltf: materials\\[0\\]\\.extensions\\.KHR_materials_volume\\.attenuationDistance: must be greater than 0\n$")
+  STDERR "volume_zero_distance.gltf: materials\\[0\\]\\.extensions\\.KHR_materials_volume\\.attenuationDistance: value 0 is out of range: must be greater than 0\n$")
 quatview_cli_test(index_out_of_range EXIT 2 ONE_LINE ARGS render ${DATA}/index_out_of_range.gltf -o ${OUT}/never.png
   STDERR "index_out_of_range.gltf: meshes\\[0\\]\\.primitives\\[0\\]\\.indices: index 7 at position 2 is out of range \\(POSITION has 3 vertices\\)\n$")
 quatview_cli_test(missing_bin EXIT 2 ONE_LINE ARGS render ${DATA}/missing_bin.gltf -o ${OUT}/never.png

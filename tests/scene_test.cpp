@@ -479,12 +479,15 @@ TEST(Materials, DiffuseTransmissionIsReadAsItsTextDefines) {
     return w.find("must not be used with KHR_materials_unlit") != std::string::npos;
   }));
 
-  try {
-    loadGltf(
-        withMaterial("diffuse_transmission_range",
-                     R"({"extensions":{"KHR_materials_diffuse_transmission":{"diffuseTransmissionFactor":1.5}}})"));
-    ADD_FAILURE() << "a factor of 1.5 must be refused";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.where(), "materials[0].extensions.KHR_materials_diffuse_transmission.diffuseTransmissionFactor");
-  }
+  // Outside its schema, but the validator does not read this extension: the file is valid, drawn
+  // without the diffuse transmission, with a warning naming the value.
+  const LoadedScene outOfRange = loadGltf(
+      withMaterial("diffuse_transmission_range",
+                   R"({"extensions":{"KHR_materials_diffuse_transmission":{"diffuseTransmissionFactor":1.5}}})"));
+  EXPECT_FALSE(outOfRange.scene.materials[0].diffuseTransmission);
+  EXPECT_TRUE(std::any_of(outOfRange.warnings.begin(), outOfRange.warnings.end(), [](const std::string& w) {
+    return w.find(
+               "materials[0].extensions.KHR_materials_diffuse_transmission.diffuseTransmissionFactor: value 1.5 "
+               "is out of range: must be from 0 to 1 (VALUE_NOT_IN_RANGE); drawn without") != std::string::npos;
+  }));
 }

@@ -187,7 +187,9 @@ class Checker {
     }
     for (std::size_t i = 0; i < a->size(); ++i)
       if (!(*a)[i].is_number()) {
-        refuse("ARRAY_TYPE_MISMATCH", at(at(p, key), i), shown((*a)[i]) + " is not a number");
+        // The validator points at the array of numbers (at the element of an array of strings).
+        refuse("ARRAY_TYPE_MISMATCH", at(p, key),
+               "element " + std::to_string(i) + " (" + shown((*a)[i]) + ") is not a number");
         return nullptr;
       }
     return a;
@@ -575,7 +577,8 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
     if (const json* weights = c.array(m, p, "weights"))
       for (std::size_t w = 0; w < weights->size(); ++w)
         if (!(*weights)[w].is_number())
-          c.refuse("ARRAY_TYPE_MISMATCH", at(at(p, "weights"), w), shown((*weights)[w]) + " is not a number");
+          c.refuse("ARRAY_TYPE_MISMATCH", at(p, "weights"),
+                   "element " + std::to_string(w) + " (" + shown((*weights)[w]) + ") is not a number");
   });
 }
 
@@ -638,7 +641,8 @@ void checkNodes(Checker& c) {
     if (const json* weights = c.array(n, p, "weights"))
       for (std::size_t w = 0; w < weights->size(); ++w)
         if (!(*weights)[w].is_number())
-          c.refuse("ARRAY_TYPE_MISMATCH", at(at(p, "weights"), w), shown((*weights)[w]) + " is not a number");
+          c.refuse("ARRAY_TYPE_MISMATCH", at(p, "weights"),
+                   "element " + std::to_string(w) + " (" + shown((*weights)[w]) + ") is not a number");
   });
   // Loops: follow parents from every node; a walk longer than the node count is a cycle.
   std::vector<char> state(count, 0);  // 0 unvisited, 1 on the current walk, 2 done
@@ -675,6 +679,133 @@ void checkTextureInfo(Checker& c, const json& o, const std::string& p, const cha
   c.integer(*info, ip, "texCoord", 0, 1 << 20);
   c.number(*info, ip, "scale");
   c.number(*info, ip, "strength", 0, 1);
+  const auto extensions = info->find("extensions");
+  if (extensions == info->end() || !extensions->is_object()) return;
+  const auto transform = extensions->find("KHR_texture_transform");
+  if (transform == extensions->end() || !transform->is_object()) return;  // checkExtensionTypes reported it
+  const std::string tp = at(at(ip, "extensions"), "KHR_texture_transform");
+  c.numbers(*transform, tp, "offset", 2);
+  c.number(*transform, tp, "rotation");
+  c.numbers(*transform, tp, "scale", 2);
+  c.integer(*transform, tp, "texCoord", 0, 1 << 20);
+}
+
+// The properties of the material extensions quatview draws, as their JSON schemas give them. Each
+// one present is checked as the validator checks it (TYPE_MISMATCH, ARRAY_LENGTH_NOT_IN_LIST,
+// ARRAY_TYPE_MISMATCH, VALUE_NOT_IN_RANGE for a number or an array's element, and a textureInfo's own
+// rules); the builder reads them trusting that.
+enum class PropertyShape { Number, Color3, Color4, Texture, NormalTexture };
+struct ExtensionProperty {
+  const char* extension;
+  const char* key;
+  PropertyShape shape;
+  double min = -kInfinity, max = kInfinity;
+  bool minExclusive = false;  // a number > min
+  bool orZero = false;        // 0 is allowed below min (KHR_materials_ior)
+};
+constexpr const char* kClearcoat = "KHR_materials_clearcoat";
+constexpr const char* kSheen = "KHR_materials_sheen";
+constexpr const char* kIridescence = "KHR_materials_iridescence";
+constexpr const char* kDiffuseTransmission = "KHR_materials_diffuse_transmission";
+constexpr const char* kSpecularGlossiness = "KHR_materials_pbrSpecularGlossiness";
+using Shape = PropertyShape;
+const ExtensionProperty kExtensionProperties[] = {
+    {"KHR_materials_anisotropy", "anisotropyStrength", Shape::Number, 0, 1},
+    {"KHR_materials_anisotropy", "anisotropyRotation", Shape::Number},
+    {"KHR_materials_anisotropy", "anisotropyTexture", Shape::Texture},
+    {kClearcoat, "clearcoatFactor", Shape::Number, 0, 1},
+    {kClearcoat, "clearcoatTexture", Shape::Texture},
+    {kClearcoat, "clearcoatRoughnessFactor", Shape::Number, 0, 1},
+    {kClearcoat, "clearcoatRoughnessTexture", Shape::Texture},
+    {kClearcoat, "clearcoatNormalTexture", Shape::NormalTexture},
+    {kDiffuseTransmission, "diffuseTransmissionFactor", Shape::Number, 0, 1},
+    {kDiffuseTransmission, "diffuseTransmissionTexture", Shape::Texture},
+    {kDiffuseTransmission, "diffuseTransmissionColorFactor", Shape::Color3, 0, 1},
+    {kDiffuseTransmission, "diffuseTransmissionColorTexture", Shape::Texture},
+    {"KHR_materials_dispersion", "dispersion", Shape::Number, 0},
+    {"KHR_materials_emissive_strength", "emissiveStrength", Shape::Number, 0},
+    {"KHR_materials_ior", "ior", Shape::Number, 1, kInfinity, false, true},
+    {kIridescence, "iridescenceFactor", Shape::Number, 0, 1},
+    {kIridescence, "iridescenceTexture", Shape::Texture},
+    {kIridescence, "iridescenceIor", Shape::Number, 1},
+    {kIridescence, "iridescenceThicknessMinimum", Shape::Number, 0},
+    {kIridescence, "iridescenceThicknessMaximum", Shape::Number, 0},
+    {kIridescence, "iridescenceThicknessTexture", Shape::Texture},
+    {kSpecularGlossiness, "diffuseFactor", Shape::Color4, 0, 1},
+    {kSpecularGlossiness, "diffuseTexture", Shape::Texture},
+    {kSpecularGlossiness, "specularFactor", Shape::Color3, 0, 1},
+    {kSpecularGlossiness, "glossinessFactor", Shape::Number, 0, 1},
+    {kSpecularGlossiness, "specularGlossinessTexture", Shape::Texture},
+    {kSheen, "sheenColorFactor", Shape::Color3, 0, 1},
+    {kSheen, "sheenColorTexture", Shape::Texture},
+    {kSheen, "sheenRoughnessFactor", Shape::Number, 0, 1},
+    {kSheen, "sheenRoughnessTexture", Shape::Texture},
+    {"KHR_materials_specular", "specularFactor", Shape::Number, 0, 1},
+    {"KHR_materials_specular", "specularTexture", Shape::Texture},
+    {"KHR_materials_specular", "specularColorFactor", Shape::Color3, 0},
+    {"KHR_materials_specular", "specularColorTexture", Shape::Texture},
+    {"KHR_materials_transmission", "transmissionFactor", Shape::Number, 0, 1},
+    {"KHR_materials_transmission", "transmissionTexture", Shape::Texture},
+    {"KHR_materials_volume", "thicknessFactor", Shape::Number, 0},
+    {"KHR_materials_volume", "thicknessTexture", Shape::Texture},
+    {"KHR_materials_volume", "attenuationDistance", Shape::Number, 0, kInfinity, true},
+    {"KHR_materials_volume", "attenuationColor", Shape::Color3, 0, 1},
+};
+
+bool inRange(const ExtensionProperty& property, double v) {
+  if (property.orZero && v == 0) return true;
+  return (property.minExclusive ? v > property.min : v >= property.min) && v <= property.max;
+}
+
+// "from 0 to 1", "greater than 0", "0 or at least 1".
+std::string rangeText(const ExtensionProperty& property) {
+  if (property.minExclusive) return "greater than " + numberText(property.min);
+  if (property.orZero) return "0 or at least " + numberText(property.min);
+  if (property.max == kInfinity) return "at least " + numberText(property.min);
+  return "from " + numberText(property.min) + " to " + numberText(property.max);
+}
+
+void checkExtensionProperty(Checker& c, const ExtensionProperty& property, const json& ext, const std::string& ep) {
+  const auto outOfRange = [&](const json& v, const std::string& pointer) {
+    c.refuse("VALUE_NOT_IN_RANGE", pointer, "value " + shown(v) + " is out of range: must be " + rangeText(property));
+  };
+  switch (property.shape) {
+    case Shape::Number:
+      if (const json* v = c.member(ext, ep, property.key, json::value_t::number_float))
+        if (!inRange(property, v->get<double>())) outOfRange(*v, at(ep, property.key));
+      return;
+    case Shape::Color3:
+    case Shape::Color4:
+      if (const json* a = c.numbers(ext, ep, property.key, property.shape == Shape::Color3 ? 3 : 4))
+        for (std::size_t i = 0; i < a->size(); ++i)
+          if (!inRange(property, (*a)[i].get<double>())) outOfRange((*a)[i], at(at(ep, property.key), i));
+      return;
+    case Shape::Texture:
+    case Shape::NormalTexture: checkTextureInfo(c, ext, ep, property.key); return;
+  }
+}
+
+// The Khronos glTF-Validator (2.0.0-dev.3.10) reads every one of these extensions but diffuse
+// transmission: a file whose diffuse transmission is wrong is valid to it, so it loads, drawn without
+// that extension (the builder leaves it out), with a warning.
+void checkMaterialExtensions(Checker& c, const json& material, const std::string& p) {
+  const auto extensions = material.find("extensions");
+  if (extensions == material.end() || !extensions->is_object()) return;
+  for (const ExtensionProperty& property : kExtensionProperties) {
+    const auto ext = extensions->find(property.extension);
+    if (ext == extensions->end() || !ext->is_object() || !ext->contains(property.key)) continue;
+    const std::string ep = at(at(p, "extensions"), property.extension);
+    if (property.extension == std::string_view(kDiffuseTransmission)) {
+      std::vector<Issue> found;
+      Checker quiet(c.root(), found);
+      checkExtensionProperty(quiet, property, *ext, ep);
+      for (const Issue& issue : found)  // the validator's code in the message, quatview's as the code
+        c.warn("QUATVIEW_DIFFUSE_TRANSMISSION_INVALID", issue.pointer,
+               issue.message + " (" + issue.code + "); drawn without " + property.extension);
+      continue;
+    }
+    checkExtensionProperty(c, property, *ext, ep);
+  }
 }
 
 void checkMaterials(Checker& c) {
@@ -702,6 +833,7 @@ void checkMaterials(Checker& c) {
     }
     c.number(m, p, "alphaCutoff", 0);
     c.boolean(m, p, "doubleSided");
+    checkMaterialExtensions(c, m, p);
     // KHR_materials_diffuse_transmission's exclusions: drawn without it (gltf_material.cpp).
     if (const auto ext = m.find("extensions");
         ext != m.end() && ext->is_object() && ext->contains("KHR_materials_diffuse_transmission"))
@@ -1229,6 +1361,51 @@ void checkExtensionTypes(Checker& c, const json& value, const std::string& point
   }
 }
 
+// The texture bindings of a material: each textureInfo's pointer and the TEXCOORD set it reads
+// (KHR_texture_transform's texCoord replaces the info's own).
+std::vector<std::pair<std::string, std::int64_t>> textureBindings(const json& material, const std::string& p) {
+  std::vector<std::pair<std::string, std::int64_t>> bindings;
+  const auto add = [&](const json& owner, const std::string& op, const char* key) {
+    const auto info = owner.find(key);
+    if (info == owner.end() || !info->is_object() || !info->contains("index")) return;
+    std::string where = at(op, key);
+    const auto set = info->find("texCoord");
+    std::int64_t texCoord = set != info->end() && isInteger(*set) ? asInt64(*set) : 0;
+    if (const auto ext = info->find("extensions"); ext != info->end() && ext->is_object())
+      if (const auto t = ext->find("KHR_texture_transform"); t != ext->end() && t->is_object())
+        if (const auto tc = t->find("texCoord"); tc != t->end() && isInteger(*tc)) {
+          texCoord = asInt64(*tc);
+          where = at(at(where, "extensions"), "KHR_texture_transform");
+        }
+    bindings.emplace_back(where, texCoord);
+  };
+  if (const auto pbr = material.find("pbrMetallicRoughness"); pbr != material.end() && pbr->is_object()) {
+    add(*pbr, at(p, "pbrMetallicRoughness"), "baseColorTexture");
+    add(*pbr, at(p, "pbrMetallicRoughness"), "metallicRoughnessTexture");
+  }
+  for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"}) add(material, p, key);
+  if (const auto extensions = material.find("extensions"); extensions != material.end() && extensions->is_object())
+    for (const ExtensionProperty& property : kExtensionProperties)
+      if (property.shape == Shape::Texture || property.shape == Shape::NormalTexture)
+        if (const auto ext = extensions->find(property.extension); ext != extensions->end() && ext->is_object())
+          add(*ext, at(at(p, "extensions"), property.extension), property.key);
+  return bindings;
+}
+
+// Every texture a primitive's material binds needs the TEXCOORD set it reads
+// (MESH_PRIMITIVE_TOO_FEW_TEXCOORDS). Reported, not refused: the primitive is drawn all the same.
+void checkTexCoords(Checker& c) {
+  forEachPrimitive(c, [&](const json& prim, const json& attributes, const std::string& pp) {
+    const auto material = indexAt(prim, "material");
+    const json* m = material ? c.element("materials", *material) : nullptr;
+    if (!m || !m->is_object()) return;
+    for (const auto& [where, texCoord] : textureBindings(*m, at("/materials", *material)))
+      if (!attributes.contains("TEXCOORD_" + std::to_string(texCoord)))
+        c.tolerate("MESH_PRIMITIVE_TOO_FEW_TEXCOORDS", at(pp, "material"),
+                   "the texture binding " + where + " needs a TEXCOORD_" + std::to_string(texCoord) + " attribute");
+  });
+}
+
 // A node's skin and weights against its mesh (NODE_SKIN_WITH_NON_SKINNED_MESH, NODE_WEIGHTS_INVALID),
 // and a skinned node's joints in the scenes that draw it (NODE_SKIN_NO_SCENE). Reported, not refused:
 // the mesh is drawn by the node's matrix, with the weights it has, by joints posed outside the scene.
@@ -1327,8 +1504,9 @@ void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<
              "this is a glTF 1.0 file (its collections are objects, not arrays); quatview reads glTF 2.0 only");
     return;
   }
-  for (const char* name : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
-                           "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
+  for (const char* name :
+       {"accessors", "animations", "buffers", "bufferViews", "cameras", "extensionsRequired", "extensionsUsed",
+        "images", "materials", "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
     const json* a = c.array(root, "", name);
     if (a && a->empty()) c.tolerate("EMPTY_ENTITY", at("", name), std::string(name) + " is an empty array");
   }
@@ -1341,6 +1519,7 @@ void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<
   checkInstancing(c, shapes);
   checkNodes(c);
   checkSkinnedNodes(c);
+  checkTexCoords(c);
   checkNames(c);
   checkLights(c);
   checkMaterialVariants(c);

@@ -197,12 +197,18 @@ Material SceneBuilder::buildMaterial(int index) const {
   // (gltf_checks.cpp warns): drawn without it there.
   const tinygltf::Value* diffuse = extension(source.extensions, "KHR_materials_diffuse_transmission");
   if (diffuse && !m.unlit && !extension(source.extensions, "KHR_materials_pbrSpecularGlossiness")) {
-    const ExtensionReader e(accessors_, *diffuse, ext + "KHR_materials_diffuse_transmission");
-    DiffuseTransmission& d = m.diffuseTransmission.emplace();
-    d.factor = e.number("diffuseTransmissionFactor", 0.0f, 0.0f, 1.0f);
-    d.texture = slot(e, "diffuseTransmissionTexture", ColorSpace::Linear);
-    d.colorFactor = e.numbers<3>("diffuseTransmissionColorFactor", glm::vec3(1.0f), 0.0f, 1.0f);
-    d.colorTexture = slot(e, "diffuseTransmissionColorTexture", ColorSpace::Srgb);
+    // The validator does not read this extension, so a value its schema refuses leaves the file valid:
+    // drawn without the extension (gltf_checks.cpp warns).
+    try {
+      const ExtensionReader e(accessors_, *diffuse, ext + "KHR_materials_diffuse_transmission");
+      DiffuseTransmission d;
+      d.factor = e.number("diffuseTransmissionFactor", 0.0f, 0.0f, 1.0f);
+      d.texture = slot(e, "diffuseTransmissionTexture", ColorSpace::Linear);
+      d.colorFactor = e.numbers<3>("diffuseTransmissionColorFactor", glm::vec3(1.0f), 0.0f, 1.0f);
+      d.colorTexture = slot(e, "diffuseTransmissionColorTexture", ColorSpace::Srgb);
+      m.diffuseTransmission = d;
+    } catch (const InputError&) {
+    }
   }
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_transmission")) {
     const ExtensionReader e(accessors_, *v, ext + "KHR_materials_transmission");

@@ -804,6 +804,60 @@ def _light_intensity_string(d):
 case("json_light_intensity_string.gltf", "KHR_lights_punctual lights[0].intensity is the string \"bright\"",
      "/extensions/KHR_lights_punctual/lights/0/intensity")(edit(_light_intensity_string))
 
+
+def _material_extension(extension, properties):
+    """The base triangle drawn with a material carrying one extension object."""
+    def mutate(d):
+        d["meshes"][0]["primitives"][0]["material"] = 0
+        d["materials"] = [{"extensions": {extension: properties}}]
+        d["extensionsUsed"] = [extension]
+    return edit(mutate)
+
+
+case("extension_property_wrong_type.gltf", "KHR_materials_clearcoat.clearcoatFactor is the string \"a\"",
+     "/materials/0/extensions/KHR_materials_clearcoat/clearcoatFactor")(
+    _material_extension("KHR_materials_clearcoat", {"clearcoatFactor": "a"}))
+case("extension_colour_out_of_range.gltf", "KHR_materials_sheen.sheenColorFactor is [2, 0, 0] (each within 0..1)",
+     "/materials/0/extensions/KHR_materials_sheen/sheenColorFactor/0")(
+    _material_extension("KHR_materials_sheen", {"sheenColorFactor": [2, 0, 0]}))
+case("extension_ior_below_one.gltf", "KHR_materials_ior.ior is 0.5 (0, or at least 1)",
+     "/materials/0/extensions/KHR_materials_ior/ior")(_material_extension("KHR_materials_ior", {"ior": 0.5}))
+case("valid_diffuse_transmission_out_of_range.gltf",
+     "KHR_materials_diffuse_transmission.diffuseTransmissionFactor is 2: outside its schema, but the validator "
+     "does not read this extension (quatview warns and draws without it)")(
+    _material_extension("KHR_materials_diffuse_transmission", {"diffuseTransmissionFactor": 2}))
+case("json_number_array_element_wrong_type.gltf", "nodes[0].translation is [0, \"a\", 0]",
+     "/nodes/0/translation")(edit(lambda d: d["nodes"][0].update(translation=[0, "a", 0])))
+case("extensions_used_empty.gltf", "extensionsUsed is an empty array", "/extensionsUsed")(
+    edit(lambda d: d.update(extensionsUsed=[])))
+
+
+def _texture(d, info):
+    d["meshes"][0]["primitives"][0]["material"] = 0
+    d["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": info}}]
+
+
+@case("texture_transform_offset_wrong_length.gltf", "KHR_texture_transform.offset has one number, not two",
+      "/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform/offset")
+def _():
+    doc, blob = base()
+    doc, blob = with_image(doc, blob, png_1x1(), "image/png")
+    doc["accessors"].append({"componentType": FLOAT, "count": 3, "type": "VEC2"})
+    doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = len(doc["accessors"]) - 1
+    _texture(doc, {"index": 0, "extensions": {"KHR_texture_transform": {"offset": [1]}}})
+    doc["extensionsUsed"] = ["KHR_texture_transform"]
+    return gltf_bytes(doc, blob)
+
+
+@case("texture_without_texcoord.gltf", "the base colour texture reads TEXCOORD_0, which the primitive does not have",
+      "/meshes/0/primitives/0/material")
+def _():
+    doc, blob = base()
+    doc, blob = with_image(doc, blob, png_1x1(), "image/png")
+    _texture(doc, {"index": 0})
+    return gltf_bytes(doc, blob)
+
+
 # ---- skins and morph weights ----------------------------------------------------------------
 
 

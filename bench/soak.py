@@ -17,9 +17,10 @@ the events still queued before it), then sends nothing for --quiet seconds and r
 memory of the idle window, which gives back what a burst of input freed (window/heap_policy.h). VmRSS (/proc/PID/status) is sampled twice a second.
 
 The goals (docs/PERFORMANCE.md, "Soak"): alive at the end and quitting cleanly on Q, every probe
-answered within the bound, and the resident memory at the last three probes within 5 MiB of that at
-the second minute's probes (each probe first resizes the window back to --size, so the checkpoints
-compare the same framebuffers; the raw curve is printed too). Prints the RSS curve a minute at a time, the events sent and the probes'
+answered within the bound, and the least resident memory of the last minute's probes within 5 MiB of
+the second minute's least (each probe first resizes the window back to --size, so the checkpoints
+compare the same framebuffers; the modes left on move single checkpoints, which come back down; the
+per-minute medians and the raw curve are printed too). Prints the RSS curve a minute at a time, the events sent and the probes'
 response times; exits 1 when a goal is missed. The default model is `bench/make_models.py engine`.
 Needs xvfb-run and xdotool; the Python standard library only.
 """
@@ -242,17 +243,27 @@ def report(args, samples, checkpoints, probes, counts, failures, errors):
               f"{last / 1024:.1f} in the last 10 s ({(last - after) / 1024:+.2f} MiB; the window's size and "
               f"modes vary), peak {peak / 1024:.1f}")
     if checkpoints:
-        # The probes' checkpoints: each after a full frame at the starting size. The goal compares the
-        # median of the second minute's with the median of the last three.
-        print("RSS at the checkpoints (MiB, the window at " + args.size + " after the probe's full frame):")
+        # The probes' checkpoints: each the idle window at the starting size. Which modes the random keys
+        # left on moves a checkpoint by tens of MiB (a debug shading, keyframes playing), and those come
+        # back down; what the window cannot give back is each minute's least: the goal compares the
+        # second minute's least with the last minute's. The medians are printed beside it.
+        print("RSS at the checkpoints (MiB, the idle window at " + args.size + " after the probe's full frame):")
         print("  " + " ".join(f"{kib / 1024:.0f}" for _, kib in checkpoints))
-        first = median_between(checkpoints, 60, 120)
-        last = statistics.median(kib for _, kib in checkpoints[-3:])
-        growth = (last - first) / 1024
-        print(f"checkpoints: {first / 1024:.1f} MiB in the second minute, {last / 1024:.1f} at the last three "
-              f"(growth after the first minute {growth:+.2f} MiB)")
-        if not growth < 5:
-            failures.append(f"RSS grew by {growth:.2f} MiB after the first minute (goal < 5)")
+        end = checkpoints[-1][0]
+        minutes = range(int(end // 60) + 1)
+        per_minute = [[kib for t, kib in checkpoints if m * 60 <= t < m * 60 + 60] for m in minutes]
+        per_minute = [values for values in per_minute if values]
+        print("  least per minute: " + " ".join(f"{min(v) / 1024:.0f}" for v in per_minute))
+        print("  median per minute: " + " ".join(f"{statistics.median(v) / 1024:.0f}" for v in per_minute))
+        second = [kib for t, kib in checkpoints if 60 <= t < 120]
+        last = [kib for t, kib in checkpoints if t >= end - 60]
+        if second and last:
+            growth = (min(last) - min(second)) / 1024
+            print(f"checkpoints: least {min(second) / 1024:.1f} MiB in the second minute, {min(last) / 1024:.1f} in the "
+                  f"last (growth after the first minute {growth:+.2f} MiB; medians {statistics.median(second) / 1024:.1f}"
+                  f" and {statistics.median(last) / 1024:.1f})")
+            if not growth < 5:
+                failures.append(f"RSS grew by {growth:.2f} MiB after the first minute (goal < 5)")
     if args.csv:
         Path(args.csv).write_text("seconds,vmrss_kib\n" + "".join(f"{t:.1f},{kib}\n" for t, kib in samples))
     for line in errors[-5:]:

@@ -215,14 +215,6 @@ void AccessorReader::applySparse(const tinygltf::Accessor& accessor, int accesso
   }
 }
 
-int indicesAccessor(const tinygltf::Primitive& primitive) {
-  if (primitive.indices >= 0) return primitive.indices;
-  const auto it = primitive.extensions.find(kZeroIndicesExtension);
-  if (it == primitive.extensions.end()) return -1;
-  const tinygltf::Value& accessor = it->second.Get("accessor");
-  return accessor.IsNumber() ? accessor.GetNumberAsInt() : -1;
-}
-
 std::vector<std::uint32_t> AccessorReader::readIndices(int accessorIndex, const std::string& where) const {
   const tinygltf::Accessor& accessor = accessorAt(accessorIndex, where);
   const std::string name = indexed("accessors", accessorIndex);

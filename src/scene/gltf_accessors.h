@@ -1,5 +1,5 @@
 #pragma once
-// Reading a tinygltf model's accessors, every element checked against its buffer view and buffer
+// Reading the document's (gltf_document.h) accessors, every element checked against its buffer view and buffer
 // before it is read. Private to the loader's files (gltf_*.cpp), which are the only ones that include
 // tiny_gltf.h.
 #include <cstdint>
@@ -14,12 +14,6 @@ namespace quatview {
 std::string indexed(const char* array, int index);
 std::string componentTypeName(int type);  // "UNSIGNED_SHORT"
 std::string typeName(int type);           // "VEC3"
-
-// The extension the loader hands tinygltf a primitive's index accessor in when it has no bufferView
-// (tinygltf 2.7 refuses such a primitive): {"accessor": N}.
-inline constexpr const char* kZeroIndicesExtension = "QUATVIEW_indices_without_buffer_view";
-// The primitive's index accessor, wherever the loader left it; -1 for a primitive without indices.
-int indicesAccessor(const tinygltf::Primitive& primitive);
 
 class AccessorReader {
  public:

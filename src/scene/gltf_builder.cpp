@@ -132,7 +132,7 @@ void SceneBuilder::chargeDrawing(const Scene& scene) {
       if (mode < 0 || mode > kTriangleFan) continue;
       const auto position = primitive.attributes.find("POSITION");
       if (position == primitive.attributes.end()) continue;
-      const int indices = indicesAccessor(primitive);
+      const int indices = primitive.indices;
       const int counted = indices >= 0 ? indices : position->second;
       if (counted < 0 || static_cast<std::size_t>(counted) >= model_.accessors.size()) continue;
       const std::uint64_t each = mode < kTriangles ? 0 : triangleCount(mode, model_.accessors[counted].count);

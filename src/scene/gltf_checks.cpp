@@ -16,6 +16,25 @@
 #include "scene/animation_pointer.h"
 
 namespace quatview {
+
+bool isInteger(const nlohmann::json& v) {
+  if (v.is_number_integer()) return true;
+  if (!v.is_number_float()) return false;
+  const double d = v.get<double>();
+  return std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9007199254740992.0;
+}
+
+std::int64_t asInt64(const nlohmann::json& v) {
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    return u > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())
+               ? std::numeric_limits<std::int64_t>::max()
+               : static_cast<std::int64_t>(u);
+  }
+  if (v.is_number_integer()) return v.get<std::int64_t>();
+  return static_cast<std::int64_t>(v.get<double>());
+}
+
 namespace {
 
 using json = nlohmann::json;
@@ -50,25 +69,6 @@ const char* kindName(json::value_t t) {
     case json::value_t::null: return "null";
     default: return "number";
   }
-}
-
-bool isInteger(const json& v) {
-  if (v.is_number_integer()) return true;
-  if (!v.is_number_float()) return false;
-  const double d = v.get<double>();
-  return std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9007199254740992.0;
-}
-
-// An integer JSON value as a signed 64-bit number, saturated (so a huge value stays huge, never wraps).
-std::int64_t asInt64(const json& v) {
-  if (v.is_number_unsigned()) {
-    const auto u = v.get<std::uint64_t>();
-    return u > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())
-               ? std::numeric_limits<std::int64_t>::max()
-               : static_cast<std::int64_t>(u);
-  }
-  if (v.is_number_integer()) return v.get<std::int64_t>();
-  return static_cast<std::int64_t>(v.get<double>());
 }
 
 class Checker {

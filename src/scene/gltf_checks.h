@@ -26,6 +26,12 @@ void checkDocument(const nlohmann::json& root, bool binary, bool hasBinChunk, st
 void checkData(const nlohmann::json& root, const std::vector<std::optional<Bytes>>& buffers,
                const std::vector<std::optional<Bytes>>& images, std::vector<Issue>& issues);
 
+// An integer as the checks read one: a JSON integer, or a number written with a fraction of zero (2.0)
+// within double's exact range; asInt64 gives it as a signed 64-bit number, saturated (a huge value stays
+// huge, never wraps).
+bool isInteger(const nlohmann::json& v);
+std::int64_t asInt64(const nlohmann::json& v);
+
 // A componentType as the glTF JSON writes it (ComponentType holds the glTF numbers).
 constexpr std::int64_t componentNumber(ComponentType type) { return static_cast<std::int64_t>(type); }
 

@@ -31,33 +31,27 @@
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_builder.h"
 #include "scene/gltf_checks.h"
+#include "scene/gltf_document.h"
 #include "scene/model_source.h"
 
 namespace quatview {
 namespace {
 
-// Images are decoded (image_decode.h) while tinygltf parses; a few bytes of an image header can ask
-// for gigabytes. Checked from the header before decoding: each side, and the decoded bytes of all
-// images together against --limit image-bytes (RGBA, as tinygltf stores them; 16-bit and HDR images
-// count two and four bytes per channel).
+// A few bytes of an image header can ask for gigabytes. Checked from the header before decoding
+// (image_decode.h): each side, and the decoded bytes of all images together against --limit
+// image-bytes (RGBA, as the builder receives them; 16-bit and HDR images count two and four bytes per
+// channel).
 constexpr int kMaxImageSide = 8192;
 
-// tinygltf turns JSON "extras" and "extensions" into its own Value recursively, so deep nesting
-// overflows the stack. glTF itself nests about six levels deep.
+// The checks, the JSON library's own destructor and the conversion of "extensions" to tinygltf::Value
+// recurse into nested JSON, so deep nesting would overflow the stack. glTF itself nests about six levels.
 constexpr int kMaxJsonDepth = 128;
 
-// tinygltf's messages can span several lines; the CLI promises one.
-std::string oneLine(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  return text;
-}
+// --- Checks before the JSON is parsed ---------------------------------------------------------------
 
-// --- Checks of what tinygltf would otherwise trip over -----------------------------------------
-
-// Rejects JSON nested deeper than kMaxJsonDepth before tinygltf recurses into it. `where` names the
+// Rejects JSON nested deeper than kMaxJsonDepth before anything recurses into it. `where` names the
 // first levels of the deep member (e.g. "meshes[0].extras"); the scan only tracks strings and
-// brackets, which is enough on valid JSON, and on invalid JSON tinygltf reports the syntax error.
+// brackets, which is enough on valid JSON, and on invalid JSON the parser reports the syntax error.
 void checkJsonDepth(const std::string& path, const std::string& text, const char* what) {
   struct Level {
     bool array = false;
@@ -120,103 +114,81 @@ void checkJsonDepth(const std::string& path, const std::string& text, const char
   }
 }
 
-// What the callbacks below need and found wrong, so an error can name the place instead of tinygltf's text.
-struct LoadContext {
-  const tinygltf::Model* model = nullptr;
-  const LoadLimits* limits = nullptr;
-  std::map<std::string, Bytes>* resources = nullptr;  // what the pre-pass read, by the name tinygltf asks for
-  std::uint64_t decodedImageBytes = 0;
-  std::vector<int> pendingIndices;    // images whose headers passed, decoded after the parse, in parallel
-  std::vector<EncodedImage> pending;  // their bytes
-  std::string where, reason;          // the first image failure that refuses the file (a budget)
+// The model's images decoded: each image's bytes (what the pre-pass read for its uri, or its bufferView's
+// range of its buffer) must have a readable header and a size within kMaxImageSide and --limit
+// image-bytes before anything is decoded; those that pass are decoded together on the machine's cores.
+struct ImageDecoding {
+  std::uint64_t decodedBytes = 0;
+  std::string where, reason;                            // the first failure that refuses the file (a budget)
   std::vector<std::pair<int, std::string>> notDecoded;  // images drawn without: (index, why)
 
-  bool fail(const std::string& at, const std::string& why, std::string* err) {
-    if (where.empty() && reason.empty()) {
-      where = at;
-      reason = why;
-    }
-    if (err) *err += at + ": " + why + "\n";
+  bool fail(const std::string& at, const std::string& why) {
+    where = at;
+    reason = why;
     return false;
   }
+  // Checks every image and decodes those that pass into model.images; false at the first refusal.
+  bool run(tinygltf::Model& model, std::vector<std::optional<Bytes>>& files, const LoadLimits& limits);
 };
 
-// tinygltf's file callbacks: it never touches the file system. Every URI was resolved, contained and
-// read by the pre-pass, and renamed in the JSON to a key of LoadContext::resources.
-bool resourceExists(const std::string& name, void* user) {
-  return static_cast<LoadContext*>(user)->resources->count(name) > 0;
-}
-std::string resourceName(const std::string& name, void*) { return name; }
-bool readResource(std::vector<unsigned char>* out, std::string* err, const std::string& name, void* user) {
-  auto& resources = *static_cast<LoadContext*>(user)->resources;
-  const auto it = resources.find(name);
-  if (it == resources.end()) {
-    if (err) *err += "not read by the pre-pass: " + name;
-    return false;
+bool ImageDecoding::run(tinygltf::Model& model, std::vector<std::optional<Bytes>>& files, const LoadLimits& limits) {
+  std::vector<int> pendingIndices;
+  std::vector<EncodedImage> pending;
+  for (std::size_t i = 0; i < model.images.size(); ++i) {
+    const int index = static_cast<int>(i);
+    const tinygltf::Image& image = model.images[i];
+    const std::string place = indexed("images", index);
+    const unsigned char* bytes = nullptr;
+    std::size_t length = 0;
+    if (i < files.size() && files[i]) {
+      bytes = files[i]->data();
+      length = files[i]->size();
+    } else if (image.bufferView >= 0) {
+      // The pre-pass checked both indices; the range must lie inside the buffer.
+      const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(image.bufferView)];
+      const Bytes& buffer = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+      const std::string viewName = indexed("bufferViews", image.bufferView);
+      if (view.byteOffset > buffer.size() || view.byteLength > buffer.size() - view.byteOffset)
+        return fail(place, viewName + " (bytes " + std::to_string(view.byteOffset) + " + " +
+                               std::to_string(view.byteLength) + ") runs past the end of " +
+                               indexed("buffers", view.buffer) + " (" + std::to_string(buffer.size()) + " bytes)");
+      bytes = buffer.data() + view.byteOffset;
+      length = view.byteLength;
+    } else {
+      continue;  // no bytes were read for it (the pre-pass said why)
+    }
+    ImageHeader header;
+    if (const std::string problem = readImageHeader(bytes, length, header); !problem.empty()) {
+      notDecoded.emplace_back(index, problem);
+      continue;
+    }
+    if (header.format == "KTX2") continue;  // KHR_texture_basisu: its textures are drawn from their fallback
+    const int w = header.width, h = header.height;
+    if (w > kMaxImageSide || h > kMaxImageSide)
+      return fail(place, std::to_string(w) + "x" + std::to_string(h) + " pixels is larger than the limit of " +
+                             std::to_string(kMaxImageSide) + " pixels a side");
+    const std::uint64_t decoded =
+        std::uint64_t(w) * std::uint64_t(h) * 4u * static_cast<std::uint64_t>(header.bytesPerChannel);
+    const std::uint64_t limit = limits.imageBytes;
+    if (decoded > limit || decodedBytes > limit - decoded)
+      return fail(place, "decoding it (" + std::to_string(w) + "x" + std::to_string(h) +
+                             ") would take the file's images to " + std::to_string(decodedBytes + decoded) +
+                             " bytes, more than the limit of " + std::to_string(limit) +
+                             " (--limit image-bytes=N raises it)");
+    decodedBytes += decoded;
+    pendingIndices.push_back(index);
+    if (i < files.size() && files[i])
+      pending.push_back({std::move(*files[i]), header});
+    else
+      pending.push_back({Bytes(bytes, bytes + length), header});
   }
-  out->swap(it->second);
-  resources.erase(it);
-  return true;
-}
-bool writeNothing(std::string*, const std::string&, const std::vector<unsigned char>&, void*) { return false; }
-// The image decoder behind checks: an image in a bufferView must lie inside its buffer (tinygltf does
-// not check), and the image's header must be readable and its size within kMaxImageSide and --limit
-// image-bytes before anything is decoded.
-bool loadImageChecked(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
-                      const unsigned char* bytes, int size, void* user) {
-  LoadContext& context = *static_cast<LoadContext*>(user);
-  const std::string where = indexed("images", index);
-  if (image->bufferView >= 0) {
-    // tinygltf has checked both indices before calling.
-    const tinygltf::BufferView& view = context.model->bufferViews[static_cast<std::size_t>(image->bufferView)];
-    const std::size_t bufferSize = context.model->buffers[static_cast<std::size_t>(view.buffer)].data.size();
-    const std::string viewName = indexed("bufferViews", image->bufferView);
-    if (view.byteOffset > bufferSize || view.byteLength > bufferSize - view.byteOffset)
-      return context.fail(where,
-                          viewName + " (bytes " + std::to_string(view.byteOffset) + " + " +
-                              std::to_string(view.byteLength) + ") runs past the end of " +
-                              indexed("buffers", view.buffer) + " (" + std::to_string(bufferSize) + " bytes)",
-                          err);
-  }
-  const std::size_t length = size > 0 ? static_cast<std::size_t>(size) : 0;
-  ImageHeader header;
-  if (const std::string problem = readImageHeader(bytes, length, header); !problem.empty()) {
-    context.notDecoded.emplace_back(index, problem);
-    return true;
-  }
-  if (header.format == "KTX2") return true;  // KHR_texture_basisu: its textures are drawn from their fallback
-  const int w = header.width, h = header.height;
-  if (w > kMaxImageSide || h > kMaxImageSide)
-    return context.fail(where,
-                        std::to_string(w) + "x" + std::to_string(h) + " pixels is larger than the limit of " +
-                            std::to_string(kMaxImageSide) + " pixels a side",
-                        err);
-  const std::uint64_t decoded =
-      std::uint64_t(w) * std::uint64_t(h) * 4u * static_cast<std::uint64_t>(header.bytesPerChannel);
-  const std::uint64_t limit = context.limits->imageBytes;
-  if (decoded > limit || context.decodedImageBytes > limit - decoded)
-    return context.fail(where,
-                        "decoding it (" + std::to_string(w) + "x" + std::to_string(h) +
-                            ") would take the file's images to " + std::to_string(context.decodedImageBytes + decoded) +
-                            " bytes, more than the limit of " + std::to_string(limit) +
-                            " (--limit image-bytes=N raises it)",
-                        err);
-  context.decodedImageBytes += decoded;
-  context.pendingIndices.push_back(index);
-  context.pending.push_back({std::vector<unsigned char>(bytes, bytes + length), header});
-  return true;
-}
-
-// The images the parse set aside, decoded together on the machine's cores (their sizes were checked
-// against the budgets from their headers); one that fails is left without pixels.
-void decodePendingImages(LoadContext& context, tinygltf::Model& model) {
   std::vector<DecodedImage> decoded;
   std::vector<std::string> problems;
-  decodeImages(context.pending, decoded, problems);
+  decodeImages(pending, decoded, problems);
   for (std::size_t i = 0; i < decoded.size(); ++i) {
-    const int index = context.pendingIndices[i];
+    const int index = pendingIndices[i];
     if (!problems[i].empty()) {
-      context.notDecoded.emplace_back(index, context.pending[i].header.format + ": " + problems[i]);
+      notDecoded.emplace_back(index, pending[i].header.format + ": " + problems[i]);
       continue;
     }
     tinygltf::Image& image = model.images[static_cast<std::size_t>(index)];
@@ -228,12 +200,13 @@ void decodePendingImages(LoadContext& context, tinygltf::Model& model) {
     image.pixel_type =
         decoded[i].bits == 16 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
   }
+  return true;
 }
 
-// --- The load: pre-pass, then tinygltf, then the conversion ----------------------------------------
+// --- The load: the model source, the pre-pass and decoders, the document, the builder -----------------
 
-// Bytes of JSON under every "extras" (quatview never uses them; tinygltf would keep them at about 100
-// times their size), found before they are stripped.
+// Bytes of JSON under every "extras": quatview never reads them, but the parsed document holds them
+// (at many times their size), so their total is a limit.
 std::uint64_t extrasBytes(const nlohmann::json& value, std::string& firstPointer, const std::string& pointer,
                           std::uint64_t limit, std::uint64_t& total) {
   if (value.is_object()) {
@@ -251,22 +224,6 @@ std::uint64_t extrasBytes(const nlohmann::json& value, std::string& firstPointer
       extrasBytes(value[i], firstPointer, pointer + "/" + std::to_string(i), limit, total);
   }
   return total;
-}
-
-// Every value as tinygltf 2.7 reads it: "extras" dropped (never used; tinygltf keeps them at ~100x
-// their size) and integers written as 2.0 made 2 (tinygltf takes a float where it wants an integer as
-// missing). The document's other workarounds are runSteps' (docs/CLI.md, "What quatview reads").
-void prepareForTinygltf(nlohmann::json& value) {
-  if (value.is_object()) {
-    value.erase("extras");
-    for (auto& member : value) prepareForTinygltf(member);
-  } else if (value.is_array()) {
-    for (auto& element : value) prepareForTinygltf(element);
-  } else if (value.is_number_float()) {
-    const double d = value.get<double>();
-    if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 9007199254740992.0)
-      value = static_cast<std::int64_t>(d);
-  }
 }
 
 // Whether an issue stops a load: what changes the picture, and with --strict every warning too.
@@ -405,89 +362,35 @@ std::optional<LoadedScene> Loader::runSteps() {
   checkData(root_, buffers_, images_, issues_);
   if (refused()) return std::nullopt;
 
-  // Hand tinygltf the document with every resource renamed to a key of `resources`.
-  std::map<std::string, Bytes> resources;
-  prepareForTinygltf(root_);
-  if (auto buffers = root_.find("buffers"); buffers != root_.end()) {
-    std::vector<bool> read(buffers->size(), false);
+  // Each buffer's bytes, byteLength long (a GLB chunk's padding, a longer file cut); a buffer no view
+  // reads may have none.
+  std::vector<Bytes> buffers;
+  if (auto items = root_.find("buffers"); items != root_.end()) {
+    std::vector<bool> read(items->size(), false);
     if (auto views = root_.find("bufferViews"); views != root_.end())
       for (const auto& view : *views) read[view["buffer"].get<std::size_t>()] = true;
-    for (std::size_t i = 0; i < buffers->size(); ++i) {
-      nlohmann::json& buffer = (*buffers)[i];
-      const std::string key = "quatview-buffer-" + std::to_string(i);
+    for (std::size_t i = 0; i < items->size(); ++i) {
       Bytes bytes = i < buffers_.size() && buffers_[i] ? std::move(*buffers_[i]) : Bytes();
-      if (bytes.empty() && !read[i]) bytes.assign(1, 0), buffer["byteLength"] = 1;
-      if (bytes.empty()) {
+      if (bytes.empty() && read[i]) {
         refuse("BUFFER_MISSING_GLB_DATA", "/buffers/" + std::to_string(i), "the buffer has no data (no uri)");
         return std::nullopt;
       }
-      bytes.resize(buffer["byteLength"].get<std::size_t>());  // a GLB chunk's padding, a longer file
-      resources[key] = std::move(bytes);
-      buffer["uri"] = key;
+      if (!bytes.empty()) bytes.resize((*items)[i]["byteLength"].get<std::size_t>());
+      buffers.push_back(std::move(bytes));
     }
   }
-  if (auto images = root_.find("images"); images != root_.end())
-    for (std::size_t i = 0; i < images->size(); ++i)
-      if (i < images_.size() && images_[i]) {
-        const std::string key = "quatview-image-" + std::to_string(i);
-        resources[key] = std::move(*images_[i]);
-        (*images)[i]["uri"] = key;
-      }
-  // tinygltf 2.7 refuses index accessors without a bufferView (zeros, glTF 3.6.2.3): the index is handed
-  // over in an extension of quatview's own name (gltf_accessors.h indicesAccessor reads it back).
-  if (auto meshes = root_.find("meshes"); meshes != root_.end())
-    for (auto& mesh : *meshes)
-      for (auto& primitive : mesh["primitives"]) {
-        const auto indices = primitive.find("indices");
-        if (indices == primitive.end()) continue;
-        const nlohmann::json& accessor = root_["accessors"][indices->get<std::size_t>()];
-        if (accessor.contains("bufferView")) continue;
-        primitive["extensions"][kZeroIndicesExtension] = {{"accessor", *indices}};
-        primitive.erase(indices);
-      }
-  // An accessor of a type glTF does not define is read by nothing here (the pre-pass refuses one that is
-  // read), and tinygltf 2.7 refuses the file for it.
-  if (auto accessors = root_.find("accessors"); accessors != root_.end())
-    for (auto& accessor : *accessors)
-      if (const auto type = accessor.find("type");
-          type != accessor.end() && type->is_string() && componentCount(type->get<std::string>()) == 0)
-        *type = "SCALAR";
-  // tinygltf 2.7 requires a channel's node, which glTF leaves optional (KHR_animation_pointer forbids it):
-  // -1 stands for none, so every channel keeps its index (the builder ignores a node channel without node).
-  if (auto animations = root_.find("animations"); animations != root_.end())
-    for (auto& animation : *animations)
-      for (auto& channel : animation["channels"])
-        if (!channel["target"].contains("node")) channel["target"]["node"] = -1;
-  const std::string json = root_.dump();
+  tinygltf::Model model = documentModel(root_, std::move(buffers));
   root_ = nlohmann::json();
-
-  tinygltf::Model model;
-  LoadContext context;
-  context.model = &model;
-  context.limits = &options_.limits;
-  context.resources = &resources;
-  tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(&loadImageChecked, &context);
-  gltf.SetFsCallbacks({&resourceExists, &resourceName, &readResource, &writeNothing, &context});
-  std::string error, warning;
-  // tinygltf's own complaints about what the pre-pass accepted (a skin without inverseBindMatrices)
-  // are not failures: only its result is.
-  const bool ok =
-      gltf.LoadASCIIFromString(&model, &error, &warning, json.c_str(), static_cast<unsigned int>(json.size()), "");
-  if (ok && context.reason.empty()) decodePendingImages(context, model);
-  std::vector<EncodedImage>().swap(context.pending);
-  if (!context.reason.empty()) {
-    refuse("IMAGE_DATA_INVALID", pointerFromDotted(context.where), context.reason);
+  ImageDecoding images;
+  if (!images.run(model, images_, options_.limits)) {
+    refuse("IMAGE_DATA_INVALID", pointerFromDotted(images.where), images.reason);
     return std::nullopt;
   }
-  if (!ok) {
-    refuse("QUATVIEW_TINYGLTF", "", "tinygltf could not read it: " + shortened(oneLine(error), 200));
-    return std::nullopt;
-  }
+  images_.clear();
   // An image that cannot be decoded is drawn without (the validator reads only its header): one warning
   // each, unless the pre-pass has one already (IMAGE_UNRECOGNIZED_FORMAT).
-  std::sort(context.notDecoded.begin(), context.notDecoded.end());
-  for (const auto& [index, why] : context.notDecoded) {
+  std::sort(images.notDecoded.begin(), images.notDecoded.end());
+  for (const auto& [index, why] : images.notDecoded) {
     const std::string pointer = "/images/" + std::to_string(index);
     if (std::none_of(issues_.begin(), issues_.end(), [&](const Issue& i) { return i.pointer == pointer; }))
       issues_.push_back({Severity::Warning, "QUATVIEW_IMAGE_NOT_DECODED", pointer,
@@ -497,7 +400,7 @@ std::optional<LoadedScene> Loader::runSteps() {
   for (const Issue& i : issues_)
     loaded.warnings.push_back((i.pointer.empty() ? "" : dottedPointer(i.pointer) + ": ") + i.message);
   try {
-    loaded.scene = SceneBuilder(path_, model, options_, context.decodedImageBytes, loaded.warnings).build();
+    loaded.scene = SceneBuilder(path_, model, options_, images.decodedBytes, loaded.warnings).build();
   } catch (const InputError& e) {
     refuse("QUATVIEW_LOAD_ERROR", pointerFromDotted(e.where()), e.reason());
     return std::nullopt;

@@ -186,7 +186,7 @@ bool SceneBuilder::buildPrimitive(const tinygltf::Primitive& source, const std::
   }
   out.targets = readTargets(source, vertexCount, where);
 
-  if (const int indices = indicesAccessor(source); indices >= 0) {
+  if (const int indices = source.indices; indices >= 0) {
     const std::string indicesWhere = where + ".indices";
     const std::uint64_t count = accessors_.accessorAt(indices, indicesWhere).count;
     charge(indices_, limits_.indices, count, "indices", indicesWhere, "its " + std::to_string(count) + " indices");

@@ -175,7 +175,11 @@ std::FILE* openRegularFileStream(const std::string& path) {
   return stream;
 }
 
-std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, const std::string& limitName) {
+namespace {
+
+// readRegularFile's body for either container of bytes.
+template <typename Container>
+Container readWhole(const std::string& path, std::uint64_t maxBytes, const std::string& limitName) {
   const int fd = openRegularFile(path);
   struct stat status {};
   ::fstat(fd, &status);
@@ -186,7 +190,7 @@ std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, con
                      "has " + std::to_string(size) + " bytes, more than the limit of " + std::to_string(maxBytes) +
                          (limitName.empty() ? "" : " (" + limitName + ")"));
   }
-  std::string bytes(static_cast<std::size_t>(size), '\0');
+  Container bytes(static_cast<std::size_t>(size), 0);
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
@@ -200,6 +204,17 @@ std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, con
   }
   ::close(fd);
   return bytes;
+}
+
+}  // namespace
+
+std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, const std::string& limitName) {
+  return readWhole<std::string>(path, maxBytes, limitName);
+}
+
+std::vector<unsigned char> readRegularFileBytes(const std::string& path, std::uint64_t maxBytes,
+                                                const std::string& limitName) {
+  return readWhole<std::vector<unsigned char>>(path, maxBytes, limitName);
 }
 
 std::optional<FileId> FileId::ofPath(const std::string& path) {

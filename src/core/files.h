@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace quatview {
 
@@ -23,6 +24,9 @@ std::FILE* openRegularFileStream(const std::string& path);
 // Reads a regular file whole. A file larger than `maxBytes` is refused before anything is allocated
 // (InputError naming the limit and `limitName`, e.g. "--max-file-bytes").
 std::string readRegularFile(const std::string& path, std::uint64_t maxBytes, const std::string& limitName = "");
+// The same, as bytes (a model's buffers and images, read once into the vector that keeps them).
+std::vector<unsigned char> readRegularFileBytes(const std::string& path, std::uint64_t maxBytes,
+                                                const std::string& limitName = "");
 
 // Which file a path or descriptor names: its device and inode, the same through hard links, symlinks and ./.
 struct FileId {

@@ -281,9 +281,9 @@ std::optional<Bytes> Loader::readUri(const std::string& uri, const std::string& 
   }
   const std::uint64_t limit = options_.limits.fileBytes;
   try {
-    std::string bytes = readRegularFile(resolved.file, limit - std::min(limit, resourceBytes_), "--limit file-bytes");
+    Bytes bytes = readRegularFileBytes(resolved.file, limit - std::min(limit, resourceBytes_), "--limit file-bytes");
     resourceBytes_ += bytes.size();
-    return Bytes(bytes.begin(), bytes.end());
+    return bytes;
   } catch (const InputError& e) {
     // The reason only: the resolved path is inside the allowed folders, but the URI is what the file says.
     refuse("IO_ERROR", pointer, "cannot read " + shown + ": " + e.reason());

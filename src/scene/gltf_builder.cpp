@@ -297,14 +297,7 @@ void SceneBuilder::buildSkins(Scene& scene) {
     const std::string where = indexed("skins", s);
     Skin skin;
     skin.name = source.name;
-    for (std::size_t j = 0; j < source.joints.size(); ++j) {
-      const int joint = source.joints[j];
-      if (joint < 0 || joint >= static_cast<int>(scene.nodes.size()))
-        fail(where + ".joints[" + std::to_string(j) + "]", "node index " + std::to_string(joint) + " is out of range");
-      skin.joints.push_back(joint);
-    }
-    if (source.skeleton >= static_cast<int>(scene.nodes.size()))
-      fail(where + ".skeleton", "node index " + std::to_string(source.skeleton) + " is out of range");
+    skin.joints = source.joints;  // node indices the pre-pass checked (UNRESOLVED_REFERENCE)
     skin.skeleton = source.skeleton;
     skin.inverseBindMatrices.assign(skin.joints.size(), glm::mat4(1.0f));
     if (source.inverseBindMatrices >= 0) {
@@ -330,32 +323,24 @@ void SceneBuilder::buildCameras(Scene& scene) {
     const std::string where = indexed("cameras", c);
     SceneCamera camera;
     camera.name = source.name;
-    const auto positive = [&](double v, const std::string& at) {
-      if (!std::isfinite(v) || v <= 0) fail(at, "must be a positive number");
-      return static_cast<float>(v);
-    };
+    // The pre-pass refused a type other than these two and every value out of its range; the float
+    // projection still needs zfar beyond znear once they are floats.
     if (source.type == "orthographic") {
       const auto& o = source.orthographic;
       camera.projection = Projection::Orthographic;
-      const std::string at = where + ".orthographic";
-      if (!std::isfinite(o.xmag) || o.xmag == 0) fail(at + ".xmag", "must be a non-zero number");
-      if (!std::isfinite(o.ymag) || o.ymag == 0) fail(at + ".ymag", "must be a non-zero number");
       camera.xmag = static_cast<float>(o.xmag);
       camera.ymag = static_cast<float>(o.ymag);
-      if (!std::isfinite(o.znear) || o.znear < 0) fail(at + ".znear", "must be a number >= 0");
       camera.znear = static_cast<float>(o.znear);
-      camera.zfar = positive(o.zfar, at + ".zfar");
-      if (camera.zfar <= camera.znear) fail(at + ".zfar", "must be greater than znear");
-    } else if (source.type == "perspective") {
-      const auto& p = source.perspective;
-      const std::string at = where + ".perspective";
-      camera.yfov = positive(p.yfov, at + ".yfov");
-      camera.aspectRatio = p.aspectRatio > 0 ? positive(p.aspectRatio, at + ".aspectRatio") : 0.0f;
-      camera.znear = positive(p.znear, at + ".znear");
-      camera.zfar = p.zfar > 0 ? positive(p.zfar, at + ".zfar") : 0.0f;
-      if (camera.zfar > 0 && camera.zfar <= camera.znear) fail(at + ".zfar", "must be greater than znear");
+      camera.zfar = static_cast<float>(o.zfar);
+      if (camera.zfar <= camera.znear) fail(where + ".orthographic.zfar", "must be greater than znear");
     } else {
-      fail(where + ".type", "\"" + source.type + "\" is not perspective or orthographic");
+      const auto& p = source.perspective;
+      camera.yfov = static_cast<float>(p.yfov);
+      camera.aspectRatio = static_cast<float>(p.aspectRatio);  // 0 when absent
+      camera.znear = static_cast<float>(p.znear);
+      camera.zfar = static_cast<float>(p.zfar);  // 0 when absent: infinite
+      if (camera.zfar > 0 && camera.zfar <= camera.znear)
+        fail(where + ".perspective.zfar", "must be greater than znear");
     }
     scene.cameras.push_back(std::move(camera));
   }

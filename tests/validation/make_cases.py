@@ -529,6 +529,38 @@ case("camera_index_out_of_range.gltf", "nodes[0].camera is 0; there are no camer
      "/nodes/0/camera")(edit(lambda d: d["nodes"][0].update(camera=0)))
 case("skin_index_out_of_range.gltf", "nodes[0].skin is 0; there are no skins",
      "/nodes/0/skin")(edit(lambda d: d["nodes"][0].update(skin=0)))
+@case("skin_joint_out_of_range.gltf", "skins[0].joints[1] is 9; there are three nodes", "/skins/0/joints/1")
+def _():
+    doc, blob = skinned([0, 1, 0, 0], [0.75, 0.25, 0, 0])
+    doc["skins"][0]["joints"][1] = 9
+    return gltf_bytes(doc, blob)
+
+
+@case("skin_skeleton_out_of_range.gltf", "skins[0].skeleton is 9; there are three nodes", "/skins/0/skeleton")
+def _():
+    doc, blob = skinned([0, 1, 0, 0], [0.75, 0.25, 0, 0])
+    doc["skins"][0]["skeleton"] = 9
+    return gltf_bytes(doc, blob)
+
+
+def with_camera(camera):
+    """The base document with cameras[0] = camera, on nodes[0]."""
+    def mutate(d):
+        d["cameras"] = [camera]
+        d["nodes"][0]["camera"] = 0
+    return edit(mutate)
+
+
+case("camera_perspective_zfar_below_znear.gltf", "a perspective camera's zfar 0.5 is below its znear 1",
+     "/cameras/0/perspective/zfar")(
+    with_camera({"type": "perspective", "perspective": {"yfov": 1.0, "znear": 1.0, "zfar": 0.5}}))
+case("camera_perspective_yfov_zero.gltf", "a perspective camera's yfov is 0", "/cameras/0/perspective/yfov")(
+    with_camera({"type": "perspective", "perspective": {"yfov": 0, "znear": 0.1}}))
+case("camera_orthographic_xmag_zero.gltf", "an orthographic camera's xmag is 0", "/cameras/0/orthographic/xmag")(
+    with_camera({"type": "orthographic", "orthographic": {"xmag": 0, "ymag": 1, "znear": 0, "zfar": 1}}))
+case("camera_orthographic_zfar_zero.gltf", "an orthographic camera's zfar is 0", "/cameras/0/orthographic/zfar")(
+    with_camera({"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 1, "znear": 0, "zfar": 0}}))
+
 case("mesh_index_out_of_range.gltf", "nodes[0].mesh is 5; there is one mesh",
      "/nodes/0/mesh")(edit(lambda d: d["nodes"][0].update(mesh=5)))
 case("node_index_out_of_range.gltf", "scenes[0].nodes is [4]; there is one node",

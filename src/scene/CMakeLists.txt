@@ -1,4 +1,4 @@
-# quatview_scene: glTF (tinygltf) -> validated, engine-neutral Scene.
+# quatview_scene: glTF (checked JSON -> tinygltf's Model types) -> validated, engine-neutral Scene.
 # The decoders of compressed data are Debian's: libdraco-dev, libmeshoptimizer-dev; images are decoded by
 # quatview_image (image_decode.h).
 find_package(draco REQUIRED CONFIG)

@@ -1,8 +1,8 @@
 #pragma once
-// Compressed glTF data decoded before the data checks and tinygltf see the document: each decoder
-// writes plain bytes into a buffer and points the document's bufferViews and accessors at them, so
-// decoded data goes through the same checks and the same accessor reader as data stored plain.
-// Private to the loader. Each problem is an Issue at the extension's JSON pointer; none throws.
+// Compressed glTF data decoded before the data checks and the conversion (gltf_document.h) read the
+// document: each decoder writes plain bytes into a buffer and points the document's bufferViews and
+// accessors at them, so decoded data goes through the same checks and the same accessor reader as data
+// stored plain. Private to the loader. Each problem is an Issue at the extension's JSON pointer; none throws.
 #include <cstdint>
 #include <optional>
 #include <vector>

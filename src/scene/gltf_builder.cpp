@@ -158,8 +158,9 @@ void SceneBuilder::chargeDrawing(const Scene& scene) {
   }
 }
 
-// Depth-first from the roots without recursion (a hostile file can nest deeply), rejecting cycles and
-// nodes with two parents, which glTF forbids and tinygltf does not check.
+// Depth-first from the roots without recursion (a hostile file can nest deeply). The pre-pass refuses
+// cycles and nodes with two parents (NODE_LOOP, NODE_PARENT_OVERRIDE); the walk still stops at one, as
+// it would not end otherwise.
 void SceneBuilder::traverse(Scene& scene) {
   enum class State { Unvisited, OnPath, Done };
   std::vector<State> state(scene.nodes.size(), State::Unvisited);

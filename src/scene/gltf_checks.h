@@ -1,7 +1,7 @@
 #pragma once
 // The loader's pre-pass: the Khronos glTF-Validator's rules for what quatview reads, checked on the JSON
-// document (and then on the bytes of its buffers and images) before tinygltf sees anything. Private to
-// the scene module: everything outside it sees only Issues.
+// document (and then on the bytes of its buffers and images) before it is converted (gltf_document.h).
+// Private to the scene module: everything outside it sees only Issues.
 #include <cstddef>
 #include <cstdint>
 #include <optional>

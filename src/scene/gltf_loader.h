@@ -1,6 +1,7 @@
 #pragma once
-// glTF 2.0 (.gltf, .glb, data URIs) -> validated Scene. tinygltf's types stay inside the loader and the
-// builder (gltf_loader.cpp, gltf_builder.*, gltf_accessors.*). Every accessor is checked against its
+// glTF 2.0 (.gltf, .glb, data URIs) -> validated Scene. The JSON is parsed once, checked, and converted
+// into tinygltf's typed Model (gltf_document.h), whose types stay inside the loader's files
+// (gltf_loader.cpp, gltf_document.*, gltf_builder.*, gltf_accessors.*). Every accessor is checked against its
 // buffer view and buffer before it is read.
 #include <string>
 #include <vector>

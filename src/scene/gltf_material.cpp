@@ -140,7 +140,7 @@ Material SceneBuilder::buildMaterial(int index) const {
     m.ior = ExtensionReader(accessors_, *v, ext + "KHR_materials_ior").number("ior", 1.5f, 0.0f, kInf);
     if (m.ior != 0.0f && m.ior < 1.0f) fail(ext + "KHR_materials_ior.ior", "must be 0 or at least 1");
   }
-  // A textureInfo inside an extension: tinygltf leaves it as JSON.
+  // A textureInfo inside an extension is a Value like the rest of the extension (gltf_document.h).
   const auto slot = [&](const ExtensionReader& e, const char* key, ColorSpace space, float* scale = nullptr) {
     if (!e.has(key)) return TextureRef{};
     const ExtensionReader t(accessors_, e.get(key), e.where() + "." + key);

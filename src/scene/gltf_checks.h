@@ -1,7 +1,7 @@
 #pragma once
 // The loader's pre-pass: the Khronos glTF-Validator's rules for what quatview reads, checked on the JSON
-// document (and then on the bytes of its buffers and images) before tinygltf sees anything. Private to
-// the scene module: everything outside it sees only Issues.
+// document (and then on the bytes of its buffers and images) before it is converted (gltf_document.h).
+// Private to the scene module: everything outside it sees only Issues.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -25,6 +25,12 @@ void checkDocument(const nlohmann::json& root, bool binary, bool hasBinChunk, st
 // MIME types. `buffers[i]`/`images[i]` are the bytes of buffers[i]/images[i] where they could be read.
 void checkData(const nlohmann::json& root, const std::vector<std::optional<Bytes>>& buffers,
                const std::vector<std::optional<Bytes>>& images, std::vector<Issue>& issues);
+
+// An integer as the checks read one: a JSON integer, or a number written with a fraction of zero (2.0)
+// within double's exact range; asInt64 gives it as a signed 64-bit number, saturated (a huge value stays
+// huge, never wraps).
+bool isInteger(const nlohmann::json& v);
+std::int64_t asInt64(const nlohmann::json& v);
 
 // A componentType as the glTF JSON writes it (ComponentType holds the glTF numbers).
 constexpr std::int64_t componentNumber(ComponentType type) { return static_cast<std::int64_t>(type); }

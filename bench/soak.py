@@ -11,7 +11,8 @@ random generator seeded by --seed, sent with xdotool: left, right and middle dra
 held), wheel turns, the keys of the key table (the controls `quatview view --help` lists, which is
 src/viewer/viewer_keys.cpp's table; never a key that quits, saves a screenshot or opens a browser) and
 window resizes between 400x300 and 1600x1000, after a tour in the first minute that presses every key
-once and sets both extreme sizes (what a session fills once is filled before the goal's baseline). Every --probe-every seconds the probe presses S and
+once, picks the model twice and sets both extreme sizes (what a session fills once is filled before the
+goal's baseline). Every --probe-every seconds the probe presses S and
 waits for quatview's `screenshot: PATH` line, at most --probe-bound seconds (the response time includes
 the events still queued before it), then sends nothing for --quiet seconds and reads the checkpoint: the
 memory of the idle window, which gives back what a burst of input freed (window/heap_policy.h). VmRSS (/proc/PID/status) is sampled twice a second.
@@ -154,7 +155,10 @@ def soak(args):
         # The first minute fills what a session fills once: every key of the table pressed once (each
         # shading, tone mapper, light, panel and the programs they compile) and the window at both extreme
         # sizes. The goal compares the minutes after it.
-        tour = [("key", k) for k in keys] + [("resize", (400, 300)), ("resize", (1600, 1000)), ("resize", (w0, h0))]
+        # Two clicks on the model's middle pick it (the outline's mask and program are made on the first
+        # selection) and, with the measure mode the keys left on or off, measure.
+        tour = ([("key", k) for k in keys] + [("click", (w0 // 2, h0 // 2)), ("click", (w0 // 2 + 12, h0 // 2))] +
+                [("resize", (400, 300)), ("resize", (1600, 1000)), ("resize", (w0, h0))])
         while time.monotonic() < end:
             now = time.monotonic()
             if now >= next_sample:
@@ -172,6 +176,10 @@ def soak(args):
                 kind, value = tour.pop(0)
                 if kind == "key":
                     xdo("key", "--window", wid, value)
+                elif kind == "click":
+                    xdo("mousemove", "--window", wid, *value)
+                    xdo("click", "--window", wid, 1)
+                    kind = "pointer"
                 else:
                     w, h = value
                     xdo("windowsize", wid, w, h)

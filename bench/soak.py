@@ -15,7 +15,8 @@ once, picks the model twice and sets both extreme sizes (what a session fills on
 goal's baseline). Every --probe-every seconds the probe presses S and
 waits for quatview's `screenshot: PATH` line, at most --probe-bound seconds (the response time includes
 the events still queued before it), then sends nothing for --quiet seconds and reads the checkpoint: the
-memory of the idle window, which gives back what a burst of input freed (window/heap_policy.h). VmRSS (/proc/PID/status) is sampled twice a second.
+memory of the idle window, after the frames and frees a burst of input set off. VmRSS (/proc/PID/status) is
+sampled twice a second.
 
 The goals (docs/PERFORMANCE.md, "Soak"): alive at the end and quitting cleanly on Q, every probe
 answered within the bound, and the least resident memory of the last minute's probes within 5 MiB of

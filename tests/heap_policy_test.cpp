@@ -1,8 +1,6 @@
 // window/heap_policy: with mapLargeBlocks() a big block freed goes back to the system even when a
-// small block was allocated after it; with glibc's default (the twin) it stays in the heap. Pages of
-// small blocks freed below a live one leave the resident set when returnFreePages() trims (the twin:
-// not without it). Each case runs in a child process of its own (EXPECT_EXIT), since the allocator's
-// thresholds and the resident set are per process.
+// small block was allocated after it; with glibc's default (the twin) it stays in the heap. Each case
+// runs in a child process of its own (EXPECT_EXIT), since the allocator's thresholds are per process.
 #include "window/heap_policy.h"
 
 #include <gtest/gtest.h>
@@ -11,8 +9,6 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <vector>
 
 namespace quatview {
 namespace {
@@ -39,48 +35,6 @@ void* volatile sink;  // the blocks are used, so the compiler keeps every malloc
   std::_Exit(heap.fordblks < 4 * kMiB ? 0 : 1);
 }
 
-std::size_t residentBytes() {
-  std::ifstream statm("/proc/self/statm");
-  std::size_t pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return resident * 4096;
-}
-
-// What a burst of input leaves: 64 MiB of small blocks freed, one live block above them. Exits 0 when
-// at least 48 MiB left the resident set, 1 when they stayed.
-[[noreturn]] void freeSmallBlocksAndExit(bool trim) {
-  constexpr std::size_t kBlock = 1024, kBlocks = 64 * 1024;
-  std::vector<void*> blocks(kBlocks);
-  for (void*& b : blocks) {
-    b = std::malloc(kBlock);
-    std::memset(b, 1, kBlock);
-  }
-  void* top = std::malloc(kBlock);  // keeps the heap's top: glibc alone gives back only a free top
-  std::memset(top, 1, kBlock);
-  sink = top;
-  const std::size_t before = residentBytes();
-  for (void* b : blocks) std::free(b);
-  if (trim) returnFreePages();
-  const std::size_t after = residentBytes();
-  std::_Exit(before > after && before - after >= 48 * std::size_t{1024} * 1024 ? 0 : 1);
-}
-
-TEST(IdleTrim, TrimsOnceTheInputHasBeenQuiet) {
-  IdleTrim trim;
-  const IdleTrim::Clock::time_point t0{};
-  EXPECT_FALSE(trim.due());  // no input yet: nothing to wake for
-  trim.input(t0);
-  ASSERT_TRUE(trim.due());
-  EXPECT_EQ(*trim.due(), t0 + IdleTrim::kQuietTime);
-  trim.tick(t0 + IdleTrim::kQuietTime / 2);  // input still coming: no trim yet
-  EXPECT_TRUE(trim.due());
-  trim.input(t0 + IdleTrim::kQuietTime);  // more input of the burst moves the trim on
-  trim.tick(t0 + IdleTrim::kQuietTime * 3 / 2);
-  EXPECT_TRUE(trim.due());
-  trim.tick(t0 + IdleTrim::kQuietTime * 2);  // quiet for kQuietTime after the last input: trimmed
-  EXPECT_FALSE(trim.due());
-}
-
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 constexpr bool kGlibcAllocator = false;
 #else
@@ -95,16 +49,6 @@ TEST(HeapPolicy, AFreedFramebufferLeavesTheHeap) {
 TEST(HeapPolicy, GlibcsDefaultKeepsIt) {  // the twin: without the policy the 20 MiB stay in the heap
   if (!kGlibcAllocator) GTEST_SKIP() << "a sanitizer's allocator, not glibc's";
   EXPECT_EXIT(resizeAndExit(false), ::testing::ExitedWithCode(1), "");
-}
-
-TEST(HeapPolicy, TrimmingGivesFreedSmallBlocksBack) {
-  if (!kGlibcAllocator) GTEST_SKIP() << "a sanitizer's allocator, not glibc's";
-  EXPECT_EXIT(freeSmallBlocksAndExit(true), ::testing::ExitedWithCode(0), "");
-}
-
-TEST(HeapPolicy, WithoutTrimmingTheyStayResident) {  // the twin
-  if (!kGlibcAllocator) GTEST_SKIP() << "a sanitizer's allocator, not glibc's";
-  EXPECT_EXIT(freeSmallBlocksAndExit(false), ::testing::ExitedWithCode(1), "");
 }
 
 }  // namespace

@@ -13,18 +13,4 @@ bool mapLargeBlocks() {
 #endif
 }
 
-bool returnFreePages() {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  return false;  // the sanitizer's allocator keeps its own pages
-#else
-  return malloc_trim(0) == 1;
-#endif
-}
-
-void IdleTrim::tick(Clock::time_point now) {
-  if (!due_ || now < *due_) return;
-  returnFreePages();
-  due_.reset();
-}
-
 }  // namespace quatview

@@ -1,6 +1,5 @@
 // `quatview view`: the window's event loop, record and replay, and what it prints at exit. The session
 // (window/view_session.h) draws each frame; an event source (window/event_source.h) feeds it.
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -78,15 +77,9 @@ int runView(const ViewOptions& options) {
     source = std::make_unique<LiveInput>(window, viewer, options.watch);
 
   Shown shown = Shown::Stale;  // the first frame is due
-  IdleTrim trim;
-  trim.input(std::chrono::steady_clock::now());  // the load's temporaries are freed: trim once the window is up
   while (!window.shouldClose()) {
-    const auto redrawAt = session.redrawAt(), trimAt = trim.due();
-    source->wakeAt(redrawAt && trimAt ? std::min(*redrawAt, *trimAt) : redrawAt ? redrawAt : trimAt);
+    source->wakeAt(session.redrawAt());
     const std::vector<InputEvent> events = source->next(viewer.animating() ? Shown::Stale : shown);
-    if (source->live() &&
-        std::any_of(events.begin(), events.end(), [](const InputEvent& e) { return e.type != InputType::Tick; }))
-      trim.input(std::chrono::steady_clock::now());
     if (const auto at = session.redrawAt(); at && shown == Shown::Current && std::chrono::steady_clock::now() >= *at)
       shown = Shown::Stale;  // a notice's time is over: the frame without it
     if (window.takeRefreshRequest() && shown == Shown::Current) shown = Shown::Stale;
@@ -103,7 +96,6 @@ int runView(const ViewOptions& options) {
       source = std::make_unique<LiveInput>(window, viewer, options.watch);
     }
     if (!replay && !options.screenshot.empty() && session.frames() > 0) break;  // one frame, saved below
-    if (source->live()) trim.tick(std::chrono::steady_clock::now());
   }
 
   if (!options.screenshot.empty()) {

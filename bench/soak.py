@@ -148,7 +148,7 @@ def soak(args):
                     return
                 if line.startswith("screenshot: "):
                     probes.append(time.monotonic() - sent)
-                    time.sleep(args.quiet)  # the window idle: what the last burst freed is given back
+                    time.sleep(args.quiet)  # the window idle, the last burst done
                     checkpoints.append((time.monotonic() - start, rss_kib(proc.pid)))
                     Path(work, line.split(": ", 1)[1].strip()).unlink(missing_ok=True)
                     return

@@ -42,6 +42,7 @@ quatview_unit_test(environment_test SOURCES environment_test.cpp LIBS quatview_i
 
 quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene quatview_image NEEDS_MODELS)
 quatview_unit_test(gltf_document_test SOURCES gltf_document_test.cpp LIBS quatview_scene)
+quatview_unit_test(attribute_formats_test SOURCES attribute_formats_test.cpp LIBS quatview_scene)
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_cli)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_viewer)
 quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview_viewer)

@@ -41,7 +41,7 @@ quatview_cli_test(missing_bin EXIT 2 ONE_LINE ARGS render ${DATA}/missing_bin.gl
 quatview_cli_test(bad_accessor_index EXIT 2 ONE_LINE ARGS info ${DATA}/bad_accessor_index.gltf
   STDERR "meshes\\[0\\]\\.primitives\\[0\\]\\.attributes\\.POSITION: refers to accessors\\[9\\], but the file has 2 accessors\n$")
 quatview_cli_test(wrong_component_type EXIT 2 ONE_LINE ARGS info ${DATA}/wrong_component_type.gltf
-  STDERR "attributes\\.POSITION: accessors\\[0\\] has componentType UNSIGNED_BYTE \\(5121\\); expected FLOAT\n$")
+  STDERR "attributes\\.POSITION: accessors\\[0\\] is {VEC3, UNSIGNED_BYTE}; POSITION must be one of {VEC3, FLOAT}\n$")
 quatview_cli_test(node_cycle EXIT 2 ONE_LINE ARGS info ${DATA}/node_cycle.gltf
   STDERR "node_cycle.gltf: nodes\\[0\\]: node 0 is its own ancestor \\(a cycle\\)\n$")
 # Extensions (issue 9): one only used is drawn without it, with one warning naming it; one required

@@ -253,7 +253,7 @@ INSTANTIATE_TEST_SUITE_P(
         InvalidCase{"missing_bin.gltf", "buffers[0].uri", "\"missing_bin.bin\" names no file"},
         InvalidCase{"bad_accessor_index.gltf", "meshes[0].primitives[0].attributes.POSITION", "refers to accessors[9]"},
         InvalidCase{"wrong_component_type.gltf", "meshes[0].primitives[0].attributes.POSITION",
-                    "accessors[0] has componentType UNSIGNED_BYTE"},
+                    "accessors[0] is {VEC3, UNSIGNED_BYTE}; POSITION must be one of {VEC3, FLOAT}"},
         InvalidCase{"node_cycle.gltf", "nodes[0]", "node 0 is its own ancestor"},
         InvalidCase{"does_not_exist.gltf", "", "cannot open: No such file or directory"}));
 

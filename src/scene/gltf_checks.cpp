@@ -14,6 +14,7 @@
 
 #include "core/number_text.h"
 #include "scene/animation_pointer.h"
+#include "scene/gltf_attribute_formats.h"
 
 namespace quatview {
 
@@ -330,6 +331,16 @@ void checkExtensions(Checker& c) {
         c.refuse("QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION", p,
                  "the file requires " + shown((*list)[i]) + ", which quatview does not draw");
     }
+  // KHR_mesh_quantization's formats cannot be read by a client that ignores it: the extension says it
+  // must be required. Reported: quatview reads it either way.
+  const json* required = c.array(root, "", "extensionsRequired");
+  const bool quantizationRequired =
+      required && std::find(required->begin(), required->end(), json("KHR_mesh_quantization")) != required->end();
+  if (const json* list = c.array(root, "", "extensionsUsed"); list && !quantizationRequired)
+    for (std::size_t i = 0; i < list->size(); ++i)
+      if ((*list)[i] == "KHR_mesh_quantization")
+        c.tolerate("NON_REQUIRED_EXTENSION", at("/extensionsUsed", i),
+                   "KHR_mesh_quantization is used but not in extensionsRequired; it cannot be optional");
 }
 
 void checkBuffers(Checker& c, bool binary, bool hasBinChunk) {
@@ -376,6 +387,8 @@ struct AccessorShape {
   std::size_t components = 0;
   std::int64_t count = 0;
   bool valid = false;
+  bool vector = false;  // VEC2-4 (not SCALAR or a matrix)
+  bool normalized = false;
 };
 
 void checkAccessors(Checker& c, const std::set<std::size_t>& referenced, std::vector<AccessorShape>& shapes) {
@@ -417,7 +430,13 @@ void checkAccessors(Checker& c, const std::set<std::size_t>& referenced, std::ve
               "has " + std::to_string(values->size()) + " elements; " + std::to_string(components) + " expected");
     const std::size_t size = componentSize(componentType);
     if (!count || !components || !size) return;
-    shapes[i] = {componentType, components, *count, true};
+    const auto normalized = a.find("normalized");
+    shapes[i] = {componentType,
+                 components,
+                 *count,
+                 true,
+                 type->get<std::string>().rfind("VEC", 0) == 0,
+                 normalized != a.end() && normalized->is_boolean() && normalized->get<bool>()};
     const std::size_t elementSize = components * size;
     if (offset && *offset % static_cast<std::int64_t>(size) != 0)
       c.refuse(
@@ -1406,6 +1425,146 @@ void checkTexCoords(Checker& c) {
   });
 }
 
+// A material's textures that are read in tangent space, and whether it has the core normal texture that
+// tells how to generate one.
+struct TangentSpaceNeed {
+  bool needed = false;
+  bool normalTexture = false;
+};
+TangentSpaceNeed tangentSpaceNeed(const json& material) {
+  TangentSpaceNeed need;
+  need.normalTexture = material.contains("normalTexture");
+  need.needed = need.normalTexture;
+  const auto extensions = material.find("extensions");
+  if (extensions == material.end() || !extensions->is_object()) return need;
+  for (const auto& [extension, texture] : {std::pair{"KHR_materials_clearcoat", "clearcoatNormalTexture"},
+                                           std::pair{"KHR_materials_anisotropy", "anisotropyTexture"}})
+    if (const auto ext = extensions->find(extension); ext != extensions->end() && ext->is_object())
+      need.needed = need.needed || ext->contains(texture);
+  return need;
+}
+
+// Whether `count` vertices (or indices) make whole shapes of `mode` (MESH_PRIMITIVE_INCOMPATIBLE_MODE).
+bool countFitsMode(std::int64_t count, std::int64_t mode) {
+  switch (mode) {
+    case 1: return count >= 2 && count % 2 == 0;  // LINES
+    case 2:                                       // LINE_LOOP
+    case 3: return count >= 2;                    // LINE_STRIP
+    case 4: return count >= 3 && count % 3 == 0;  // TRIANGLES
+    case 5:                                       // TRIANGLE_STRIP
+    case 6: return count >= 3;                    // TRIANGLE_FAN
+    default: return count >= 1;                   // POINTS
+  }
+}
+
+// A primitive's attribute names and formats against glTF's table (gltf_attribute_formats.h) and the
+// rules between its attributes, as the validator checks them. An invalid format of an attribute
+// quatview draws is refused (the builder reads streams by the same table); of one it does not draw,
+// reported. The other rules change nothing drawn: reported.
+void checkPrimitiveAttributes(Checker& c, const std::vector<AccessorShape>& shapes) {
+  bool quantized = false;
+  if (const auto used = c.root().find("extensionsUsed"); used != c.root().end() && used->is_array())
+    quantized = std::find(used->begin(), used->end(), json("KHR_mesh_quantization")) != used->end();
+  const auto shapeOf = [&](const json& index) -> const AccessorShape* {
+    if (!isInteger(index) || asInt64(index) < 0 || static_cast<std::size_t>(asInt64(index)) >= shapes.size())
+      return nullptr;
+    const AccessorShape& shape = shapes[static_cast<std::size_t>(asInt64(index))];
+    return shape.valid ? &shape : nullptr;
+  };
+  const auto checkFormat = [&](const SemanticName& name, AttributePlace place, const json& index,
+                               const std::string& p) {
+    const AccessorShape* shape = shapeOf(index);
+    if (!shape || shape->componentType == kUnsignedInt) return;  // UNSIGNED_INT has its own code
+    const AttributeFormat format{shape->vector ? shape->components : 0,
+                                 static_cast<ComponentType>(shape->componentType), shape->normalized};
+    if (isAllowedFormat(format, name.semantic, place, quantized)) return;
+    std::string allowed;
+    for (const AttributeFormat& a : allowedFormats(name.semantic, place, quantized))
+      allowed += (allowed.empty() ? "" : ", ") + formatText(a);
+    const std::string message = "accessors[" + std::to_string(asInt64(index)) + "] is " +
+                                (shape->vector ? formatText(format) : "not a vector") + "; " +
+                                std::string(name.semantic) + " must be one of " + allowed;
+    if (isDrawnAttribute(name, place))
+      c.refuse("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", p, message);
+    else
+      c.tolerate("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", p, message);
+  };
+  forEachPrimitive(c, [&](const json& prim, const json& attributes, const std::string& pp) {
+    const std::string ap = at(pp, "attributes");
+    std::map<std::string_view, std::set<int>> sets;
+    for (auto it = attributes.begin(); it != attributes.end(); ++it) {
+      const std::string p = at(ap, it.key());
+      if (it.key().rfind('_', 0) == 0) continue;  // an application's own attribute
+      const auto name = semanticName(it.key(), AttributePlace::Primitive);
+      if (!name) {
+        c.tolerate("MESH_PRIMITIVE_INVALID_ATTRIBUTE", p, "\"" + it.key() + "\" is not a glTF attribute semantic");
+        continue;
+      }
+      if (name->indexed) sets[name->semantic].insert(name->set);
+      checkFormat(*name, AttributePlace::Primitive, *it, p);
+    }
+    for (const auto& [semantic, indexSets] : sets)
+      if (*indexSets.rbegin() + 1 != static_cast<int>(indexSets.size()))
+        c.tolerate("MESH_PRIMITIVE_INDEXED_SEMANTIC_CONTINUITY", ap,
+                   "the sets of " + std::string(semantic) + " are not numbered 0, 1, ... without a gap");
+    if (sets["JOINTS"].size() != sets["WEIGHTS"].size())
+      c.tolerate("MESH_PRIMITIVE_JOINTS_WEIGHTS_MISMATCH", ap,
+                 std::to_string(sets["JOINTS"].size()) + " JOINTS_n sets but " +
+                     std::to_string(sets["WEIGHTS"].size()) + " WEIGHTS_n sets");
+    if (attributes.contains("TANGENT") && !attributes.contains("NORMAL"))
+      c.warn("MESH_PRIMITIVE_TANGENT_WITHOUT_NORMAL", at(ap, "TANGENT"), "TANGENT is defined without NORMAL");
+    if (const auto targets = prim.find("targets"); targets != prim.end() && targets->is_array())
+      for (std::size_t t = 0; t < targets->size(); ++t) {
+        const json& target = (*targets)[t];
+        if (!target.is_object()) continue;
+        for (auto it = target.begin(); it != target.end(); ++it) {
+          const std::string p = at(at(at(pp, "targets"), t), it.key());
+          if (!attributes.contains(it.key()))
+            c.tolerate("MESH_PRIMITIVE_MORPH_TARGET_NO_BASE_ACCESSOR", p,
+                       "the primitive has no " + it.key() + " attribute for this target to move");
+          if (it.key().rfind('_', 0) == 0) continue;
+          const auto name = semanticName(it.key(), AttributePlace::MorphTarget);
+          if (!name) {
+            c.tolerate("MESH_PRIMITIVE_INVALID_ATTRIBUTE", p,
+                       "\"" + it.key() + "\" is not an attribute semantic a morph target can have");
+            continue;
+          }
+          checkFormat(*name, AttributePlace::MorphTarget, *it, p);
+          if (name->semantic == "POSITION")
+            if (const json* a = isInteger(*it) && asInt64(*it) >= 0
+                                    ? c.element("accessors", static_cast<std::size_t>(asInt64(*it)))
+                                    : nullptr;
+                a && (!a->contains("min") || !a->contains("max")))
+              c.tolerate("MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS", p,
+                         "the POSITION accessor must define min and max");
+        }
+      }
+    if (!attributes.contains("TANGENT"))
+      if (const auto material = indexAt(prim, "material"))
+        if (const json* m = c.element("materials", *material); m && m->is_object()) {
+          // With a normal texture the tangents are generated from its UVs (glTF 3.7.2.1); the validator's
+          // warning for that (MESH_PRIMITIVE_GENERATED_TANGENT_SPACE) is not given: it would be printed on
+          // every render of most normal-mapped assets, and --strict would refuse them.
+          const TangentSpaceNeed need = tangentSpaceNeed(*m);
+          if (need.needed && !need.normalTexture)
+            c.tolerate("MESH_PRIMITIVE_NO_TANGENT_SPACE", at(pp, "material"),
+                       "the material reads a texture in tangent space, but the primitive has no TANGENT and the "
+                       "material no normal texture to generate one by");
+        }
+    const auto mode = prim.find("mode");
+    const std::int64_t drawMode = mode != prim.end() && isInteger(*mode) ? asInt64(*mode) : 4;
+    const auto indices = prim.find("indices");
+    const auto position = attributes.find("POSITION");
+    const AccessorShape* counted = indices != prim.end()          ? shapeOf(*indices)
+                                   : position != attributes.end() ? shapeOf(*position)
+                                                                  : nullptr;
+    if (counted && !countFitsMode(counted->count, drawMode))
+      c.warn("MESH_PRIMITIVE_INCOMPATIBLE_MODE", pp,
+             std::to_string(counted->count) + (indices != prim.end() ? " indices" : " vertices") +
+                 " do not make whole shapes of mode " + std::to_string(drawMode));
+  });
+}
+
 // A node's skin and weights against its mesh (NODE_SKIN_WITH_NON_SKINNED_MESH, NODE_WEIGHTS_INVALID),
 // and a skinned node's joints in the scenes that draw it (NODE_SKIN_NO_SCENE). Reported, not refused:
 // the mesh is drawn by the node's matrix, with the weights it has, by joints posed outside the scene.
@@ -1419,15 +1578,18 @@ void checkSkinnedNodes(Checker& c) {
   c.forEach("nodes", [&](const json& node, const std::string& p, std::size_t) {
     const json* primitives = primitivesOf(node);
     if (!primitives) return;
+    const bool jointsData = std::any_of(primitives->begin(), primitives->end(), [](const json& primitive) {
+      const auto attributes = primitive.is_object() ? primitive.find("attributes") : json::const_iterator();
+      return primitive.is_object() && attributes != primitive.end() && attributes->is_object() &&
+             attributes->contains("JOINTS_0") && attributes->contains("WEIGHTS_0");
+    });
     if (const auto skin = indexAt(node, "skin"); skin && c.element("skins", *skin)) {
-      const bool jointsData = std::any_of(primitives->begin(), primitives->end(), [](const json& primitive) {
-        const auto attributes = primitive.is_object() ? primitive.find("attributes") : json::const_iterator();
-        return primitive.is_object() && attributes != primitive.end() && attributes->is_object() &&
-               attributes->contains("JOINTS_0") && attributes->contains("WEIGHTS_0");
-      });
       if (!jointsData)
         c.tolerate("NODE_SKIN_WITH_NON_SKINNED_MESH", p,
                    "the node has skin " + std::to_string(*skin) + ", but its mesh has no JOINTS_0 and WEIGHTS_0");
+    } else if (jointsData && !node.contains("skin")) {
+      c.warn("NODE_SKINNED_MESH_WITHOUT_SKIN", p,
+             "the node's mesh has JOINTS_0 and WEIGHTS_0, but the node has no skin");
     }
     const auto weights = node.find("weights");
     if (weights == node.end() || !weights->is_array() || primitives->empty() || !(*primitives)[0].is_object()) return;
@@ -1520,6 +1682,7 @@ void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<
   checkNodes(c);
   checkSkinnedNodes(c);
   checkTexCoords(c);
+  checkPrimitiveAttributes(c, shapes);
   checkNames(c);
   checkLights(c);
   checkMaterialVariants(c);

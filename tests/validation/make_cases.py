@@ -1009,6 +1009,127 @@ def _():
     return gltf_bytes(doc, blob + normals)
 
 
+# ---- attribute semantics and formats (glTF 3.7.2.1, 3.7.2.2, KHR_mesh_quantization) -------------
+# Each adds one attribute (or morph target) to the base triangle: an accessor of the given format
+# without a bufferView (zeros), so only its format and name matter.
+
+BYTE, SHORT = 5120, 5122
+
+
+def with_attribute(semantic, component_type, kind, normalized=False, target=False, quantized=False,
+                   bounds=False, material=None):
+    def build():
+        doc, blob = base()
+        accessor = {"componentType": component_type, "count": 3, "type": kind}
+        if normalized:
+            accessor["normalized"] = True
+        if bounds:
+            accessor.update({"min": [0] * 3, "max": [0] * 3})
+        doc["accessors"].append(accessor)
+        primitive = doc["meshes"][0]["primitives"][0]
+        if target:
+            primitive["targets"] = [{semantic: 2}]
+        else:
+            primitive["attributes"][semantic] = 2
+        if quantized:
+            doc["extensionsUsed"] = ["KHR_mesh_quantization"]
+            doc["extensionsRequired"] = ["KHR_mesh_quantization"]
+        if material is not None:
+            material(doc)
+        return gltf_bytes(doc, blob)
+    return build
+
+
+case("attribute_format_texcoord_vec3.gltf", "TEXCOORD_0 is VEC3 FLOAT (VEC2 expected)",
+     "/meshes/0/primitives/0/attributes/TEXCOORD_0")(with_attribute("TEXCOORD_0", FLOAT, "VEC3"))
+case("attribute_format_joints_normalized.gltf", "JOINTS_0 is normalized UNSIGNED_BYTE (joint indices are not)",
+     "/meshes/0/primitives/0/attributes/JOINTS_0")(with_attribute("JOINTS_0", UBYTE, "VEC4", normalized=True))
+case("attribute_format_normal_short_unquantized.gltf",
+     "NORMAL is normalized SHORT in a file without KHR_mesh_quantization (FLOAT only)",
+     "/meshes/0/primitives/0/attributes/NORMAL")(with_attribute("NORMAL", SHORT, "VEC3", normalized=True))
+case("attribute_format_texcoord2_vec3.gltf", "TEXCOORD_2 (which nothing draws) is VEC3 FLOAT",
+     "/meshes/0/primitives/0/attributes/TEXCOORD_2")(
+    lambda: _texcoord2_vec3())
+case("attribute_format_target_normal_short_unquantized.gltf",
+     "a morph target's NORMAL is normalized SHORT in a file without KHR_mesh_quantization",
+     "/meshes/0/primitives/0/targets/0/NORMAL")(
+    lambda: _with_normals(with_attribute("NORMAL", SHORT, "VEC3", normalized=True, target=True)))
+case("valid_quantized_attributes.gltf",
+     "KHR_mesh_quantization: NORMAL normalized BYTE, TEXCOORD_0 UNSIGNED_SHORT (not normalized)")(
+    lambda: _quantized_attributes())
+case("attribute_name_invalid.gltf", "an attribute named TEXCOORD_01 (a set has no leading zero)",
+     "/meshes/0/primitives/0/attributes/TEXCOORD_01")(with_attribute("TEXCOORD_01", FLOAT, "VEC2"))
+case("attribute_sets_not_continuous.gltf", "TEXCOORD_1 without TEXCOORD_0",
+     "/meshes/0/primitives/0/attributes")(with_attribute("TEXCOORD_1", FLOAT, "VEC2"))
+case("attribute_weights_without_joints.gltf", "WEIGHTS_0 without JOINTS_0",
+     "/meshes/0/primitives/0/attributes")(with_attribute("WEIGHTS_0", FLOAT, "VEC4"))
+case("morph_target_without_base_attribute.gltf", "a morph target moves TANGENT, which the primitive does not have",
+     "/meshes/0/primitives/0/targets/0/TANGENT")(with_attribute("TANGENT", FLOAT, "VEC3", target=True))
+case("morph_target_position_without_bounds.gltf", "a morph target's POSITION accessor has no min and max",
+     "/meshes/0/primitives/0/targets/0/POSITION")(with_attribute("POSITION", FLOAT, "VEC3", target=True))
+case("quantization_not_required.gltf", "KHR_mesh_quantization in extensionsUsed but not in extensionsRequired",
+     "/extensionsUsed/0")(edit(lambda d: d.update({"extensionsUsed": ["KHR_mesh_quantization"]})))
+case("valid_normal_texture_without_tangents.gltf",
+     "a normal texture on a primitive without TANGENT (the validator warns: tangents are generated)")(
+    lambda: _normal_mapped({"normalTexture": {"index": 0}}))
+case("clearcoat_normal_texture_without_tangent_space.gltf",
+     "a clearcoat normal texture, no core normal texture, no TANGENT: nothing to generate a tangent space by",
+     "/meshes/0/primitives/0/material")(
+    lambda: _normal_mapped({"extensions": {"KHR_materials_clearcoat": {"clearcoatFactor": 1,
+                                                                       "clearcoatNormalTexture": {"index": 0}}}},
+                           ["KHR_materials_clearcoat"]))
+case("valid_lines_odd_count.gltf", "a LINES primitive of three indices (the validator warns: not whole lines)")(
+    edit(lambda d: d["meshes"][0]["primitives"][0].update({"mode": 1})))
+case("valid_skinned_mesh_without_skin.gltf",
+     "JOINTS_0 and WEIGHTS_0 on a node without a skin (the validator warns)")(
+    lambda: _skinned_without_skin())
+
+
+def _texcoord2_vec3():
+    doc, blob = base()
+    doc["accessors"] += [{"componentType": FLOAT, "count": 3, "type": "VEC2"}] * 2 + [
+        {"componentType": FLOAT, "count": 3, "type": "VEC3"}]
+    doc["meshes"][0]["primitives"][0]["attributes"].update({"TEXCOORD_0": 2, "TEXCOORD_1": 3, "TEXCOORD_2": 4})
+    return gltf_bytes(doc, blob)
+
+
+def _with_normals(build):
+    doc = json.loads(build())
+    doc["accessors"].append({"componentType": FLOAT, "count": 3, "type": "VEC3"})
+    doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = len(doc["accessors"]) - 1
+    return gltf_bytes(doc)
+
+
+def _quantized_attributes():
+    doc, blob = base()
+    doc["accessors"] += [{"componentType": BYTE, "count": 3, "type": "VEC3", "normalized": True},
+                         {"componentType": USHORT, "count": 3, "type": "VEC2"}]
+    doc["meshes"][0]["primitives"][0]["attributes"].update({"NORMAL": 2, "TEXCOORD_0": 3})
+    doc["extensionsUsed"] = ["KHR_mesh_quantization"]
+    doc["extensionsRequired"] = ["KHR_mesh_quantization"]
+    return gltf_bytes(doc, blob)
+
+
+def _normal_mapped(material, extensions=None):
+    doc, blob = base()
+    doc["accessors"] += [{"componentType": FLOAT, "count": 3, "type": "VEC2"}]
+    doc["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 2
+    doc["meshes"][0]["primitives"][0]["material"] = 0
+    doc["materials"] = [material]
+    doc["textures"] = [{"source": 0}]
+    doc["images"] = [{"uri": data_uri(png_1x1(), "image/png")}]
+    if extensions:
+        doc["extensionsUsed"] = extensions
+    return gltf_bytes(doc, blob)
+
+
+def _skinned_without_skin():
+    doc, blob = skinned([0, 0, 0, 0], [1, 0, 0, 0], joint_count=1)
+    del doc["nodes"][0]["skin"]
+    del doc["skins"]
+    return gltf_bytes(doc, blob)
+
+
 # --------------------------------------------------------------------------------------------
 # Output
 

@@ -40,7 +40,7 @@ find_program(GLAD_EXECUTABLE glad REQUIRED)
 
 # The layers of src/, in the order they build on each other (cmake/layers.cmake checks the includes).
 include(cmake/layers.cmake)
-foreach(layer core image scene ibl render host verify viewer cli commands suite window app)
+foreach(layer core image scene gltf ibl render host verify viewer cli commands suite window app)
   add_subdirectory(src/${layer})
 endforeach()
 quatview_check_layers()

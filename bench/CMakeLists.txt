@@ -11,4 +11,4 @@ target_link_libraries(metrics_bench PRIVATE quatview_image quatview_warnings)
 # What a window's draft loses against the full frame at its size (docs/PERFORMANCE.md, "Drafts against
 # the full frame"): `draft_quality_bench [--size WxH] [--out DIR] MODEL...`.
 add_executable(draft_quality_bench EXCLUDE_FROM_ALL draft_quality.cpp)
-target_link_libraries(draft_quality_bench PRIVATE quatview_render quatview_host quatview_warnings)
+target_link_libraries(draft_quality_bench PRIVATE quatview_render quatview_host quatview_gltf quatview_warnings)

@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "core/rotation.h"
+#include "gltf/gltf_loader.h"
 #include "host/offscreen_host.h"
 #include "ibl/environment.h"
 #include "image/png.h"
 #include "render/draft_mesh.h"
 #include "render/renderer.h"
-#include "scene/gltf_loader.h"
 
 namespace {
 

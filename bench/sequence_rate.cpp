@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "core/rotation.h"
+#include "gltf/gltf_loader.h"
 #include "host/offscreen_host.h"
 #include "ibl/environment.h"
 #include "image/png_write_queue.h"
 #include "render/renderer.h"
-#include "scene/gltf_loader.h"
 
 namespace {
 

@@ -40,20 +40,20 @@ quatview_unit_test(files_test SOURCES files_test.cpp LIBS quatview_core)
 quatview_unit_test(heap_policy_test SOURCES heap_policy_test.cpp ${PROJECT_SOURCE_DIR}/src/window/heap_policy.cpp LIBS quatview_core)
 quatview_unit_test(environment_test SOURCES environment_test.cpp LIBS quatview_ibl quatview_image)
 
-quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_scene quatview_image NEEDS_MODELS)
-quatview_unit_test(gltf_document_test SOURCES gltf_document_test.cpp LIBS quatview_scene)
+quatview_unit_test(scene_test SOURCES scene_test.cpp LIBS quatview_gltf quatview_image NEEDS_MODELS)
+quatview_unit_test(gltf_document_test SOURCES gltf_document_test.cpp LIBS quatview_gltf)
 quatview_unit_test(options_test SOURCES options_test.cpp LIBS quatview_cli)
 quatview_unit_test(viewer_test SOURCES viewer_test.cpp LIBS quatview_viewer)
 quatview_unit_test(viewer_files_test SOURCES viewer_files_test.cpp LIBS quatview_viewer)
 # The outline model on tests/outline/outline_model.py's file (a known tree; written by outline.model).
-quatview_unit_test(scene_outline_test SOURCES scene_outline_test.cpp LIBS quatview_viewer FIXTURES outline_model)
+quatview_unit_test(scene_outline_test SOURCES scene_outline_test.cpp LIBS quatview_viewer quatview_gltf FIXTURES outline_model)
 target_compile_definitions(scene_outline_test PRIVATE
                            QUATVIEW_OUTLINE_MODEL="${QUATVIEW_TEST_OUTPUT_DIR}/outline/outline_unit.gltf")
 quatview_unit_test(viewer_open_test SOURCES viewer_open_test.cpp LIBS quatview_viewer)
 quatview_unit_test(view_presets_test SOURCES view_presets_test.cpp LIBS quatview_cli)
 quatview_unit_test(keyframes_test SOURCES keyframes_test.cpp LIBS quatview_core)
 quatview_unit_test(horn_test SOURCES horn_test.cpp LIBS quatview_verify)
-quatview_unit_test(rotation_properties_test SOURCES rotation_properties_test.cpp LIBS quatview_render quatview_host quatview_verify NEEDS_MODELS)
+quatview_unit_test(rotation_properties_test SOURCES rotation_properties_test.cpp LIBS quatview_render quatview_host quatview_verify quatview_gltf NEEDS_MODELS)
 # The renderer on hand-built scenes, on OSMesa: its GL interface (std140 blocks, generated shader
 # constants, variants) and what it draws (materials, lights, skins, morph targets, cameras).
 quatview_unit_test(render_interface_test SOURCES render_interface_test.cpp LIBS quatview_render quatview_host)

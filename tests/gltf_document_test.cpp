@@ -1,7 +1,7 @@
-// The checked JSON document as the tinygltf::Model the builder reads (scene/gltf_document.h): the
+// The checked JSON document as the tinygltf::Model the builder reads (gltf/gltf_document.h): the
 // values and defaults tinygltf 2.7's own parser gives (tiny_gltf.h, ParseNode ... ParseLight), the
 // extensions as tinygltf::Value, and the buffers moved in, not copied.
-#include "scene/gltf_document.h"
+#include "gltf/gltf_document.h"
 
 #include <gtest/gtest.h>
 

@@ -10,10 +10,10 @@
 #include <random>
 
 #include "core/rotation.h"
+#include "gltf/gltf_loader.h"
 #include "host/offscreen_host.h"
 #include "image/compare.h"
 #include "render/renderer.h"
-#include "scene/gltf_loader.h"
 #include "test_backend.h"
 #include "verify/pixel_orientation.h"
 

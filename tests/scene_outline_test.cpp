@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 #include "scene/node_visibility.h"
 #include "viewer/scene_outline.h"
 #include "viewer/viewer.h"

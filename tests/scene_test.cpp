@@ -10,10 +10,10 @@
 
 #include "core/error.h"
 #include "core/rotation.h"
+#include "gltf/gltf_loader.h"
 #include "image/image_decode.h"
 #include "image/png.h"
 #include "scene/geometry.h"
-#include "scene/gltf_loader.h"
 #include "scene/pose.h"
 
 using namespace quatview;

@@ -3,14 +3,14 @@
 //   quatview_option_docs check FILE.md...   (exit 1 when a file's generated blocks are out of date)
 //   quatview_option_docs update FILE.md...  (rewrite them in place)
 // The blocks: the synopsis (README.md, docs/CLI.md) and, where a file has it, the list of drawn
-// extensions (docs/CLI.md, from scene/extensions.h).
+// extensions (docs/CLI.md, from gltf/extensions.h).
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include "cli/option_docs.h"
 #include "core/files.h"
-#include "scene/extensions.h"
+#include "gltf/extensions.h"
 
 int main(int argc, char** argv) {
   using namespace quatview;

@@ -15,13 +15,13 @@
 #include "cli/messages.h"
 #include "core/framing.h"
 #include "core/orbit.h"
+#include "gltf/load_options.h"
 #include "host/offscreen_host.h"
 #include "ibl/environment_source.h"
 #include "image/compare.h"
 #include "image/metrics.h"
 #include "render/renderer.h"
 #include "render/view_settings.h"
-#include "scene/load_options.h"
 
 namespace quatview {
 

@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
-#include "scene/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 
 namespace quatview {
 

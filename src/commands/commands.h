@@ -7,7 +7,7 @@
 #include "cli/messages.h"
 #include "cli/options.h"
 #include "commands/resources.h"
-#include "scene/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 
 namespace quatview {
 

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "commands/lru_cache.h"
+#include "gltf/gltf_loader.h"
 #include "ibl/environment.h"
-#include "scene/gltf_loader.h"
 
 namespace quatview {
 

@@ -7,5 +7,5 @@
 quatview_layer(suite
   SOURCES test_command.cpp suite.cpp suite_run.cpp case_check.cpp suite_sequence_check.cpp suite_workers.cpp suite_progress.cpp suite_results.cpp
           suite_junit.cpp suite_merge.cpp suite_report.cpp suite_report_page.cpp markup_text.cpp
-  DEPENDS commands cli viewer verify render host scene image core
+  DEPENDS commands cli viewer verify render host gltf scene image core
   PRIVATE Threads::Threads)

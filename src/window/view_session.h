@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "cli/options.h"
+#include "gltf/gltf_loader.h"
 #include "ibl/environment.h"
 #include "render/renderer.h"
-#include "scene/gltf_loader.h"
 #include "viewer/file_watch.h"
 #include "viewer/hud_status.h"
 #include "viewer/input_event.h"

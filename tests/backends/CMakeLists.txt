@@ -17,5 +17,5 @@ endforeach()
 
 # In one process: a second backend refused while the first lives, allowed after; the same pixels.
 quatview_unit_test(backend_claim_test SOURCES backend_claim_test.cpp LIBS quatview_render quatview_host
-                                                                         quatview_scene)
+                                                                         quatview_gltf)
 target_compile_definitions(backend_claim_test PRIVATE QUATVIEW_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf")

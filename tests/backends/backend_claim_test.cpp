@@ -9,10 +9,10 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/error.h"
+#include "gltf/gltf_loader.h"
 #include "host/offscreen_host.h"
 #include "image/image.h"
 #include "render/renderer.h"
-#include "scene/gltf_loader.h"
 
 using namespace quatview;
 

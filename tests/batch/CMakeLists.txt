@@ -9,4 +9,4 @@ quatview_unit_test(lru_cache_test SOURCES lru_cache_test.cpp LIBS quatview_comma
 
 # A benchmark, not a test (docs/PERFORMANCE.md, "Sequence frame rate"): built on request only.
 add_executable(sequence_rate_bench EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/bench/sequence_rate.cpp)
-target_link_libraries(sequence_rate_bench PRIVATE quatview_render quatview_host quatview_warnings)
+target_link_libraries(sequence_rate_bench PRIVATE quatview_render quatview_host quatview_gltf quatview_warnings)

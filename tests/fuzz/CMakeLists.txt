@@ -11,12 +11,12 @@ if(NOT QUATVIEW_SANITIZE)
 endif()
 
 # Coverage feedback from the code under test (the sanitizers come from QUATVIEW_SANITIZE).
-foreach(target quatview_core quatview_scene quatview_image quatview_cli)
+foreach(target quatview_core quatview_scene quatview_gltf quatview_image quatview_cli)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
 add_executable(fuzz_gltf_loader fuzz_gltf_loader.cpp)
-target_link_libraries(fuzz_gltf_loader PRIVATE quatview_scene quatview_warnings)
+target_link_libraries(fuzz_gltf_loader PRIVATE quatview_gltf quatview_warnings)
 target_compile_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer)
 

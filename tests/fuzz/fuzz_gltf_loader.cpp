@@ -20,7 +20,7 @@
 #include <typeinfo>
 
 #include "core/error.h"
-#include "scene/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The loader's pre-pass: the Khronos glTF-Validator's rules for what quatview reads, checked on the JSON
 // document (and then on the bytes of its buffers and images) before it is converted (gltf_document.h).
-// Private to the scene module: everything outside it sees only Issues.
+// Private to the glTF reader: everything outside it sees only Issues.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scene/extensions.h"
-#include "scene/issues.h"
-#include "scene/model_source.h"
+#include "gltf/extensions.h"
+#include "gltf/issues.h"
+#include "gltf/model_source.h"
 #include "scene/scene.h"
 
 namespace quatview {

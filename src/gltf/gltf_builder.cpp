@@ -7,10 +7,10 @@
 
 #include "core/error.h"
 #include "core/rotation.h"
+#include "gltf/gltf_builder.h"
+#include "gltf/gltf_checks.h"
 #include "scene/animation_pointer.h"
 #include "scene/geometry.h"
-#include "scene/gltf_builder.h"
-#include "scene/gltf_checks.h"
 #include "scene/pose.h"
 
 namespace quatview {

@@ -1,4 +1,4 @@
-#include "scene/gltf_loader.h"
+#include "gltf/gltf_loader.h"
 
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
@@ -26,13 +26,13 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/rotation.h"
+#include "gltf/compressed_data.h"
+#include "gltf/gltf_accessors.h"
+#include "gltf/gltf_builder.h"
+#include "gltf/gltf_checks.h"
+#include "gltf/gltf_document.h"
+#include "gltf/model_source.h"
 #include "image/image_decode.h"
-#include "scene/compressed_data.h"
-#include "scene/gltf_accessors.h"
-#include "scene/gltf_builder.h"
-#include "scene/gltf_checks.h"
-#include "scene/gltf_document.h"
-#include "scene/model_source.h"
 
 namespace quatview {
 namespace {

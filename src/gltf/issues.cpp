@@ -1,4 +1,4 @@
-#include "scene/issues.h"
+#include "gltf/issues.h"
 
 #include <cctype>
 

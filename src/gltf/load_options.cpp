@@ -1,4 +1,4 @@
-#include "scene/load_options.h"
+#include "gltf/load_options.h"
 
 namespace quatview {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/issues.h"
-#include "scene/load_options.h"
+#include "gltf/issues.h"
+#include "gltf/load_options.h"
 
 namespace quatview {
 

@@ -10,7 +10,7 @@
 #include <tiny_gltf.h>
 #include <nlohmann/json.hpp>
 
-#include "scene/model_source.h"
+#include "gltf/model_source.h"
 
 namespace quatview {
 

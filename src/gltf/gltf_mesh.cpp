@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "gltf/gltf_builder.h"
 #include "scene/geometry.h"
-#include "scene/gltf_builder.h"
 
 namespace quatview {
 namespace {

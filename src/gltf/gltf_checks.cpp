@@ -1,4 +1,4 @@
-#include "scene/gltf_checks.h"
+#include "gltf/gltf_checks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "scene/extensions.h"
+#include "gltf/extensions.h"
 
 #include "core/doc_block.h"
 

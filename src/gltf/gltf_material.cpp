@@ -6,7 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
-#include "scene/gltf_builder.h"
+#include "gltf/gltf_builder.h"
 
 namespace quatview {
 namespace {

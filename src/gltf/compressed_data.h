@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scene/issues.h"
-#include "scene/load_options.h"
-#include "scene/model_source.h"
+#include "gltf/issues.h"
+#include "gltf/load_options.h"
+#include "gltf/model_source.h"
 
 namespace quatview {
 

@@ -1,4 +1,4 @@
-#include "scene/gltf_document.h"
+#include "gltf/gltf_document.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "scene/gltf_checks.h"
+#include "gltf/gltf_checks.h"
 
 namespace quatview {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <string>
 
-#include "scene/compressed_data.h"
+#include "gltf/compressed_data.h"
 
 namespace quatview {
 namespace {

@@ -1,4 +1,4 @@
-#include "scene/gltf_accessors.h"
+#include "gltf/gltf_accessors.h"
 
 #include <algorithm>
 #include <cstring>

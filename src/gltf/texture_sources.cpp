@@ -1,7 +1,7 @@
 // EXT_texture_webp and KHR_texture_basisu: which image a texture is drawn from.
 #include <string>
 
-#include "scene/compressed_data.h"
+#include "gltf/compressed_data.h"
 
 namespace quatview {
 

@@ -9,8 +9,8 @@
 
 #include <tiny_gltf.h>
 
-#include "scene/gltf_accessors.h"
-#include "scene/load_options.h"
+#include "gltf/gltf_accessors.h"
+#include "gltf/load_options.h"
 #include "scene/scene.h"
 
 namespace quatview {

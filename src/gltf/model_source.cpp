@@ -1,4 +1,4 @@
-#include "scene/model_source.h"
+#include "gltf/model_source.h"
 
 #include <sys/stat.h>
 #include <unistd.h>

@@ -11,8 +11,8 @@
 #include <type_traits>
 #include <utility>
 
-#include "scene/compressed_data.h"
-#include "scene/gltf_checks.h"
+#include "gltf/compressed_data.h"
+#include "gltf/gltf_checks.h"
 
 namespace quatview {
 namespace {

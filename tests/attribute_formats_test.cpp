@@ -1,7 +1,7 @@
-// glTF's attribute names and formats (scene/gltf_attribute_formats.h) against the specification's
+// glTF's attribute names and formats (gltf/gltf_attribute_formats.h) against the specification's
 // tables: 3.7.2.1 (attributes), 3.7.2.2 (morph targets) and KHR_mesh_quantization's two tables. The
 // validator's verdicts on files of each kind are in tests/data/validation (validation.agrees_with_khronos).
-#include "scene/gltf_attribute_formats.h"
+#include "gltf/gltf_attribute_formats.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "scene/gltf_checks.h"
+#include "gltf/gltf_checks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 
 #include "core/number_text.h"
 #include "scene/animation_pointer.h"
-#include "scene/gltf_attribute_formats.h"
+#include "gltf/gltf_attribute_formats.h"
 
 namespace quatview {
 

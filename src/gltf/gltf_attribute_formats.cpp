@@ -1,9 +1,9 @@
-#include "scene/gltf_attribute_formats.h"
+#include "gltf/gltf_attribute_formats.h"
 
 #include <algorithm>
 #include <cctype>
 
-#include "scene/gltf_accessors.h"
+#include "gltf/gltf_accessors.h"
 
 namespace quatview {
 

@@ -13,8 +13,8 @@
 #include <glm/glm.hpp>
 
 #include "core/number_text.h"
-#include "scene/animation_pointer.h"
 #include "gltf/gltf_attribute_formats.h"
+#include "scene/animation_pointer.h"
 
 namespace quatview {
 

@@ -6,7 +6,7 @@ find_package(draco REQUIRED CONFIG)
 find_package(meshoptimizer REQUIRED CONFIG)
 quatview_layer(gltf
   SOURCES gltf_loader.cpp model_source.cpp gltf_checks.cpp gltf_document.cpp gltf_accessors.cpp
-          gltf_builder.cpp gltf_mesh.cpp gltf_material.cpp meshopt_decode.cpp draco_decode.cpp
-          texture_sources.cpp load_options.cpp extensions.cpp issues.cpp
+          gltf_builder.cpp gltf_nodes.cpp gltf_mesh.cpp gltf_material.cpp gltf_texture.cpp gltf_animation.cpp
+          meshopt_decode.cpp draco_decode.cpp texture_sources.cpp load_options.cpp extensions.cpp issues.cpp
   DEPENDS scene image core
   PRIVATE TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer)

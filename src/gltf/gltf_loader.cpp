@@ -400,7 +400,7 @@ std::optional<LoadedScene> Loader::runSteps() {
   for (const Issue& i : issues_)
     loaded.warnings.push_back((i.pointer.empty() ? "" : dottedPointer(i.pointer) + ": ") + i.message);
   try {
-    loaded.scene = SceneBuilder(path_, model, options_, images.decodedBytes, loaded.warnings).build();
+    loaded.scene = buildScene(path_, model, options_, images.decodedBytes, loaded.warnings);
   } catch (const InputError& e) {
     refuse("QUATVIEW_LOAD_ERROR", pointerFromDotted(e.where()), e.reason());
     return std::nullopt;

@@ -1,5 +1,5 @@
-// Materials (metallic-roughness with every texture slot, and the material and texture extensions
-// quatview draws) and textures (RGBA8 pixels with their sampler).
+// Materials: metallic-roughness with every texture slot, the material and texture extensions quatview
+// draws, and KHR_materials_variants.
 #include <cmath>
 #include <cstring>
 
@@ -74,21 +74,20 @@ const tinygltf::Value* extension(const tinygltf::ExtensionMap& extensions, const
   return it == extensions.end() ? nullptr : &it->second;
 }
 
-}  // namespace
-
-TextureRef SceneBuilder::textureRef(const tinygltf::ExtensionMap& extensions, int texture, int texCoord,
-                                    ColorSpace space, const std::string& where) const {
+TextureRef textureRef(const BuildContext& ctx, const tinygltf::ExtensionMap& extensions, int texture, int texCoord,
+                      ColorSpace space, const std::string& where) {
   TextureRef ref;
   ref.colorSpace = space;
   if (texture < 0) return ref;
-  if (texture >= static_cast<int>(model_.textures.size()))
-    fail(where + ".index", "texture index " + std::to_string(texture) + " is out of range (the file has " +
-                               std::to_string(model_.textures.size()) + " textures)");
-  if (texCoord < 0) fail(where + ".texCoord", "must not be negative");
+  if (texture >= static_cast<int>(ctx.model.textures.size()))
+    fail(ctx, where + ".index",
+         "texture index " + std::to_string(texture) + " is out of range (the file has " +
+             std::to_string(ctx.model.textures.size()) + " textures)");
+  if (texCoord < 0) fail(ctx, where + ".texCoord", "must not be negative");
   ref.texture = texture;
   ref.texCoord = texCoord;
   if (const tinygltf::Value* t = extension(extensions, "KHR_texture_transform")) {
-    const ExtensionReader e(accessors_, *t, where + ".extensions.KHR_texture_transform");
+    const ExtensionReader e(ctx.accessors, *t, where + ".extensions.KHR_texture_transform");
     ref.transform.offset = e.numbers<2>("offset", glm::vec2(0.0f), -kInf, kInf);
     ref.transform.rotation = e.number("rotation", 0.0f, -kInf, kInf);
     ref.transform.scale = e.numbers<2>("scale", glm::vec2(1.0f), -kInf, kInf);
@@ -97,69 +96,71 @@ TextureRef SceneBuilder::textureRef(const tinygltf::ExtensionMap& extensions, in
   return ref;
 }
 
-Material SceneBuilder::buildMaterial(int index) const {
-  const tinygltf::Material& source = model_.materials[static_cast<std::size_t>(index)];
+}  // namespace
+
+Material buildMaterial(const BuildContext& ctx, int index) {
+  const tinygltf::Material& source = ctx.model.materials[static_cast<std::size_t>(index)];
   const std::string where = indexed("materials", index);
   const tinygltf::PbrMetallicRoughness& pbr = source.pbrMetallicRoughness;
   const std::string pbrWhere = where + ".pbrMetallicRoughness";
   Material m;
   m.name = source.name;
   const auto finite = [&](const std::vector<double>& v, std::size_t n, const std::string& at) {
-    if (v.size() != n) fail(at, "must be " + std::to_string(n) + " numbers");
+    if (v.size() != n) fail(ctx, at, "must be " + std::to_string(n) + " numbers");
     for (double d : v)
-      if (!std::isfinite(d)) fail(at, "must be finite");
+      if (!std::isfinite(d)) fail(ctx, at, "must be finite");
   };
   finite(pbr.baseColorFactor, 4, pbrWhere + ".baseColorFactor");
   m.baseColorFactor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
-  m.baseColorTexture = textureRef(pbr.baseColorTexture.extensions, pbr.baseColorTexture.index,
+  m.baseColorTexture = textureRef(ctx, pbr.baseColorTexture.extensions, pbr.baseColorTexture.index,
                                   pbr.baseColorTexture.texCoord, ColorSpace::Srgb, pbrWhere + ".baseColorTexture");
   m.metallicFactor = static_cast<float>(pbr.metallicFactor);
   m.roughnessFactor = static_cast<float>(pbr.roughnessFactor);
   m.metallicRoughnessTexture =
-      textureRef(pbr.metallicRoughnessTexture.extensions, pbr.metallicRoughnessTexture.index,
+      textureRef(ctx, pbr.metallicRoughnessTexture.extensions, pbr.metallicRoughnessTexture.index,
                  pbr.metallicRoughnessTexture.texCoord, ColorSpace::Linear, pbrWhere + ".metallicRoughnessTexture");
-  m.normalTexture = textureRef(source.normalTexture.extensions, source.normalTexture.index,
+  m.normalTexture = textureRef(ctx, source.normalTexture.extensions, source.normalTexture.index,
                                source.normalTexture.texCoord, ColorSpace::Linear, where + ".normalTexture");
   m.normalScale = static_cast<float>(source.normalTexture.scale);
-  m.occlusionTexture = textureRef(source.occlusionTexture.extensions, source.occlusionTexture.index,
+  m.occlusionTexture = textureRef(ctx, source.occlusionTexture.extensions, source.occlusionTexture.index,
                                   source.occlusionTexture.texCoord, ColorSpace::Linear, where + ".occlusionTexture");
   m.occlusionStrength = static_cast<float>(source.occlusionTexture.strength);
   finite(source.emissiveFactor, 3, where + ".emissiveFactor");
   m.emissiveFactor = glm::vec3(glm::make_vec3(source.emissiveFactor.data()));
-  m.emissiveTexture = textureRef(source.emissiveTexture.extensions, source.emissiveTexture.index,
+  m.emissiveTexture = textureRef(ctx, source.emissiveTexture.extensions, source.emissiveTexture.index,
                                  source.emissiveTexture.texCoord, ColorSpace::Srgb, where + ".emissiveTexture");
   for (float f : {m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength})
-    if (!std::isfinite(f)) fail(where, "a material factor is not finite");
+    if (!std::isfinite(f)) fail(ctx, where, "a material factor is not finite");
 
   const std::string ext = where + ".extensions.";
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_emissive_strength"))
-    m.emissiveStrength = ExtensionReader(accessors_, *v, ext + "KHR_materials_emissive_strength")
+    m.emissiveStrength = ExtensionReader(ctx.accessors, *v, ext + "KHR_materials_emissive_strength")
                              .number("emissiveStrength", 1.0f, 0.0f, kInf);
   if (extension(source.extensions, "KHR_materials_unlit")) m.unlit = true;
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_ior")) {
-    m.ior = ExtensionReader(accessors_, *v, ext + "KHR_materials_ior").number("ior", 1.5f, 0.0f, kInf);
-    if (m.ior != 0.0f && m.ior < 1.0f) fail(ext + "KHR_materials_ior.ior", "must be 0 or at least 1");
+    m.ior = ExtensionReader(ctx.accessors, *v, ext + "KHR_materials_ior").number("ior", 1.5f, 0.0f, kInf);
+    if (m.ior != 0.0f && m.ior < 1.0f) fail(ctx, ext + "KHR_materials_ior.ior", "must be 0 or at least 1");
   }
   // A textureInfo inside an extension is a Value like the rest of the extension (gltf_document.h).
   const auto slot = [&](const ExtensionReader& e, const char* key, ColorSpace space, float* scale = nullptr) {
     if (!e.has(key)) return TextureRef{};
-    const ExtensionReader t(accessors_, e.get(key), e.where() + "." + key);
+    const ExtensionReader t(ctx.accessors, e.get(key), e.where() + "." + key);
     tinygltf::ExtensionMap extensions;
     if (t.has("extensions") && t.get("extensions").IsObject())
       for (const std::string& name : t.get("extensions").Keys()) extensions[name] = t.get("extensions").Get(name);
     if (scale) *scale = t.number("scale", 1.0f, -kInf, kInf);
-    return textureRef(extensions, t.integer("index", -1, 0, 1 << 30), t.integer("texCoord", 0, 0, 1 << 20), space,
+    return textureRef(ctx, extensions, t.integer("index", -1, 0, 1 << 30), t.integer("texCoord", 0, 0, 1 << 20), space,
                       t.where());
   };
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_specular")) {
-    const ExtensionReader e(accessors_, *v, ext + "KHR_materials_specular");
+    const ExtensionReader e(ctx.accessors, *v, ext + "KHR_materials_specular");
     m.specularFactor = e.number("specularFactor", 1.0f, 0.0f, 1.0f);
     m.specularColorFactor = e.numbers<3>("specularColorFactor", glm::vec3(1.0f), 0.0f, kInf);
     m.specularTexture = slot(e, "specularTexture", ColorSpace::Linear);
     m.specularColorTexture = slot(e, "specularColorTexture", ColorSpace::Srgb);
   }
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_clearcoat")) {
-    const ExtensionReader e(accessors_, *v, ext + "KHR_materials_clearcoat");
+    const ExtensionReader e(ctx.accessors, *v, ext + "KHR_materials_clearcoat");
     Clearcoat& c = m.clearcoat.emplace();
     c.factor = e.number("clearcoatFactor", 0.0f, 0.0f, 1.0f);
     c.texture = slot(e, "clearcoatTexture", ColorSpace::Linear);
@@ -168,7 +169,7 @@ Material SceneBuilder::buildMaterial(int index) const {
     c.normalTexture = slot(e, "clearcoatNormalTexture", ColorSpace::Linear, &c.normalScale);
   }
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_sheen")) {
-    const ExtensionReader e(accessors_, *v, ext + "KHR_materials_sheen");
+    const ExtensionReader e(ctx.accessors, *v, ext + "KHR_materials_sheen");
     Sheen& sheen = m.sheen.emplace();
     sheen.colorFactor = e.numbers<3>("sheenColorFactor", glm::vec3(0.0f), 0.0f, 1.0f);
     sheen.colorTexture = slot(e, "sheenColorTexture", ColorSpace::Srgb);
@@ -176,7 +177,7 @@ Material SceneBuilder::buildMaterial(int index) const {
     sheen.roughnessTexture = slot(e, "sheenRoughnessTexture", ColorSpace::Linear);
   }
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_iridescence")) {
-    const ExtensionReader e(accessors_, *v, ext + "KHR_materials_iridescence");
+    const ExtensionReader e(ctx.accessors, *v, ext + "KHR_materials_iridescence");
     Iridescence& film = m.iridescence.emplace();
     film.factor = e.number("iridescenceFactor", 0.0f, 0.0f, 1.0f);
     film.texture = slot(e, "iridescenceTexture", ColorSpace::Linear);
@@ -186,7 +187,7 @@ Material SceneBuilder::buildMaterial(int index) const {
     film.thicknessTexture = slot(e, "iridescenceThicknessTexture", ColorSpace::Linear);
   }
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_anisotropy")) {
-    const ExtensionReader e(accessors_, *v, ext + "KHR_materials_anisotropy");
+    const ExtensionReader e(ctx.accessors, *v, ext + "KHR_materials_anisotropy");
     Anisotropy& a = m.anisotropy.emplace();
     a.strength = e.number("anisotropyStrength", 0.0f, 0.0f, 1.0f);
     a.rotation = e.number("anisotropyRotation", 0.0f, -kInf, kInf);
@@ -200,7 +201,7 @@ Material SceneBuilder::buildMaterial(int index) const {
     // The validator does not read this extension, so a value its schema refuses leaves the file valid:
     // drawn without the extension (gltf_checks.cpp warns).
     try {
-      const ExtensionReader e(accessors_, *diffuse, ext + "KHR_materials_diffuse_transmission");
+      const ExtensionReader e(ctx.accessors, *diffuse, ext + "KHR_materials_diffuse_transmission");
       DiffuseTransmission d;
       d.factor = e.number("diffuseTransmissionFactor", 0.0f, 0.0f, 1.0f);
       d.texture = slot(e, "diffuseTransmissionTexture", ColorSpace::Linear);
@@ -211,31 +212,31 @@ Material SceneBuilder::buildMaterial(int index) const {
     }
   }
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_transmission")) {
-    const ExtensionReader e(accessors_, *v, ext + "KHR_materials_transmission");
+    const ExtensionReader e(ctx.accessors, *v, ext + "KHR_materials_transmission");
     Transmission& t = m.transmission.emplace();
     t.factor = e.number("transmissionFactor", 0.0f, 0.0f, 1.0f);
     t.texture = slot(e, "transmissionTexture", ColorSpace::Linear);
   }
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_volume")) {
-    const ExtensionReader e(accessors_, *v, ext + "KHR_materials_volume");
+    const ExtensionReader e(ctx.accessors, *v, ext + "KHR_materials_volume");
     Volume& volume = m.volume.emplace();
     volume.thicknessFactor = e.number("thicknessFactor", 0.0f, 0.0f, kInf);
     volume.thicknessTexture = slot(e, "thicknessTexture", ColorSpace::Linear);
     volume.attenuationDistance = e.number("attenuationDistance", kInf, 0.0f, kInf);
     if (volume.attenuationDistance <= 0.0f)
-      fail(ext + "KHR_materials_volume.attenuationDistance", "must be greater than 0");
+      fail(ctx, ext + "KHR_materials_volume.attenuationDistance", "must be greater than 0");
     volume.attenuationColor = e.numbers<3>("attenuationColor", glm::vec3(1.0f), 0.0f, 1.0f);
   }
   // Dispersion acts through the volume alone (gltf_checks warns when it comes without one).
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_dispersion")) {
     const float dispersion =
-        ExtensionReader(accessors_, *v, ext + "KHR_materials_dispersion").number("dispersion", 0.0f, 0.0f, kInf);
+        ExtensionReader(ctx.accessors, *v, ext + "KHR_materials_dispersion").number("dispersion", 0.0f, 0.0f, kInf);
     if (m.volume) m.volume->dispersion = dispersion;
   }
   // The archived specular-glossiness model replaces pbrMetallicRoughness where it is drawn: its diffuse
   // colour takes the base colour's place.
   if (const tinygltf::Value* v = extension(source.extensions, "KHR_materials_pbrSpecularGlossiness")) {
-    const ExtensionReader e(accessors_, *v, ext + "KHR_materials_pbrSpecularGlossiness");
+    const ExtensionReader e(ctx.accessors, *v, ext + "KHR_materials_pbrSpecularGlossiness");
     SpecularGlossiness& sg = m.specularGlossiness.emplace();
     m.baseColorFactor = e.numbers<4>("diffuseFactor", glm::vec4(1.0f), 0.0f, 1.0f);
     m.baseColorTexture = slot(e, "diffuseTexture", ColorSpace::Srgb);
@@ -258,121 +259,19 @@ Material SceneBuilder::buildMaterial(int index) const {
   return m;
 }
 
-namespace {
-
-// glTF's sampler numbers (OpenGL's enum values; the pre-pass refused any other; tinygltf gives -1 for an
-// absent filter) as the Scene's types.
-Filter filterOf(int gl, Filter absent) {
-  switch (gl) {
-    case 9728:
-    case 9984:
-    case 9986: return Filter::Nearest;  // NEAREST, NEAREST_MIPMAP_*
-    case 9729:
-    case 9985:
-    case 9987: return Filter::Linear;  // LINEAR, LINEAR_MIPMAP_*
-    default: return absent;
-  }
+std::size_t variantCount(const BuildContext& ctx) {
+  const auto it = ctx.model.extensions.find("KHR_materials_variants");
+  if (it == ctx.model.extensions.end() || !it->second.IsObject() || !it->second.Has("variants")) return 0;
+  return it->second.Get("variants").ArrayLen();
 }
 
-std::optional<Filter> mipFilterOf(int gl, std::optional<Filter> absent) {
-  switch (gl) {
-    case 9728:
-    case 9729: return std::nullopt;  // no mipmaps
-    case 9984:
-    case 9985: return Filter::Nearest;  // *_MIPMAP_NEAREST
-    case 9986:
-    case 9987: return Filter::Linear;  // *_MIPMAP_LINEAR
-    default: return absent;
+void buildVariants(const BuildContext& ctx, Scene& scene) {
+  if (variantCount(ctx) == 0) return;
+  const tinygltf::Value& variants = ctx.model.extensions.at("KHR_materials_variants").Get("variants");
+  for (int v = 0; v < static_cast<int>(variants.ArrayLen()); ++v) {
+    const tinygltf::Value& name = variants.Get(v).Get("name");
+    scene.variants.push_back({name.IsString() ? name.Get<std::string>() : std::string()});
   }
-}
-
-Wrap wrapOf(int gl) {
-  switch (gl) {
-    case 33071: return Wrap::ClampToEdge;
-    case 33648: return Wrap::MirroredRepeat;
-    default: return Wrap::Repeat;  // 10497, and tinygltf's value for an absent wrap
-  }
-}
-
-Sampler samplerOf(const tinygltf::Sampler& s) {
-  const Sampler defaults;
-  Sampler sampler;
-  sampler.magFilter = filterOf(s.magFilter, defaults.magFilter);
-  sampler.minFilter = filterOf(s.minFilter, defaults.minFilter);
-  sampler.mipFilter = mipFilterOf(s.minFilter, defaults.mipFilter);
-  sampler.wrapS = wrapOf(s.wrapS);
-  sampler.wrapT = wrapOf(s.wrapT);
-  return sampler;
-}
-
-}  // namespace
-
-// `built`: the textures before `index`; one that shows the same image lends its pixels.
-Texture SceneBuilder::buildTexture(int index, const std::vector<Texture>& built) {
-  const tinygltf::Texture& source = model_.textures[static_cast<std::size_t>(index)];
-  const std::string where = indexed("textures", index);
-  Texture texture;
-  texture.name = source.name;
-  if (source.sampler >= static_cast<int>(model_.samplers.size()))
-    fail(where + ".sampler", "sampler index " + std::to_string(source.sampler) + " is out of range");
-  if (source.sampler >= 0) {
-    const tinygltf::Sampler& s = model_.samplers[source.sampler];
-    texture.sampler = samplerOf(s);
-  }
-  if (source.source < 0) return texture;  // no image (e.g. an extension's only): drawn untextured
-  if (source.source >= static_cast<int>(model_.images.size()))
-    fail(where + ".source", "image index " + std::to_string(source.source) + " is out of range");
-  tinygltf::Image& image = model_.images[source.source];
-  const std::string imageWhere = indexed("images", source.source);
-  if (imageTexture_.empty()) imageTexture_.assign(model_.images.size(), -1);
-  if (const int earlier = imageTexture_[source.source]; earlier >= 0) {  // the image is converted already
-    const Texture& first = built[static_cast<std::size_t>(earlier)];
-    charge(imageBytes_, limits_.imageBytes, first.rgba.size(), "image-bytes", where,
-           "its RGBA copy of " + imageWhere + " (" + std::to_string(first.rgba.size()) + " bytes)");
-    texture.width = first.width;
-    texture.height = first.height;
-    texture.rgba = first.rgba;
-    return texture;
-  }
-  if (image.image.empty()) return texture;  // not decoded (the loader warned, naming the image): drawn without
-  const int channels = image.component;
-  const int bytesPerChannel = image.bits == 16 ? 2 : 1;
-  if (image.width <= 0 || image.height <= 0 || channels < 1 || channels > 4 || (image.bits != 8 && image.bits != 16))
-    fail(imageWhere, "could not be decoded");
-  const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-  if (image.image.size() < pixels * static_cast<std::size_t>(channels * bytesPerChannel))
-    fail(imageWhere, "decoded data is shorter than its size");
-  const auto rgbaBytes = static_cast<std::uint64_t>(pixels) * 4;
-  texture.width = image.width;
-  texture.height = image.height;
-  if (channels == 4 && bytesPerChannel == 1 && image.image.size() == rgbaBytes) {
-    imageTexture_[source.source] = index;
-    texture.rgba = std::move(image.image);  // already RGBA8: no copy
-    return texture;
-  }
-  charge(imageBytes_, limits_.imageBytes, rgbaBytes, "image-bytes", where,
-         "its RGBA copy of " + imageWhere + " (" + std::to_string(rgbaBytes) + " bytes)");
-  imageTexture_[source.source] = index;
-  texture.rgba.resize(pixels * 4);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    std::uint8_t c[4] = {0, 0, 0, 255};
-    for (int k = 0; k < channels; ++k) {
-      const std::size_t at = (i * static_cast<std::size_t>(channels) + static_cast<std::size_t>(k)) * bytesPerChannel;
-      if (bytesPerChannel == 1) {
-        c[k] = image.image[at];
-      } else {  // 16-bit samples are native uint16: keep the high byte
-        std::uint16_t v;
-        std::memcpy(&v, &image.image[at], 2);
-        c[k] = static_cast<std::uint8_t>(v >> 8);
-      }
-    }
-    if (channels <= 2) {  // grey or grey+alpha
-      c[3] = channels == 2 ? c[1] : 255;
-      c[1] = c[2] = c[0];
-    }
-    std::memcpy(&texture.rgba[i * 4], c, 4);
-  }
-  return texture;
 }
 
 }  // namespace quatview

@@ -490,4 +490,13 @@ TEST(Materials, DiffuseTransmissionIsReadAsItsTextDefines) {
                "materials[0].extensions.KHR_materials_diffuse_transmission.diffuseTransmissionFactor: value 1.5 "
                "is out of range: must be from 0 to 1 (VALUE_NOT_IN_RANGE); drawn without") != std::string::npos;
   }));
+  // A value its textureInfo's schema refuses is one too: drawn without, as the warning says, although
+  // the builder never reads that value.
+  const LoadedScene badTexture = loadGltf(withMaterial("diffuse_transmission_texture_range", R"({"extensions":{
+      "KHR_materials_diffuse_transmission":{"diffuseTransmissionTexture":{"index":0,"strength":5}}}})"));
+  EXPECT_FALSE(badTexture.scene.materials[0].diffuseTransmission);
+  EXPECT_TRUE(std::any_of(badTexture.warnings.begin(), badTexture.warnings.end(), [](const std::string& w) {
+    return w.find("diffuseTransmissionTexture.strength: value 5 is out of range (VALUE_NOT_IN_RANGE); drawn without") !=
+           std::string::npos;
+  }));
 }

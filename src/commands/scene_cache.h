@@ -42,7 +42,7 @@ class EnvironmentCache {
  public:
   EnvironmentCache(std::size_t maxEntries = kMaxCachedEnvironments, std::uint64_t maxBytes = kMaxCachedEnvironmentBytes)
       : cache_(maxEntries, maxBytes) {}
-  // loadEnvironment(spec) (ibl/environment.h), a user .hdr kept while the file is unchanged.
+  // loadEnvironment(source) (ibl/environment.h), a user .hdr kept while the file is unchanged.
   std::shared_ptr<const PrefilteredEnvironment> load(const EnvironmentSource& source);
 
  private:

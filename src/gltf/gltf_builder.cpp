@@ -44,9 +44,9 @@ void listExtensions(BuildContext& ctx, Scene& scene) {
 
 }  // namespace
 
-Scene buildScene(const std::string& path, tinygltf::Model& model, const LoadOptions& options,
+Scene buildScene(const std::string& path, tinygltf::Model& model, const LoadOptions& options, const CheckedFacts& facts,
                  std::uint64_t decodedImageBytes, std::vector<std::string>& warnings) {
-  BuildContext ctx{path, model, options, AccessorReader(path, model), warnings, {}, {}};
+  BuildContext ctx{path, model, options, facts, AccessorReader(path, model), warnings, {}, {}};
   ctx.spent[static_cast<std::size_t>(Budget::ImageBytes)] = decodedImageBytes;
   Scene scene;
   buildNodes(ctx, scene);

@@ -15,14 +15,15 @@
 #include <tiny_gltf.h>
 
 #include "gltf/gltf_accessors.h"
+#include "gltf/gltf_checks.h"
 #include "gltf/load_options.h"
 #include "scene/scene.h"
 
 namespace quatview {
 
-// decodedImageBytes: what decoding the images already took of --limit image-bytes. Warnings are appended
-// to `warnings`; an error throws InputError.
-Scene buildScene(const std::string& path, tinygltf::Model& model, const LoadOptions& options,
+// facts: what the pre-pass decided (gltf_checks.h). decodedImageBytes: what decoding the images already
+// took of --limit image-bytes. Warnings are appended to `warnings`; an error throws InputError.
+Scene buildScene(const std::string& path, tinygltf::Model& model, const LoadOptions& options, const CheckedFacts& facts,
                  std::uint64_t decodedImageBytes, std::vector<std::string>& warnings);
 
 // The --limit budgets the builder spends (load_options.h).
@@ -33,6 +34,7 @@ struct BuildContext {
   const std::string& path;
   tinygltf::Model& model;  // image pixels are moved out of it into the Scene
   const LoadOptions& options;
+  const CheckedFacts& facts;
   AccessorReader accessors;
   std::vector<std::string>& warnings;
   std::array<std::uint64_t, 5> spent{};  // of each Budget so far

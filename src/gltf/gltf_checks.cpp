@@ -90,6 +90,8 @@ class Checker {
   void warn(const std::string& code, const std::string& pointer, const std::string& message) {
     add(Severity::Warning, false, code, pointer, message);
   }
+  // What the checks decided, for the builder.
+  CheckedFacts& facts() { return facts_; }
 
   // The member `key` of `object` if present and of `kind`; a wrong type is TYPE_MISMATCH.
   const json* member(const json& object, const std::string& pointer, const char* key, json::value_t kind,
@@ -225,6 +227,7 @@ class Checker {
   }
   const json& root_;
   std::vector<Issue>& issues_;
+  CheckedFacts facts_;
 };
 
 void checkAsset(Checker& c, bool& supported) {
@@ -787,10 +790,11 @@ void checkExtensionProperty(Checker& c, const ExtensionProperty& property, const
 
 // The Khronos glTF-Validator (2.0.0-dev.3.10) reads every one of these extensions but diffuse
 // transmission: a file whose diffuse transmission is wrong is valid to it, so it loads, drawn without
-// that extension (the builder leaves it out), with a warning.
-void checkMaterialExtensions(Checker& c, const json& material, const std::string& p) {
+// that extension, with a warning. True when it is drawn without.
+bool checkMaterialExtensions(Checker& c, const json& material, const std::string& p) {
   const auto extensions = material.find("extensions");
-  if (extensions == material.end() || !extensions->is_object()) return;
+  if (extensions == material.end() || !extensions->is_object()) return false;
+  bool withoutDiffuseTransmission = false;
   for (const ExtensionProperty& property : kExtensionProperties) {
     const auto ext = extensions->find(property.extension);
     if (ext == extensions->end() || !ext->is_object() || !ext->contains(property.key)) continue;
@@ -802,14 +806,16 @@ void checkMaterialExtensions(Checker& c, const json& material, const std::string
       for (const Issue& issue : found)  // the validator's code in the message, quatview's as the code
         c.warn("QUATVIEW_DIFFUSE_TRANSMISSION_INVALID", issue.pointer,
                issue.message + " (" + issue.code + "); drawn without " + property.extension);
+      withoutDiffuseTransmission = withoutDiffuseTransmission || !found.empty();
       continue;
     }
     checkExtensionProperty(c, property, *ext, ep);
   }
+  return withoutDiffuseTransmission;
 }
 
 void checkMaterials(Checker& c) {
-  c.forEach("materials", [&](const json& m, const std::string& p, std::size_t) {
+  c.forEach("materials", [&](const json& m, const std::string& p, std::size_t index) {
     if (const json* pbr = c.object(m, p, "pbrMetallicRoughness")) {
       const std::string pp = at(p, "pbrMetallicRoughness");
       if (const json* factor = c.numbers(*pbr, pp, "baseColorFactor", 4))
@@ -833,15 +839,22 @@ void checkMaterials(Checker& c) {
     }
     c.number(m, p, "alphaCutoff", 0);
     c.boolean(m, p, "doubleSided");
-    checkMaterialExtensions(c, m, p);
-    // KHR_materials_diffuse_transmission's exclusions: drawn without it (gltf_material.cpp).
+    bool withoutDiffuseTransmission = checkMaterialExtensions(c, m, p);
+    // KHR_materials_diffuse_transmission's exclusions: drawn without it.
     if (const auto ext = m.find("extensions");
         ext != m.end() && ext->is_object() && ext->contains("KHR_materials_diffuse_transmission"))
       for (const char* excluded : {"KHR_materials_pbrSpecularGlossiness", "KHR_materials_unlit"})
-        if (ext->contains(excluded))
+        if (ext->contains(excluded)) {
           c.warn("QUATVIEW_DIFFUSE_TRANSMISSION_EXCLUDED",
                  at(at(p, "extensions"), "KHR_materials_diffuse_transmission"),
                  std::string("must not be used with ") + excluded + "; drawn without it");
+          withoutDiffuseTransmission = true;
+        }
+    if (withoutDiffuseTransmission) {
+      std::vector<bool>& without = c.facts().withoutDiffuseTransmission;
+      without.resize(std::max(without.size(), index + 1), false);
+      without[index] = true;
+    }
     // KHR_materials_dispersion spreads the volume's refraction: without KHR_materials_volume it has none.
     if (const json* extensions = c.object(m, p, "extensions"))
       if (extensions->contains("KHR_materials_dispersion") && !extensions->contains("KHR_materials_volume"))
@@ -1494,15 +1507,15 @@ std::size_t componentCount(const std::string& type) {
   return 0;
 }
 
-void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<Issue>& issues) {
+CheckedFacts checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<Issue>& issues) {
   Checker c(root, issues);
   bool supported = true;
   checkAsset(c, supported);
-  if (!supported) return;  // another format: its other properties mean something else
+  if (!supported) return {};  // another format: its other properties mean something else
   if (looksLikeGltf1(root)) {
     c.refuse("UNKNOWN_ASSET_MAJOR_VERSION", "",
              "this is a glTF 1.0 file (its collections are objects, not arrays); quatview reads glTF 2.0 only");
-    return;
+    return {};
   }
   for (const char* name :
        {"accessors", "animations", "buffers", "bufferViews", "cameras", "extensionsRequired", "extensionsUsed",
@@ -1527,6 +1540,7 @@ void checkDocument(const json& root, bool binary, bool hasBinChunk, std::vector<
   checkMaterials(c);
   checkTexturesImagesSamplers(c);
   checkCamerasSkinsAnimations(c);
+  return std::move(c.facts());
 }
 
 namespace {

@@ -17,9 +17,20 @@
 
 namespace quatview {
 
+// What the structural checks decided besides their issues: facts of the checked document the builder
+// trusts instead of checking again.
+struct CheckedFacts {
+  // Per material: drawn without its KHR_materials_diffuse_transmission, for a value its schema refuses
+  // (QUATVIEW_DIFFUSE_TRANSMISSION_INVALID) or an extension its text excludes (_EXCLUDED).
+  std::vector<bool> withoutDiffuseTransmission;
+  bool drawsDiffuseTransmission(std::size_t material) const {
+    return material >= withoutDiffuseTransmission.size() || !withoutDiffuseTransmission[material];
+  }
+};
+
 // Checks the structure: JSON types, required properties, ranges, references, versions, extensions,
 // buffer views and accessors against each other, nodes (matrix vs TRS, loops, parents), GLB rules.
-void checkDocument(const nlohmann::json& root, bool binary, bool hasBinChunk, std::vector<Issue>& issues);
+CheckedFacts checkDocument(const nlohmann::json& root, bool binary, bool hasBinChunk, std::vector<Issue>& issues);
 
 // Checks what needs the data: buffer sizes, sparse indices, index ranges, image formats against their
 // MIME types. `buffers[i]`/`images[i]` are the bytes of buffers[i]/images[i] where they could be read.

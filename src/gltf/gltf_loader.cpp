@@ -260,6 +260,7 @@ class Loader {
   const LoadOptions& options_;
   const bool collectAll_;
   std::vector<Issue> issues_;
+  CheckedFacts facts_;  // the pre-pass's verdicts the builder trusts
   ModelFile file_;
   nlohmann::json root_;
   std::vector<std::optional<Bytes>> buffers_, images_;
@@ -355,7 +356,7 @@ std::optional<LoadedScene> Loader::runSteps() {
     refuse("QUATVIEW_EXTRAS_TOO_LARGE", extrasPointer,
            "the file's \"extras\" reach " + std::to_string(extrasTotal) + " bytes, more than the limit of " +
                std::to_string(options_.limits.extrasBytes) + " (--limit extras-bytes=N)");
-  checkDocument(root_, file_.binary, file_.bin.has_value(), issues_);
+  facts_ = checkDocument(root_, file_.binary, file_.bin.has_value(), issues_);
   if (refused() && !collectAll_) return std::nullopt;
   readResources();
   decodeCompressed();
@@ -400,7 +401,7 @@ std::optional<LoadedScene> Loader::runSteps() {
   for (const Issue& i : issues_)
     loaded.warnings.push_back((i.pointer.empty() ? "" : dottedPointer(i.pointer) + ": ") + i.message);
   try {
-    loaded.scene = buildScene(path_, model, options_, images.decodedBytes, loaded.warnings);
+    loaded.scene = buildScene(path_, model, options_, facts_, images.decodedBytes, loaded.warnings);
   } catch (const InputError& e) {
     refuse("QUATVIEW_LOAD_ERROR", pointerFromDotted(e.where()), e.reason());
     return std::nullopt;

@@ -4,7 +4,7 @@ checking that the window stays alive and responsive and that its resident memory
 
     python3 bench/soak.py [--minutes 10] [--seed 1] [--model FILE] [--quatview build/quatview]
                           [--size 1280x720] [--screen 1920x1080x24] [--probe-every 10] [--probe-bound 10]
-                          [--quiet 1.5] [--csv RSS.csv]
+                          [--quiet 1.5] [--csv RSS.csv] [--maps MAPS.csv]
 
 quatview runs in its own `xvfb-run -a` X server (llvmpipe renders, as in CI). The events come from a
 random generator seeded by --seed, sent with xdotool: left, right and middle drags (some with Shift
@@ -16,7 +16,8 @@ goal's baseline). Every --probe-every seconds the probe presses S and
 waits for quatview's `screenshot: PATH` line, at most --probe-bound seconds (the response time includes
 the events still queued before it), then sends nothing for --quiet seconds and reads the checkpoint: the
 memory of the idle window, after the frames and frees a burst of input set off. VmRSS (/proc/PID/status) is
-sampled twice a second.
+sampled twice a second. With --maps each checkpoint is also split by mapping (/proc/PID/smaps, see
+MAP_CLASSES), and the report shows where the two compared checkpoints' memory is.
 
 The goals (docs/PERFORMANCE.md, "Soak"): alive at the end and quitting cleanly on Q, every probe
 answered within the bound, and the least resident memory of the last minute's probes within 5 MiB of
@@ -93,6 +94,47 @@ def rss_kib(pid):
     return 0
 
 
+# The classes of resident memory a checkpoint is split into (--maps): glibc's main arena (the brk heap),
+# its thread arenas (llvmpipe's rasterizer threads allocate there: 64 MiB reservations), JIT code
+# (anonymous executable mappings: llvmpipe's compiled shader variants), the other anonymous mappings
+# (blocks above glibc's mmap threshold, Mesa's framebuffers, thread stacks) and file-backed pages.
+MAP_CLASSES = ("heap", "arenas", "jit", "anon", "file")
+ARENA_BYTES = 64 << 20
+
+
+def rss_by_class(pid):
+    """Resident KiB per MAP_CLASSES entry, from /proc/PID/smaps; and the thread count."""
+    maps, current = [], None
+    for line in Path(f"/proc/{pid}/smaps").read_text().splitlines():
+        head = line.split()
+        if head and "-" in head[0] and not head[0].endswith(":"):
+            start, end = (int(x, 16) for x in head[0].split("-"))
+            current = {"start": start, "end": end, "perms": head[1], "name": head[5] if len(head) > 5 else "",
+                       "rss": 0}
+            maps.append(current)
+        elif head and head[0] == "Rss:" and current is not None:
+            current["rss"] = int(head[1])
+    totals, big = dict.fromkeys(MAP_CLASSES, 0), []  # big: the mappings of 256 KiB resident or more
+    for i, m in enumerate(maps):
+        following = maps[i + 1] if i + 1 < len(maps) else None
+        if m["name"] == "[heap]":
+            kind = "heap"
+        elif m["name"] and not m["name"].startswith("["):
+            kind = "file"
+        elif "x" in m["perms"]:
+            kind = "jit"
+        elif (m["start"] % ARENA_BYTES == 0 and "rw" in m["perms"] and following and following["perms"] == "---p"
+              and following["start"] == m["end"] and following["end"] - m["start"] == ARENA_BYTES):
+            kind = "arenas"
+        else:
+            kind = "anon"
+        totals[kind] += m["rss"]
+        if m["rss"] >= 256:
+            big.append(f"{kind}:{m['name'] or m['perms']}:{(m['end'] - m['start']) >> 10}:{m['rss']}")
+    threads = len(list(Path(f"/proc/{pid}/task").iterdir()))
+    return totals, threads, big
+
+
 def median_between(samples, t0, t1):
     values = [kib for t, kib in samples if t0 <= t < t1]
     return statistics.median(values) if values else float("nan")
@@ -110,7 +152,7 @@ def soak(args):
     errors = []
     threading.Thread(target=lambda: [errors.append(line) for line in proc.stderr], daemon=True).start()
     failures = []
-    samples, probes, checkpoints, counts = [], [], [], {"pointer": 0, "wheel": 0, "key": 0, "resize": 0, "probe": 0}
+    samples, probes, checkpoints, maps, counts = [], [], [], [], {"pointer": 0, "wheel": 0, "key": 0, "resize": 0, "probe": 0}
     try:
         found, deadline = [], time.monotonic() + 120
         while not found and proc.poll() is None and time.monotonic() < deadline:
@@ -121,6 +163,7 @@ def soak(args):
             proc.kill()
             raise SystemExit("soak: no quatview window: " + "".join(errors))
         wid = found[0]
+        print(f"soak: quatview is process {proc.pid}", file=sys.stderr, flush=True)  # for a debugger
         time.sleep(1)
         start = time.monotonic()
         end = start + 60 * args.minutes
@@ -150,6 +193,8 @@ def soak(args):
                     probes.append(time.monotonic() - sent)
                     time.sleep(args.quiet)  # the window idle, the last burst done
                     checkpoints.append((time.monotonic() - start, rss_kib(proc.pid)))
+                    if args.maps:
+                        maps.append(rss_by_class(proc.pid))
                     Path(work, line.split(": ", 1)[1].strip()).unlink(missing_ok=True)
                     return
 
@@ -229,10 +274,10 @@ def soak(args):
         if proc.poll() is None:
             proc.kill()
         shutil.rmtree(work, ignore_errors=True)
-    return report(args, samples, checkpoints, probes, counts, failures, errors)
+    return report(args, samples, checkpoints, maps, probes, counts, failures, errors)
 
 
-def report(args, samples, checkpoints, probes, counts, failures, errors):
+def report(args, samples, checkpoints, maps, probes, counts, failures, errors):
     duration = samples[-1][0] if samples else 0
     print(f"soak: {args.model}, seed {args.seed}, {duration / 60:.1f} min, window {args.size} on a {args.screen} Xvfb")
     print("events: " + ", ".join(f"{n} {k}" for k, n in counts.items()) + f" ({sum(counts.values())} in all)")
@@ -271,8 +316,23 @@ def report(args, samples, checkpoints, probes, counts, failures, errors):
             print(f"checkpoints: least {min(second) / 1024:.1f} MiB in the second minute, {min(last) / 1024:.1f} in the "
                   f"last (growth after the first minute {growth:+.2f} MiB; medians {statistics.median(second) / 1024:.1f}"
                   f" and {statistics.median(last) / 1024:.1f})")
+            if maps:
+                # Where the two least checkpoints' memory is, class by class.
+                at = {t: i for i, (t, _) in enumerate(checkpoints)}
+                a = at[next(t for t, kib in checkpoints if 60 <= t < 120 and kib == min(second))]
+                b = at[next(t for t, kib in checkpoints if t >= end - 60 and kib == min(last))]
+                print("  by mapping (MiB, second minute's least -> last minute's least): " + ", ".join(
+                    f"{c} {maps[a][0][c] / 1024:.1f} -> {maps[b][0][c] / 1024:.1f}" for c in MAP_CLASSES) +
+                      f"; threads {maps[a][1]} -> {maps[b][1]}")
             if not growth < 5:
                 failures.append(f"RSS grew by {growth:.2f} MiB after the first minute (goal < 5)")
+    if args.maps:
+        Path(args.maps).write_text("seconds,vmrss_kib," + ",".join(f"{c}_kib" for c in MAP_CLASSES) + ",threads\n" +
+                                   "".join(f"{t:.1f},{kib}," + ",".join(str(m[c]) for c in MAP_CLASSES) + f",{n}\n"
+                                           for (t, kib), (m, n, _) in zip(checkpoints, maps)))
+        # Beside it, each checkpoint's big mappings (class:name or permissions:size KiB:resident KiB).
+        Path(args.maps + ".big").write_text("".join(f"{t:.1f} " + " ".join(b) + "\n"
+                                                    for (t, _), (_, _, b) in zip(checkpoints, maps)))
     if args.csv:
         Path(args.csv).write_text("seconds,vmrss_kib\n" + "".join(f"{t:.1f},{kib}\n" for t, kib in samples))
     for line in errors[-5:]:
@@ -296,6 +356,8 @@ def main():
     p.add_argument("--quiet", type=float, default=1.5,
                    help="seconds without input before a checkpoint's memory is read (default 1.5)")
     p.add_argument("--csv", help="write the RSS samples here (seconds,vmrss_kib)")
+    p.add_argument("--maps", help="write each checkpoint's resident memory by mapping class here (CSV; "
+                                  "see MAP_CLASSES) and print the two least checkpoints' split")
     p.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)  # internal: in the X server
     args = p.parse_args()
     args.quatview = str(Path(args.quatview).resolve())

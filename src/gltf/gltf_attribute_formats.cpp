@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 
 #include "gltf/gltf_accessors.h"
 
@@ -46,14 +47,6 @@ constexpr FormatRow kFormats[] = {
     {"COLOR", T, false, 3, US, true},    {"COLOR", T, false, 4, F, false},    {"COLOR", T, false, 4, B, true},
     {"COLOR", T, false, 4, UB, true},    {"COLOR", T, false, 4, S, true},     {"COLOR", T, false, 4, US, true},
 };
-
-// The sets of each indexed semantic that quatview draws (TEXCOORD_0-1, COLOR_0, JOINTS_0-1, WEIGHTS_0-1);
-// of a morph target it draws POSITION, NORMAL and TANGENT.
-struct DrawnSets {
-  const char* semantic;
-  int sets;
-};
-constexpr DrawnSets kDrawnSets[] = {{"TEXCOORD", 2}, {"COLOR", 1}, {"JOINTS", 2}, {"WEIGHTS", 2}};
 
 }  // namespace
 
@@ -100,12 +93,25 @@ std::string formatText(const AttributeFormat& format) {
          (format.normalized ? " normalized}" : "}");
 }
 
+std::string_view semanticOf(Attribute attribute) {
+  switch (attribute) {
+    case Attribute::Position: return "POSITION";
+    case Attribute::Normal: return "NORMAL";
+    case Attribute::Tangent: return "TANGENT";
+    case Attribute::Texcoord: return "TEXCOORD";
+    case Attribute::Color: return "COLOR";
+    case Attribute::Joints: return "JOINTS";
+    case Attribute::Weights: return "WEIGHTS";
+  }
+  return "";
+}
+
 bool isDrawnAttribute(const SemanticName& name, AttributePlace place) {
-  if (!name.indexed) return true;
+  if (!name.indexed) return true;  // POSITION, NORMAL, TANGENT, in a primitive or a morph target
   if (place == AttributePlace::MorphTarget) return false;
-  for (const DrawnSets& drawn : kDrawnSets)
-    if (name.semantic == drawn.semantic) return name.set < drawn.sets;
-  return false;
+  return std::any_of(std::begin(kDrawnAttributes), std::end(kDrawnAttributes), [&](const DrawnAttribute& drawn) {
+    return semanticOf(drawn.attribute) == name.semantic && drawn.set == name.set;
+  });
 }
 
 }  // namespace quatview

@@ -43,7 +43,26 @@ bool isAllowedFormat(const AttributeFormat& format, std::string_view semantic, A
 // "{VEC3, SHORT normalized}", as the validator writes a format.
 std::string formatText(const AttributeFormat& format);
 
-// Whether quatview draws the attribute `name` at `place` (the others are read by nothing).
+// The attributes quatview draws besides POSITION, in the order the builder reads them; the others
+// (TEXCOORD_2, COLOR_1, an application's "_NAME") are read by nothing. Of a morph target it draws
+// POSITION, NORMAL and TANGENT.
+struct DrawnAttribute {
+  const char* name;
+  Attribute attribute;
+  int set;
+};
+inline constexpr DrawnAttribute kDrawnAttributes[] = {
+    {"NORMAL", Attribute::Normal, 0},       {"TANGENT", Attribute::Tangent, 0},
+    {"TEXCOORD_0", Attribute::Texcoord, 0}, {"TEXCOORD_1", Attribute::Texcoord, 1},
+    {"COLOR_0", Attribute::Color, 0},       {"JOINTS_0", Attribute::Joints, 0},
+    {"JOINTS_1", Attribute::Joints, 1},     {"WEIGHTS_0", Attribute::Weights, 0},
+    {"WEIGHTS_1", Attribute::Weights, 1},
+};
+
+// The semantic of a stream ("TEXCOORD" for Attribute::Texcoord).
+std::string_view semanticOf(Attribute attribute);
+
+// Whether quatview draws the attribute `name` at `place`.
 bool isDrawnAttribute(const SemanticName& name, AttributePlace place);
 
 }  // namespace quatview

@@ -504,6 +504,33 @@ void checkAccessors(Checker& c, const std::set<std::size_t>& referenced, std::ve
 
 void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
   std::set<std::size_t> indexViews, vertexViews;
+  // glTF 3.6.2.4: every element of vertex data starts at a multiple of 4 bytes in its buffer view
+  // (MESH_PRIMITIVE_ACCESSOR_UNALIGNED). An attribute's offset or byteStride off that is refused;
+  // a morph target's, or tightly packed elements of a size off that (VEC3 SHORT), are reported and
+  // drawn: the builder reads them element by element.
+  const auto checkAligned = [&](std::size_t accessor, const AccessorShape& shape, const std::string& ap, bool target) {
+    const json* a = c.element("accessors", accessor);
+    const auto bv = a ? a->find("bufferView") : json::const_iterator();
+    if (!a || bv == a->end() || !isInteger(*bv)) return;
+    vertexViews.insert(static_cast<std::size_t>(asInt64(*bv)));
+    const json* v = c.element("bufferViews", static_cast<std::size_t>(asInt64(*bv)));
+    const auto ao = a->find("byteOffset");
+    const std::int64_t accessorOffset = ao != a->end() && isInteger(*ao) ? asInt64(*ao) : 0;
+    const auto vo = v ? v->find("byteOffset") : json::const_iterator();
+    const std::int64_t viewOffset = v && vo != v->end() && isInteger(*vo) ? asInt64(*vo) : 0;
+    const auto vs = v ? v->find("byteStride") : json::const_iterator();
+    const std::int64_t stride = v && vs != v->end() && isInteger(*vs) ? asInt64(*vs) : 0;
+    const std::string message =
+        "vertex attribute data of accessors[" + std::to_string(accessor) + "] is not aligned to 4 bytes";
+    const auto elementSize = static_cast<std::int64_t>(shape.components * componentSize(shape.componentType));
+    if (((accessorOffset + viewOffset) % 4 != 0 || stride % 4 != 0) && !target)
+      c.refuse("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap, message);
+    else if ((accessorOffset + viewOffset) % 4 != 0 || stride % 4 != 0)
+      c.tolerate("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap, message);
+    else if (stride == 0 && shape.count > 1 && elementSize % 4 != 0)
+      c.tolerate("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap,
+                 message + " (packed elements of " + std::to_string(elementSize) + " bytes)");
+  };
   c.forEach("meshes", [&](const json& m, const std::string& p, std::size_t) {
     const json* primitives = c.array(m, p, "primitives", true);
     if (!primitives) return;
@@ -542,23 +569,7 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
                          " elements, another attribute " + std::to_string(vertexCount));
           if (shape.componentType == kUnsignedInt)
             c.refuse("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_UNSIGNED_INT", ap, "vertex attributes cannot be UNSIGNED_INT");
-          if (const json* a = c.element("accessors", *accessor)) {
-            const auto bv = a->find("bufferView");
-            if (bv != a->end() && isInteger(*bv)) {
-              vertexViews.insert(static_cast<std::size_t>(asInt64(*bv)));
-              const json* v = c.element("bufferViews", static_cast<std::size_t>(asInt64(*bv)));
-              const auto ao = a->find("byteOffset");
-              const std::int64_t accessorOffset = ao != a->end() && isInteger(*ao) ? asInt64(*ao) : 0;
-              const auto vo = v ? v->find("byteOffset") : json::const_iterator();
-              const std::int64_t viewOffset = v && vo != v->end() && isInteger(*vo) ? asInt64(*vo) : 0;
-              const auto vs = v ? v->find("byteStride") : json::const_iterator();
-              const std::int64_t stride = v && vs != v->end() && isInteger(*vs) ? asInt64(*vs) : 0;
-              if ((accessorOffset + viewOffset) % 4 != 0 || stride % 4 != 0)
-                c.refuse(
-                    "MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap,
-                    "vertex attribute data of accessors[" + std::to_string(*accessor) + "] is not aligned to 4 bytes");
-            }
-          }
+          checkAligned(*accessor, shape, ap, false);
         }
       }
       if (const auto indices = c.index(prim, pp, "indices", "accessors")) {
@@ -592,8 +603,11 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
             c.refuse("TYPE_MISMATCH", at(at(pp, "targets"), t), shown((*targets)[t]) + " is not an object");
             continue;
           }
-          for (auto it = (*targets)[t].begin(); it != (*targets)[t].end(); ++it)
-            c.indexValue(*it, at(at(at(pp, "targets"), t), it.key()), "accessors");
+          for (auto it = (*targets)[t].begin(); it != (*targets)[t].end(); ++it) {
+            const std::string tp = at(at(at(pp, "targets"), t), it.key());
+            if (const auto accessor = c.indexValue(*it, tp, "accessors"); accessor && shapes[*accessor].valid)
+              checkAligned(*accessor, shapes[*accessor], tp, true);
+          }
         }
     }
     if (const json* weights = c.array(m, p, "weights"))

@@ -3,67 +3,38 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "gltf/gltf_attribute_formats.h"
 #include "gltf/gltf_builder.h"
 #include "scene/geometry.h"
 
 namespace quatview {
 namespace {
 
-// What a triangle primitive without TANGENT gets generated for its material: tangents from TEXCOORD_`set`
-// (-1: none, the material reads no tangent frame), and whether the material needs a frame even when the
-// primitive lacks that set. The normal texture's set (glTF 3.7.2.1); KHR_materials_anisotropy's direction
-// is in the tangent frame whatever its textures, so it needs one always: from its texture's set, else
-// TEXCOORD_0, else from the normals alone (generateAxisTangents). A plain material's normal texture
-// without its uvs gets none (the map then stays unused).
-constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
-constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE;
-constexpr int kUnsignedByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT;
-constexpr int kUnsignedShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-
-// What glTF 3.7.2.1 allows for each attribute, and with `quantized` (the file uses KHR_mesh_quantization)
-// what that extension adds.
-struct AttributeFormat {
+// The formats the table allows `semantic` at `place` (gltf_attribute_formats.h) as readFloats' lists.
+// The pre-pass refused every other format of an attribute drawn; the union here only guards the read.
+struct ReadFormat {
   std::vector<int> types;
   std::vector<int> componentTypes;
-  bool normalizedInts;  // integer components must be normalised
+  bool normalizedInts = true;  // every integer format allowed is normalised
 };
 
-AttributeFormat formatOf(Attribute attribute, bool quantized) {
-  switch (attribute) {
-    case Attribute::Position:
-      if (!quantized) return {{TINYGLTF_TYPE_VEC3}, {kFloat}, false};
-      return {{TINYGLTF_TYPE_VEC3}, {kFloat, kByte, kUnsignedByte, kShort, kUnsignedShort}, false};
-    case Attribute::Normal:
-      return {
-          {TINYGLTF_TYPE_VEC3}, quantized ? std::vector<int>{kFloat, kByte, kShort} : std::vector<int>{kFloat}, true};
-    case Attribute::Tangent:
-      return {
-          {TINYGLTF_TYPE_VEC4}, quantized ? std::vector<int>{kFloat, kByte, kShort} : std::vector<int>{kFloat}, true};
-    case Attribute::Texcoord:
-      if (!quantized) return {{TINYGLTF_TYPE_VEC2}, {kFloat, kUnsignedByte, kUnsignedShort}, true};
-      return {{TINYGLTF_TYPE_VEC2}, {kFloat, kByte, kUnsignedByte, kShort, kUnsignedShort}, false};
-    case Attribute::Color:
-      return {{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, {kFloat, kUnsignedByte, kUnsignedShort}, true};
-    case Attribute::Joints: return {{TINYGLTF_TYPE_VEC4}, {kUnsignedByte, kUnsignedShort}, false};
-    case Attribute::Weights: return {{TINYGLTF_TYPE_VEC4}, {kFloat, kUnsignedByte, kUnsignedShort}, true};
+ReadFormat readFormat(std::string_view semantic, AttributePlace place, bool quantized) {
+  ReadFormat read;
+  for (const AttributeFormat& format : allowedFormats(semantic, place, quantized)) {
+    const int type = TINYGLTF_TYPE_VEC2 + static_cast<int>(format.components) - 2;
+    const int componentType = static_cast<int>(format.componentType);
+    if (std::find(read.types.begin(), read.types.end(), type) == read.types.end()) read.types.push_back(type);
+    if (std::find(read.componentTypes.begin(), read.componentTypes.end(), componentType) == read.componentTypes.end())
+      read.componentTypes.push_back(componentType);
+    if (format.componentType != ComponentType::Float && !format.normalized) read.normalizedInts = false;
   }
-  return {};
+  return read;
 }
 
-// The attributes read besides POSITION, with their semantic names; others (TEXCOORD_2, _ext) are ignored.
-struct Semantic {
-  const char* name;
-  Attribute attribute;
-  int set;
-};
-constexpr Semantic kSemantics[] = {
-    {"NORMAL", Attribute::Normal, 0},       {"TANGENT", Attribute::Tangent, 0},
-    {"TEXCOORD_0", Attribute::Texcoord, 0}, {"TEXCOORD_1", Attribute::Texcoord, 1},
-    {"COLOR_0", Attribute::Color, 0},       {"JOINTS_0", Attribute::Joints, 0},
-    {"JOINTS_1", Attribute::Joints, 1},     {"WEIGHTS_0", Attribute::Weights, 0},
-    {"WEIGHTS_1", Attribute::Weights, 1},
-};
+bool usesQuantization(const BuildContext& ctx) {
+  return std::find(ctx.model.extensionsUsed.begin(), ctx.model.extensionsUsed.end(), "KHR_mesh_quantization") !=
+         ctx.model.extensionsUsed.end();
+}
 
 std::vector<glm::vec3> toVec3(const std::vector<float>& f) {
   std::vector<glm::vec3> out(f.size() / 3);
@@ -73,9 +44,7 @@ std::vector<glm::vec3> toVec3(const std::vector<float>& f) {
 
 VertexStream readStream(const BuildContext& ctx, int accessor, Attribute attribute, int set, std::size_t vertexCount,
                         const std::string& where) {
-  const bool quantized = std::find(ctx.model.extensionsUsed.begin(), ctx.model.extensionsUsed.end(),
-                                   "KHR_mesh_quantization") != ctx.model.extensionsUsed.end();
-  const AttributeFormat format = formatOf(attribute, quantized);
+  const ReadFormat format = readFormat(semanticOf(attribute), AttributePlace::Primitive, usesQuantization(ctx));
   const tinygltf::Accessor& a = ctx.accessors.accessorAt(accessor, where);
   VertexStream stream;
   stream.attribute = attribute;
@@ -105,7 +74,8 @@ std::vector<MorphTarget> readTargets(const BuildContext& ctx, const tinygltf::Pr
                                                             : nullptr;
       if (!out) continue;  // TEXCOORD_n and COLOR_n targets are not drawn
       const std::string at = targetWhere + "." + semantic;
-      *out = toVec3(ctx.accessors.readFloats(accessor, {TINYGLTF_TYPE_VEC3}, {kFloat, kByte, kShort}, true, at));
+      const ReadFormat format = readFormat(semantic, AttributePlace::MorphTarget, usesQuantization(ctx));
+      *out = toVec3(ctx.accessors.readFloats(accessor, format.types, format.componentTypes, format.normalizedInts, at));
       if (out->size() != vertexCount)
         fail(ctx, at,
              "has " + std::to_string(out->size()) + " elements but POSITION has " + std::to_string(vertexCount));
@@ -167,7 +137,7 @@ bool buildPrimitive(BuildContext& ctx, const tinygltf::Primitive& source, const 
   const auto vertexCount = static_cast<std::size_t>(positionCount);
   out.streams.push_back(readStream(ctx, position, Attribute::Position, 0, vertexCount, positionWhere));
   out.sourceVertexCount = vertexCount;
-  for (const Semantic& s : kSemantics)
+  for (const DrawnAttribute& s : kDrawnAttributes)
     if (const int accessor = attribute(s.name); accessor >= 0)
       out.streams.push_back(
           readStream(ctx, accessor, s.attribute, s.set, vertexCount, where + ".attributes." + s.name));

@@ -1057,6 +1057,13 @@ case("attribute_format_target_normal_short_unquantized.gltf",
 case("valid_quantized_attributes.gltf",
      "KHR_mesh_quantization: NORMAL normalized BYTE, TEXCOORD_0 UNSIGNED_SHORT (not normalized)")(
     lambda: _quantized_attributes())
+case("valid_quantized_morph_target_positions.gltf",
+     "KHR_mesh_quantization: a morph target's POSITION deltas are SHORT, not normalized (0,0,0 0,0,0 0,1,0), "
+     "each padded to 8 bytes")(
+    lambda: _quantized_morph_target())
+case("morph_target_packed_unaligned.gltf",
+     "the same deltas tightly packed: 6-byte elements, not aligned to 4 bytes (drawn all the same)",
+     "/meshes/0/primitives/0/targets/0/POSITION")(lambda: _quantized_morph_target(packed=True))
 case("attribute_name_invalid.gltf", "an attribute named TEXCOORD_01 (a set has no leading zero)",
      "/meshes/0/primitives/0/attributes/TEXCOORD_01")(with_attribute("TEXCOORD_01", FLOAT, "VEC2"))
 case("attribute_sets_not_continuous.gltf", "TEXCOORD_1 without TEXCOORD_0",
@@ -1108,6 +1115,26 @@ def _quantized_attributes():
     doc["extensionsUsed"] = ["KHR_mesh_quantization"]
     doc["extensionsRequired"] = ["KHR_mesh_quantization"]
     return gltf_bytes(doc, blob)
+
+
+def _quantized_morph_target(packed=False):
+    doc, blob = base()
+    blob = pad4(blob)
+    if packed:
+        deltas = struct.pack("<9h", 0, 0, 0, 0, 0, 0, 0, 1, 0) + b"\0\0"
+        doc["bufferViews"].append({"buffer": 0, "byteOffset": len(blob), "byteLength": 18})
+    else:
+        deltas = struct.pack("<12h", 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0)  # each padded to 8 bytes
+        doc["bufferViews"].append({"buffer": 0, "byteOffset": len(blob), "byteLength": 24, "byteStride": 8,
+                                   "target": ARRAY_BUFFER})
+    doc["accessors"].append({"bufferView": 2, "componentType": SHORT, "count": 3, "type": "VEC3",
+                             "min": [0, 0, 0], "max": [0, 1, 0]})
+    doc["meshes"][0]["primitives"][0]["targets"] = [{"POSITION": 2}]
+    doc["meshes"][0]["weights"] = [0.5]
+    doc["buffers"][0]["byteLength"] = len(blob + deltas)
+    doc["extensionsUsed"] = ["KHR_mesh_quantization"]
+    doc["extensionsRequired"] = ["KHR_mesh_quantization"]
+    return gltf_bytes(doc, blob + deltas)
 
 
 def _normal_mapped(material, extensions=None):

@@ -70,12 +70,7 @@ CompareResult compareImages(const Image& actual, const Image& reference, const C
   const std::uint8_t* a = actual.rgba.data();
   const std::uint8_t* b = reference.rgba.data();
   for (std::size_t i = 0; i < r.totalPixels; ++i, a += 4, b += 4) {
-    int pixelMax = 0;
-    for (int c = 0; c < 4; ++c) {
-      const int d = std::abs(int{a[c]} - int{b[c]});
-      sumSquares += static_cast<std::uint64_t>(d * d);
-      pixelMax = std::max(pixelMax, d);
-    }
+    const int pixelMax = pixelDifference(a, b, sumSquares);
     r.maxChannelDifference = std::max(r.maxChannelDifference, pixelMax);
     if (pixelMax > options.channelTolerance) ++r.differingPixels;
   }

@@ -1,7 +1,10 @@
 // Pixel comparison of a rendered image against a reference image.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "image/image.h"
@@ -34,6 +37,18 @@ struct CompareResult {
   double psnr = 0;                  // dB, 20*log10(255/rmse); +infinity when identical
   bool matches = false;             // differingFraction <= maxDifferingFraction
 };
+
+// One pixel's difference, RGBA at `a` and `b`: adds the squares of its channel differences to `sumSquares`
+// and returns the largest channel difference (0-255).
+inline int pixelDifference(const std::uint8_t* a, const std::uint8_t* b, std::uint64_t& sumSquares) {
+  int pixelMax = 0;
+  for (int c = 0; c < 4; ++c) {
+    const int d = std::abs(int{a[c]} - int{b[c]});
+    sumSquares += static_cast<std::uint64_t>(d * d);
+    pixelMax = std::max(pixelMax, d);
+  }
+  return pixelMax;
+}
 
 // Throws ImageError "sizes differ: WxH vs WxH" (actual first) when the sizes differ, "invalid image: ..."
 // when a pixel buffer does not match its size.

@@ -96,12 +96,7 @@ CompareResult pixelStatistics(const Image& actual, const Image& expected, const 
         continue;
       }
       ++r.totalPixels;
-      int pixelMax = 0;
-      for (int c = 0; c < 4; ++c) {
-        const int d = std::abs(int{a[c]} - int{b[c]});
-        sumSquares += static_cast<std::uint64_t>(d * d);
-        pixelMax = std::max(pixelMax, d);
-      }
+      const int pixelMax = pixelDifference(a, b, sumSquares);
       r.maxChannelDifference = std::max(r.maxChannelDifference, pixelMax);
       if (pixelMax <= options.pixel.channelTolerance) continue;
       if (options.antiAliasing && (antiAliased(actual, expected, x, y) || antiAliased(expected, actual, x, y))) {

@@ -3,15 +3,12 @@
 // snapshot run on both cores. Bounded: at most `depth` images wait. Every image's outcome comes back in
 // the order it was queued (takeWritten), so the caller decides what a failure stops: a sequence stops,
 // a batch fails one job and goes on.
-#include <condition_variable>
 #include <cstddef>
-#include <deque>
 #include <exception>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "core/work_queue.h"
 #include "image/image.h"
 
 namespace quatview {
@@ -27,10 +24,8 @@ class PngWriteQueue {
     std::exception_ptr error;
   };
 
+  // Its destructor finishes the queued writes (outcomes not taken are dropped).
   explicit PngWriteQueue(std::size_t depth = 2);
-  ~PngWriteQueue();  // finishes the queued writes (outcomes not taken are dropped)
-  PngWriteQueue(const PngWriteQueue&) = delete;
-  PngWriteQueue& operator=(const PngWriteQueue&) = delete;
 
   // Queues `image` for `path`, a file (written by writeImage, image_sink.h, so as a PNG through an
   // AtomicFile); waits while `depth` images are queued. `line` and `tag` come back with the outcome.
@@ -47,15 +42,9 @@ class PngWriteQueue {
     std::string line;
     std::size_t tag;
   };
-  void run();
+  static Written write(Job& job);
 
-  const std::size_t depth_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<Job> queue_;
-  std::vector<Written> written_;
-  bool busy_ = false, stopping_ = false;
-  std::thread worker_;
+  WorkQueue<Job, Written> queue_;
 };
 
 }  // namespace quatview

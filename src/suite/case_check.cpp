@@ -47,4 +47,23 @@ void reportImage(const std::filesystem::path& folder, const std::string& name, c
   images[name.substr(0, name.find('.'))] = relative + "/" + name;
 }
 
+nlohmann::ordered_json caseEntry(const SuiteCase& c, const std::vector<std::string>& errors,
+                                 const std::vector<std::string>& failures, bool isNew, const std::string& baselineFile,
+                                 const nlohmann::ordered_json& value, double threshold) {
+  std::string message;
+  for (const auto* list : {&errors, &failures})
+    for (const std::string& m : *list) message += (message.empty() ? "" : "; ") + m;
+  if (isNew && errors.empty()) message += (message.empty() ? "" : "; ") + std::string("no baseline ") + baselineFile;
+  nlohmann::ordered_json entry;
+  entry["name"] = c.name;
+  entry["model"] = c.render.model;
+  entry["verdict"] = !errors.empty() ? "error" : !failures.empty() ? "fail" : isNew ? "new" : "pass";
+  entry["metric"] = enumName(kMetricInfo, c.metric.metric);
+  entry["value"] = value;
+  entry["threshold"] = threshold;
+  entry["message"] = message;
+  entry["seconds"] = 0.0;  // set last
+  return entry;
+}
+
 }  // namespace quatview

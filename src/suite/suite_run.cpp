@@ -40,16 +40,7 @@ Image decodePngBaseline(const std::string& bytes, std::uint64_t maxBytes) {
 }  // namespace
 
 SuiteRunner::SuiteRunner(const Suite& suite, SuiteRunSettings settings)
-    : suite_(suite), settings_(std::move(settings)), worker_([this] { work(); }) {}
-
-SuiteRunner::~SuiteRunner() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
-  }
-  changed_.notify_all();
-  worker_.join();
-}
+    : suite_(suite), settings_(std::move(settings)), checks_(2, [this](Drawn& drawn) { return checkOrError(drawn); }) {}
 
 void SuiteRunner::run(std::size_t index) {
   const auto start = std::chrono::steady_clock::now();
@@ -68,45 +59,25 @@ void SuiteRunner::run(std::size_t index) {
     drawn.error = oneLine(e.what());
   }
   drawn.seconds = secondsSince(start);
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [this] { return queue_.size() < 2; });
-  queue_.push_back(std::move(drawn));
-  changed_.notify_all();
+  checks_.push(std::move(drawn));
 }
 
-std::vector<CaseOutcome> SuiteRunner::take(bool all) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  if (all) changed_.wait(lock, [this] { return queue_.empty() && !busy_; });
-  return std::exchange(done_, {});
-}
+std::vector<CaseOutcome> SuiteRunner::take(bool all) { return checks_.take(all); }
 
-void SuiteRunner::work() {
-  for (;;) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
-    if (queue_.empty()) return;  // stopping, nothing left
-    Drawn drawn = std::move(queue_.front());
-    queue_.pop_front();
-    busy_ = true;
-    changed_.notify_all();
-    lock.unlock();
+CaseOutcome SuiteRunner::checkOrError(Drawn& drawn) const {
+  try {
+    return check(drawn);
+  } catch (const std::exception& e) {  // a report image that cannot be written: the case's error
     CaseOutcome outcome;
-    try {
-      outcome = check(drawn);
-    } catch (const std::exception& e) {  // a report image that cannot be written: the case's error
-      outcome.index = drawn.index;
-      outcome.failing = true;
-      outcome.entry = Json{
-          {"name", suite_.cases[drawn.index].name},
-          {"verdict", "error"},
-          {"message", oneLine(e.what())},
-          {"seconds",
-           drawn.seconds}}.dump();
-    }
-    lock.lock();
-    done_.push_back(std::move(outcome));
-    busy_ = false;
-    changed_.notify_all();
+    outcome.index = drawn.index;
+    outcome.failing = true;
+    outcome.entry = Json{
+        {"name", suite_.cases[drawn.index].name},
+        {"verdict", "error"},
+        {"message", oneLine(e.what())},
+        {"seconds",
+         drawn.seconds}}.dump();
+    return outcome;
   }
 }
 
@@ -190,21 +161,11 @@ CaseOutcome SuiteRunner::check(Drawn& drawn) const {
   const bool mended = writeBaseline && drawn.error.empty();
   outcome.failing = !drawn.error.empty() || verifyFailed || ((isNew || baselineFailed) && !mended);
 
-  std::string message;
-  for (const auto* list : {&errors, &failures})
-    for (const std::string& m : *list) message += (message.empty() ? "" : "; ") + m;
-  if (isNew && errors.empty()) message += (message.empty() ? "" : "; ") + std::string("no baseline ") + baselineFile;
-  Json entry;
-  entry["name"] = c.name;
-  entry["model"] = c.render.model;
-  entry["verdict"] = !errors.empty() ? "error" : !failures.empty() ? "fail" : isNew ? "new" : "pass";
-  entry["metric"] = enumName(kMetricInfo, c.metric.metric);
-  entry["value"] = compared ? Json(compared->value) : Json(nullptr);
-  entry["threshold"] = compared             ? compared->threshold
-                       : c.metric.threshold ? *c.metric.threshold
-                                            : defaultThreshold(c.metric.metric);
-  entry["message"] = message;
-  entry["seconds"] = 0.0;  // set last
+  const double threshold = compared             ? compared->threshold
+                           : c.metric.threshold ? *c.metric.threshold
+                                                : defaultThreshold(c.metric.metric);
+  Json entry =
+      caseEntry(c, errors, failures, isNew, baselineFile, compared ? Json(compared->value) : Json(nullptr), threshold);
   if (!verify.is_null()) entry["verify"] = verify;
   entry["baseline"] = baselineFile;
   if (!outcome.updated.empty()) entry["updated"] = true;

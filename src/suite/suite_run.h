@@ -2,16 +2,13 @@
 // One process's run of suite cases: each case drawn by one RenderSession exactly as `render --batch`
 // draws its job, then checked (its baseline read and compared, the orientation read back, the report's
 // images and the updated baseline written) on a second thread while the next case draws.
-#include <condition_variable>
 #include <cstddef>
-#include <deque>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "commands/render_session.h"
+#include "core/work_queue.h"
 #include "suite/suite.h"
 
 namespace quatview {
@@ -35,10 +32,8 @@ struct CaseOutcome {
 
 class SuiteRunner {
  public:
+  // Its destructor finishes the checks queued (outcomes not taken are dropped).
   SuiteRunner(const Suite& suite, SuiteRunSettings settings);
-  ~SuiteRunner();  // finishes the checks queued (outcomes not taken are dropped)
-  SuiteRunner(const SuiteRunner&) = delete;
-  SuiteRunner& operator=(const SuiteRunner&) = delete;
 
   // Draws case `index` and queues its check (waits while two are queued). A bad case (its model, camera,
   // animation) is that case's error; throws SystemError when there is no OpenGL at all.
@@ -56,17 +51,12 @@ class SuiteRunner {
     double seconds;
   };
   CaseOutcome check(Drawn& drawn) const;
-  void work();
+  CaseOutcome checkOrError(Drawn& drawn) const;
 
   const Suite& suite_;
   const SuiteRunSettings settings_;
   RenderSession session_{RenderSession::Jobs::Many};
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<Drawn> queue_;
-  std::vector<CaseOutcome> done_;
-  bool busy_ = false, stopping_ = false;
-  std::thread worker_;
+  WorkQueue<Drawn, CaseOutcome> checks_;  // last: its thread checks with the members above
 };
 
 }  // namespace quatview

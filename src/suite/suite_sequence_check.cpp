@@ -121,19 +121,8 @@ CaseOutcome checkSequence(const SuiteCase& c, std::size_t index, const RenderSes
   const bool mended = writeBaseline && error.empty();
   outcome.failing = !error.empty() || ((isNew || baselineFailed) && !mended);
 
-  std::string message;
-  for (const auto* list : {&errors, &failures})
-    for (const std::string& m : *list) message += (message.empty() ? "" : "; ") + m;
-  if (isNew && errors.empty()) message += (message.empty() ? "" : "; ") + std::string("no baseline ") + baselineFile;
-  Json entry;
-  entry["name"] = c.name;
-  entry["model"] = c.render.model;
-  entry["verdict"] = !errors.empty() ? "error" : !failures.empty() ? "fail" : isNew ? "new" : "pass";
-  entry["metric"] = enumName(kMetricInfo, c.metric.metric);
-  entry["value"] = shown ? Json(results[*shown]->value) : Json(nullptr);
-  entry["threshold"] = c.metric.threshold ? *c.metric.threshold : defaultThreshold(c.metric.metric);
-  entry["message"] = message;
-  entry["seconds"] = 0.0;  // set last
+  Json entry = caseEntry(c, errors, failures, isNew, baselineFile, shown ? Json(results[*shown]->value) : Json(nullptr),
+                         c.metric.threshold ? *c.metric.threshold : defaultThreshold(c.metric.metric));
   entry["baseline"] = baselineFile;
   if (!outcome.updated.empty()) entry["updated"] = true;
   entry["frames"] = count;

@@ -4,7 +4,6 @@
 
 #include "render/overlays.h"
 #include "render/render_targets.h"
-#include "render/shader_interface.h"
 #include "render/shaders.h"
 
 namespace quatview {
@@ -28,20 +27,13 @@ GlTexture squareTexture(GLenum internalFormat, GLenum format, GLenum type, GLint
 }  // namespace
 
 void GroundShadow::makeTargets() {
-  const std::string prelude = shaderPrelude(VariantKey{});
-  blur_ = std::make_unique<ShaderProgram>(prelude + shaders::kShadowBlurVert, prelude + shaders::kShadowBlurFrag,
-                                          "shadow blur");
+  blur_ = passProgram(shaders::kShadowBlurVert, shaders::kShadowBlurFrag, "shadow blur");
   blurStep_ = blur_->uniform("uStep");
   blurFromDepth_ = blur_->uniform("uFromDepth");
   blurSource_ = blur_->uniform("uSource");
-  square_ = std::make_unique<ShaderProgram>(prelude + shaders::kGroundShadowVert, prelude + shaders::kGroundShadowFrag,
-                                            "ground shadow");
-  modelViewProjection_ = square_->uniform("uModelViewProjection");
+  square_ = passProgram(shaders::kGroundShadowVert, shaders::kGroundShadowFrag, "ground shadow");
+  squareUniforms_ = GroundSquareUniforms::of(*square_);
   shadowMatrix_ = square_->uniform("uShadowMatrix");
-  center_ = square_->uniform("uCenter");
-  axisU_ = square_->uniform("uAxisU");
-  axisV_ = square_->uniform("uAxisV");
-  extent_ = square_->uniform("uExtent");
   opacity_ = square_->uniform("uOpacity");
   shadowTexture_ = square_->uniform("uShadow");
   vertexArray_ = GlVertexArray::make();
@@ -103,22 +95,14 @@ void GroundShadow::draw(const GroundShadowCamera& shadow, const GroundGridPlane&
   const glm::vec3 towardsCamera = camera.orthographic ? glm::vec3(toScene * glm::vec4(0, 0, 1, 0)) : eye - plane.center;
   if (glm::dot(up, towardsCamera) <= 0) return;
   glUseProgram(square_->id());
-  const glm::mat4 modelViewProjection = camera.projection * camera.modelView;
+  squareUniforms_.set(camera, plane, shadow.extent);
   const glm::mat4 shadowMatrix = shadow.projection * shadow.view;
-  glUniformMatrix4fv(modelViewProjection_, 1, GL_FALSE, glm::value_ptr(modelViewProjection));
   glUniformMatrix4fv(shadowMatrix_, 1, GL_FALSE, glm::value_ptr(shadowMatrix));
-  glUniform3fv(center_, 1, glm::value_ptr(plane.center));
-  glUniform3fv(axisU_, 1, glm::value_ptr(plane.axisU));
-  glUniform3fv(axisV_, 1, glm::value_ptr(plane.axisV));
-  glUniform1f(extent_, shadow.extent);
   glUniform1f(opacity_, kShadowOpacity);
   glUniform1i(shadowTexture_, 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, blurred_[1].get());
-  const GroundOverlayState state(transparent);
-  glBindVertexArray(vertexArray_.get());
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  glBindVertexArray(0);
+  drawGroundSquare(vertexArray_, transparent);
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 

@@ -9,6 +9,7 @@
 
 #include "render/gl_object.h"
 #include "render/ground_grid.h"
+#include "render/overlays.h"
 #include "render/shader_program.h"
 #include "render/view_camera.h"
 
@@ -35,8 +36,8 @@ class GroundShadow {
   GlVertexArray vertexArray_;  // the passes' and the square's corners come from gl_VertexID
   std::unique_ptr<ShaderProgram> blur_, square_;
   GLint blurStep_ = -1, blurFromDepth_ = -1, blurSource_ = -1;
-  GLint modelViewProjection_ = -1, shadowMatrix_ = -1, center_ = -1, axisU_ = -1, axisV_ = -1, extent_ = -1,
-        opacity_ = -1, shadowTexture_ = -1;
+  GroundSquareUniforms squareUniforms_;
+  GLint shadowMatrix_ = -1, opacity_ = -1, shadowTexture_ = -1;
 };
 
 }  // namespace quatview

@@ -2,38 +2,59 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "render/ground_grid.h"
-#include "render/shader_interface.h"
 #include "render/shaders.h"
 
 namespace quatview {
+namespace {
+
+// What an overlay's state changes of the renderer's own, back: no blending, depth written, LESS.
+void restoreBlendAndDepth() {
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+}
+
+}  // namespace
 
 void GroundGrid::draw(const Framing& framing, const glm::vec3& up, const ViewCamera& camera, bool transparent) {
   if (framing.bounds.empty()) return;
   if (!program_) {
-    const std::string prelude = shaderPrelude(VariantKey{});
-    program_ = std::make_unique<ShaderProgram>(prelude + shaders::kGridVert, prelude + shaders::kGridFrag, "grid");
-    modelViewProjection_ = program_->uniform("uModelViewProjection");
-    center_ = program_->uniform("uCenter");
-    axisU_ = program_->uniform("uAxisU");
-    axisV_ = program_->uniform("uAxisV");
-    extent_ = program_->uniform("uExtent");
+    program_ = passProgram(shaders::kGridVert, shaders::kGridFrag, "grid");
+    square_ = GroundSquareUniforms::of(*program_);
     spacing_ = program_->uniform("uSpacing");
     color_ = program_->uniform("uColor");
     vertexArray_ = GlVertexArray::make();
   }
   const GroundGridPlane plane = groundGridPlane(framing, up);
   glUseProgram(program_->id());
-  const glm::mat4 modelViewProjection = camera.projection * camera.modelView;
-  glUniformMatrix4fv(modelViewProjection_, 1, GL_FALSE, glm::value_ptr(modelViewProjection));
-  glUniform3fv(center_, 1, glm::value_ptr(plane.center));
-  glUniform3fv(axisU_, 1, glm::value_ptr(plane.axisU));
-  glUniform3fv(axisV_, 1, glm::value_ptr(plane.axisV));
-  glUniform1f(extent_, plane.extent);
+  square_.set(camera, plane, plane.extent);
   glUniform1f(spacing_, plane.spacing);
   glUniform4fv(color_, 1, glm::value_ptr(kGridColor));
-  const GroundOverlayState state(transparent);  // seen from above or below
-  glBindVertexArray(vertexArray_.get());
+  drawGroundSquare(vertexArray_, transparent);  // seen from above or below
+}
+
+GroundSquareUniforms GroundSquareUniforms::of(const ShaderProgram& program) {
+  GroundSquareUniforms u;
+  u.modelViewProjection = program.uniform("uModelViewProjection");
+  u.center = program.uniform("uCenter");
+  u.axisU = program.uniform("uAxisU");
+  u.axisV = program.uniform("uAxisV");
+  u.extent = program.uniform("uExtent");
+  return u;
+}
+
+void GroundSquareUniforms::set(const ViewCamera& camera, const GroundGridPlane& plane, float halfSide) const {
+  const glm::mat4 matrix = camera.projection * camera.modelView;
+  glUniformMatrix4fv(modelViewProjection, 1, GL_FALSE, glm::value_ptr(matrix));
+  glUniform3fv(center, 1, glm::value_ptr(plane.center));
+  glUniform3fv(axisU, 1, glm::value_ptr(plane.axisU));
+  glUniform3fv(axisV, 1, glm::value_ptr(plane.axisV));
+  glUniform1f(extent, halfSide);
+}
+
+void drawGroundSquare(const GlVertexArray& vertexArray, bool transparent) {
+  const GroundOverlayState state(transparent);
+  glBindVertexArray(vertexArray.get());
   glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   glBindVertexArray(0);
 }
@@ -53,9 +74,7 @@ GroundOverlayState::GroundOverlayState(bool transparent) {
 
 GroundOverlayState::~GroundOverlayState() {
   glDisable(GL_DEPTH_CLAMP);
-  glDisable(GL_BLEND);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
+  restoreBlendAndDepth();
 }
 
 WireframeState::WireframeState() {
@@ -70,9 +89,7 @@ WireframeState::WireframeState() {
 }
 
 WireframeState::~WireframeState() {
-  glDisable(GL_BLEND);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
+  restoreBlendAndDepth();
   glDisable(GL_POLYGON_OFFSET_LINE);
   glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 }

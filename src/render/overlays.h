@@ -9,10 +9,25 @@
 
 #include "core/framing.h"
 #include "render/gl_object.h"
+#include "render/ground_grid.h"
 #include "render/shader_program.h"
 #include "render/view_camera.h"
 
 namespace quatview {
+
+// The uniforms of a square on the ground plane whose corners come from gl_VertexID (grid.vert,
+// ground_shadow.vert): the grid's and the contact shadow's.
+struct GroundSquareUniforms {
+  GLint modelViewProjection = -1, center = -1, axisU = -1, axisV = -1, extent = -1;
+
+  static GroundSquareUniforms of(const ShaderProgram& program);
+  // On the program in use: the camera's model-view-projection, the plane's centre and axes, and
+  // `halfSide` (scene units) as the extent.
+  void set(const ViewCamera& camera, const GroundGridPlane& plane, float halfSide) const;
+};
+
+// Draws the square (a 4-corner strip, `vertexArray` bound) with GroundOverlayState(transparent).
+void drawGroundSquare(const GlVertexArray& vertexArray, bool transparent);
 
 // The ground grid (ground_grid.h), its own small program compiled on first use. Drawn after the
 // opaque primitives with the depth test and without writing depth, so the model hides it and blended
@@ -26,7 +41,8 @@ class GroundGrid {
  private:
   std::unique_ptr<ShaderProgram> program_;
   GlVertexArray vertexArray_;  // the square's corners come from gl_VertexID
-  GLint modelViewProjection_ = -1, center_ = -1, axisU_ = -1, axisV_ = -1, extent_ = -1, spacing_ = -1, color_ = -1;
+  GroundSquareUniforms square_;
+  GLint spacing_ = -1, color_ = -1;
 };
 
 // While one lives, what lies on the ground plane (the grid, the contact shadow: ground_shadow.h) blends

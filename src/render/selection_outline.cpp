@@ -1,16 +1,13 @@
 #include "render/selection_outline.h"
 
 #include "render/render_targets.h"
-#include "render/shader_interface.h"
 #include "render/shaders.h"
 
 namespace quatview {
 
 void SelectionOutline::beginMask(int width, int height) {
   if (!program_) {
-    const std::string prelude = shaderPrelude(VariantKey{});
-    program_ = std::make_unique<ShaderProgram>(prelude + shaders::kOutlineVert, prelude + shaders::kOutlineFrag,
-                                               "selection outline");
+    program_ = passProgram(shaders::kOutlineVert, shaders::kOutlineFrag, "selection outline");
     maskUniform_ = program_->uniform("uMask");
     colorUniform_ = program_->uniform("uColor");
     radiusUniform_ = program_->uniform("uRadius");

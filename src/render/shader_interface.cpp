@@ -30,25 +30,19 @@ void define(std::string& text, const std::string& name, Enum value) {
 }  // namespace
 
 std::optional<AttributeLocation> attributeLocation(Attribute attribute, int set) {
+  // The locations of an attribute's sets 0, 1, ...; a set past them has none.
+  const auto ofSet = [set](std::initializer_list<AttributeLocation> sets) -> std::optional<AttributeLocation> {
+    if (set < 0 || static_cast<std::size_t>(set) >= sets.size()) return std::nullopt;
+    return sets.begin()[set];
+  };
   switch (attribute) {
     case Attribute::Position: return AttributeLocation::Position;
     case Attribute::Normal: return AttributeLocation::Normal;
     case Attribute::Tangent: return AttributeLocation::Tangent;
-    case Attribute::Texcoord:
-      if (set == 0) return AttributeLocation::Texcoord0;
-      if (set == 1) return AttributeLocation::Texcoord1;
-      return std::nullopt;
-    case Attribute::Color:
-      if (set == 0) return AttributeLocation::Color0;
-      return std::nullopt;
-    case Attribute::Joints:
-      if (set == 0) return AttributeLocation::Joints0;
-      if (set == 1) return AttributeLocation::Joints1;
-      return std::nullopt;
-    case Attribute::Weights:
-      if (set == 0) return AttributeLocation::Weights0;
-      if (set == 1) return AttributeLocation::Weights1;
-      return std::nullopt;
+    case Attribute::Texcoord: return ofSet({AttributeLocation::Texcoord0, AttributeLocation::Texcoord1});
+    case Attribute::Color: return ofSet({AttributeLocation::Color0});
+    case Attribute::Joints: return ofSet({AttributeLocation::Joints0, AttributeLocation::Joints1});
+    case Attribute::Weights: return ofSet({AttributeLocation::Weights0, AttributeLocation::Weights1});
   }
   return std::nullopt;
 }

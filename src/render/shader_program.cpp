@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "render/shader_interface.h"
 
 namespace quatview {
 namespace {
@@ -55,5 +56,11 @@ ShaderProgram::ShaderProgram(const std::string& vertexSource, const std::string&
 }
 
 ShaderProgram::~ShaderProgram() { glDeleteProgram(program_); }
+
+std::unique_ptr<ShaderProgram> passProgram(const std::string& vertexSource, const std::string& fragmentSource,
+                                           const std::string& name) {
+  const std::string prelude = shaderPrelude(VariantKey{});
+  return std::make_unique<ShaderProgram>(prelude + vertexSource, prelude + fragmentSource, name);
+}
 
 }  // namespace quatview

@@ -1,5 +1,6 @@
 #pragma once
 // A linked GLSL program; internal to the renderer (includes the GL loader).
+#include <memory>
 #include <string>
 
 #include <glad/gl.h>
@@ -20,5 +21,10 @@ class ShaderProgram {
  private:
   GLuint program_ = 0;
 };
+
+// A program of the renderer's own passes (the grid, the shadow, the outline): no material, so the
+// prelude of the empty VariantKey (shader_interface.h) before each stage.
+std::unique_ptr<ShaderProgram> passProgram(const std::string& vertexSource, const std::string& fragmentSource,
+                                           const std::string& name);
 
 }  // namespace quatview

@@ -290,17 +290,10 @@ RenderSession::Frames RenderSession::renderFrames(const RenderOptions& options, 
 
 void RenderSession::writeAnimation(const RenderOptions& options, const Planned& planned) {
   collectInto(true);  // the lines of the jobs before come first
-  const auto cannotWrite = [&](const ImageError& e) {
-    return SystemError(options.output + ": cannot write: " + e.what());
-  };
   WebpAnimationWriter writer(options.width, options.height);
   std::future<void> encoding;  // frame k is encoded on the other core while frame k+1 draws
   const auto encoded = [&] {
-    try {
-      if (encoding.valid()) encoding.get();
-    } catch (const ImageError& e) {
-      throw cannotWrite(e);
-    }
+    if (encoding.valid()) writingImage(options.output, [&] { encoding.get(); });
   };
   const bool progress = showProgress();
   const std::vector<glm::quat>& orientations = planned.orientations;
@@ -314,11 +307,7 @@ void RenderSession::writeAnimation(const RenderOptions& options, const Planned& 
   }
   encoded();
   if (progress) std::cerr << "\n";
-  try {
-    writeFileAtomically(options.output, writer.finish());
-  } catch (const ImageError& e) {
-    throw cannotWrite(e);
-  }
+  writeImage(options.output, writer);
   printVerbose("wrote " + options.output);
   for (std::size_t i = 0; i < orientations.size(); ++i)
     std::cout << frameLine(options.output + "#" + std::to_string(i), orientations[i],

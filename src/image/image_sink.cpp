@@ -11,18 +11,14 @@
 #include "image/webp_animation.h"
 
 namespace quatview {
-namespace {
 
-// The encoders' failures (ImageError) are the system's: the image was valid, the output refused it.
-void writeOrThrow(const std::string& path, const std::function<void()>& write) {
+void writingImage(const std::string& path, const std::function<void()>& write) {
   try {
     write();
   } catch (const ImageError& e) {
     throw SystemError(path + ": cannot write: " + e.what());
   }
 }
-
-}  // namespace
 
 ImageFormat imageFormat(const std::string& path) {
   std::string lower = path;
@@ -36,7 +32,7 @@ ImageFormat imageFormat(const std::string& path) {
 }
 
 void writeImage(const std::string& path, const Image& image) {
-  writeOrThrow(path, [&] {
+  writingImage(path, [&] {
     if (path == kStandardStream)
       writeStandardOutput(encodePng(image));  // SystemError when the write fails
     else if (imageFormat(path) == ImageFormat::Webp)
@@ -47,7 +43,7 @@ void writeImage(const std::string& path, const Image& image) {
 }
 
 void writeImage(const std::string& path, const FloatImage& image) {
-  writeOrThrow(path, [&] {
+  writingImage(path, [&] {
     if (path == kStandardStream)
       writeStandardOutput(encodePng16(image));
     else if (imageFormat(path) == ImageFormat::Webp)
@@ -57,6 +53,10 @@ void writeImage(const std::string& path, const FloatImage& image) {
     else
       writePng16(path, image);
   });
+}
+
+void writeImage(const std::string& path, WebpAnimationWriter& writer) {
+  writingImage(path, [&] { writeFileAtomically(path, writer.finish()); });
 }
 
 std::string oneImageOnStandardOutput(int frames) {

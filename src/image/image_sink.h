@@ -1,15 +1,18 @@
 #pragma once
 // Where an image goes, by its path: the one place that decides format, atomicity and standard output for
 // every image quatview writes (render's single images, sequences and batches through PngWriteQueue,
-// compare's diff, the window's screenshots). "-" is standard output: the image is encoded whole in memory
-// and written complete or not at all. Any other path is a file written through an AtomicFile
-// (core/files.h), its format by its extension (imageFormat).
+// compare's diff, the window's screenshots, the animated WebP). "-" is standard output: the image is encoded whole in
+// memory and written complete or not at all. Any other path is a file written through an AtomicFile (core/files.h), its
+// format by its extension (imageFormat).
+#include <functional>
 #include <string>
 
 #include "image/float_image.h"
 #include "image/image.h"
 
 namespace quatview {
+
+class WebpAnimationWriter;  // webp_animation.h
 
 enum class ImageFormat { Png, Pfm, Webp };
 
@@ -27,6 +30,15 @@ void writeImage(const std::string& path, const Image& image);
 // (writePng16, png.h: 1-4 channels), to a file, or a 16-bit PNG to standard output. Throws like the
 // writeImage above, and std::invalid_argument for a PFM of 2 or 4 channels or a .webp path.
 void writeImage(const std::string& path, const FloatImage& image);
+
+// Writes the animation `writer` holds (its frames encoded as they were added) as the animated WebP file
+// `path`, through an AtomicFile. Throws like the writeImage above.
+void writeImage(const std::string& path, WebpAnimationWriter& writer);
+
+// Runs `write`, a step of writing the image `path`, and throws an encoder's failure (ImageError) in it as
+// the system's (the image was valid, the output refused it): SystemError "PATH: cannot write: <reason>",
+// the wording of every writeImage; for the steps done before (an animation's frames encoded as they draw).
+void writingImage(const std::string& path, const std::function<void()>& write);
 
 // Why "-" cannot take a sequence of `frames` images (frames > 1), for an InputError on -o.
 std::string oneImageOnStandardOutput(int frames);

@@ -7,12 +7,12 @@ square floor. A KHR_lights_punctual point light sits in the bulb; one 2-second a
 intensity (CUBICSPLINE, 2 to 14 candela and back, flat tangents at the keys) and, in step, the bulb's
 KHR_materials_emissive_strength (1 to 6), both through KHR_animation_pointer. Usage:
 animated_lamp.py [OUT.gltf] (default next to this script)."""
+import argparse
 import base64
 import json
 import math
 import os
 import struct
-import sys
 
 SEGMENTS = 48
 
@@ -79,8 +79,10 @@ class Buffer:
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                           "animated_lamp.gltf")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", nargs="?", help="the model to write (default: %(default)s)",
+                        default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "animated_lamp.gltf"))
+    out = parser.parse_args().out
     buffer = Buffer()
 
     def mesh(name, part, material):

@@ -11,12 +11,12 @@ the diffuse transmission factor (alpha) 0.85 in the blade and 0.35 on the veins,
 sun travels from behind the leaf towards the camera, so the front is lit through the leaf only: without
 the extension the blade is dark, with it it glows. Usage: backlit_leaf.py [OUT.gltf] (default next to
 this script)."""
+import argparse
 import base64
 import json
 import math
 import os
 import struct
-import sys
 import zlib
 
 ACROSS, ALONG = 16, 48  # grid cells across the blade and along it
@@ -179,8 +179,10 @@ def build():
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                             "backlit_leaf.gltf")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", nargs="?", help="the model to write (default: %(default)s)",
+                        default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "backlit_leaf.gltf"))
+    out = parser.parse_args().out
     with open(out, "w") as f:
         json.dump(build(), f, separators=(",", ":"))
         f.write("\n")

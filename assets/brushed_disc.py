@@ -9,10 +9,10 @@ anisotropy texture (128 x 128, linear) makes circular brushing: the grooves run 
 direction in which highlights stretch (red, green: the extension's direction, perpendicular to the
 grooves) is radial, (x, y) / r in tangent (+X), bitangent (+Y) space; blue, the strength, varies from ring
 to ring of the brushing (0.75 to 1) as a lathe leaves it. anisotropyStrength 1, roughness 0.3."""
+import argparse
 import json
 import math
 import struct
-import sys
 import zlib
 
 RINGS, SEGMENTS, TEXTURE = 24, 96, 128
@@ -122,6 +122,6 @@ def main(out):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", help="the model to write")
+    main(parser.parse_args().out)

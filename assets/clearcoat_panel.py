@@ -10,11 +10,11 @@ a faint orange peel tiled 6 x 6 times. The file has no TANGENT: the loader gener
 
   python3 assets/clearcoat_panel.py assets/clearcoat_panel.gltf
 """
+import argparse
 import base64
 import json
 import math
 import struct
-import sys
 import zlib
 
 import numpy as np
@@ -137,6 +137,6 @@ def main(out):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", help="the model to write")
+    main(parser.parse_args().out)

@@ -12,6 +12,7 @@ into red, green and blue copies. Framed from +Z by default: `quatview render ass
 
   python3 assets/dispersive_gem.py assets/dispersive_gem.gltf
 """
+import argparse
 import math
 import os
 import sys
@@ -94,4 +95,7 @@ def main(path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "dispersive_gem.gltf")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", nargs="?", default="dispersive_gem.gltf",
+                        help="the model to write (default: %(default)s in the current folder)")
+    main(parser.parse_args().out)

@@ -9,11 +9,11 @@ turn about +Y, a slight lean and a size between 0.7 and 1.3 (taller than wide fo
 `_SPECIES` custom attribute (kept, not drawn); a green-brown ground disc of 48 segments under them,
 and a camera looking across the clearing (`render --camera 0`).
 Usage: instanced_forest.py [OUT.glb] (default next to this script)."""
+import argparse
 import json
 import math
 import os
 import struct
-import sys
 
 TREES = 3000
 RADIUS = 55.0  # of the clearing, metres
@@ -154,5 +154,7 @@ def main(out):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                             "instanced_forest.glb"))
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", nargs="?", help="the model to write (default: %(default)s)",
+                        default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "instanced_forest.glb"))
+    main(parser.parse_args().out)

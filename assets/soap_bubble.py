@@ -7,6 +7,7 @@ no volume) with air on both sides of the film (KHR_materials_ior 1: the wall its
 film alone does), roughness 0.05, a film of IOR 1.33 (soapy water) between 80 and 900 nm. The thickness texture (G) makes the film drain downwards, thin at the top and
 thick at the bottom, with swirls across it. Usage: soap_bubble.py [OUT.gltf] (default next to this
 script)."""
+import argparse
 import base64
 import json
 import math
@@ -119,8 +120,10 @@ def build():
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                             "soap_bubble.gltf")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", nargs="?", help="the model to write (default: %(default)s)",
+                        default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "soap_bubble.gltf"))
+    out = parser.parse_args().out
     with open(out, "w") as f:
         json.dump(build(), f, indent=1)
         f.write("\n")

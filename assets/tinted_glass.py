@@ -14,6 +14,7 @@ The camera `table` looks down 12 degrees at the glass: `quatview render assets/t
 
   python3 assets/tinted_glass.py assets/tinted_glass.gltf
 """
+import argparse
 import math
 import os
 import sys
@@ -119,4 +120,7 @@ def main(path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "tinted_glass.gltf")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", nargs="?", default="tinted_glass.gltf",
+                        help="the model to write (default: %(default)s in the current folder)")
+    main(parser.parse_args().out)

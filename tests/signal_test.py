@@ -5,6 +5,7 @@ signal_test.py QUATVIEW SIGNAL (TERM or INT). Starts `quatview render --turntabl
 until a few frames are written, sends the signal while later frames are being written, and checks that
 the process died of it, that no ".NAME.XXXXXX" temporary remains, and that every frame is a complete PNG
 (every chunk's CRC, IEND last) that quatview itself reads back."""
+import argparse
 import os
 import pathlib
 import signal
@@ -32,7 +33,11 @@ def complete_png(path: pathlib.Path) -> bool:
 
 
 def main() -> int:
-    quatview, which = sys.argv[1], sys.argv[2]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("which", choices=["TERM", "INT"], help="the signal to send")
+    args = parser.parse_args()
+    quatview, which = args.quatview, args.which
     sig = {"TERM": signal.SIGTERM, "INT": signal.SIGINT}[which]
     with tempfile.TemporaryDirectory(prefix="signal-") as tmp:
         folder = pathlib.Path(tmp)

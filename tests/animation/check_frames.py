@@ -8,6 +8,7 @@ times (float32, as the file stores them): scene/animation.h's animationFrameTime
 that quatview reads back the same double. Checked on the interpolation model (every path and mode) and
 on the three-joint skin. The check can fail: a render 0.05 s after t_k must differ from frame k.
 """
+import argparse
 import filecmp
 import os
 import subprocess
@@ -31,9 +32,11 @@ def render(quatview, *args):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    quatview, out = sys.argv[1], sys.argv[2]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("out", help="the folder to write into")
+    args = parser.parse_args()
+    quatview, out = args.quatview, args.out
     os.makedirs(out, exist_ok=True)
     failures = 0
     for model, animation in CASES:

@@ -21,6 +21,7 @@ quatview does not draw is a warning and the file renders. The interpolation mode
 every node channel (T, R, S, weights; STEP, LINEAR, CUBICSPLINE) written as a pointer samples and draws
 as the original; translations one node further on draw differently.
 """
+import argparse
 import base64
 import copy
 import filecmp
@@ -260,15 +261,12 @@ def check_node_pointers(quatview, out):
 
 
 def main():
-    args = sys.argv[1:]
-    error = None
-    if "--reference-error" in args:
-        i = args.index("--reference-error")
-        error = args[i + 1]
-        del args[i:i + 2]
-    if len(args) != 2:
-        sys.exit(__doc__)
-    quatview, out = args
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("out", help="the folder to write into")
+    parser.add_argument("--reference-error", help="the numpy reference's error to report (a failing twin)")
+    args = parser.parse_args()
+    quatview, out, error = args.quatview, args.out, args.reference_error
     os.makedirs(out, exist_ok=True)
     animated = os.path.join(out, "pointer.gltf")
     model().write(animated)

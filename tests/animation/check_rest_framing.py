@@ -9,6 +9,7 @@ and bounding sphere of the vertices as appendix_c.py places them at rest (its ow
 within 1e-5. And `render` of rest_skin.gltf with `--background none` must cover pixels, centred: the
 covered pixels' box has its centre within 3 pixels of the image's.
 """
+import argparse
 import json
 import os
 import subprocess
@@ -83,9 +84,11 @@ def check_render(quatview, path, out):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    quatview, out = sys.argv[1], sys.argv[2]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("out", help="the folder to write into")
+    args = parser.parse_args()
+    quatview, out = args.quatview, args.out
     os.makedirs(out, exist_ok=True)
     results = []
     for name in ("rest_skin.gltf", "rest_morph.gltf"):

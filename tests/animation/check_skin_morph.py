@@ -14,6 +14,7 @@ And the proof that this can fail: for each model one deliberately wrong bake (th
 inverse bind matrices left out; the morph weights of the node instead of the animation's) must be
 reported as different. Images go to OUTDIR (NAME.png, NAME.baked.png, NAME.diff.png).
 """
+import argparse
 import base64
 import copy
 import json
@@ -93,9 +94,11 @@ def render(quatview, model, output, *args):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
-    quatview, out = sys.argv[1], sys.argv[2]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("out", help="the folder to write into")
+    args = parser.parse_args()
+    quatview, out = args.quatview, args.out
     os.makedirs(out, exist_ok=True)
     failures = 0
     for name in sorted({case[0] for case in CASES}):

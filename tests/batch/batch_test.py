@@ -7,6 +7,7 @@ usage: batch_test.py QUATVIEW MODELS_DIR OUT_DIR [CASE ...]
 Each case has a twin that must be told apart (a slightly different render, the composed rotation, the
 model before the edit): the proof that the comparison can fail.
 """
+import argparse
 import json
 import os
 import shutil
@@ -15,7 +16,13 @@ import subprocess
 import sys
 import zlib
 
-QUATVIEW, MODELS, OUT = sys.argv[1], sys.argv[2], sys.argv[3]
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("quatview", help="the quatview binary")
+parser.add_argument("models", help="the folder of generated test models")
+parser.add_argument("out", help="the folder to write into")
+parser.add_argument("cases", nargs="*", help="the cases to run (default: all)")
+ARGS = parser.parse_args()
+QUATVIEW, MODELS, OUT = ARGS.quatview, ARGS.models, ARGS.out
 ENV = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
 failures = []
 
@@ -309,7 +316,7 @@ def case_usage():
 
 
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
-for name in sys.argv[4:] or CASES:
+for name in ARGS.cases or CASES:
     CASES[name]()
 print("\n".join(failures) if failures else "all batch checks passed")
 sys.exit(1 if failures else 0)

@@ -18,6 +18,7 @@
    measuring those pixels as if seen through the other camera must fail.
 Images go to OUTDIR.
 """
+import argparse
 import json
 import math
 import os
@@ -80,7 +81,12 @@ def write_variant(base, path, camera_translation, camera_rotation, mesh_transfor
 
 
 def main():
-    quatview, models, outdir = sys.argv[1:4]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("models", help="the folder of generated test models")
+    parser.add_argument("outdir", help="the folder to write into")
+    args = parser.parse_args()
+    quatview, models, outdir = args.quatview, args.models, args.outdir
     os.makedirs(outdir, exist_ok=True)
     base_path = os.path.join(models, "quatview_axes.gltf")
     with open(base_path) as f:

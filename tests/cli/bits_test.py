@@ -7,6 +7,7 @@ render over the background, so inside the model, away from its edges and folds: 
 neighbours are covered and the field is locally linear (second differences within 4 levels of 8 bits),
 so the mean of the samples a pixel averages is its centre value).
 """
+import argparse
 import os
 import subprocess
 import sys
@@ -14,7 +15,12 @@ import sys
 sys.path.insert(0, os.path.dirname(__file__))
 from png_samples import read_png  # noqa: E402
 
-quatview, model, out = sys.argv[1], sys.argv[2], os.path.join(sys.argv[3], "bits")
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("quatview", help="the quatview binary")
+parser.add_argument("model", help="the model to render")
+parser.add_argument("out", help="the folder to write into")
+args = parser.parse_args()
+quatview, model, out = args.quatview, args.model, os.path.join(args.out, "bits")
 os.makedirs(out, exist_ok=True)
 failures = []
 VIEW = [model, "--size", "192x192", "--axis-angle", "1,1,0,35"]

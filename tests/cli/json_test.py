@@ -3,6 +3,7 @@ as numbers, and the same exit code as the text form.
 
 usage: json_test.py QUATVIEW REFERENCES_DIR OUTPUT_DIR
 """
+import argparse
 import json
 import math
 import os
@@ -10,7 +11,12 @@ import re
 import subprocess
 import sys
 
-quatview, refs, out = sys.argv[1], sys.argv[2], sys.argv[3]
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("quatview", help="the quatview binary")
+parser.add_argument("refs", help="the folder of reference files")
+parser.add_argument("out", help="the folder to write into")
+args = parser.parse_args()
+quatview, refs, out = args.quatview, args.refs, args.out
 failures = []
 
 

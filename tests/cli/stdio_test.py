@@ -4,6 +4,7 @@ usage: stdio_test.py QUATVIEW MODELS_DIR OUTPUT_DIR
 Each check runs a shell pipeline as a user would type it and compares the bytes that came through the
 pipe with the same render written to a file.
 """
+import argparse
 import base64
 import json
 import os
@@ -11,7 +12,12 @@ import shlex
 import subprocess
 import sys
 
-quatview, models, out = sys.argv[1], sys.argv[2], os.path.join(sys.argv[3], "stdio")
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("quatview", help="the quatview binary")
+parser.add_argument("models", help="the folder of generated test models")
+parser.add_argument("out", help="the folder to write into")
+args = parser.parse_args()
+quatview, models, out = args.quatview, args.models, os.path.join(args.out, "stdio")
 os.makedirs(out, exist_ok=True)
 failures = []
 

@@ -3,6 +3,7 @@
 
 QUATVIEW_SANITIZED=1 in the environment (the ASan+UBSan pass) lifts the address-space limit and the RSS
 check (ASan reserves terabytes of address space) and allows more time."""
+import argparse
 import os
 import sys
 
@@ -12,10 +13,17 @@ import hostile  # noqa: E402
 
 def main() -> int:
     cases = hostile.all_cases()
-    if sys.argv[1:] == ["--list"]:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--list", action="store_true", help="print the cases' names, separated by ';'")
+    parser.add_argument("quatview", nargs="?", help="the quatview binary")
+    parser.add_argument("names", nargs="*", metavar="NAME", help="the cases to run (--list names them)")
+    args = parser.parse_args()
+    if args.list:
         print(";".join(cases))
         return 0
-    quatview, names = os.path.abspath(sys.argv[1]), sys.argv[2:]
+    if not args.quatview:
+        parser.error("the quatview binary is needed")
+    quatview, names = os.path.abspath(args.quatview), args.names
     sanitized = os.environ.get("QUATVIEW_SANITIZED") == "1"
     failed = False
     for name in names:

@@ -16,6 +16,7 @@
 
     python3 instancing_test.py QUATVIEW WORKDIR CASE
 """
+import argparse
 import json
 import subprocess
 import sys
@@ -173,7 +174,12 @@ def hostile(quatview, work):
 
 
 def main():
-    quatview, work, case = sys.argv[1], Path(sys.argv[2]), sys.argv[3]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("work", type=Path, help="the folder to write into")
+    parser.add_argument("case", help="the case to run")
+    args = parser.parse_args()
+    quatview, work, case = args.quatview, args.work, args.case
     work = work / case
     work.mkdir(parents=True, exist_ok=True)
     try:

@@ -11,13 +11,20 @@ motion_test.py QUATVIEW WEBP_FRAMES OUTDIR CASE
             also with --up +Z; each frame equals a single render at its printed orientation.
   refused   what cannot be is exit 2 with one line naming the flag.
 """
+import argparse
 import math
 import os
 import shutil
 import subprocess
 import sys
 
-QUATVIEW, WEBP_FRAMES, OUT, CASE = sys.argv[1:5]
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("quatview", help="the quatview binary")
+parser.add_argument("webp_frames", help="the webp_frames tool (tests/tools)")
+parser.add_argument("out", help="the folder to write into")
+parser.add_argument("case", help="the case to run")
+ARGS = parser.parse_args()
+QUATVIEW, WEBP_FRAMES, OUT, CASE = ARGS.quatview, ARGS.webp_frames, ARGS.out, ARGS.case
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LAMP = os.path.join(ROOT, "assets", "animated_lamp.gltf")
 SIZE = ["--size", "64x48"]

@@ -16,6 +16,7 @@ outline_model.py (its docstring gives the tree):
 
     python3 outline_test.py QUATVIEW WORKDIR CASE
 """
+import argparse
 import json
 import subprocess
 import sys
@@ -224,7 +225,12 @@ def unknown(quatview, work):
 CASES = {f.__name__: f for f in (hide, isolate, frame, batch, verify, unknown)}
 
 if __name__ == "__main__":
-    quatview, work, case = sys.argv[1], Path(sys.argv[2]) / sys.argv[3], sys.argv[3]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("work", type=Path, help="the folder to write into (the case's folder below it)")
+    parser.add_argument("case", choices=CASES)
+    args = parser.parse_args()
+    quatview, work, case = args.quatview, args.work / args.case, args.case
     work.mkdir(parents=True, exist_ok=True)
     try:
         print(f"ok: {CASES[case](quatview, work)}")

@@ -19,6 +19,7 @@ model; the grid's pixels for the wireframe's checks and the wireframe's for the 
 
     python3 overlays_test.py QUATVIEW WORKDIR CASE
 """
+import argparse
 import subprocess
 import sys
 from pathlib import Path
@@ -194,7 +195,12 @@ def case_measuring(s):
 CASES = {"grid": case_grid, "grid_up_z": case_grid_up_z, "wireframe": case_wireframe, "measuring": case_measuring}
 
 if __name__ == "__main__":
-    quatview, workdir, case = sys.argv[1:4]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("workdir", help="the folder to write into (the case's folder below it)")
+    parser.add_argument("case", choices=CASES)
+    args = parser.parse_args()
+    quatview, workdir, case = args.quatview, args.workdir, args.case
     try:
         CASES[case](Session(quatview, Path(workdir) / case))
     except Failure as e:

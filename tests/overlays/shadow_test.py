@@ -16,6 +16,7 @@ point under the model's centre exactly:
 
     python3 shadow_test.py QUATVIEW WORKDIR CASE
 """
+import argparse
 import math
 import subprocess
 import sys
@@ -158,7 +159,11 @@ def check_measuring(s):
         sys.exit("--shadow changed the coordinates image")
 
 
-session = Session(sys.argv[1], Path(sys.argv[2]) / sys.argv[3])
-{"centroid": check_centroid, "ground": check_ground, "below": check_below, "measuring": check_measuring}[sys.argv[3]](
-    session)
-print(f"shadow.{sys.argv[3]}: ok")
+CHECKS = {"centroid": check_centroid, "ground": check_ground, "below": check_below, "measuring": check_measuring}
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("quatview", help="the quatview binary")
+parser.add_argument("work", type=Path, help="the folder to write into (the case's folder below it)")
+parser.add_argument("case", choices=CHECKS)
+args = parser.parse_args()
+CHECKS[args.case](Session(args.quatview, args.work / args.case))
+print(f"shadow.{args.case}: ok")

@@ -19,6 +19,7 @@ Moller-Trumbore against every drawn triangle.
 
     python3 picking_test.py QUATVIEW WORKDIR CASE
 """
+import argparse
 import json
 import math
 import subprocess
@@ -330,7 +331,12 @@ def animated(quatview, work):
 
 
 def main():
-    quatview, work, case = sys.argv[1], Path(sys.argv[2]), sys.argv[3]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("work", type=Path, help="the folder to write into")
+    parser.add_argument("case", choices=["parts", "measure", "background", "refused", "animated"])
+    args = parser.parse_args()
+    quatview, work, case = args.quatview, args.work, args.case
     work.mkdir(parents=True, exist_ok=True)
     {"parts": parts, "measure": measure, "background": background, "refused": refused,
      "animated": animated}[case](quatview, work)

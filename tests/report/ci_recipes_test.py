@@ -11,6 +11,7 @@ root with the .deb). The repository: a suite of generated models and baselines f
 Checks: every case runs in exactly one shard, each shard and the merge pass, the merged report and JUnit
 hold every case once. Twin: one baseline replaced by another case's picture: exactly the shard that has
 the case fails, the merge still runs and exits 1, its JUnit has one failure naming that case."""
+import argparse
 import fnmatch
 import glob
 import json
@@ -246,13 +247,15 @@ def main(quatview, models, out, which, install):
 
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    install = None
-    if "--install" in args:
-        install = args[args.index("--install") + 1]
-        del args[args.index("--install"):args.index("--install") + 2]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("models", help="the folder of generated test models")
+    parser.add_argument("out", help="the folder to write into")
+    parser.add_argument("which", choices=["github", "gitlab"], help="the CI whose recipe is played")
+    parser.add_argument("--install", help="the .deb (a glob) the recipe's install commands install")
+    args = parser.parse_args()
     try:
-        sys.exit(main(*args, install))
+        sys.exit(main(args.quatview, args.models, args.out, args.which, args.install))
     except CheckFailed as e:
         print("FAILED:", e)
         sys.exit(1)

@@ -6,6 +6,7 @@ actual left of the line, the expected right, the line dragged with the mouse) an
 two alternating) when keys 2 and 3 are pressed: checked in the screenshot's pixels, not only in the DOM.
 Twins: a report with an image deleted, and one whose script is removed, must fail those checks. The
 screenshot stays in OUT/report.png. Exit 77 (CTest's skip) when chromium is not installed."""
+import argparse
 import json
 import os
 import select
@@ -287,7 +288,11 @@ def main(tool, out):
 
 if __name__ == "__main__":
     try:
-        sys.exit(main(sys.argv[1], sys.argv[2]))
+        parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+        parser.add_argument("tool", help="suite_report_tool (tests/report)")
+        parser.add_argument("out", help="the folder to write into")
+        args = parser.parse_args()
+        sys.exit(main(args.tool, args.out))
     except CheckFailed as e:
         print("FAILED:", e)
         sys.exit(1)

@@ -8,6 +8,7 @@ suite_report_tool: python3 report_test.py TOOL OUT CASE, CASE one of
   merge    three shards joined: cases sorted, summary recomputed, images copied into the merged report.
   refused  duplicate case names (both files named), a missing shard, another suite, images outside.
 Each check runs on a deliberately broken twin too, and must report it."""
+import argparse
 import html.parser
 import json
 import os
@@ -292,7 +293,12 @@ def refused(out):
 
 
 if __name__ == "__main__":
-    TOOL, out, which = sys.argv[1], sys.argv[2], sys.argv[3]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("tool", help="the quatview binary")
+    parser.add_argument("out", help="the folder to write into (the case's folder below it)")
+    parser.add_argument("which", choices=["junit", "page", "merge", "refused"])
+    args = parser.parse_args()
+    TOOL, out, which = args.tool, args.out, args.which
     out = os.path.join(out, which)
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)

@@ -10,6 +10,7 @@ complete.
 usage: sequence_test.py QUATVIEW MODELS_DIR OUT_DIR CASE...
 The baselines are decoded by Pillow (its own WebP reader), not by quatview.
 """
+import argparse
 import base64
 import json
 import os
@@ -23,7 +24,13 @@ import xml.etree.ElementTree as ElementTree
 
 from PIL import Image
 
-QUATVIEW, MODELS, OUT = sys.argv[1], sys.argv[2], sys.argv[3]
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("quatview", help="the quatview binary")
+parser.add_argument("models", help="the folder of generated test models")
+parser.add_argument("out", help="the folder to write into")
+parser.add_argument("cases", nargs="*", help="the cases to run")
+ARGS = parser.parse_args()
+QUATVIEW, MODELS, OUT = ARGS.quatview, ARGS.models, ARGS.out
 ENV = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "CI_NODE_INDEX", "CI_NODE_TOTAL")}
 failures = []
 
@@ -381,7 +388,7 @@ CASES_BY_NAME = {"pass_and_frames": case_pass_and_frames, "keyframe_moved": case
                  "frame_count": case_frame_count, "jobs_shards": case_jobs_shards, "killed_update": case_killed_update}
 
 if __name__ == "__main__":
-    for name in sys.argv[4:]:
+    for name in ARGS.cases:
         CASES_BY_NAME[name]()
     if failures:
         print(f"{len(failures)} check(s) failed")

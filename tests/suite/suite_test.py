@@ -7,6 +7,7 @@ usage: suite_test.py QUATVIEW MODELS_DIR OUT_DIR CASE...
 Every check has a twin that must be told apart: the turned model, a zero verify allowance, a corrupt
 baseline, a duplicate name.
 """
+import argparse
 import json
 import os
 import pty
@@ -20,7 +21,13 @@ import time
 import xml.etree.ElementTree as ElementTree
 import zlib
 
-QUATVIEW, MODELS, OUT = sys.argv[1], sys.argv[2], sys.argv[3]
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("quatview", help="the quatview binary")
+parser.add_argument("models", help="the folder of generated test models")
+parser.add_argument("out", help="the folder to write into")
+parser.add_argument("cases", nargs="*", help="the cases to run")
+ARGS = parser.parse_args()
+QUATVIEW, MODELS, OUT = ARGS.quatview, ARGS.models, ARGS.out
 ENV = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "CI_NODE_INDEX", "CI_NODE_TOTAL")}
 failures = []
 
@@ -416,7 +423,7 @@ CASES_BY_NAME = {"update_then_pass": case_update_then_pass, "baselines": case_ba
                  "progress": case_progress}
 
 if __name__ == "__main__":
-    for name in sys.argv[4:]:
+    for name in ARGS.cases:
         CASES_BY_NAME[name]()
     if failures:
         print(f"{len(failures)} check(s) failed")

@@ -14,6 +14,7 @@
 
     python3 variants_test.py QUATVIEW WORKDIR CASE
 """
+import argparse
 import json
 import subprocess
 import sys
@@ -134,7 +135,12 @@ def verify(quatview, work):
 CASES = {"baked": baked, "batch": batch, "unknown": unknown, "info": info, "verify": verify}
 
 if __name__ == "__main__":
-    quatview, work, case = sys.argv[1], Path(sys.argv[2]) / sys.argv[3], sys.argv[3]
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("quatview", help="the quatview binary")
+    parser.add_argument("work", type=Path, help="the folder to write into (the case's folder below it)")
+    parser.add_argument("case", choices=CASES)
+    args = parser.parse_args()
+    quatview, work, case = args.quatview, args.work / args.case, args.case
     work.mkdir(parents=True, exist_ok=True)
     try:
         print(CASES[case](quatview, work))

@@ -69,7 +69,7 @@ struct VariantKey {
   bool instanced = false;   // EXT_mesh_gpu_instancing: the matrices per instance from TextureUnit::Instances
   bool picking = false;     // with measuring: the pick pass's outputs as well (Renderer::pick)
   // The material's layer extensions (bit 1 << MaterialFeature; Core is never set): lit and debug-view
-  // variants only, so a material without them compiles and draws exactly as before they existed.
+  // variants only, so a material without them compiles none of their code.
   unsigned features = 0;
   bool has(MaterialFeature feature) const { return (features >> static_cast<unsigned>(feature)) & 1u; }
   int index() const {

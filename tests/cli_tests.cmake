@@ -231,3 +231,10 @@ quatview_cli_test(axis_angle_tiny_axis EXIT 0 ARGS render --axis-angle 1e-300,0,
   -o ${OUT}/axis_tiny.png)
 quatview_cli_test(axis_angle_zero_axis EXIT 2 ONE_LINE ARGS render --axis-angle 0,0,0,90 -o ${OUT}/never.png
   STDERR "^quatview: error: --axis-angle: \"0,0,0,90\" has a zero axis\n$")
+# A quaternion of any size is a direction: the norm warned of, the unit quaternion drawn.
+quatview_cli_test(orientation_tiny_quaternion EXIT 0 ARGS render --orientation 1e-30,0,0,0 --size 32x32
+  -o ${OUT}/orientation_tiny.png
+  STDERR "^quatview: warning: --orientation 1e-30,0,0,0 has norm 1e-30; normalised to 1,0,0,0\n$")
+quatview_cli_test(orientation_huge_quaternion EXIT 0 ARGS render --orientation 1e39,0,0,0 --size 32x32
+  -o ${OUT}/orientation_huge.png
+  STDERR "^quatview: warning: --orientation 1e39,0,0,0 has norm 1e\\+39; normalised to 1,0,0,0\n$")

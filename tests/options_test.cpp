@@ -419,6 +419,26 @@ TEST(RenderOptions, AnAxisOfAnySizeIsADirection) {
             "--axis: \"0,0,0\" is a zero axis");
 }
 
+// A quaternion is a direction however it is written: a tiny or a huge one is the unit quaternion, with
+// the norm warned of (exit 2 only for zero; a non-finite component is no number).
+TEST(RenderOptions, AQuaternionOfAnySizeIsADirection) {
+  const auto orientationOf = [](const char* wxyz) {
+    return parse({"render", "-o", "o.png", "--orientation", wxyz}).as<RenderOptions>().view.orientation;
+  };
+  for (const char* wxyz : {"1e-30,0,0,0", "5e-324,0,0,0", "1e39,0,0,0", "1.7e308,0,0,0", "2,0,0,0"})
+    EXPECT_EQ(orientationOf(wxyz), glm::quat(1, 0, 0, 0)) << wxyz;
+  EXPECT_TRUE(sameRotation(orientationOf("0,0,-1e-300,0"), glm::quat(0, 0, -1, 0), 0));
+  EXPECT_TRUE(sameRotation(orientationOf("1e-30,1e-30,0,0"), glm::quat(1, 1, 0, 0) / std::sqrt(2.0f), 1e-6f));
+  EXPECT_TRUE(sameRotation(orientationOf("1e39,0,1e39,0"), glm::quat(1, 0, 1, 0) / std::sqrt(2.0f), 1e-6f));
+  const CommandLine tiny = parse({"render", "-o", "o.png", "--orientation", "1e-30,0,0,0"});
+  ASSERT_EQ(tiny.warnings.size(), 1u);
+  EXPECT_EQ(tiny.warnings[0], "--orientation 1e-30,0,0,0 has norm 1e-30; normalised to 1,0,0,0");
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--orientation", "0,-0,0,0"}),
+            "--orientation: \"0,-0,0,0\" is a zero quaternion, which is no rotation");
+  EXPECT_EQ(errorOf({"render", "-o", "o.png", "--orientation", "nan,0,0,0"}),
+            "--orientation: \"nan,0,0,0\" is not W,X,Y,Z (\"nan\" is not a finite number)");
+}
+
 // `render --batch` is a command of its own: the jobs file and every job's defaults, the model resolved.
 TEST(Options, BatchIsItsOwnCommand) {
   const CommandLine c = parse({"render", "--batch", "jobs.jsonl", "--size", "64x64", "--quiet"});

@@ -107,14 +107,23 @@ void parseShard(Text flag, Text text, int& index, int& total) {
 
 glm::quat parseOrientation(Text flag, Text text, std::vector<std::string>& warnings) {
   const auto v = parseNumbers(flag, text, 4, "W,X,Y,Z");
-  const glm::quat q(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]),
-                    static_cast<float>(v[3]));
+  const double largest = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2]), std::abs(v[3])});
+  if (largest == 0) throw InputError("", flag, "\"" + text + "\" is a zero quaternion, which is no rotation");
+  // A quaternion of any size is a direction: one past a float's range (1e-30 would be 0 as a float, 1e39
+  // infinite) is scaled by a power of two, which changes no digit of the direction, before it is a float.
+  const int exponent = largest < 0x1p-60 || largest > 0x1p60 ? std::ilogb(largest) : 0;
+  double squares = 0;
+  for (const double x : v) squares += std::ldexp(x, -exponent) * std::ldexp(x, -exponent);
+  const glm::quat q(static_cast<float>(std::ldexp(v[0], -exponent)), static_cast<float>(std::ldexp(v[1], -exponent)),
+                    static_cast<float>(std::ldexp(v[2], -exponent)), static_cast<float>(std::ldexp(v[3], -exponent)));
   const auto unit = unitRotation(q);
   if (!unit) throw InputError("", flag, "\"" + text + "\" is a zero quaternion, which is no rotation");
-  const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
-  if (std::abs(norm - 1.0) > 1e-6)
-    warnings.push_back(flag + " " + text + " has norm " + std::to_string(norm) + "; normalised to " +
-                       formatWxyz(*unit));
+  const double norm = std::ldexp(std::sqrt(squares), exponent);
+  if (std::abs(norm - 1.0) > 1e-6) {
+    // Six decimals while they show the norm, else its shortest text (1e-30).
+    const std::string normText = norm >= 1e-3 && norm < 1e15 ? std::to_string(norm) : numberText(norm);
+    warnings.push_back(flag + " " + text + " has norm " + normText + "; normalised to " + formatWxyz(*unit));
+  }
   return *unit;
 }
 

@@ -63,15 +63,22 @@ bool mentions(const std::string& usage, const std::string& flag) {
   return false;
 }
 
-// Every command name, and "help".
-std::vector<std::string> commandWords() {
+// Every command's name: the topics of `help COMMAND` (help is no command of the table, so none of them).
+std::vector<std::string> topicWords() {
   std::vector<std::string> words;
   for (const CommandSpec& spec : commandSpecs()) words.emplace_back(spec.name);
+  return words;
+}
+
+// What can stand first: every command's name, and "help".
+std::vector<std::string> commandWords() {
+  std::vector<std::string> words = topicWords();
   words.emplace_back("help");
   return words;
 }
 
 std::string commandNames() { return joined(commandWords(), " "); }
+std::string topicNames() { return joined(topicWords(), " "); }
 
 }  // namespace
 
@@ -225,7 +232,7 @@ std::string bashCompletion() {
   for (const CommandSpec& spec : commandSpecs())
     out << "    " << spec.name << ") [[ $cur == -* ]] && COMPREPLY=($(compgen -W " << shellQuoted(flagList(spec))
         << " -- \"$cur\")) || COMPREPLY=(" << bashReply(spec.operands) << ") ;;\n";
-  out << "    help) COMPREPLY=($(compgen -W " << shellQuoted(commandNames()) << " -- \"$cur\")) ;;\n"
+  out << "    help) COMPREPLY=($(compgen -W " << shellQuoted(topicNames()) << " -- \"$cur\")) ;;\n"
       << "  esac\n"
          "}\n"
          "shopt -s extglob 2>/dev/null\n"
@@ -236,10 +243,10 @@ std::string bashCompletion() {
 std::string zshCompletion() {
   std::ostringstream out;
   out << "#compdef quatview\n# zsh completion for quatview. Generated from its option table "
-         "(src/cli/option_docs.cpp).\n\n_quatview() {\n  local -a commands\n  commands=(\n";
+         "(src/cli/option_docs.cpp).\n\n_quatview() {\n  local -a topics commands\n  topics=(\n";
   for (const CommandSpec& spec : commandSpecs())
     out << "    " << shellQuoted(std::string(spec.name) + ":" + replaced(spec.summary, ':', ';')) << "\n";
-  out << "    'help:print the help of a command'\n  )\n"
+  out << "  )\n  commands=($topics 'help:print the help of a command')\n"
          "  if (( CURRENT == 2 )) && [[ $words[2] != -* ]]; then\n"
          "    _describe -t commands 'quatview command' commands\n"
          "    _files -g \""
@@ -265,7 +272,7 @@ std::string zshCompletion() {
     const std::string operand = zshAction(spec.operands);
     out << " \\\n        " << shellQuoted("*:file:" + operand) << " ;;\n";
   }
-  out << "    help) _describe -t commands 'quatview command' commands ;;\n  esac\n}\n\n_quatview \"$@\"\n";
+  out << "    help) _describe -t commands 'quatview command' topics ;;\n  esac\n}\n\n_quatview \"$@\"\n";
   return out.str();
 }
 
@@ -279,7 +286,10 @@ std::string fishCompletion() {
   }
   out << "complete -c quatview -n " << none << " -a help -d 'print the help of a command'\n"
       << "complete -c quatview -n " << none << " -l help -d 'print the help'\n"
-      << "complete -c quatview -n " << none << " -l version -d 'print the version'\n";
+      << "complete -c quatview -n " << none << " -l version -d 'print the version'\n"
+      << "complete -c quatview -n "
+      << shellQuoted("__fish_seen_subcommand_from help; and not __fish_seen_subcommand_from " + topicNames()) << " -a "
+      << shellQuoted(topicNames()) << "\n";
   for (const CommandSpec& spec : commandSpecs()) {
     const std::string when = std::string(spec.name) == "view"
                                  ? "'not __fish_seen_subcommand_from " + commandNames() + "'"

@@ -227,6 +227,7 @@ def check_completion(args):
         (["quatview", "compare", ""], {"b.png"}, {"a.gltf", "c.txt"}),
         (["quatview", "render", ""], {"a.gltf"}, {"b.png", "c.txt"}),
         (["quatview", "thumbnail", "a.gltf", ""], {"c.txt", "b.png"}, set()),
+        (["quatview", "help", ""], {"render", "view", "info"}, {"help", "a.gltf"}),  # help is no topic of help
     ]
     zsh_dir = os.path.join(share, "zsh/vendor-completions")
     fish = os.path.join(share, "fish/vendor_completions.d/quatview.fish")

@@ -53,7 +53,7 @@ int runView(const ViewOptions& options) {
                                             namesOf(loaded.scene.variants), "material variant");
   ViewSettings parts;  // the outline's state on open
   const int framedNode = applyNodeChoices(modelPath, options.nodes, loaded.scene, parts);
-  if (framedNode >= 0)  // a part with nothing to frame is refused now, as render refuses it
+  if (framedNode >= 0)  // a part with nothing to frame is refused before the window opens, as render refuses it
     framedNodeFraming(modelPath, loaded.scene, poseAt(loaded.scene, animation, 0.0), framedNode);
   const std::shared_ptr<const PrefilteredEnvironment> environment = loadEnvironment(options.light.environment);
   std::optional<KeyframeTrack> startTrack;

@@ -215,6 +215,9 @@ set_tests_properties(cli.standard_streams cli.bits16 cli.json PROPERTIES FIXTURE
 # Several models (issue 19): one report each (--json: one object a line, JSON Lines), the exit status the
 # worst; an unreadable one is its error line and the next model follows.
 set(AXES ${PROJECT_SOURCE_DIR}/assets/quatview_axes.gltf)
+# A property of the wrong type is one issue, however many checks read it.
+quatview_cli_test(validate_type_reported_once EXIT 1 ARGS validate ${DATA}/validation/extensions_used_not_array.gltf
+  STDOUT "TYPE_MISMATCH: extensionsUsed: [^\n]*\n[^\n]*: 1 error, 0 warnings\n$")
 quatview_cli_test(validate_several EXIT 1 ARGS validate ${AXES} ${DATA}/validation/accessor_max_wrong.gltf ${AXES}
   STDOUT "quatview_axes.gltf: 0 errors, 0 warnings\n.*accessor_max_wrong.gltf: [1-9][0-9]* errors?, .*quatview_axes.gltf: 0 errors, 0 warnings\n$")
 quatview_cli_test(validate_several_json EXIT 1 ARGS validate ${AXES} ${DATA}/validation/accessor_max_wrong.gltf --json

@@ -425,7 +425,8 @@ TEST(RenderOptions, AQuaternionOfAnySizeIsADirection) {
   const auto orientationOf = [](const char* wxyz) {
     return parse({"render", "-o", "o.png", "--orientation", wxyz}).as<RenderOptions>().view.orientation;
   };
-  for (const char* wxyz : {"1e-30,0,0,0", "5e-324,0,0,0", "1e39,0,0,0", "1.7e308,0,0,0", "2,0,0,0"})
+  for (const char* wxyz :
+       {"1e-30,0,0,0", "1e-15,0,0,0", "1e-13,0,0,0", "5e-324,0,0,0", "1e39,0,0,0", "1.7e308,0,0,0", "2,0,0,0"})
     EXPECT_EQ(orientationOf(wxyz), glm::quat(1, 0, 0, 0)) << wxyz;
   EXPECT_TRUE(sameRotation(orientationOf("0,0,-1e-300,0"), glm::quat(0, 0, -1, 0), 0));
   EXPECT_TRUE(sameRotation(orientationOf("1e-30,1e-30,0,0"), glm::quat(1, 1, 0, 0) / std::sqrt(2.0f), 1e-6f));

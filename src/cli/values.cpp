@@ -1,6 +1,7 @@
 #include "cli/values.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -109,15 +110,20 @@ glm::quat parseOrientation(Text flag, Text text, std::vector<std::string>& warni
   const auto v = parseNumbers(flag, text, 4, "W,X,Y,Z");
   const double largest = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2]), std::abs(v[3])});
   if (largest == 0) throw InputError("", flag, "\"" + text + "\" is a zero quaternion, which is no rotation");
-  // A quaternion of any size is a direction: one past a float's range (1e-30 would be 0 as a float, 1e39
-  // infinite) is scaled by a power of two, which changes no digit of the direction, before it is a float.
-  const int exponent = largest < 0x1p-60 || largest > 0x1p60 ? std::ilogb(largest) : 0;
+  // A quaternion of any size is a direction: one far from unit length (below normalizedRotation's
+  // cut-off, or past a float's range: 1e-30 would be 0 as a float, 1e39 infinite) is scaled by a power of
+  // two before it is a float. That changes no bit of the normalised result, and a quaternion near unit
+  // length keeps its own path (unitRotation leaves it as given).
+  const int exponent = largest < 0x1p-20 || largest > 0x1p20 ? std::ilogb(largest) : 0;
+  std::array<float, 4> scaled{};
   double squares = 0;
-  for (const double x : v) squares += std::ldexp(x, -exponent) * std::ldexp(x, -exponent);
-  const glm::quat q(static_cast<float>(std::ldexp(v[0], -exponent)), static_cast<float>(std::ldexp(v[1], -exponent)),
-                    static_cast<float>(std::ldexp(v[2], -exponent)), static_cast<float>(std::ldexp(v[3], -exponent)));
-  const auto unit = unitRotation(q);
-  if (!unit) throw InputError("", flag, "\"" + text + "\" is a zero quaternion, which is no rotation");
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double x = std::ldexp(v[i], -exponent);
+    squares += x * x;
+    scaled[i] = static_cast<float>(x);
+  }
+  const glm::quat q(scaled[0], scaled[1], scaled[2], scaled[3]);
+  const auto unit = unitRotation(q);  // never empty: its largest component is at least 2^-20
   const double norm = std::ldexp(std::sqrt(squares), exponent);
   if (std::abs(norm - 1.0) > 1e-6) {
     // Six decimals while they show the norm, else its shortest text (1e-30).

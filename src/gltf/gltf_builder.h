@@ -28,6 +28,7 @@ Scene buildScene(const std::string& path, tinygltf::Model& model, const LoadOpti
 
 // The --limit budgets the builder spends (load_options.h).
 enum class Budget : std::uint8_t { Vertices, Indices, Triangles, DrawCalls, ImageBytes };
+inline constexpr std::size_t kBudgetCount = static_cast<std::size_t>(Budget::ImageBytes) + 1;
 
 // What the steps share: the model read, the options, what is spent of the budgets, the warnings.
 struct BuildContext {
@@ -37,8 +38,8 @@ struct BuildContext {
   const CheckedFacts& facts;
   AccessorReader accessors;
   std::vector<std::string>& warnings;
-  std::array<std::uint64_t, 5> spent{};  // of each Budget so far
-  std::vector<int> imageTexture;         // per image: the first texture that converted it, or -1
+  std::array<std::uint64_t, kBudgetCount> spent{};  // of each Budget so far
+  std::vector<int> imageTexture;                    // per image: the first texture that converted it, or -1
 };
 
 [[noreturn]] inline void fail(const BuildContext& ctx, const std::string& where, const std::string& reason) {

@@ -285,13 +285,18 @@ void checkAsset(Checker& c, bool& supported) {
   }
 }
 
+// Whether the file's extensionsUsed names `extension`.
+bool usesExtension(const json& root, const char* extension) {
+  const auto used = root.find("extensionsUsed");
+  return used != root.end() && used->is_array() &&
+         std::find(used->begin(), used->end(), json(extension)) != used->end();
+}
+
 // Image formats an extension the file uses allows: WebP (EXT_texture_webp, decoded) and KTX2
 // (KHR_texture_basisu, never decoded: its textures are drawn from their fallback).
 bool enabledByExtension(const json& root, const std::string& mime) {
   const char* extension = mime == "image/webp" ? "EXT_texture_webp" : mime == "image/ktx2" ? "KHR_texture_basisu" : "";
-  const auto used = root.find("extensionsUsed");
-  if (*extension == 0 || used == root.end() || !used->is_array()) return false;
-  return std::find(used->begin(), used->end(), json(extension)) != used->end();
+  return *extension != 0 && usesExtension(root, extension);
 }
 
 // glTF 1.0 keeps its top-level collections in objects keyed by id, not arrays.
@@ -303,47 +308,54 @@ bool looksLikeGltf1(const json& root) {
   return false;
 }
 
+// The extension lists' elements (checkDocument reports a list that is not an array).
 void checkExtensions(Checker& c) {
   const json& root = c.root();
+  const auto list = [&](const char* name) -> const json* {
+    const auto it = root.find(name);
+    return it != root.end() && it->is_array() ? &*it : nullptr;
+  };
   std::set<std::string> used;
-  if (const json* list = c.array(root, "", "extensionsUsed"))
-    for (std::size_t i = 0; i < list->size(); ++i) {
-      if (!(*list)[i].is_string()) {
-        c.refuse("ARRAY_TYPE_MISMATCH", at("/extensionsUsed", i), shown((*list)[i]) + " is not a string");
+  bool quantizationOptional = false;  // KHR_mesh_quantization used (at usedAt) and not required
+  std::size_t usedAt = 0;
+  if (const json* names = list("extensionsUsed"))
+    for (std::size_t i = 0; i < names->size(); ++i) {
+      if (!(*names)[i].is_string()) {
+        c.refuse("ARRAY_TYPE_MISMATCH", at("/extensionsUsed", i), shown((*names)[i]) + " is not a string");
         continue;
       }
-      if (!used.insert((*list)[i].get<std::string>()).second)
-        c.tolerate("DUPLICATE_ELEMENTS", at("/extensionsUsed", i), "duplicate element " + shown((*list)[i]));
+      if (!used.insert((*names)[i].get<std::string>()).second)
+        c.tolerate("DUPLICATE_ELEMENTS", at("/extensionsUsed", i), "duplicate element " + shown((*names)[i]));
+      else if ((*names)[i] == "KHR_mesh_quantization") {
+        quantizationOptional = true;
+        usedAt = i;
+      }
     }
-  if (const json* list = c.array(root, "", "extensionsRequired"))
-    for (std::size_t i = 0; i < list->size(); ++i) {
+  if (const json* names = list("extensionsRequired"))
+    for (std::size_t i = 0; i < names->size(); ++i) {
       const std::string p = at("/extensionsRequired", i);
-      if (!(*list)[i].is_string()) {
-        c.refuse("ARRAY_TYPE_MISMATCH", p, shown((*list)[i]) + " is not a string");
+      if (!(*names)[i].is_string()) {
+        c.refuse("ARRAY_TYPE_MISMATCH", p, shown((*names)[i]) + " is not a string");
         continue;
       }
-      const std::string name = (*list)[i].get<std::string>();
+      const std::string name = (*names)[i].get<std::string>();
+      if (name == "KHR_mesh_quantization") quantizationOptional = false;  // required, as it must be
       if (!used.count(name))
         c.refuse("UNUSED_EXTENSION_REQUIRED", p,
-                 "extension " + shown((*list)[i]) + " is required but not in extensionsUsed");
+                 "extension " + shown((*names)[i]) + " is required but not in extensionsUsed");
       else if (name == "KHR_texture_basisu")
         c.refuse("QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION", p,
                  "the file requires KHR_texture_basisu (KTX2 textures), which quatview cannot decode: no Debian "
                  "package provides a Basis Universal transcoder");
       else if (!isDrawnExtension(name))
         c.refuse("QUATVIEW_UNSUPPORTED_REQUIRED_EXTENSION", p,
-                 "the file requires " + shown((*list)[i]) + ", which quatview does not draw");
+                 "the file requires " + shown((*names)[i]) + ", which quatview does not draw");
     }
   // KHR_mesh_quantization's formats cannot be read by a client that ignores it: the extension says it
   // must be required. Reported: quatview reads it either way.
-  const json* required = c.array(root, "", "extensionsRequired");
-  const bool quantizationRequired =
-      required && std::find(required->begin(), required->end(), json("KHR_mesh_quantization")) != required->end();
-  if (const json* list = c.array(root, "", "extensionsUsed"); list && !quantizationRequired)
-    for (std::size_t i = 0; i < list->size(); ++i)
-      if ((*list)[i] == "KHR_mesh_quantization")
-        c.tolerate("NON_REQUIRED_EXTENSION", at("/extensionsUsed", i),
-                   "KHR_mesh_quantization is used but not in extensionsRequired; it cannot be optional");
+  if (quantizationOptional)
+    c.tolerate("NON_REQUIRED_EXTENSION", at("/extensionsUsed", usedAt),
+               "KHR_mesh_quantization is used but not in extensionsRequired; it cannot be optional");
 }
 
 void checkBuffers(Checker& c, bool binary, bool hasBinChunk) {
@@ -508,6 +520,14 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
   // (MESH_PRIMITIVE_ACCESSOR_UNALIGNED). An attribute's offset or byteStride off that is refused;
   // a morph target's, or tightly packed elements of a size off that (VEC3 SHORT), are reported and
   // drawn: the builder reads them element by element.
+  // A POSITION accessor, of a primitive or a morph target, defines its bounds.
+  const auto checkBounds = [&](const json& index, const std::string& p) {
+    const json* a = isInteger(index) && asInt64(index) >= 0
+                        ? c.element("accessors", static_cast<std::size_t>(asInt64(index)))
+                        : nullptr;
+    if (a && (!a->contains("min") || !a->contains("max")))
+      c.tolerate("MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS", p, "the POSITION accessor must define min and max");
+  };
   const auto checkAligned = [&](std::size_t accessor, const AccessorShape& shape, const std::string& ap, bool target) {
     const json* a = c.element("accessors", accessor);
     const auto bv = a ? a->find("bufferView") : json::const_iterator();
@@ -523,10 +543,8 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
     const std::string message =
         "vertex attribute data of accessors[" + std::to_string(accessor) + "] is not aligned to 4 bytes";
     const auto elementSize = static_cast<std::int64_t>(shape.components * componentSize(shape.componentType));
-    if (((accessorOffset + viewOffset) % 4 != 0 || stride % 4 != 0) && !target)
-      c.refuse("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap, message);
-    else if ((accessorOffset + viewOffset) % 4 != 0 || stride % 4 != 0)
-      c.tolerate("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap, message);
+    if ((accessorOffset + viewOffset) % 4 != 0 || stride % 4 != 0)
+      c.add(Severity::Error, !target, "MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap, message);
     else if (stride == 0 && shape.count > 1 && elementSize % 4 != 0)
       c.tolerate("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", ap,
                  message + " (packed elements of " + std::to_string(elementSize) + " bytes)");
@@ -551,11 +569,7 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
           if (const auto a = static_cast<std::size_t>(asInt64(*position)); a < shapes.size() && shapes[a].valid)
             vertexCount = shapes[a].count;
         if (const auto position = attributes->find("POSITION"); position != attributes->end())
-          if (const json* a =
-                  isInteger(*position) ? c.element("accessors", static_cast<std::size_t>(asInt64(*position))) : nullptr)
-            if (!a->contains("min") || !a->contains("max"))
-              c.tolerate("MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS", at(at(pp, "attributes"), "POSITION"),
-                         "the POSITION accessor must define min and max");
+          checkBounds(*position, at(at(pp, "attributes"), "POSITION"));
         for (auto it = attributes->begin(); it != attributes->end(); ++it) {
           const std::string ap = at(at(pp, "attributes"), it.key());
           const auto accessor = c.indexValue(*it, ap, "accessors");
@@ -607,6 +621,7 @@ void checkMeshes(Checker& c, const std::vector<AccessorShape>& shapes) {
             const std::string tp = at(at(at(pp, "targets"), t), it.key());
             if (const auto accessor = c.indexValue(*it, tp, "accessors"); accessor && shapes[*accessor].valid)
               checkAligned(*accessor, shapes[*accessor], tp, true);
+            if (it.key() == "POSITION") checkBounds(*it, tp);
           }
         }
     }
@@ -1489,9 +1504,7 @@ bool countFitsMode(std::int64_t count, std::int64_t mode) {
 // quatview draws is refused (the builder reads streams by the same table); of one it does not draw,
 // reported. The other rules change nothing drawn: reported.
 void checkPrimitiveAttributes(Checker& c, const std::vector<AccessorShape>& shapes) {
-  bool quantized = false;
-  if (const auto used = c.root().find("extensionsUsed"); used != c.root().end() && used->is_array())
-    quantized = std::find(used->begin(), used->end(), json("KHR_mesh_quantization")) != used->end();
+  const bool quantized = usesExtension(c.root(), "KHR_mesh_quantization");
   const auto shapeOf = [&](const json& index) -> const AccessorShape* {
     if (!isInteger(index) || asInt64(index) < 0 || static_cast<std::size_t>(asInt64(index)) >= shapes.size())
       return nullptr;
@@ -1557,13 +1570,6 @@ void checkPrimitiveAttributes(Checker& c, const std::vector<AccessorShape>& shap
             continue;
           }
           checkFormat(*name, AttributePlace::MorphTarget, *it, p);
-          if (name->semantic == "POSITION")
-            if (const json* a = isInteger(*it) && asInt64(*it) >= 0
-                                    ? c.element("accessors", static_cast<std::size_t>(asInt64(*it)))
-                                    : nullptr;
-                a && (!a->contains("min") || !a->contains("max")))
-              c.tolerate("MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS", p,
-                         "the POSITION accessor must define min and max");
         }
       }
     if (!attributes.contains("TANGENT"))

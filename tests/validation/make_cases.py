@@ -1016,26 +1016,18 @@ def _():
 BYTE, SHORT = 5120, 5122
 
 
-def with_attribute(semantic, component_type, kind, normalized=False, target=False, quantized=False,
-                   bounds=False, material=None):
+def with_attribute(semantic, component_type, kind, normalized=False, target=False):
     def build():
         doc, blob = base()
         accessor = {"componentType": component_type, "count": 3, "type": kind}
         if normalized:
             accessor["normalized"] = True
-        if bounds:
-            accessor.update({"min": [0] * 3, "max": [0] * 3})
         doc["accessors"].append(accessor)
         primitive = doc["meshes"][0]["primitives"][0]
         if target:
             primitive["targets"] = [{semantic: 2}]
         else:
             primitive["attributes"][semantic] = 2
-        if quantized:
-            doc["extensionsUsed"] = ["KHR_mesh_quantization"]
-            doc["extensionsRequired"] = ["KHR_mesh_quantization"]
-        if material is not None:
-            material(doc)
         return gltf_bytes(doc, blob)
     return build
 
@@ -1074,6 +1066,8 @@ case("morph_target_without_base_attribute.gltf", "a morph target moves TANGENT, 
      "/meshes/0/primitives/0/targets/0/TANGENT")(with_attribute("TANGENT", FLOAT, "VEC3", target=True))
 case("morph_target_position_without_bounds.gltf", "a morph target's POSITION accessor has no min and max",
      "/meshes/0/primitives/0/targets/0/POSITION")(with_attribute("POSITION", FLOAT, "VEC3", target=True))
+case("extensions_used_not_array.gltf", "extensionsUsed is the string \"KHR_mesh_quantization\", not an array",
+     "/extensionsUsed")(edit(lambda d: d.update({"extensionsUsed": "KHR_mesh_quantization"})))
 case("quantization_not_required.gltf", "KHR_mesh_quantization in extensionsUsed but not in extensionsRequired",
      "/extensionsUsed/0")(edit(lambda d: d.update({"extensionsUsed": ["KHR_mesh_quantization"]})))
 case("valid_normal_texture_without_tangents.gltf",

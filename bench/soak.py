@@ -12,7 +12,8 @@ held), wheel turns, the keys of the key table (the controls `quatview view --hel
 src/viewer/viewer_keys.cpp's table; never a key that quits, saves a screenshot or opens a browser) and
 window resizes between 400x300 and 1600x1000, after a tour in the first minute that presses every key
 once, picks the model twice and sets both extreme sizes (what a session fills once is filled before the
-goal's baseline). Every --probe-every seconds the probe presses S and
+goal's baseline). Every --probe-every seconds the probe sets the window back to --size, presses Shift+R
+(the view and display modes the window opened with), waits a second, presses S and
 waits for quatview's `screenshot: PATH` line, at most --probe-bound seconds (the response time includes
 the events still queued before it), then sends nothing for --quiet seconds and reads the checkpoint: the
 memory of the idle window, after the frames and frees a burst of input set off. VmRSS (/proc/PID/status) is
@@ -21,10 +22,11 @@ MAP_CLASSES), and the report shows where the two compared checkpoints' memory is
 
 The goals (docs/PERFORMANCE.md, "Soak"): alive at the end and quitting cleanly on Q, every probe
 answered within the bound, and the least resident memory of the last minute's probes within 5 MiB of
-the second minute's least (each probe first resizes the window back to --size, so the checkpoints
-compare the same framebuffers; the modes left on move single checkpoints, which come back down; the
-per-minute medians and the raw curve are printed too). Prints the RSS curve a minute at a time, the events sent and the probes'
-response times; exits 1 when a goal is missed. The default model is `bench/make_models.py engine`.
+the second minute's least (each probe first sets the window's size and modes back, so the checkpoints
+compare the same picture and framebuffers; what a checkpoint holds above its minute's least is what
+the last frames had not yet given back; the per-minute medians and the raw curve are printed too).
+Prints the RSS curve a minute at a time, the events sent and the probes' response times; exits 1 when
+a goal is missed. The default model is `bench/make_models.py engine`.
 Needs xvfb-run and xdotool; the Python standard library only.
 """
 import argparse
@@ -175,8 +177,11 @@ def soak(args):
             subprocess.run(["xdotool", *map(str, a)], check=True, stdout=subprocess.DEVNULL)
 
         def probe():
-            # Back to the starting size first: the checkpoint compares the same framebuffers each time.
+            # Back to the starting size and to the view and modes the window opened with (Shift+R), and a
+            # second for those frames: every checkpoint is the same picture with the same framebuffers.
             xdo("windowsize", wid, w0, h0)
+            xdo("key", "--window", wid, "shift+r")
+            time.sleep(1)
             while not lines.empty():
                 lines.get()
             sent = time.monotonic()
@@ -268,6 +273,10 @@ def soak(args):
                 proc.wait(timeout=30)
             except subprocess.TimeoutExpired:
                 failures.append("quatview did not quit on Q within 30 s")
+                if shutil.which("gdb"):  # where it is, for the report
+                    stacks = subprocess.run(["gdb", "-p", str(proc.pid), "-batch", "-ex", "thread apply all bt 12"],
+                                            capture_output=True, text=True).stdout
+                    errors.extend("gdb: " + line + "\n" for line in stacks.splitlines() if line.startswith("#"))
             if proc.returncode not in (0, None):
                 failures.append(f"quatview quit with {proc.returncode}")
     finally:
@@ -297,10 +306,9 @@ def report(args, samples, checkpoints, maps, probes, counts, failures, errors):
               f"{last / 1024:.1f} in the last 10 s ({(last - after) / 1024:+.2f} MiB; the window's size and "
               f"modes vary), peak {peak / 1024:.1f}")
     if checkpoints:
-        # The probes' checkpoints: each the idle window at the starting size. Which modes the random keys
-        # left on moves a checkpoint by tens of MiB (a debug shading, keyframes playing), and those come
-        # back down; what the window cannot give back is each minute's least: the goal compares the
-        # second minute's least with the last minute's. The medians are printed beside it.
+        # The probes' checkpoints: each the idle window at the starting size and modes. What the window
+        # cannot give back is each minute's least: the goal compares the second minute's least with the
+        # last minute's. The medians are printed beside it.
         print("RSS at the checkpoints (MiB, the idle window at " + args.size + " after the probe's full frame):")
         print("  " + " ".join(f"{kib / 1024:.0f}" for _, kib in checkpoints))
         end = checkpoints[-1][0]
@@ -335,7 +343,7 @@ def report(args, samples, checkpoints, maps, probes, counts, failures, errors):
                                                     for (t, _), (_, _, b) in zip(checkpoints, maps)))
     if args.csv:
         Path(args.csv).write_text("seconds,vmrss_kib\n" + "".join(f"{t:.1f},{kib}\n" for t, kib in samples))
-    for line in errors[-5:]:
+    for line in errors[-5:] + [e for e in errors[:-5] if e.startswith("gdb: ")]:
         print("stderr: " + line.rstrip())
     for f in failures:
         print("FAILED: " + f)

@@ -665,6 +665,50 @@ TEST(ViewerLight, KeysToggleCycleAndStep) {
   EXPECT_EQ(w.view().shading, Shading::Lit);
 }
 
+TEST(ViewerLight, ShiftRResetsEveryDisplayModeToHowTheWindowOpened) {
+  ViewSettings opened;
+  opened.shading = Shading::Normals;  // --shading normals: the mode it opened with, not the default
+  ViewerController v(opened, 800, 600);
+  Scene file = fileWith({}, 2);
+  file.variants = {{"midnight"}, {"beach"}};
+  file.nodes.resize(3);
+  v.openModel(file, -1, 1, 0);  // --camera 1 --variant 0
+  v.setNodeChoices({1}, -1, -1);
+  for (const Key k : {Key::M, Key::T, Key::RightBracket, Key::E, Key::B, Key::O, Key::C, Key::V, Key::G, Key::D, Key::W,
+                      Key::H, Key::I, Key::K})
+    v.handle(press(k));
+  drag(v, {400, 300}, {500, 300});
+  v.handle(scroll(2));
+  v.handle(press(Key::K));
+  v.handle(press(Key::Space));
+  ASSERT_TRUE(v.animating());
+  ASSERT_NE(v.view().shading, opened.shading);
+  EXPECT_TRUE(v.handle(shiftPress(Key::R)));
+  const ViewSettings& now = v.view();
+  EXPECT_EQ(now.shading, Shading::Normals);
+  EXPECT_EQ(now.toneMap, opened.toneMap);
+  EXPECT_EQ(now.exposure, opened.exposure);
+  EXPECT_EQ(now.environmentLight, opened.environmentLight);
+  EXPECT_EQ(now.backgroundKind, opened.backgroundKind);
+  EXPECT_EQ(now.projection, opened.projection);
+  EXPECT_EQ(now.camera, 1);
+  EXPECT_EQ(now.variant, 0);
+  EXPECT_EQ(now.grid, opened.grid);
+  EXPECT_EQ(now.shadow, opened.shadow);
+  EXPECT_EQ(now.wireframe, opened.wireframe);
+  EXPECT_EQ(now.orientation, opened.orientation);
+  EXPECT_EQ(now.zoom, 1.0f);
+  EXPECT_FALSE(v.helpVisible());
+  EXPECT_FALSE(v.outlineVisible());
+  EXPECT_FALSE(v.animating());  // the keyframes stop and stay
+  EXPECT_EQ(v.track().size(), 2u);
+  EXPECT_EQ(now.hiddenNodes, std::vector<int>{1});  // the outline's choices stay
+  v.handle(press(Key::R));                          // R alone keeps the modes
+  v.handle(press(Key::G));
+  v.handle(press(Key::R));
+  EXPECT_TRUE(v.view().grid);
+}
+
 TEST(ViewerLight, ControlsSetValuesAndIgnoreOnesOutOfRange) {
   ViewerController v(ViewSettings{}, 800, 600);
   EXPECT_TRUE(v.handle(controlEvent(ViewerControl::ToneMap, static_cast<int>(ToneMap::None))));

@@ -868,6 +868,10 @@ void Renderer::presentInto(int framebufferWidth, int framebufferHeight, int x, i
 
 void Renderer::finish() { glFinish(); }
 
+void Renderer::releaseDraftTargets() {
+  if (impl_->shown.target != &impl_->draft) impl_->draft = Framebuffers();
+}
+
 Image Renderer::readWindow(int framebufferWidth, int framebufferHeight) {
   Image image(framebufferWidth, framebufferHeight);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

@@ -122,6 +122,9 @@ class Renderer {
                    const glm::vec3& clear);
   // Waits until every command given has been drawn (glFinish): the time a frame took so far is then real.
   void finish();
+  // Frees the draft framebuffers unless the last frame is a draft (the next draft makes them again):
+  // they have the size of the last drag's window, which an idle window does not show.
+  void releaseDraftTargets();
   // The window as shown (the context's default framebuffer's back buffer, before the swap: the HUD too),
   // as opaque RGBA8, top row first.
   Image readWindow(int framebufferWidth, int framebufferHeight);

@@ -118,6 +118,19 @@ void ViewerController::resetFraming() {
   view_.pan = glm::vec2(0.0f);
 }
 
+void ViewerController::resetDisplay() {
+  stopPointer();
+  stopTurn();
+  keyframes_.playing = false;  // the keyframes themselves stay
+  ViewSettings opened = initial_;
+  opened.hiddenNodes = std::move(view_.hiddenNodes);  // the outline's choices are the outline's to reset
+  opened.isolatedNode = view_.isolatedNode;
+  view_ = std::move(opened);
+  resetFraming();
+  helpVisible_ = false;
+  outlineVisible_ = false;
+}
+
 void ViewerController::setTrack(KeyframeTrack track) {
   track_ = std::move(track);
   keyframes_.playing = false;
@@ -156,6 +169,8 @@ void ViewerController::openModel(const Scene& scene, int animation, int camera, 
   view_.camera = camera >= 0 && camera < cameras_ ? camera : -1;
   variants_ = static_cast<int>(scene.variants.size());
   view_.variant = variant >= 0 && variant < variants_ ? variant : -1;
+  initial_.camera = view_.camera;  // Shift+R comes back to them
+  initial_.variant = view_.variant;
   nodes_ = static_cast<int>(scene.nodes.size());
   setNodeChoices({}, -1, -1);
   FileAnimation next;
@@ -346,6 +361,7 @@ bool ViewerController::run(KeyCommand command) {
       view_.projection = initial_.projection;
       resetFraming();
       return true;
+    case KeyCommand::ResetDisplay: resetDisplay(); return true;
     case KeyCommand::FrameModel:
       resetFraming();
       framedNode_ = -1;

@@ -173,6 +173,7 @@ class ViewerController {
   void togglePlay();
   void stopPointer();                  // ends a drag or a pan where it is
   void stopTurn();                     // a preset's turn stops where it is (another input takes over)
+  void resetDisplay();                 // Shift+R
   glm::quat dragTo(glm::vec2 cursor);  // the drag's orientation there (the arcball's or the orbit's)
   void restartDragIfConstraintChanged();
   Handled handleButton(const InputEvent& e, bool hudWantsMouse);

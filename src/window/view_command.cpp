@@ -37,7 +37,7 @@ int startAnimation(const std::string& path, const Scene& scene, const std::strin
 }  // namespace
 
 int runView(const ViewOptions& options) {
-  mapLargeBlocks();  // resizes give their framebuffers back (window/heap_policy.h)
+  mapLargeBlocks();  // resizes give their framebuffers back; an idle window its free pages (window/heap_policy.h)
   // Everything that can be wrong with the input is found before a window opens.
   std::optional<InputRecording> replay;
   if (!options.replay.empty()) replay = readRecording(options.replay);
@@ -77,19 +77,27 @@ int runView(const ViewOptions& options) {
     source = std::make_unique<LiveInput>(window, viewer, options.watch);
 
   Shown shown = Shown::Stale;  // the first frame is due
+  IdleTrim trim;
   while (!window.shouldClose()) {
     source->wakeAt(session.redrawAt());
-    const std::vector<InputEvent> events = source->next(viewer.animating() ? Shown::Stale : shown);
+    const Shown waitingOn = viewer.animating() ? Shown::Stale : shown;
+    if (source->live() && waitingOn == Shown::Current) {  // about to wait for input: give back what is not shown
+      session.renderer().releaseDraftTargets();
+      trim.idle(std::chrono::steady_clock::now());
+    }
+    const std::vector<InputEvent> events = source->next(waitingOn);
     if (const auto at = session.redrawAt(); at && shown == Shown::Current && std::chrono::steady_clock::now() >= *at)
       shown = Shown::Stale;  // a notice's time is over: the frame without it
     if (window.takeRefreshRequest() && shown == Shown::Current) shown = Shown::Stale;
     const bool moved = session.handle(events, source->live(), shown);
     if (!session.serveRequests(shown)) break;
     // A replay draws every frame it replays, minimised or not; a screenshot is always of a full frame.
-    if (!source->live() || (shown != Shown::Current && !window.iconified()))
+    if (!source->live() || (shown != Shown::Current && !window.iconified())) {
       shown = session.draw(moved && !viewer.screenshotRequested() && !viewer.screenshotWithHudRequested()
                                ? FrameQuality::Draft
                                : FrameQuality::Full);
+      trim.drawn();
+    }
     if (viewer.takeScreenshotRequest()) session.writeScreenshot();
     if (source->ended() && shown != Shown::Draft) {  // the replay's last frame is drawn, and full
       if (options.benchmark || !options.screenshot.empty()) break;

@@ -12,3 +12,6 @@ target_link_libraries(metrics_bench PRIVATE quatview_image quatview_warnings)
 # the full frame"): `draft_quality_bench [--size WxH] [--out DIR] MODEL...`.
 add_executable(draft_quality_bench EXCLUDE_FROM_ALL draft_quality.cpp)
 target_link_libraries(draft_quality_bench PRIVATE quatview_render quatview_host quatview_gltf quatview_warnings)
+# The window without its idle trim, for the soak's A/B (docs/PERFORMANCE.md, "Soak"): preloaded by
+# `bench/soak.py --without-trim`, its malloc_trim gives nothing back.
+add_library(without_trim MODULE EXCLUDE_FROM_ALL without_trim.cpp)

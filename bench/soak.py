@@ -4,7 +4,8 @@ checking that the window stays alive and responsive and that its resident memory
 
     python3 bench/soak.py [--minutes 10] [--seed 1] [--model FILE] [--quatview build/quatview]
                           [--size 1280x720] [--screen 1920x1080x24] [--probe-every 10] [--probe-bound 10]
-                          [--quiet 1.5] [--csv RSS.csv] [--maps MAPS.csv]
+                          [--quiet 1.5] [--csv RSS.csv] [--maps MAPS.csv] [--without-trim [LIB]]
+                          [--kill-after SECONDS]
 
 quatview runs in its own `xvfb-run -a` X server (llvmpipe renders, as in CI). The events come from a
 random generator seeded by --seed, sent with xdotool: left, right and middle drags (some with Shift
@@ -18,7 +19,13 @@ waits for quatview's `screenshot: PATH` line, at most --probe-bound seconds (the
 the events still queued before it), then sends nothing for --quiet seconds and reads the checkpoint: the
 memory of the idle window, after the frames and frees a burst of input set off. VmRSS (/proc/PID/status) is
 sampled twice a second. With --maps each checkpoint is also split by mapping (/proc/PID/smaps, see
-MAP_CLASSES), and the report shows where the two compared checkpoints' memory is.
+MAP_CLASSES), and the report shows where the two compared checkpoints' memory is. The window's CPU
+time and minor page faults are read before it quits; --without-trim runs the same binary with
+malloc_trim made a no-op (bench/without_trim.cpp), the A/B of window/heap_policy.h's idle trim.
+Under a heap profiler (--quatview a wrapper script that execs quatview with heaptrack's preload
+library and DUMP_HEAPTRACK_OUTPUT set, docs/PERFORMANCE.md), --kill-after ends the window at a
+checkpoint, so the record's "leaks" are what the idle window holds then; two runs of one seed killed
+early and late give what grew.
 
 The goals (docs/PERFORMANCE.md, "Soak"): alive at the end and quitting cleanly on Q, every probe
 answered within the bound, and the least resident memory of the last minute's probes within 5 MiB of
@@ -137,6 +144,12 @@ def rss_by_class(pid):
     return totals, threads, big
 
 
+def cpu_and_faults(pid):
+    """The process's CPU seconds (user + system) and minor page faults so far, from /proc/PID/stat."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK"), int(fields[7])
+
+
 def median_between(samples, t0, t1):
     values = [kib for t, kib in samples if t0 <= t < t1]
     return statistics.median(values) if values else float("nan")
@@ -147,7 +160,10 @@ def soak(args):
     keys = key_table(args.quatview)
     rng = random.Random(args.seed)
     work = Path(tempfile.mkdtemp(prefix="quatview-soak-"))
-    proc = subprocess.Popen([args.quatview, "view", args.model, "--size", args.size], cwd=work,
+    env = dict(os.environ)
+    if args.without_trim:
+        env["LD_PRELOAD"] = args.without_trim
+    proc = subprocess.Popen([args.quatview, "view", args.model, "--size", args.size], cwd=work, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     lines = queue.Queue()
     threading.Thread(target=lambda: [lines.put(line) for line in proc.stdout], daemon=True).start()
@@ -201,6 +217,9 @@ def soak(args):
                     if args.maps:
                         maps.append(rss_by_class(proc.pid))
                     Path(work, line.split(": ", 1)[1].strip()).unlink(missing_ok=True)
+                    if args.kill_after is not None and checkpoints[-1][0] >= args.kill_after:
+                        proc.kill()  # idle at a checkpoint: a heap profiler's record ends with what is live
+                        proc.wait()
                     return
 
         # The first minute fills what a session fills once: every key of the table pressed once (each
@@ -212,12 +231,13 @@ def soak(args):
                 [("resize", (400, 300)), ("resize", (1600, 1000)), ("resize", (w0, h0))])
         while time.monotonic() < end:
             now = time.monotonic()
+            if proc.poll() is not None:
+                if args.kill_after is None:
+                    failures.append(f"quatview exited ({proc.returncode}) at {now - start:.0f} s")
+                break
             if now >= next_sample:
                 samples.append((now - start, rss_kib(proc.pid)))
                 next_sample += 0.5
-            if proc.poll() is not None:
-                failures.append(f"quatview exited ({proc.returncode}) at {now - start:.0f} s")
-                break
             if now >= next_probe:
                 probe()
                 w, h = w0, h0
@@ -268,6 +288,7 @@ def soak(args):
         if proc.poll() is None:
             probe()
             samples.append((time.monotonic() - start, rss_kib(proc.pid)))
+            counts["cpu"] = cpu_and_faults(proc.pid)
             xdo("key", "--window", wid, "q")
             try:
                 proc.wait(timeout=30)
@@ -289,7 +310,11 @@ def soak(args):
 def report(args, samples, checkpoints, maps, probes, counts, failures, errors):
     duration = samples[-1][0] if samples else 0
     print(f"soak: {args.model}, seed {args.seed}, {duration / 60:.1f} min, window {args.size} on a {args.screen} Xvfb")
+    cpu = counts.pop("cpu", None)
     print("events: " + ", ".join(f"{n} {k}" for k, n in counts.items()) + f" ({sum(counts.values())} in all)")
+    if cpu:
+        print(f"window: {cpu[0]:.1f} s of CPU (user + system), {cpu[1]} minor page faults" +
+              (" (without the idle trim)" if args.without_trim else ""))
     if probes:
         print(f"probes: {len(probes)} answered, median {statistics.median(probes):.2f} s, "
               f"max {max(probes):.2f} s (bound {args.probe_bound} s)")
@@ -366,9 +391,20 @@ def main():
     p.add_argument("--csv", help="write the RSS samples here (seconds,vmrss_kib)")
     p.add_argument("--maps", help="write each checkpoint's resident memory by mapping class here (CSV; "
                                   "see MAP_CLASSES) and print the two least checkpoints' split")
+    p.add_argument("--without-trim", nargs="?", const=str(REPO / "build" / "bench" / "libwithout_trim.so"),
+                   help="preload this library (default: build/bench/libwithout_trim.so, the target without_trim), "
+                        "whose malloc_trim does nothing: the same binary without the idle trim")
+    p.add_argument("--kill-after", type=float, metavar="SECONDS",
+                   help="kill the window (SIGKILL) at the first checkpoint this late: under a heap profiler "
+                        "(--quatview a wrapper that preloads heaptrack) its record then ends with what the "
+                        "idle window holds")
     p.add_argument("--inside", action="store_true", help=argparse.SUPPRESS)  # internal: in the X server
     args = p.parse_args()
     args.quatview = str(Path(args.quatview).resolve())
+    if args.without_trim:
+        args.without_trim = str(Path(args.without_trim).resolve())
+        if not Path(args.without_trim).is_file():
+            raise SystemExit(f"soak: {args.without_trim} is missing (cmake --build build --target without_trim)")
     if args.inside:
         return soak(args)
     for tool in ("xvfb-run", "xdotool"):

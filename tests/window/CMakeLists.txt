@@ -36,9 +36,9 @@ if(QUATVIEW_XVFB_RUN)
   set(window_xvfb_run ${QUATVIEW_XVFB_RUN})
 endif()
 set(window_server 140)  # xvfb-run -a searches for a free display from here: each test starts elsewhere
-# quatview_window_test(CASE [SCREEN WxHxD] [NEEDS_WM])
+# quatview_window_test(CASE [SCREEN WxHxD] [NEEDS_WM] [ARGS window_test.py's own flags...])
 function(quatview_window_test case)
-  cmake_parse_arguments(T "NEEDS_WM" "SCREEN" "" ${ARGN})
+  cmake_parse_arguments(T "NEEDS_WM" "SCREEN" "ARGS" ${ARGN})
   if(NOT T_SCREEN)
     set(T_SCREEN 1280x1024x24)
   endif()
@@ -46,7 +46,7 @@ function(quatview_window_test case)
   add_test(NAME ${name}
            COMMAND ${window_xvfb_run} -a -n ${window_server} -s "-screen 0 ${T_SCREEN}"
                    ${Python3_EXECUTABLE} ${window_script} ${case} --quatview $<TARGET_FILE:quatview>
-                   --workdir ${QUATVIEW_TEST_OUTPUT_DIR}/${name} --models ${QUATVIEW_MODELS})
+                   --workdir ${QUATVIEW_TEST_OUTPUT_DIR}/${name} --models ${QUATVIEW_MODELS} ${T_ARGS})
   math(EXPR next "${window_server} + 3")
   set(window_server ${next} PARENT_SCOPE)
   # Sanitizer builds (scripts/test --sanitize): no leak check here. At exit GLFW unloads Mesa's
@@ -110,8 +110,17 @@ quatview_window_test(hud_help)
 quatview_window_test(hud_warnings)
 quatview_window_test(hud_screenshot_with_hud)
 quatview_window_test(hud_open_file)
+quatview_window_test(reset_display)
 set_tests_properties(window.hud_resize window.hud_frame_times window.hud_modes window.hud_open_file
                      PROPERTIES RUN_SERIAL TRUE)
+# The idle window gives its free heap pages back (window/heap_policy.h): malloc_trim preloaded with one
+# that logs each call (trim_counter.cpp). Not in sanitizer builds, whose allocator is not glibc's.
+if(NOT QUATVIEW_SANITIZE)
+  add_library(quatview_test_trim_counter MODULE trim_counter.cpp)
+  target_link_libraries(quatview_test_trim_counter PRIVATE ${CMAKE_DL_LIBS})
+  set_target_properties(quatview_test_trim_counter PROPERTIES PREFIX "")
+  quatview_window_test(idle_trim ARGS --trim-counter $<TARGET_FILE:quatview_test_trim_counter>)
+endif()
 # No Xvfb needed: the executable's libraries, `view` without its module, and with a module of another
 # interface version or of none (stale_module.cpp, loaded through the real loader).
 find_program(QUATVIEW_READELF readelf REQUIRED)

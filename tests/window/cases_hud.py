@@ -448,3 +448,26 @@ def case_hud_open_file(s):
     if not recent.is_dir() or not any("recent" in l and "warning" in l for l in v.stderr):
         raise Failure(f"a folder as the recent file: expected one warning and the folder kept, stderr {v.stderr}")
     log(f"ok: a folder in the recent file's place: {v.stderr[-1]}")
+
+
+def case_reset_display(s):
+    """Shift+R after a drag and M, T, [, G, D, W, E, B, O, H, I: the scene (S) is the same bytes as when
+    the window opened and the HUD names no mode. Twin: before Shift+R the scene differs."""
+    model = s.model("letter_f.glb")
+    v = Viewer(s, model, "--size", "800x600", "--hud-layout")
+    opened = v.screenshot("opened").read_bytes()
+    v.drag([(400, 300), (450, 320), (500, 340)])  # before H and I, whose panels would take the pointer
+    for key in ["m", "t", "bracketleft", "g", "d", "w", "e", "b", "o", "h", "i"]:
+        press_key(v, key)
+
+    def same_as_opened(shown, when):
+        if shown != opened:
+            raise Failure(f"{when}, the scene is not the one the window opened with")
+    must_fail("the scene with the modes switched", lambda: same_as_opened(v.screenshot("switched").read_bytes(), "switched"))
+    press_key(v, "shift+r")
+    same_as_opened(v.screenshot("reset").read_bytes(), "after Shift+R")
+    text = hud_texts(v)[-1]
+    if "modes:" in text:
+        raise Failure(f"after Shift+R a mode is still named: {text}")
+    log("ok: Shift+R: the opened scene byte for byte, no mode named")
+    v.quit()

@@ -66,3 +66,45 @@ def case_session_replay(s):
         if r_lines != lines:
             raise Failure(f"replay {run} printed {r_lines}, the live session {lines}")
         log(f"ok: replay {run} printed the same {len(lines)} lines and saved the same {len(shots)} screenshots")
+
+
+def case_idle_trim(s):
+    """The idle window gives its free heap pages back (window/heap_policy.h): malloc_trim once the first
+    frame is up, again when the window goes idle after a burst of keys, never twice within 0.5 s (30 keys
+    in about a second trim at most three times), and a trim skipped comes at the next idle once its time
+    has come. malloc_trim is preloaded with one that logs each call (tests/window/trim_counter.cpp)."""
+    if not s.trim_counter:
+        raise Failure("this case needs --trim-counter LIB (the target quatview_test_trim_counter)")
+    calls = s.workdir / "trims.txt"
+
+    def trims():
+        return [float(t) for t in calls.read_text().split()] if calls.exists() else []
+    v = Viewer(s, s.model("letter_f.glb"), "--size", "640x480",
+               env={"LD_PRELOAD": s.trim_counter, "QUATVIEW_TRIM_LOG": str(calls)})
+    v.wait_idle()
+    if not trims():
+        raise Failure("no malloc_trim once the first frame was up and the window waited for input")
+    log(f"ok: trimmed once the window was up ({len(trims())} call)")
+    time.sleep(0.6)
+    before = len(trims())
+    burst = time.monotonic()
+    s.xdotool("key", "--window", v.wid, "--delay", "30", *["g"] * 30)
+    v.wait_idle()
+    burst = time.monotonic() - burst
+    during = len(trims()) - before
+    if during < 1:
+        raise Failure("no malloc_trim during or after 30 keys (the window went idle between them)")
+    if during > burst / 0.5 + 1:
+        raise Failure(f"{during} trims in {burst:.2f} s of keys: more than one per 0.5 s")
+    log(f"ok: {during} trims over 30 keys in {burst:.2f} s")
+    time.sleep(0.6)  # the interval over: the next idle trims again
+    count = len(trims())
+    press_key(v, "g")
+    if len(trims()) <= count:
+        raise Failure("a key 0.6 s after the last trim drew a frame, and the idle window did not trim")
+    times = trims()
+    gaps = [b - a for a, b in zip(times, times[1:])]
+    if min(gaps) < 0.49:
+        raise Failure(f"two trims {min(gaps):.3f} s apart (the interval is 0.5 s): {times}")
+    log(f"ok: {len(times)} trims, the closest {min(gaps):.2f} s apart")
+    v.quit()

@@ -153,6 +153,7 @@ class Session:
     def __init__(self, args):
         self.quatview = str(Path(args.quatview).resolve())
         self.models = Path(args.models).resolve() if args.models else None
+        self.trim_counter = str(Path(args.trim_counter).resolve()) if args.trim_counter else None
         self.workdir = Path(args.workdir).resolve()
         shutil.rmtree(self.workdir, ignore_errors=True)
         self.workdir.mkdir(parents=True)
@@ -2055,6 +2056,7 @@ def main():
     parser.add_argument("--quatview", required=True)
     parser.add_argument("--workdir", required=True)
     parser.add_argument("--models")
+    parser.add_argument("--trim-counter", help="idle_trim: the preload library that logs malloc_trim's calls")
     args = parser.parse_args()
     start = time.monotonic()
     s = None

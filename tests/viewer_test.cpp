@@ -669,13 +669,14 @@ TEST(ViewerLight, ShiftRResetsEveryDisplayModeToHowTheWindowOpened) {
   ViewSettings opened;
   opened.shading = Shading::Normals;  // --shading normals: the mode it opened with, not the default
   ViewerController v(opened, 800, 600);
+  v.openWithRotationMode(RotationMode::Orbit);  // --rotation orbit
   Scene file = fileWith({}, 2);
   file.variants = {{"midnight"}, {"beach"}};
   file.nodes.resize(3);
   v.openModel(file, -1, 1, 0);  // --camera 1 --variant 0
   v.setNodeChoices({1}, -1, -1);
   for (const Key k : {Key::M, Key::T, Key::RightBracket, Key::E, Key::B, Key::O, Key::C, Key::V, Key::G, Key::D, Key::W,
-                      Key::H, Key::I, Key::K})
+                      Key::H, Key::I, Key::K, Key::A})
     v.handle(press(k));
   drag(v, {400, 300}, {500, 300});
   v.handle(scroll(2));
@@ -683,6 +684,7 @@ TEST(ViewerLight, ShiftRResetsEveryDisplayModeToHowTheWindowOpened) {
   v.handle(press(Key::Space));
   ASSERT_TRUE(v.animating());
   ASSERT_NE(v.view().shading, opened.shading);
+  ASSERT_EQ(v.rotationMode(), RotationMode::Arcball);
   EXPECT_TRUE(v.handle(shiftPress(Key::R)));
   const ViewSettings& now = v.view();
   EXPECT_EQ(now.shading, Shading::Normals);
@@ -698,6 +700,7 @@ TEST(ViewerLight, ShiftRResetsEveryDisplayModeToHowTheWindowOpened) {
   EXPECT_EQ(now.wireframe, opened.wireframe);
   EXPECT_EQ(now.orientation, opened.orientation);
   EXPECT_EQ(now.zoom, 1.0f);
+  EXPECT_EQ(v.rotationMode(), RotationMode::Orbit);
   EXPECT_FALSE(v.helpVisible());
   EXPECT_FALSE(v.outlineVisible());
   EXPECT_FALSE(v.animating());  // the keyframes stop and stay

@@ -127,6 +127,7 @@ void ViewerController::resetDisplay() {
   opened.isolatedNode = view_.isolatedNode;
   view_ = std::move(opened);
   resetFraming();
+  setRotationMode(openedRotation_);
   helpVisible_ = false;
   outlineVisible_ = false;
 }

@@ -120,7 +120,11 @@ class ViewerController {
   void resetFraming();                                // zoom 1, no pan (F, and after loading a model)
   Pointer pointer() const { return pointer_; }
   RotationMode rotationMode() const { return rotation_; }
-  void setRotationMode(RotationMode mode);  // ends a drag where it is
+  void setRotationMode(RotationMode mode);        // ends a drag where it is
+  void openWithRotationMode(RotationMode mode) {  // --rotation: the mode Shift+R comes back to
+    openedRotation_ = mode;
+    setRotationMode(mode);
+  }
   // Turns to a view preset (a key, and --view's orientation for the same up turn) over kPresetTurnSeconds.
   void turnToPreset(ViewPreset preset);
   bool turning() const { return turnHead_.playing; }
@@ -191,7 +195,7 @@ class ViewerController {
   ViewSettings initial_, view_;
   Arcball arcball_;
   Orbit orbit_;
-  RotationMode rotation_ = RotationMode::Arcball;
+  RotationMode rotation_ = RotationMode::Arcball, openedRotation_ = RotationMode::Arcball;
   KeyframeTrack turn_;  // a preset's turn: from the orientation at the key to the preset
   Playhead turnHead_;
   int width_, height_;

@@ -82,7 +82,8 @@ inline constexpr KeyBinding kKeyBindings[] = {
     {Key::R, 0, KeyCommand::ResetView, "reset orientation, zoom, pan and projection"},
     {Key::R, kModShift, KeyCommand::ResetDisplay,
      "reset the view and every display mode to how the window opened (shading, tone mapper, exposure, "
-     "light, background, camera, variant, grid, shadow, wireframe; closes help and outline, stops the keyframes)"},
+     "light, background, camera, variant, grid, shadow, wireframe, the drag's mode; closes help and outline, "
+     "stops the keyframes)"},
     {Key::F, 0, KeyCommand::FrameModel, "frame the whole model (zoom and pan back, after a part was framed too)"},
     {Key::Digit1, 0, KeyCommand::ViewFront, presetHelp(ViewPreset::Front)},
     {Key::Keypad1, 0, KeyCommand::ViewFront, presetHelp(ViewPreset::Front)},

@@ -63,7 +63,7 @@ ViewSession::ViewSession(const ViewOptions& options, LoadedScene loaded, std::st
   renderer_.setScene(loaded_.scene);
   outline_ = buildOutline(loaded_.scene);
   // --rotation orbit, and as the recording's first event, so that its replay drags as the session did.
-  viewer_.setRotationMode(options.rotation);
+  viewer_.openWithRotationMode(options.rotation);
   if (options.rotation != RotationMode::Arcball)
     hudEvents_.push_back(controlEvent(ViewerControl::RotationMode, static_cast<double>(options.rotation)));
 }

@@ -451,13 +451,13 @@ def case_hud_open_file(s):
 
 
 def case_reset_display(s):
-    """Shift+R after a drag and M, T, [, G, D, W, E, B, O, H, I: the scene (S) is the same bytes as when
+    """Shift+R after a drag and M, T, [, G, D, W, E, B, O, A, H, I: the scene (S) is the same bytes as when
     the window opened and the HUD names no mode. Twin: before Shift+R the scene differs."""
     model = s.model("letter_f.glb")
     v = Viewer(s, model, "--size", "800x600", "--hud-layout")
     opened = v.screenshot("opened").read_bytes()
     v.drag([(400, 300), (450, 320), (500, 340)])  # before H and I, whose panels would take the pointer
-    for key in ["m", "t", "bracketleft", "g", "d", "w", "e", "b", "o", "h", "i"]:
+    for key in ["m", "t", "bracketleft", "g", "d", "w", "e", "b", "o", "a", "h", "i"]:
         press_key(v, key)
 
     def same_as_opened(shown, when):

@@ -189,6 +189,9 @@ def soak(args):
         w0, h0 = map(int, args.size.split("x"))
         w, h = w0, h0
 
+        def killed():  # --kill-after's checkpoint has come (the probe then killed the window)
+            return args.kill_after is not None and bool(checkpoints) and checkpoints[-1][0] >= args.kill_after
+
         def xdo(*a):
             subprocess.run(["xdotool", *map(str, a)], check=True, stdout=subprocess.DEVNULL)
 
@@ -217,7 +220,7 @@ def soak(args):
                     if args.maps:
                         maps.append(rss_by_class(proc.pid))
                     Path(work, line.split(": ", 1)[1].strip()).unlink(missing_ok=True)
-                    if args.kill_after is not None and checkpoints[-1][0] >= args.kill_after:
+                    if killed():
                         proc.kill()  # idle at a checkpoint: a heap profiler's record ends with what is live
                         proc.wait()
                     return
@@ -232,7 +235,7 @@ def soak(args):
         while time.monotonic() < end:
             now = time.monotonic()
             if proc.poll() is not None:
-                if args.kill_after is None:
+                if not killed():
                     failures.append(f"quatview exited ({proc.returncode}) at {now - start:.0f} s")
                 break
             if now >= next_sample:
@@ -293,11 +296,12 @@ def soak(args):
             try:
                 proc.wait(timeout=30)
             except subprocess.TimeoutExpired:
-                failures.append("quatview did not quit on Q within 30 s")
+                stacks = ""
                 if shutil.which("gdb"):  # where it is, for the report
                     stacks = subprocess.run(["gdb", "-p", str(proc.pid), "-batch", "-ex", "thread apply all bt 12"],
                                             capture_output=True, text=True).stdout
-                    errors.extend("gdb: " + line + "\n" for line in stacks.splitlines() if line.startswith("#"))
+                failures.append("quatview did not quit on Q within 30 s" +
+                                "".join("\n  gdb: " + line for line in stacks.splitlines() if line.startswith("#")))
             if proc.returncode not in (0, None):
                 failures.append(f"quatview quit with {proc.returncode}")
     finally:
@@ -368,7 +372,7 @@ def report(args, samples, checkpoints, maps, probes, counts, failures, errors):
                                                     for (t, _), (_, _, b) in zip(checkpoints, maps)))
     if args.csv:
         Path(args.csv).write_text("seconds,vmrss_kib\n" + "".join(f"{t:.1f},{kib}\n" for t, kib in samples))
-    for line in errors[-5:] + [e for e in errors[:-5] if e.startswith("gdb: ")]:
+    for line in errors[-5:]:
         print("stderr: " + line.rstrip())
     for f in failures:
         print("FAILED: " + f)
